@@ -1,0 +1,36 @@
+//! Hypercam core: the mathematics of the lecture "Camera Models and Quaternions" on top of
+//! glam, the one text format of the demo state, and renderer-agnostic display lists.
+//!
+//! Conventions (fixed for the whole project, see ARCHITECTURE.md):
+//! - right-handed, Y up; a camera looks down its local -Z with local +Y up;
+//! - the orientation quaternion `q` rotates camera-local vectors into world space, and the
+//!   camera orbits a target: `eye = target + q (0, 0, d)`;
+//! - quaternions are written `[w, x, y, z]` outside the code (glam stores x, y, z, w);
+//! - angles are degrees in text, radians in code;
+//! - all maths is `f64`; renderers convert to `f32` at the GPU boundary only.
+//!
+//! Nothing here knows about a GPU, egui or the browser. The tiny-skia renderer sits behind
+//! the `raster` feature so that the web build does not carry it.
+
+pub mod arcball;
+pub mod axis;
+pub mod camera;
+pub mod display;
+pub mod euler;
+pub mod font;
+pub mod hypersphere;
+pub mod interp;
+pub mod json;
+pub mod polar;
+pub mod quat;
+pub mod report;
+pub mod scene;
+pub mod state;
+pub mod theme;
+pub mod viewport;
+
+#[cfg(feature = "raster")]
+pub mod raster;
+
+#[cfg(test)]
+mod test_util;

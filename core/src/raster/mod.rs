@@ -1,0 +1,2 @@
+//! The tiny-skia renderer.
+//! HELPER-OWNED STUB: replaced by the full implementation.

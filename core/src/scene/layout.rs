@@ -1,0 +1,1 @@
+//! Where each view goes on a picture of a given size.

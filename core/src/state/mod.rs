@@ -1,0 +1,1 @@
+//! The demo state and its one text format.

@@ -1,0 +1,1 @@
+//! Named states for the snapshot tests.
