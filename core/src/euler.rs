@@ -49,8 +49,10 @@ use crate::quat;
 /// has `cos = 6.1e-17` and a middle angle read off a quaternion that is exactly at lock (and
 /// unit only within a few ulps) has `|cos|` of a few 1e-16. It must also be small enough that
 /// declaring lock costs nothing visible: putting the whole rotation into the first angle with
-/// the third set to 0 moves the orientation by about `|cos(a2)|` radians, here at most 1e-12.
-/// A middle angle 1e-9 rad away from ±90° is mathematically full rank and reported as such.
+/// the third set to 0 replaces a turn by `a3` about the third axis with one about the first
+/// axis, which lies `|cos(a2)|` rad away from it; that moves the orientation by
+/// `2 |sin(a3/2)| |cos(a2)|`, at most 2e-12 rad. A middle angle 1e-9 rad away from ±90° is
+/// mathematically full rank and reported as such.
 pub const RANK_TOLERANCE: f64 = 1e-12;
 
 /// The order in which the three intrinsic rotations are applied; `YXZ` means yaw about Y,
