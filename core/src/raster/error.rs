@@ -1,0 +1,36 @@
+//! The renderer's one error type.
+//!
+//! tiny-skia reports an impossible pixmap (zero or too large) as `None` and PNG trouble as
+//! its `png` crate's errors; both are turned into [`RenderError`] here, so that callers (the
+//! CLI, the snapshot tests) handle one typed error and nothing in the renderer panics.
+
+use std::fmt;
+
+/// Why a picture could not be made, encoded or decoded.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RenderError {
+    /// The pixmap size is zero or too large for tiny-skia (it needs `4 * width * height`
+    /// bytes addressable by `i32` rows).
+    InvalidSize { width: u32, height: u32 },
+    /// The pixel scale (device pixels per CSS pixel) is not a finite positive number.
+    InvalidScale(f32),
+    /// The PNG encoder failed.
+    Encode(String),
+    /// The bytes are not a PNG tiny-skia can read.
+    Decode(String),
+}
+
+impl fmt::Display for RenderError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RenderError::InvalidSize { width, height } => {
+                write!(f, "cannot make a {width}x{height} picture (zero or too large)")
+            }
+            RenderError::InvalidScale(s) => write!(f, "invalid pixel scale {s} (must be finite and > 0)"),
+            RenderError::Encode(e) => write!(f, "PNG encoding failed: {e}"),
+            RenderError::Decode(e) => write!(f, "PNG decoding failed: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for RenderError {}

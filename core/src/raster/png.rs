@@ -1,0 +1,101 @@
+//! PNG in and out, and the picture of a difference, for the snapshot tests and the CLI.
+//!
+//! tiny-skia stores premultiplied pixels and converts to straight alpha for PNG. The
+//! renderer's panels are opaque, so the round trip is exact for its pictures (for
+//! translucent pixels premultiplication can lose low bits, which is why goldens are
+//! compared after decoding, pixel to pixel, not as bytes of a file).
+
+use tiny_skia::{Pixmap, PremultipliedColorU8};
+
+use super::RenderError;
+
+/// The PNG file of a pixmap.
+pub fn encode_png(pixmap: &Pixmap) -> Result<Vec<u8>, RenderError> {
+    pixmap.encode_png().map_err(|e| RenderError::Encode(e.to_string()))
+}
+
+/// A pixmap from PNG bytes (any colour type and depth the `png` crate reads).
+pub fn decode_png(bytes: &[u8]) -> Result<Pixmap, RenderError> {
+    Pixmap::decode_png(bytes).map_err(|e| RenderError::Decode(e.to_string()))
+}
+
+/// The colour of a differing pixel in the diff picture: opaque magenta.
+fn diff_color() -> PremultipliedColorU8 {
+    // Opaque, so always a valid premultiplied colour; the fallback is never taken.
+    PremultipliedColorU8::from_rgba(255, 0, 255, 255).unwrap_or(PremultipliedColorU8::TRANSPARENT)
+}
+
+/// Compares `golden` with `actual`: the number of differing pixels and a picture of it,
+/// the golden in light grey with the differing pixels in magenta (for `name.diff.png`).
+///
+/// Pixels outside either picture count as differing, so pictures of different sizes never
+/// compare equal; the diff picture has the golden's size.
+#[must_use]
+pub fn diff_image(golden: &Pixmap, actual: &Pixmap) -> (usize, Pixmap) {
+    let (gw, gh, aw, ah) = (golden.width(), golden.height(), actual.width(), actual.height());
+    let mut picture = golden.clone();
+    let mut count = 0usize;
+    let (a_pixels, g_pixels) = (actual.pixels(), golden.pixels());
+    let diff = diff_color();
+    let out = picture.pixels_mut();
+    for y in 0..gh {
+        for x in 0..gw {
+            let i = (y * gw + x) as usize;
+            let g = g_pixels[i];
+            let same = x < aw && y < ah && actual_pixel(a_pixels, aw, x, y) == g;
+            out[i] = if same { faded(g) } else {
+                count += 1;
+                diff
+            };
+        }
+    }
+    // What `actual` has beyond the golden.
+    let overlap = u64::from(gw.min(aw)) * u64::from(gh.min(ah));
+    let beyond = u64::from(aw) * u64::from(ah) - overlap;
+    (count + beyond as usize, picture)
+}
+
+fn actual_pixel(pixels: &[PremultipliedColorU8], w: u32, x: u32, y: u32) -> PremultipliedColorU8 {
+    pixels[(y * w + x) as usize]
+}
+
+/// A pixel as opaque light grey: its luma, three quarters of the way to white.
+fn faded(p: PremultipliedColorU8) -> PremultipliedColorU8 {
+    let c = p.demultiply();
+    let luma = (299 * u32::from(c.red()) + 587 * u32::from(c.green()) + 114 * u32::from(c.blue())) / 1000;
+    let luma = luma * u32::from(c.alpha()) / 255 + (255 - u32::from(c.alpha()));
+    let v = (255 - (255 - luma) / 4) as u8;
+    PremultipliedColorU8::from_rgba(v, v, v, 255).unwrap_or(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use tiny_skia::Color;
+
+    #[test]
+    fn png_round_trip_is_pixel_exact() {
+        let mut p = Pixmap::new(7, 5).unwrap();
+        p.fill(Color::from_rgba8(12, 200, 99, 255));
+        p.pixels_mut()[3] = PremultipliedColorU8::from_rgba(1, 2, 3, 255).unwrap();
+        let bytes = encode_png(&p).unwrap();
+        let back = decode_png(&bytes).unwrap();
+        assert_eq!(back.data(), p.data());
+        assert!(matches!(decode_png(b"not a png"), Err(RenderError::Decode(_))));
+    }
+
+    #[test]
+    fn diff_counts_and_marks_pixels() {
+        let mut a = Pixmap::new(4, 3).unwrap();
+        a.fill(Color::WHITE);
+        let mut b = a.clone();
+        assert_eq!(diff_image(&a, &b).0, 0);
+        b.pixels_mut()[5] = PremultipliedColorU8::from_rgba(0, 0, 0, 255).unwrap();
+        let (n, picture) = diff_image(&a, &b);
+        assert_eq!(n, 1);
+        assert_eq!(picture.pixels()[5], diff_color());
+        assert_ne!(picture.pixels()[4], diff_color());
+        let c = Pixmap::new(5, 3).unwrap();
+        assert_eq!(diff_image(&a, &c).0, 12 + 3, "every pixel differs, plus the extra column");
+    }
+}
