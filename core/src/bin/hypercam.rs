@@ -1,1 +1,131 @@
-fn main() {}
+//! `hypercam`: a state string to a PNG, or to the JSON of its numbers.
+//!
+//! ```text
+//! hypercam render STATE -o out.png [--view camera|world|hypersphere|both] [--size WxH] [--scale S]
+//! hypercam inspect STATE
+//! ```
+//! Exit status: 0 on success, 2 for a bad STATE or bad arguments (one line on stderr naming
+//! what is wrong), 1 when the picture cannot be written.
+
+use std::process::ExitCode;
+
+use hypercam_core::raster;
+use hypercam_core::report::report;
+use hypercam_core::scene::{self, ViewChoice};
+use hypercam_core::state::State;
+
+const USAGE: &str = "usage:
+  hypercam render STATE -o out.png [--view camera|world|hypersphere|both] [--size WxH] [--scale S]
+  hypercam inspect STATE
+STATE is the demo's state string (the page's URL hash), e.g. 'model=euler&euler=30,90,0'.
+Quote it: '&' means something to the shell. The empty string '' is the default state.";
+
+/// The largest picture side accepted (tiny-skia allocates width x height x 4 bytes).
+const MAX_SIDE: u32 = 8192;
+
+/// A failure, with the exit status it maps to.
+enum Failure {
+    Usage(String),
+    State(String),
+    Output(String),
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Usage(m)) => {
+            eprintln!("hypercam: {m}\n{USAGE}");
+            ExitCode::from(2)
+        }
+        Err(Failure::State(m)) => {
+            eprintln!("hypercam: bad state: {m}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Output(m)) => {
+            eprintln!("hypercam: {m}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn run(args: &[String]) -> Result<(), Failure> {
+    match args.first().map(String::as_str) {
+        Some("render") => render(&args[1..]),
+        Some("inspect") => inspect(&args[1..]),
+        Some("-h" | "--help" | "help") => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => Err(Failure::Usage(format!("unknown command '{other}'"))),
+        None => Err(Failure::Usage("no command given".to_owned())),
+    }
+}
+
+/// Parses the state, printing its warnings (unknown or ignored keys) to stderr.
+fn parse_state(text: &str) -> Result<State, Failure> {
+    let parsed = State::parse(text).map_err(|e| Failure::State(e.to_string()))?;
+    for w in &parsed.warnings {
+        eprintln!("hypercam: warning: {w}");
+    }
+    Ok(parsed.state)
+}
+
+fn inspect(args: &[String]) -> Result<(), Failure> {
+    let [text] = args else {
+        return Err(Failure::Usage("inspect takes exactly one STATE".to_owned()));
+    };
+    let state = parse_state(text)?;
+    println!("{}", report(&state).to_text());
+    Ok(())
+}
+
+fn render(args: &[String]) -> Result<(), Failure> {
+    let mut state_text: Option<&str> = None;
+    let mut out: Option<&str> = None;
+    let mut choice = ViewChoice::default();
+    let (mut width, mut height) = (1920u32, 1080u32);
+    let mut scale: Option<f64> = None;
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        let mut value = |flag: &str| it.next().map(String::as_str).ok_or_else(|| Failure::Usage(format!("{flag} needs a value")));
+        match arg.as_str() {
+            "-o" | "--output" => out = Some(value("-o")?),
+            "--view" => {
+                let v = value("--view")?;
+                choice = ViewChoice::parse(v)
+                    .ok_or_else(|| Failure::Usage(format!("--view '{v}' is not one of {}", ViewChoice::NAMES.join(", "))))?;
+            }
+            "--size" => (width, height) = parse_size(value("--size")?)?,
+            "--scale" => {
+                let v = value("--scale")?;
+                let s: f64 = v.parse().ok().filter(|s: &f64| s.is_finite() && *s >= 0.25 && *s <= 16.0).ok_or_else(|| {
+                    Failure::Usage(format!("--scale '{v}' is not a number from 0.25 to 16"))
+                })?;
+                scale = Some(s);
+            }
+            flag if flag.starts_with('-') && flag.len() > 1 => return Err(Failure::Usage(format!("unknown option '{flag}'"))),
+            positional => {
+                if state_text.replace(positional).is_some() {
+                    return Err(Failure::Usage("render takes one STATE (quote it)".to_owned()));
+                }
+            }
+        }
+    }
+    let state_text = state_text.ok_or_else(|| Failure::Usage("render needs a STATE ('' for the default)".to_owned()))?;
+    let out = out.ok_or_else(|| Failure::Usage("render needs -o out.png".to_owned()))?;
+    let state = parse_state(state_text)?;
+    let scale = scale.unwrap_or_else(|| scene::default_scale(width, height));
+    let panels = scene::panels(&state, choice, width, height, scale);
+    let pixmap = raster::render_panels(&panels, width, height, scale as f32).map_err(|e| Failure::Output(e.to_string()))?;
+    let png = raster::encode_png(&pixmap).map_err(|e| Failure::Output(e.to_string()))?;
+    std::fs::write(out, png).map_err(|e| Failure::Output(format!("cannot write {out}: {e}")))?;
+    Ok(())
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
+    let bad = || Failure::Usage(format!("--size '{s}' is not WxH with sides from 16 to {MAX_SIDE}"));
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let side = |t: &str| t.trim().parse::<u32>().ok().filter(|v| (16..=MAX_SIDE).contains(v)).ok_or_else(bad);
+    Ok((side(w)?, side(h)?))
+}

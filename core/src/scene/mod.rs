@@ -5,7 +5,18 @@ use glam::DMat4;
 use crate::display::{DisplayList, Rgba};
 use crate::viewport::{Rect, Viewport};
 
+mod camera_body;
 pub mod layout;
+mod observer;
+mod shapes;
+pub mod sphere;
+pub mod subject;
+mod world;
+
+pub use camera_body::camera_body;
+pub use layout::{ViewChoice, build, default_scale, layout, panels};
+pub use sphere::hypersphere_view;
+pub use world::{camera_view, world_view};
 
 /// The three pictures of the demo.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -1,1 +1,242 @@
-//! The demo state and its one text format.
+//! The demo state: everything that determines a picture, and its one text format.
+//!
+//! The same string is the URL hash of the page, the CLI's STATE argument and the definition
+//! of a snapshot: `key=value&key=value`, e.g. `model=euler&euler=30,90,0&order=YXZ`.
+//! [`State::parse`] validates it into a [`State`], [`State::to_string`] prints the canonical
+//! form (fixed key order, defaults left out, shortest exact numbers), and the two are inverse:
+//! `parse(s.to_string()) == s` for every state and `parse(c).to_string() == c` for every
+//! canonical string. See [`keys`] for the list of keys.
+
+use glam::{DQuat, DVec3};
+
+use crate::arcball::{Constraint, Mapping};
+use crate::camera::{Pose, perspective_gl};
+use crate::euler::{Euler, EulerOrder};
+use crate::interp::{self, Method, Way};
+use crate::polar::Polar;
+
+mod error;
+pub mod keys;
+mod number;
+
+pub use number::{format as format_number, parse as parse_number};
+mod parse;
+mod print;
+
+pub use error::{Problem, StateError, Warning};
+pub use keys::Lesson;
+
+/// How the camera's orientation is given: the lecture's three spherical camera models.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Rotation {
+    /// The orientation quaternion itself (unit; its sign is kept: q and -q are two states).
+    Quat(DQuat),
+    /// Three intrinsic Euler angles in degrees, about the axes of the state's `order`.
+    Euler { deg: [f64; 3] },
+    /// Azimuth and elevation in degrees, and the radius (the distance to the center).
+    Polar { azimuth: f64, elevation: f64, radius: f64 },
+}
+
+impl Rotation {
+    /// The model's name in the state format.
+    #[must_use]
+    pub fn model(&self) -> &'static str {
+        match self {
+            Rotation::Quat(_) => "quat",
+            Rotation::Euler { .. } => "euler",
+            Rotation::Polar { .. } => "polar",
+        }
+    }
+
+    /// The orientation this model gives (Euler angles read in `order`).
+    #[must_use]
+    pub fn orientation(&self, order: EulerOrder) -> DQuat {
+        match *self {
+            Rotation::Quat(q) => q,
+            Rotation::Euler { deg } => Euler { order, angles: deg.map(f64::to_radians) }.to_quat(),
+            Rotation::Polar { azimuth, elevation, radius } => {
+                Polar { azimuth: azimuth.to_radians(), elevation: elevation.to_radians(), radius }.orientation()
+            }
+        }
+    }
+}
+
+/// The camera's lens: the inputs of the projection matrix.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lens {
+    /// Vertical field of view, degrees, in (0, 180).
+    pub fov: f64,
+    /// Width / height of the camera's image.
+    pub aspect: f64,
+    pub near: f64,
+    pub far: f64,
+}
+
+impl Default for Lens {
+    fn default() -> Lens {
+        Lens { fov: 60.0, aspect: 1.5, near: 0.1, far: 100.0 }
+    }
+}
+
+impl Lens {
+    /// The lecture's projection matrix (OpenGL, depth to [-1, 1]).
+    #[must_use]
+    pub fn projection(&self) -> glam::DMat4 {
+        perspective_gl(self.fov.to_radians(), self.aspect, self.near, self.far)
+    }
+}
+
+/// An interpolation between two key orientations; when present it drives the camera.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interp {
+    pub a: DQuat,
+    pub b: DQuat,
+    /// In [0, 1].
+    pub t: f64,
+    /// Which interpolant the camera follows (all three are reported).
+    pub method: Method,
+    pub way: Way,
+}
+
+impl Interp {
+    /// The interpolated quaternion by `method` (the naive lerp is not unit).
+    #[must_use]
+    pub fn value(&self, method: Method) -> DQuat {
+        interp::interpolate(method, self.a, self.b, self.t, self.way)
+    }
+}
+
+/// How drags turn the camera.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct ArcballSettings {
+    pub mapping: Mapping,
+    pub constraint: Constraint,
+}
+
+/// Everything that determines a picture of the demo.
+#[derive(Clone, Debug, PartialEq)]
+pub struct State {
+    pub lesson: Option<Lesson>,
+    pub rotation: Rotation,
+    /// The Euler order: the Euler model's angles are in it, and every model reports its
+    /// orientation's Euler angles in it.
+    pub order: EulerOrder,
+    /// The point the camera orbits and looks at (the polar model's center).
+    pub target: DVec3,
+    /// The distance from the target for the quaternion and Euler models (polar has its radius).
+    pub dist: f64,
+    pub interp: Option<Interp>,
+    pub lens: Lens,
+    /// The orientation of the observer of the hypersphere view (to turn S³'s picture).
+    pub sphere: DQuat,
+    /// Recent orientations, oldest first, drawn as a fading path on the hypersphere.
+    pub trail: Vec<DQuat>,
+    pub arcball: ArcballSettings,
+}
+
+/// The default orientation of the hypersphere view's observer: a little from the right and
+/// above, so the i, j, k axes all read as 3D.
+#[must_use]
+pub fn default_sphere_view() -> DQuat {
+    Polar { azimuth: 30f64.to_radians(), elevation: 20f64.to_radians(), radius: 1.0 }.orientation()
+}
+
+impl Default for State {
+    fn default() -> State {
+        State {
+            lesson: None,
+            rotation: Rotation::Quat(DQuat::IDENTITY),
+            order: EulerOrder::default(),
+            target: DVec3::ZERO,
+            dist: 5.0,
+            interp: None,
+            lens: Lens::default(),
+            sphere: default_sphere_view(),
+            trail: Vec::new(),
+            arcball: ArcballSettings::default(),
+        }
+    }
+}
+
+impl State {
+    /// The camera's orientation: the interpolant when interpolating (normalized, since the
+    /// naive lerp leaves the sphere), else the rotation model's.
+    #[must_use]
+    pub fn orientation(&self) -> DQuat {
+        match &self.interp {
+            Some(i) => crate::quat::normalize(i.value(i.method)).unwrap_or(i.a),
+            None => self.rotation.orientation(self.order),
+        }
+    }
+
+    /// The distance from eye to target.
+    #[must_use]
+    pub fn distance(&self) -> f64 {
+        match self.rotation {
+            Rotation::Polar { radius, .. } if self.interp.is_none() => radius,
+            _ => self.dist,
+        }
+    }
+
+    /// The camera's pose: orbiting the target at [`State::distance`], looking at it.
+    #[must_use]
+    pub fn pose(&self) -> Pose {
+        Pose::orbit(self.target, self.orientation(), self.distance())
+    }
+
+    /// Parses a state string; see [`keys`] for the keys. Unknown keys become warnings.
+    pub fn parse(s: &str) -> Result<Parsed, StateError> {
+        parse::parse(s)
+    }
+
+    /// This state converted to another rotation model, keeping the orientation (polar cannot
+    /// hold a roll: it is dropped, and returned so the caller can say so). The camera's eye
+    /// stays where it is: converting to polar takes the current distance as radius.
+    #[must_use]
+    pub fn with_model(&self, model: &str) -> (State, f64) {
+        let q = self.orientation();
+        let mut next = self.clone();
+        next.interp = None;
+        let mut dropped_roll = 0.0;
+        next.rotation = match model {
+            "euler" => {
+                let e = Euler::from_quat(q, self.order).euler;
+                Rotation::Euler { deg: e.angles.map(f64::to_degrees) }
+            }
+            "polar" => {
+                let (p, roll) = Polar::from_quat(q, self.distance());
+                dropped_roll = roll;
+                Rotation::Polar { azimuth: p.azimuth.to_degrees(), elevation: p.elevation.to_degrees(), radius: p.radius }
+            }
+            _ => Rotation::Quat(q),
+        };
+        // Polar keeps its distance in its radius; `dist` stays at its default there so that the
+        // state has one canonical form.
+        next.dist = if model == "polar" { State::default().dist } else { self.distance() };
+        (next, dropped_roll)
+    }
+}
+
+/// A parsed state and what was ignored on the way.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Parsed {
+    pub state: State,
+    pub warnings: Vec<Warning>,
+}
+
+impl std::fmt::Display for State {
+    /// The canonical state string.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&print::print(self))
+    }
+}
+
+impl std::str::FromStr for State {
+    type Err = StateError;
+    fn from_str(s: &str) -> Result<State, StateError> {
+        State::parse(s).map(|p| p.state)
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,92 @@
+//! Benchmarks that print figures: `npm run bench` (release build).
+//!
+//! Each figure is a median of repeated runs, and the render times are also given as a ratio
+//! against a 960x540 baseline measured in the same run, so the numbers compare across
+//! machines better than raw milliseconds.
+
+use std::time::Instant;
+
+use hypercam_core::raster;
+use hypercam_core::report::report;
+use hypercam_core::scene::{self, ViewChoice};
+use hypercam_core::state::State;
+
+const STATES: &[&str] = &[
+    "",
+    "q=1,1,0,0",
+    "model=euler&euler=30,90,0",
+    "model=polar&polar=40,90,5",
+    "a=1,0,0,0&b=0.5,0.5,0.5,0.5&t=0.5",
+    "q=-0.3,0.5,0.7,0.4&fov=45&near=0.5&far=20&sphere=0.9,0.1,0.3,0",
+];
+
+/// Median milliseconds of `runs` calls of `f`.
+fn median_ms(runs: usize, mut f: impl FnMut()) -> f64 {
+    let mut times: Vec<f64> = (0..runs)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[runs / 2]
+}
+
+fn render_ms(state: &State, w: u32, h: u32, runs: usize) -> (f64, usize) {
+    let scale = scene::default_scale(w, h);
+    let mut png_len = 0;
+    let ms = median_ms(runs, || {
+        let panels = scene::panels(state, ViewChoice::Both, w, h, scale);
+        let pixmap = raster::render_panels(&panels, w, h, scale as f32).expect("render");
+        std::hint::black_box(&pixmap);
+    });
+    let panels = scene::panels(state, ViewChoice::Both, w, h, scale);
+    if let Ok(p) = raster::render_panels(&panels, w, h, scale as f32) {
+        png_len = raster::encode_png(&p).map(|b| b.len()).unwrap_or(0);
+    }
+    (ms, png_len)
+}
+
+fn main() {
+    let states: Vec<State> = STATES.iter().map(|s| State::parse(s).expect("bench state").state).collect();
+
+    let n = 2000;
+    let ms = median_ms(9, || {
+        for _ in 0..n {
+            for s in STATES {
+                let st = State::parse(s).expect("parse");
+                std::hint::black_box(st.to_string());
+            }
+        }
+    });
+    println!("state parse+print: {:.2} µs per state", ms * 1e3 / (n * STATES.len()) as f64);
+
+    let ms = median_ms(9, || {
+        for s in &states {
+            std::hint::black_box(report(s).to_text());
+        }
+    });
+    println!("inspect report: {:.1} µs per state", ms * 1e3 / states.len() as f64);
+
+    let ms = median_ms(21, || {
+        for s in &states {
+            std::hint::black_box(scene::panels(s, ViewChoice::Both, 1920, 1080, 2.0));
+        }
+    });
+    let prims: usize = scene::panels(&states[0], ViewChoice::Both, 1920, 1080, 2.0).iter().map(|p| p.view.list.len()).sum();
+    println!("display lists (3 views): {:.3} ms per state, {prims} primitives for the default state", ms / states.len() as f64);
+
+    let state = &states[5];
+    let (base, _) = render_ms(state, 960, 540, 15);
+    println!("render 960x540 (baseline): {base:.1} ms");
+    for (w, h) in [(1920, 1080), (3840, 2160)] {
+        let (ms, png) = render_ms(state, w, h, 7);
+        let pixels = f64::from(w * h) / f64::from(960 * 540);
+        println!(
+            "render {w}x{h}: {ms:.1} ms = {:.2}x the baseline for {pixels:.0}x its pixels; PNG {:.0} KB",
+            ms / base,
+            png as f64 / 1024.0
+        );
+    }
+}

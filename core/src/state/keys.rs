@@ -1,0 +1,93 @@
+//! The keys of the state format, in canonical order, and the words they accept.
+//!
+//! | key      | value                                  | default          |
+//! |----------|----------------------------------------|------------------|
+//! | `lesson` | `matrices`, `polar`, `euler`, `algebra`, `doublecover`, `arcball`, `slerp` | none |
+//! | `model`  | `quat`, `euler`, `polar` (inferred from `euler=`/`polar=` when absent) | `quat` |
+//! | `q`      | `w,x,y,z`, normalized, sign kept       | `1,0,0,0`        |
+//! | `euler`  | three angles in degrees, in `order`    | `0,0,0`          |
+//! | `order`  | one of the six Tait-Bryan orders       | `YXZ`            |
+//! | `polar`  | `azimuth,elevation,radius` (degrees, degrees, > 0; elevation in [-90, 90]) | `0,0,5` |
+//! | `target` | `x,y,z`, the point the camera orbits    | `0,0,0`          |
+//! | `dist`   | distance to the target (quat and euler models), > 0 | `5` |
+//! | `a`, `b`, `t` | two key quaternions and t in [0, 1]: the camera follows the interpolant | none |
+//! | `interp` | `slerp`, `nlerp`, `lerp`: which interpolant the camera follows | `slerp` |
+//! | `way`    | `short`, `long`                        | `short`          |
+//! | `fov`    | vertical field of view, degrees, in (0, 180) | `60`       |
+//! | `aspect` | width / height of the camera image, > 0 | `1.5`           |
+//! | `near`, `far` | clip planes, 0 < near < far        | `0.1`, `100`     |
+//! | `sphere` | `w,x,y,z`, the hypersphere view's observer orientation | a view from the front right |
+//! | `trail`  | `w,x,y,z;w,x,y,z;...`, recent orientations, oldest first | empty |
+//! | `arcball`| `shoemake`, `screen` (the lecture's screen-as-full-turns mapping) | `shoemake` |
+//! | `axis`   | `free`, `camera-x`, `camera-y`, `camera-z`, `body-x`, `body-y`, `body-z` | `free` |
+
+use crate::arcball::Constraint;
+use crate::axis::Axis;
+
+/// Every key, in the order the canonical string writes them.
+pub const ALL: &[&str] = &[
+    "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov",
+    "aspect", "near", "far", "sphere", "trail", "arcball", "axis",
+];
+
+pub const MODELS: &[&str] = &["quat", "euler", "polar"];
+pub const ORDERS: &[&str] = &["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"];
+pub const METHODS: &[&str] = &["slerp", "nlerp", "lerp"];
+pub const WAYS: &[&str] = &["short", "long"];
+pub const MAPPINGS: &[&str] = &["shoemake", "screen"];
+pub const CONSTRAINTS: &[&str] = &["free", "camera-x", "camera-y", "camera-z", "body-x", "body-y", "body-z"];
+
+/// The most orientations a trail may hold (a hostile URL cannot make the picture expensive).
+pub const MAX_TRAIL: usize = 1024;
+/// The longest state string accepted.
+pub const MAX_LEN: usize = 64 * 1024;
+
+/// A lesson of the lecture; `lesson=` names one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Lesson {
+    Matrices,
+    Polar,
+    Euler,
+    Algebra,
+    DoubleCover,
+    Arcball,
+    Slerp,
+}
+
+impl Lesson {
+    /// In the lecture's order.
+    pub const ALL: [Lesson; 7] =
+        [Lesson::Matrices, Lesson::Polar, Lesson::Euler, Lesson::Algebra, Lesson::DoubleCover, Lesson::Arcball, Lesson::Slerp];
+    pub const NAMES: &'static [&'static str] = &["matrices", "polar", "euler", "algebra", "doublecover", "arcball", "slerp"];
+
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        Lesson::NAMES[self as usize]
+    }
+
+    #[must_use]
+    pub fn parse(s: &str) -> Option<Lesson> {
+        Lesson::NAMES.iter().position(|n| *n == s).map(|i| Lesson::ALL[i])
+    }
+}
+
+/// The state-format word of an arcball constraint.
+#[must_use]
+pub fn constraint_name(c: Constraint) -> &'static str {
+    match c {
+        Constraint::Free => "free",
+        Constraint::Camera(a) => ["camera-x", "camera-y", "camera-z"][a.index()],
+        Constraint::Body(a) => ["body-x", "body-y", "body-z"][a.index()],
+    }
+}
+
+/// The constraint named by a state-format word.
+#[must_use]
+pub fn parse_constraint(s: &str) -> Option<Constraint> {
+    let i = CONSTRAINTS.iter().position(|n| *n == s)?;
+    Some(match i {
+        0 => Constraint::Free,
+        1..=3 => Constraint::Camera(Axis::ALL[i - 1]),
+        _ => Constraint::Body(Axis::ALL[i - 4]),
+    })
+}

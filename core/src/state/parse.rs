@@ -1,0 +1,281 @@
+//! Text to [`State`]: split, validate every value, name the key of the first problem.
+
+use glam::{DQuat, DVec3};
+
+use super::error::{Problem, StateError, Warning};
+use super::keys::{self, Lesson};
+use super::number;
+use super::{ArcballSettings, Interp, Lens, Parsed, Rotation, State};
+use crate::arcball::Mapping;
+use crate::euler::EulerOrder;
+use crate::interp::{Method, Way};
+use crate::quat;
+
+type Result<T> = std::result::Result<T, StateError>;
+
+/// The raw `key=value` pairs of a known key, in [`keys::ALL`] order.
+struct Pairs {
+    values: Vec<Option<String>>,
+}
+
+impl Pairs {
+    fn get(&self, key: &str) -> Option<&str> {
+        let i = keys::ALL.iter().position(|k| *k == key).expect("a key of keys::ALL");
+        self.values[i].as_deref()
+    }
+}
+
+pub(super) fn parse(input: &str) -> Result<Parsed> {
+    if input.len() > keys::MAX_LEN {
+        return Err(StateError::new("state", Problem::TooLarge { limit: keys::MAX_LEN, what: "bytes" }));
+    }
+    let mut warnings = Vec::new();
+    let pairs = split(input, &mut warnings)?;
+    let state = build(&pairs, &mut warnings)?;
+    Ok(Parsed { state, warnings })
+}
+
+/// Splits `k=v&k=v` (a leading `#` or `?` is allowed, empty pieces are skipped, values may be
+/// percent-encoded as a browser or a chat program may have done).
+fn split(input: &str, warnings: &mut Vec<Warning>) -> Result<Pairs> {
+    let body = input.trim().trim_start_matches(['#', '?']);
+    let mut values: Vec<Option<String>> = vec![None; keys::ALL.len()];
+    for piece in body.split('&').filter(|p| !p.trim().is_empty()) {
+        let (key, value) = match piece.split_once('=') {
+            Some((k, v)) => (percent_decode(k.trim()), Some(percent_decode(v.trim()))),
+            None => (percent_decode(piece.trim()), None),
+        };
+        let Some(i) = keys::ALL.iter().position(|k| *k == key) else {
+            warnings.push(Warning { key, message: "unknown key, ignored".to_owned() });
+            continue;
+        };
+        let Some(value) = value else {
+            return Err(StateError::new(&key, Problem::NoValue));
+        };
+        if values[i].is_some() {
+            return Err(StateError::new(&key, Problem::Duplicate));
+        }
+        values[i] = Some(value);
+    }
+    Ok(Pairs { values })
+}
+
+fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
+    let mut s = State::default();
+    let ignored = |warnings: &mut Vec<Warning>, key: &str, why: &str| {
+        if p.get(key).is_some() {
+            warnings.push(Warning { key: key.to_owned(), message: format!("ignored: {why}") });
+        }
+    };
+
+    if let Some(v) = p.get("lesson") {
+        s.lesson = Some(Lesson::parse(v).ok_or_else(|| unknown("lesson", v, Lesson::NAMES))?);
+    }
+    if let Some(v) = p.get("order") {
+        s.order = EulerOrder::parse(v).ok_or_else(|| unknown("order", v, keys::ORDERS))?;
+    }
+
+    let interpolating = p.get("a").is_some() || p.get("b").is_some() || p.get("t").is_some();
+    let model = match p.get("model") {
+        Some(v) => *keys::MODELS.iter().find(|m| **m == v).ok_or_else(|| unknown("model", v, keys::MODELS))?,
+        // No model named: the one whose values are given (the quaternion when none is).
+        None => match (p.get("euler").is_some(), p.get("polar").is_some()) {
+            (true, true) => {
+                return Err(StateError::new("model", Problem::Conflict("euler= and polar= are both given: say model=euler or model=polar")));
+            }
+            (true, false) => "euler",
+            (false, true) => "polar",
+            (false, false) => "quat",
+        },
+    };
+    if interpolating && model != "quat" {
+        return Err(StateError::new("model", Problem::Conflict("a, b and t drive the orientation: they need model=quat")));
+    }
+
+    s.rotation = match model {
+        "euler" => {
+            ignored(warnings, "q", "model=euler takes its orientation from euler=");
+            ignored(warnings, "polar", "model=euler does not use polar=");
+            let deg = p.get("euler").map(|v| numbers::<3>("euler", v)).transpose()?.unwrap_or([0.0; 3]);
+            Rotation::Euler { deg }
+        }
+        "polar" => {
+            ignored(warnings, "q", "model=polar takes its orientation from polar=");
+            ignored(warnings, "euler", "model=polar does not use euler=");
+            ignored(warnings, "dist", "model=polar takes its distance from the radius in polar=");
+            let [azimuth, elevation, radius] =
+                p.get("polar").map(|v| numbers::<3>("polar", v)).transpose()?.unwrap_or([0.0, 0.0, 5.0]);
+            if !(-90.0..=90.0).contains(&elevation) {
+                return Err(out_of_range("polar", elevation, "elevation must be in [-90, 90] degrees"));
+            }
+            positive("polar", radius, "radius must be > 0")?;
+            Rotation::Polar { azimuth, elevation, radius }
+        }
+        _ => {
+            ignored(warnings, "euler", "model=quat does not use euler= (say model=euler)");
+            ignored(warnings, "polar", "model=quat does not use polar= (say model=polar)");
+            if interpolating {
+                // The interpolant is the orientation: a q beside it would be a second truth.
+                ignored(warnings, "q", "a, b and t give the orientation");
+                Rotation::Quat(DQuat::IDENTITY)
+            } else {
+                Rotation::Quat(p.get("q").map(|v| quaternion("q", v)).transpose()?.unwrap_or(DQuat::IDENTITY))
+            }
+        }
+    };
+
+    if let Some(v) = p.get("target") {
+        s.target = DVec3::from_array(numbers::<3>("target", v)?);
+    }
+    if let Some(v) = p.get("dist") {
+        s.dist = single("dist", v)?;
+        positive("dist", s.dist, "must be > 0")?;
+    }
+
+    s.interp = interp(p)?;
+    if s.interp.is_none() {
+        ignored(warnings, "interp", "it needs a, b and t");
+        ignored(warnings, "way", "it needs a, b and t");
+    }
+
+    s.lens = lens(p)?;
+    if let Some(v) = p.get("sphere") {
+        s.sphere = quaternion("sphere", v)?;
+    }
+    if let Some(v) = p.get("trail") {
+        let items: Vec<&str> = v.split(';').filter(|i| !i.trim().is_empty()).collect();
+        if items.len() > keys::MAX_TRAIL {
+            return Err(StateError::new("trail", Problem::TooLarge { limit: keys::MAX_TRAIL, what: "orientations" }));
+        }
+        s.trail = items.into_iter().map(|i| quaternion("trail", i)).collect::<Result<_>>()?;
+    }
+    s.arcball = ArcballSettings {
+        mapping: match p.get("arcball") {
+            None => Mapping::default(),
+            Some("shoemake") => Mapping::Shoemake,
+            Some("screen") => Mapping::Screen,
+            Some(v) => return Err(unknown("arcball", v, keys::MAPPINGS)),
+        },
+        constraint: match p.get("axis") {
+            None => Default::default(),
+            Some(v) => keys::parse_constraint(v).ok_or_else(|| unknown("axis", v, keys::CONSTRAINTS))?,
+        },
+    };
+    Ok(s)
+}
+
+fn interp(p: &Pairs) -> Result<Option<Interp>> {
+    let (a, b, t) = (p.get("a"), p.get("b"), p.get("t"));
+    let (a, b, t) = match (a, b, t) {
+        (None, None, None) => return Ok(None),
+        (Some(a), Some(b), Some(t)) => (a, b, t),
+        _ => {
+            let key = if a.is_none() { "a" } else if b.is_none() { "b" } else { "t" };
+            return Err(StateError::new(key, Problem::Missing { needs: "a, b and t (they come together)" }));
+        }
+    };
+    let t = single("t", t)?;
+    if !(0.0..=1.0).contains(&t) {
+        return Err(out_of_range("t", t, "must be in [0, 1]"));
+    }
+    let method = match p.get("interp") {
+        None => Method::default(),
+        Some(v) => Method::parse(v).ok_or_else(|| unknown("interp", v, keys::METHODS))?,
+    };
+    let way = match p.get("way") {
+        None => Way::default(),
+        Some(v) => Way::parse(v).ok_or_else(|| unknown("way", v, keys::WAYS))?,
+    };
+    Ok(Some(Interp { a: quaternion("a", a)?, b: quaternion("b", b)?, t, method, way }))
+}
+
+fn lens(p: &Pairs) -> Result<Lens> {
+    let mut l = Lens::default();
+    if let Some(v) = p.get("fov") {
+        l.fov = single("fov", v)?;
+        if !(l.fov > 0.0 && l.fov < 180.0) {
+            return Err(out_of_range("fov", l.fov, "must be in (0, 180) degrees"));
+        }
+    }
+    if let Some(v) = p.get("aspect") {
+        l.aspect = single("aspect", v)?;
+        positive("aspect", l.aspect, "must be > 0")?;
+    }
+    if let Some(v) = p.get("near") {
+        l.near = single("near", v)?;
+        positive("near", l.near, "must be > 0")?;
+    }
+    if let Some(v) = p.get("far") {
+        l.far = single("far", v)?;
+    }
+    if l.far <= l.near {
+        // Name the key the user wrote (far, unless only near was given).
+        let key = if p.get("far").is_some() { "far" } else { "near" };
+        let value = if key == "far" { l.far } else { l.near };
+        return Err(out_of_range(key, value, "far must be greater than near"));
+    }
+    Ok(l)
+}
+
+/// `w,x,y,z` normalized (sign kept); the scale is taken out first so that no finite input
+/// overflows or underflows on the way.
+fn quaternion(key: &str, v: &str) -> Result<DQuat> {
+    let c = numbers::<4>(key, v)?;
+    let m = c.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if m == 0.0 {
+        return Err(StateError::new(key, Problem::ZeroQuaternion));
+    }
+    let c = if !(1e-100..=1e100).contains(&m) { c.map(|x| x / m) } else { c };
+    quat::normalize(quat::from_wxyz(c)).ok_or_else(|| StateError::new(key, Problem::ZeroQuaternion))
+}
+
+fn numbers<const N: usize>(key: &str, v: &str) -> Result<[f64; N]> {
+    let items: Vec<&str> = v.split(',').collect();
+    if items.len() != N {
+        return Err(StateError::new(key, Problem::WrongCount { expected: N, got: items.len() }));
+    }
+    let mut out = [0.0; N];
+    for (o, item) in out.iter_mut().zip(items) {
+        *o = number::parse(item).ok_or_else(|| StateError::new(key, Problem::NotANumber(item.trim().to_owned())))?;
+    }
+    Ok(out)
+}
+
+fn single(key: &str, v: &str) -> Result<f64> {
+    numbers::<1>(key, v).map(|[x]| x)
+}
+
+fn positive(key: &str, x: f64, allowed: &'static str) -> Result<()> {
+    if x > 0.0 { Ok(()) } else { Err(out_of_range(key, x, allowed)) }
+}
+
+fn out_of_range(key: &str, value: f64, allowed: &'static str) -> StateError {
+    StateError::new(key, Problem::OutOfRange { value, allowed })
+}
+
+fn unknown(key: &str, value: &str, allowed: &'static [&'static str]) -> StateError {
+    StateError::new(key, Problem::UnknownValue { value: value.to_owned(), allowed })
+}
+
+/// `%XX` escapes decoded (invalid escapes and non-UTF-8 results are kept as written).
+fn percent_decode(s: &str) -> String {
+    if !s.contains('%') {
+        return s.to_owned();
+    }
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let hex = |b: u8| (b as char).to_digit(16);
+        if bytes[i] == b'%'
+            && let (Some(Some(h)), Some(Some(l))) = (bytes.get(i + 1).map(|b| hex(*b)), bytes.get(i + 2).map(|b| hex(*b)))
+        {
+            out.push((h * 16 + l) as u8);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).unwrap_or_else(|_| s.to_owned())
+}

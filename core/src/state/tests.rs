@@ -1,0 +1,263 @@
+use super::*;
+use crate::arcball::Constraint;
+use crate::axis::Axis;
+use crate::quat;
+use crate::test_util::arb_unit_quat;
+use proptest::prelude::*;
+
+fn parse(s: &str) -> State {
+    State::parse(s).unwrap_or_else(|e| panic!("{s}: {e}")).state
+}
+
+fn error(s: &str) -> StateError {
+    State::parse(s).expect_err(s)
+}
+
+#[test]
+fn the_default_state_is_the_empty_string() {
+    assert_eq!(State::default().to_string(), "");
+    assert_eq!(parse(""), State::default());
+    assert_eq!(parse("#"), State::default());
+}
+
+#[test]
+fn canonical_strings_round_trip() {
+    for c in [
+        "q=0,0,1,0",
+        "q=-1,0,0,0",
+        "model=euler&euler=30,90,0",
+        "model=euler&euler=10,20,30&order=ZYX",
+        "model=polar&polar=40,90,5",
+        "model=polar&order=XYZ&polar=-120,12.5,3&target=0,1,0",
+        "a=1,0,0,0&b=0,0,1,0&t=0.5",
+        "a=1,0,0,0&b=0,0,1,0&t=0.25&interp=lerp&way=long",
+        "lesson=euler&model=euler&euler=10,20,30",
+        "target=1,2,3&dist=7",
+        "fov=45&aspect=1.7777777777777777&near=0.5&far=20",
+        "sphere=0,1,0,0",
+        "trail=1,0,0,0;0,1,0,0;0,0,1,0",
+        "arcball=screen&axis=body-y",
+        "q=0.5,0.5,0.5,0.5&dist=1e-7",
+    ] {
+        assert_eq!(parse(c).to_string(), c, "canonical string changed");
+    }
+}
+
+#[test]
+fn input_is_normalized_and_sign_is_kept() {
+    assert_eq!(parse("q=2,0,0,0").to_string(), "");
+    assert_eq!(parse("q=-3,0,0,0").to_string(), "q=-1,0,0,0");
+    let q = parse("q=1,1,0,0").orientation();
+    assert!((quat::length(q) - 1.0).abs() < 1e-15);
+    assert_eq!(quat::to_wxyz(q), [0.7071067811865475, 0.7071067811865475, 0.0, 0.0]);
+    // Huge and tiny components are fine: the scale comes out before the length is taken.
+    assert_eq!(parse("q=1e300,0,0,0").to_string(), "");
+    assert_eq!(parse("q=0,1e-320,0,0").to_string(), "q=0,1,0,0");
+}
+
+#[test]
+fn non_canonical_input_is_accepted() {
+    assert_eq!(parse("#q=0,0,1,0").to_string(), "q=0,0,1,0");
+    assert_eq!(parse("?fov=45&&q=0,0,1,0&").to_string(), "q=0,0,1,0&fov=45");
+    assert_eq!(parse("q=1%2C0%2C0%2C0").to_string(), "");
+    assert_eq!(parse("euler=0,90,0").to_string(), "model=euler&euler=0,90,0", "model inferred");
+    assert_eq!(parse("model=quat&q=1,0,0,0&order=YXZ").to_string(), "");
+    assert_eq!(parse("fov=60.000").to_string(), "");
+}
+
+#[test]
+fn errors_name_the_key() {
+    let cases = [
+        ("q=0,0,0,0", "q", "q: a zero quaternion has no orientation"),
+        ("q=1,2,3", "q", "q: needs 4 comma-separated numbers, got 3"),
+        ("q=1,x,0,0", "q", "q: 'x' is not a finite number"),
+        ("q=nan,0,0,0", "q", "q: 'nan' is not a finite number"),
+        ("q=inf,0,0,0", "q", "q: 'inf' is not a finite number"),
+        ("q=1e999,0,0,0", "q", "q: '1e999' is not a finite number"),
+        ("q", "q", "q: has no value (write q=...)"),
+        ("q=1,0,0,0&q=1,0,0,0", "q", "q: is given twice"),
+        ("fov=180", "fov", "fov: 180 is out of range (must be in (0, 180) degrees)"),
+        ("fov=0", "fov", "fov: 0 is out of range (must be in (0, 180) degrees)"),
+        ("near=0", "near", "near: 0 is out of range (must be > 0)"),
+        ("near=200", "near", "near: 200 is out of range (far must be greater than near)"),
+        ("far=0.05", "far", "far: 0.05 is out of range (far must be greater than near)"),
+        ("aspect=-1", "aspect", "aspect: -1 is out of range (must be > 0)"),
+        ("dist=0", "dist", "dist: 0 is out of range (must be > 0)"),
+        ("polar=0,91,5", "polar", "polar: 91 is out of range (elevation must be in [-90, 90] degrees)"),
+        ("polar=0,0,0", "polar", "polar: 0 is out of range (radius must be > 0)"),
+        ("a=1,0,0,0&b=1,0,0,0", "t", "t: needs a, b and t (they come together) as well"),
+        ("t=0.5", "a", "a: needs a, b and t (they come together) as well"),
+        ("a=1,0,0,0&b=1,0,0,0&t=2", "t", "t: 2 is out of range (must be in [0, 1])"),
+        ("lesson=foo", "lesson", "lesson: 'foo' is not one of matrices, polar, euler, algebra, doublecover, arcball, slerp"),
+        ("model=cube", "model", "model: 'cube' is not one of quat, euler, polar"),
+        ("order=XYX", "order", "order: 'XYX' is not one of XYZ, XZY, YXZ, YZX, ZXY, ZYX"),
+        ("model=euler&a=1,0,0,0&b=1,0,0,0&t=0", "model", "model: a, b and t drive the orientation: they need model=quat"),
+        ("euler=0,0,0&polar=0,0,5", "model", "model: euler= and polar= are both given: say model=euler or model=polar"),
+        ("trail=1,0,0,0;0,0,0,0", "trail", "trail: a zero quaternion has no orientation"),
+        ("arcball=trackball", "arcball", "arcball: 'trackball' is not one of shoemake, screen"),
+        ("axis=w", "axis", "axis: 'w' is not one of free, camera-x, camera-y, camera-z, body-x, body-y, body-z"),
+        ("a=1,0,0,0&b=1,0,0,0&t=0&way=longer", "way", "way: 'longer' is not one of short, long"),
+    ];
+    for (input, key, message) in cases {
+        let e = error(input);
+        assert_eq!(e.key, key, "{input}");
+        assert_eq!(e.to_string(), message, "{input}");
+    }
+}
+
+#[test]
+fn limits_keep_hostile_input_harmless() {
+    let long = "q=1,0,0,0&".repeat(10_000);
+    assert_eq!(error(&long).key, "state");
+    let trail = vec!["1,0,0,0"; keys::MAX_TRAIL + 1].join(";");
+    assert_eq!(error(&format!("trail={trail}")).key, "trail");
+    // An echoed value is cut short in the message.
+    let e = error(&format!("lesson={}", "x".repeat(500)));
+    assert!(e.to_string().len() < 200, "{e}");
+}
+
+#[test]
+fn unknown_and_ignored_keys_are_warnings() {
+    let p = State::parse("foo=1&q=0,1,0,0&bar").unwrap();
+    assert_eq!(p.state.to_string(), "q=0,1,0,0");
+    assert_eq!(p.warnings.len(), 2);
+    assert_eq!(p.warnings[0].to_string(), "foo: unknown key, ignored");
+    assert_eq!(p.warnings[1].key, "bar");
+    let p = State::parse("model=euler&q=0,1,0,0").unwrap();
+    assert_eq!(p.warnings[0].to_string(), "q: ignored: model=euler takes its orientation from euler=");
+    let p = State::parse("a=1,0,0,0&b=0,1,0,0&t=0&q=0,1,0,0").unwrap();
+    assert_eq!(p.warnings[0].key, "q");
+    assert_eq!(p.state.to_string(), "a=1,0,0,0&b=0,1,0,0&t=0");
+    let p = State::parse("interp=lerp").unwrap();
+    assert_eq!(p.warnings[0].key, "interp");
+}
+
+#[test]
+fn the_models_give_their_orientations() {
+    let half = 0.5f64.sqrt();
+    // Euler YXZ with pitch 90 looks straight down... at yaw 0 and roll 0 it is Rx(90°).
+    let q = parse("model=euler&euler=0,90,0").orientation();
+    assert!(quat::angle_between(q, quat::from_wxyz([half, half, 0.0, 0.0])) < 1e-12);
+    // Polar at azimuth 90 puts the eye on +X.
+    let s = parse("model=polar&polar=90,0,2");
+    assert!((s.pose().eye - glam::DVec3::new(2.0, 0.0, 0.0)).length() < 1e-12);
+    // Interpolation drives the camera.
+    let s = parse("a=1,0,0,0&b=0,0,1,0&t=0.5");
+    assert!(quat::angle_between(s.orientation(), quat::from_wxyz([half, 0.0, half, 0.0])) < 1e-12);
+}
+
+#[test]
+fn settings_parse() {
+    let s = parse("arcball=screen&axis=body-y");
+    assert_eq!(s.arcball.mapping, crate::arcball::Mapping::Screen);
+    assert_eq!(s.arcball.constraint, Constraint::Body(Axis::Y));
+    assert_eq!(parse("axis=camera-z").arcball.constraint, Constraint::Camera(Axis::Z));
+    for (i, name) in keys::CONSTRAINTS.iter().enumerate() {
+        let c = keys::parse_constraint(name).unwrap();
+        assert_eq!(keys::constraint_name(c), *name, "constraint {i}");
+    }
+    for l in Lesson::ALL {
+        assert_eq!(Lesson::parse(l.name()), Some(l));
+        assert_eq!(parse(&format!("lesson={}", l.name())).lesson, Some(l));
+    }
+}
+
+fn arb_rotation() -> impl Strategy<Value = Rotation> {
+    prop_oneof![
+        arb_unit_quat().prop_map(Rotation::Quat),
+        [-720.0..720.0f64, -720.0..720.0f64, -720.0..720.0f64].prop_map(|deg| Rotation::Euler { deg }),
+        (-360.0..360.0f64, -90.0..=90.0f64, 0.01..100.0f64)
+            .prop_map(|(azimuth, elevation, radius)| Rotation::Polar { azimuth, elevation, radius }),
+    ]
+}
+
+fn arb_state() -> impl Strategy<Value = State> {
+    let interp = proptest::option::of((arb_unit_quat(), arb_unit_quat(), 0.0..=1.0f64, 0..3usize, any::<bool>()).prop_map(
+        |(a, b, t, m, long)| Interp {
+            a,
+            b,
+            t,
+            method: [Method::Slerp, Method::Nlerp, Method::Lerp][m],
+            way: if long { Way::Long } else { Way::Short },
+        },
+    ));
+    (
+        arb_rotation(),
+        0..6usize,
+        [-50.0..50.0f64, -50.0..50.0f64, -50.0..50.0f64],
+        0.01..100.0f64,
+        interp,
+        (0.1..179.9f64, 0.1..10.0f64, 0.001..10.0f64, 0.001..1000.0f64),
+        (arb_unit_quat(), proptest::collection::vec(arb_unit_quat(), 0..5), 0..7usize, any::<bool>(), proptest::option::of(0..7usize)),
+    )
+        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson))| {
+            let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
+            let polar = matches!(rotation, Rotation::Polar { .. });
+            State {
+                lesson: lesson.map(|i| Lesson::ALL[i]),
+                rotation,
+                order: EulerOrder::ALL[order],
+                target: DVec3::from_array(target),
+                dist: if polar { 5.0 } else { dist },
+                interp,
+                lens: Lens { fov, aspect, near, far: near + extra },
+                sphere,
+                trail,
+                arcball: ArcballSettings {
+                    mapping: if screen { crate::arcball::Mapping::Screen } else { Default::default() },
+                    constraint: keys::parse_constraint(keys::CONSTRAINTS[c]).unwrap(),
+                },
+            }
+        })
+}
+
+proptest! {
+    #[test]
+    fn print_then_parse_is_the_identity(s in arb_state()) {
+        let text = s.to_string();
+        let back = State::parse(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        prop_assert!(back.warnings.is_empty(), "{:?}", back.warnings);
+        prop_assert_eq!(&back.state, &s);
+        prop_assert_eq!(back.state.to_string(), text);
+    }
+
+    #[test]
+    fn parse_never_panics(s in "\\PC{0,80}") {
+        let _ = State::parse(&s);
+    }
+
+    #[test]
+    fn parse_never_panics_on_near_misses(
+        parts in proptest::collection::vec(
+            (proptest::sample::select(keys::ALL), "[-0-9.,;eE%a-z]{0,24}"), 0..6)
+    ) {
+        let s = parts.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join("&");
+        if let Ok(p) = State::parse(&s) {
+            // Whatever parses is a valid state: finite pose, unit orientation.
+            let pose = p.state.pose();
+            prop_assert!(pose.eye.is_finite());
+            prop_assert!((quat::length(pose.orientation) - 1.0).abs() < 1e-9);
+            prop_assert!(p.state.lens.projection().is_finite());
+        }
+    }
+
+    #[test]
+    fn converting_between_models_keeps_the_orientation(s in arb_state()) {
+        let q = s.orientation();
+        let eye = s.pose().eye;
+        for model in ["quat", "euler"] {
+            let (next, _) = s.with_model(model);
+            prop_assert!(quat::angle_between(next.orientation(), q) < 1e-9, "{} -> {}", s, model);
+            prop_assert!((next.pose().eye - eye).length() < 1e-9 * (1.0 + eye.length()));
+            prop_assert_eq!(State::parse(&next.to_string()).unwrap().state, next.clone());
+        }
+        // Polar keeps the eye and the view direction; only the roll is dropped (and reported).
+        let (polar, roll) = s.with_model("polar");
+        prop_assert!((polar.pose().eye - eye).length() < 1e-9 * (1.0 + eye.length()));
+        let twist = quat::from_axis_angle(glam::DVec3::Z, roll).unwrap();
+        prop_assert!(quat::angle_between(quat::compose_local(polar.orientation(), twist), q) < 1e-9);
+        // And back from polar to quat is exact in orientation.
+        let (back, _) = polar.with_model("quat");
+        prop_assert!(quat::angle_between(back.orientation(), polar.orientation()) < 1e-12);
+    }
+}
