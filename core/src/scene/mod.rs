@@ -66,3 +66,58 @@ pub struct Panel {
     pub view: View,
     pub rect: Rect,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::display::Marker;
+    use crate::hypersphere::{self, Stereo};
+    use crate::state::State;
+    use crate::state::tests::arb_state;
+    use proptest::prelude::*;
+
+    fn state(s: &str) -> State {
+        State::parse(s).unwrap().state
+    }
+
+    #[test]
+    fn the_q_point_is_drawn_at_its_stereographic_image() {
+        let s = state("q=0.5,0.5,0.5,0.5");
+        let v = hypersphere_view(&s, 1.0);
+        let Stereo::Finite(want) = hypersphere::stereographic(s.orientation()) else { panic!() };
+        let q = v.list.points.iter().find(|p| p.marker == Marker::Disc && p.color == crate::theme::Q).unwrap();
+        assert!((q.p - want).length() < 1e-15);
+        // And -q, as a ring, at -s/|s|².
+        let anti = v.list.points.iter().find(|p| p.marker == Marker::Ring).unwrap();
+        assert!((anti.p + want / want.length_squared()).length() < 1e-12);
+    }
+
+    #[test]
+    fn minus_one_is_said_in_words_not_drawn() {
+        let v = hypersphere_view(&state("q=-1,0,0,0"), 1.0);
+        assert!(v.list.labels.iter().any(|l| l.text.contains("infinity")));
+        assert!(v.list.is_finite());
+    }
+
+    #[test]
+    fn the_camera_view_is_the_states_camera() {
+        let s = state("q=1,2,3,4&fov=40&aspect=2");
+        let v = camera_view(&s);
+        assert_eq!(v.view, s.pose().view());
+        assert_eq!(v.projection, s.lens.projection());
+    }
+
+    proptest! {
+        #[test]
+        fn every_view_of_every_state_is_finite(s in arb_state(), w in 64u32..2000, h in 64u32..2000) {
+            for choice in [ViewChoice::Both, ViewChoice::Camera] {
+                let panels = panels(&s, choice, w, h, 1.0);
+                for p in &panels {
+                    prop_assert!(p.view.list.is_finite(), "{} {:?}", s, p.view.kind);
+                    prop_assert!(p.view.view.is_finite() && p.view.projection.is_finite());
+                    prop_assert!(p.rect.w > 0.0 && p.rect.h > 0.0);
+                }
+            }
+        }
+    }
+}

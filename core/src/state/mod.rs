@@ -239,4 +239,4 @@ impl std::str::FromStr for State {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

@@ -171,7 +171,7 @@ fn arb_rotation() -> impl Strategy<Value = Rotation> {
     ]
 }
 
-fn arb_state() -> impl Strategy<Value = State> {
+pub(crate) fn arb_state() -> impl Strategy<Value = State> {
     let interp = proptest::option::of((arb_unit_quat(), arb_unit_quat(), 0.0..=1.0f64, 0..3usize, any::<bool>()).prop_map(
         |(a, b, t, m, long)| Interp {
             a,
