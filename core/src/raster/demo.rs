@@ -81,7 +81,7 @@ pub(super) fn list() -> DisplayList {
     // The lecture's labels.
     l.label(DVec3::new(0.0, 1.6, 0.0), "q = [0.7071, 0, 0.7071, 0]  θ = 90°", 16.0, theme::TEXT, [0.0, 0.0], Align::Center);
     l.label(centre + DVec3::new(0.0, -1.0, 0.0), "|s| = tan(θ/4)\nshell of 90°", 13.0, theme::TEXT_MUTED, [0.0, 12.0], Align::Center);
-    l.label(DVec3::new(-1.0, 1.2, 1.0), "A ● / B ○", 13.0, theme::TEXT, [-14.0, 0.0], Align::Right);
+    l.label(DVec3::new(-1.5, 1.2, 1.0), "A ● / B ○", 13.0, theme::TEXT, [-14.0, 0.0], Align::Right);
     l
 }
 
@@ -109,6 +109,17 @@ pub(super) fn render(width: u32, height: u32, scale: f32) -> Pixmap {
     render_panels(&panels, width, height, scale).expect("a valid size")
 }
 
+/// `p` scaled up `k` times with nearest-neighbour sampling, to look at single pixels.
+fn magnified(p: &Pixmap, k: u32) -> Pixmap {
+    let mut out = Pixmap::new(p.width() * k, p.height() * k).unwrap();
+    let w = out.width();
+    for (i, c) in out.pixels_mut().iter_mut().enumerate() {
+        let (x, y) = (i as u32 % w / k, i as u32 / w / k);
+        *c = p.pixel(x, y).unwrap();
+    }
+    out
+}
+
 #[test]
 #[ignore = "writes PNGs to /tmp and prints timings; run with --ignored --nocapture"]
 fn demo_pictures() {
@@ -121,6 +132,22 @@ fn demo_pictures() {
         let png = encode_png(&p).unwrap();
         let encode_ms = t.elapsed().as_secs_f64() * 1e3;
         std::fs::write(name, &png).unwrap();
+        if scale == 1.0 {
+            for (i, (x, y, cw, ch)) in [(40, 330, 200, 110), (380, 260, 160, 110)].into_iter().enumerate() {
+                let crop = p.clone_rect(tiny_skia::IntRect::from_xywh(x, y, cw, ch).unwrap()).unwrap();
+                std::fs::write(format!("/tmp/raster-demo-crop{i}.png"), encode_png(&magnified(&crop, 6)).unwrap()).unwrap();
+            }
+        }
+        if scale > 1.0 {
+            // Crops at full resolution, to look at anti-aliasing, seams and text closely.
+            for (i, (x, y, cw, ch)) in [(2300, 350, 1200, 900), (900, 300, 1400, 700), (2600, 1330, 1240, 800), (1200, 700, 1000, 800), (1590, 1330, 200, 120), (1620, 1040, 120, 90)].into_iter().enumerate() {
+                let mut crop = p.clone_rect(tiny_skia::IntRect::from_xywh(x, y, cw, ch).unwrap()).unwrap();
+                if cw < 400 {
+                    crop = magnified(&crop, 6);
+                }
+                std::fs::write(format!("/tmp/raster-demo-4k-crop{i}.png"), encode_png(&crop).unwrap()).unwrap();
+            }
+        }
         println!("{name}: {w}x{h} render {render_ms:.1} ms (2 panels), PNG encode {encode_ms:.1} ms, {} bytes", png.len());
     }
 }

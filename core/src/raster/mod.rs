@@ -1,17 +1,19 @@
 //! The tiny-skia renderer: display lists to pixels, natively (snapshots, the CLI).
 //!
 //! One view is drawn in three steps, each in its own file:
-//! 1. [`primitives`]: segments, triangles and points are clipped against the near plane in
-//!    clip space ([`clip`]), projected through the view's [`Viewport`] (the one world-to-pixel
+//! 1. `primitives`: segments, triangles and points are clipped against the near plane in
+//!    clip space (`clip`), projected through the view's [`Viewport`] (the one world-to-pixel
 //!    mapping of the project) and sorted back to front: a 2D rasterizer has no depth buffer,
 //!    so the painter's algorithm decides what covers what;
-//! 2. [`paint`]: the sorted shapes are filled and stroked, anti-aliased, clipped to the
+//! 2. `paint`: the sorted shapes are filled and stroked, anti-aliased, clipped to the
 //!    panel by a mask;
-//! 3. [`text`]: labels go on top, with the demo's font, never occluded.
+//! 3. `text`: labels go on top, with the demo's font, never occluded.
 //!
 //! Sizes in display lists are CSS px; `scale` is device px per CSS px. Panel rectangles
 //! and the pixmap are in device px. The output is deterministic: the same panels give
 //! byte-identical pixels (tiny-skia is deterministic, and so is the sort).
+//!
+//! [`Viewport`]: crate::viewport::Viewport
 
 use tiny_skia::{Mask, Pixmap, Stroke, Transform};
 

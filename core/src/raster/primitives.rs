@@ -15,11 +15,15 @@
 //!   covers an edge pixel ~50%, together only ~75%); filled as one path, tiny-skia computes
 //!   the coverage of the union and there is no seam. They also sort by one depth, so nothing
 //!   can slip in between the two halves of a face.
-//! - A long opaque segment (over 1/8 of the panel's diagonal on screen) is split into up to 8
-//!   pieces, each sorted by its own midpoint, when the view also has triangles: an axis that
-//!   passes through a cube is then drawn behind the faces where it is behind them and in
-//!   front where it comes out. Only opaque segments are split: the pieces' round caps
-//!   overlap, which is invisible for opaque colours but would darken translucent ones.
+//! - A segment that crosses a filled shape on screen is split into pieces of about
+//!   [`PIECE_LENGTH`] CSS px, each sorted by its own midpoint: an axis that starts inside a
+//!   cube is then hidden where it is inside and drawn where it comes out (sorted whole, its
+//!   midpoint would decide for all of it). Only opaque segments at least
+//!   [`MIN_SPLIT_WIDTH`] CSS px wide are split: the pieces' round caps overlap, which is
+//!   invisible inside an opaque line but adds coverage on its anti-aliased fringe, and a
+//!   thin line (grid, wireframe) is all fringe, so it would show dots at the joints; a
+//!   translucent line would too. Butt caps would leave a light crack across the line
+//!   instead. Thin and translucent lines are sorted whole, by their midpoint.
 //!
 //! Primitives with a non-finite coordinate, width or radius are skipped, never drawn as NaN.
 
@@ -54,16 +58,18 @@ pub(crate) struct Item {
     pub shape: Shape,
 }
 
-/// Segments are split into at most this many pieces for sorting.
-const MAX_PIECES: usize = 8;
+/// The length of the pieces of a split segment, CSS px.
+const PIECE_LENGTH: f64 = 12.0;
+/// Segments are split into at most this many pieces.
+const MAX_PIECES: usize = 64;
+/// Thinner segments are never split, CSS px.
+const MIN_SPLIT_WIDTH: f32 = 1.5;
 
 /// Every drawable primitive of `list` seen through `vp`, sorted back to front. `scale` is
 /// device px per CSS px (widths and radii are multiplied by it).
 #[must_use]
 pub(crate) fn sorted_items(list: &DisplayList, vp: &Viewport, scale: f64) -> Vec<Item> {
     let mut items = Vec::with_capacity(list.segments.len() + list.triangles.len() + list.points.len());
-    let diagonal = vp.rect.w.hypot(vp.rect.h);
-    let split = !list.triangles.is_empty();
 
     let mut i = 0;
     while i < list.triangles.len() {
@@ -76,6 +82,12 @@ pub(crate) fn sorted_items(list: &DisplayList, vp: &Viewport, scale: f64) -> Vec
         i += tris.len();
     }
 
+    // Screen boxes of the fills, to find the segments worth splitting.
+    let boxes: Vec<[DVec2; 2]> = items.iter().filter_map(|item| match &item.shape {
+        Shape::Fill { polygons, .. } => Some(bounds(polygons.iter().flatten().copied())),
+        _ => None,
+    }).collect();
+
     for (index, s) in list.segments.iter().enumerate() {
         let width = f64::from(s.width) * scale;
         if !(s.a.is_finite() && s.b.is_finite() && width.is_finite() && width > 0.0) || s.color.a == 0 {
@@ -86,9 +98,14 @@ pub(crate) fn sorted_items(list: &DisplayList, vp: &Viewport, scale: f64) -> Vec
             continue;
         }
         let pieces = match (vp.clip_to_px(a), vp.clip_to_px(b)) {
-            (Some(pa), Some(pb)) if split && s.color.a == 255 && diagonal > 0.0 => {
-                let n = (pa.px.distance(pb.px) / diagonal * MAX_PIECES as f64).ceil();
-                if n.is_finite() { (n as usize).clamp(1, MAX_PIECES) } else { 1 }
+            (Some(pa), Some(pb)) if s.color.a == 255 && s.width >= MIN_SPLIT_WIDTH => {
+                let [lo, hi] = bounds([pa.px, pb.px].into_iter());
+                if boxes.iter().any(|[blo, bhi]| lo.cmple(*bhi).all() && blo.cmple(hi).all()) {
+                    let n = (pa.px.distance(pb.px) / (PIECE_LENGTH * scale)).ceil();
+                    if n.is_finite() { (n as usize).clamp(1, MAX_PIECES) } else { 1 }
+                } else {
+                    1
+                }
             }
             _ => 1,
         };
@@ -127,6 +144,11 @@ pub(crate) fn sorted_items(list: &DisplayList, vp: &Viewport, scale: f64) -> Vec
         y.depth.total_cmp(&x.depth).then(x.rank.cmp(&y.rank)).then(x.index.cmp(&y.index)).then(x.piece.cmp(&y.piece))
     });
     items
+}
+
+/// The bounding box (min, max) of points.
+fn bounds(points: impl Iterator<Item = DVec2>) -> [DVec2; 2] {
+    points.fold([DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)], |[lo, hi], p| [lo.min(p), hi.max(p)])
 }
 
 /// Whether two triangles have two vertices in common (bitwise equal world points).
@@ -210,8 +232,11 @@ mod tests {
         let vp = viewport();
         let mut list = DisplayList::new();
         list.quad([DVec3::new(-1.0, -1.0, 0.0), DVec3::new(1.0, -1.0, 0.0), DVec3::new(1.0, 1.0, 0.0), DVec3::new(-1.0, 1.0, 0.0)], RED);
+        // Crosses the quad on screen: split. Short, thin or away from it: whole.
         list.segment(DVec3::new(-2.0, 0.0, -2.0), DVec3::new(2.0, 0.0, 2.0), 2.0, BLUE);
         list.segment(DVec3::new(0.0, 0.0, 0.0), DVec3::new(0.01, 0.0, 0.0), 2.0, BLUE);
+        list.segment(DVec3::new(-2.0, 0.0, -2.0), DVec3::new(2.0, 0.0, 2.0), 1.0, BLUE);
+        list.segment(DVec3::new(-2.0, 1.5, 0.0), DVec3::new(2.0, 1.5, 0.0), 2.0, BLUE);
         let items = sorted_items(&list, &vp, 1.0);
         let fills: Vec<_> = items.iter().filter_map(|i| match &i.shape {
             Shape::Fill { polygons, .. } => Some(polygons.len()),
@@ -219,7 +244,9 @@ mod tests {
         }).collect();
         assert_eq!(fills, [2], "both halves in one item");
         let lines = items.iter().filter(|i| matches!(i.shape, Shape::Line { .. })).count();
-        assert!(lines > 2 && lines <= 1 + MAX_PIECES, "{lines}");
+        assert!(lines > 5 && lines <= 3 + MAX_PIECES, "{lines}");
+        let pieces = items.iter().filter(|i| i.rank == 1 && i.index == 0).count();
+        assert_eq!(pieces, lines - 3);
     }
 
     #[test]
