@@ -56,7 +56,7 @@ fn main() {
         for _ in 0..n {
             for s in STATES {
                 let st = State::parse(s).expect("parse");
-                std::hint::black_box(st.to_string());
+                std::hint::black_box(st.state.to_string());
             }
         }
     });

@@ -30,11 +30,11 @@ pub const SNAPSHOTS: &[Snapshot] = &[
     both("y-90", "q=1,0,1,0"),
     both("z-90", "q=1,0,0,1"),
     both("y-180", "q=0,0,1,0"),
-    both("gimbal-lock-yxz", "model=euler&euler=30,90,0"),
+    both("gimbal-lock-yxz", "model=euler&euler=30,-90,0"),
     both("polar-pole", "model=polar&polar=40,90,5"),
     both("q", "q=0.5,0.5,0.5,0.5"),
     both("minus-q", "q=-0.5,-0.5,-0.5,-0.5"),
-    both("slerp-midpoint", "a=1,0,0,0&b=0.5,0.5,0.5,0.5&t=0.5"),
+    both("slerp-midpoint", "a=1,1,0,0&b=0,0,0,1&t=0.5"),
     both(
         "trail",
         "q=0.7071067811865476,0,0.7071067811865476,0&trail=1,0,0,0;0.9914448613738104,0,0.13052619222005157,0;\

@@ -95,6 +95,8 @@ pub(super) fn render(width: u32, height: u32, scale: f32) -> Pixmap {
         view: pose().view(),
         projection: perspective_gl(45f64.to_radians(), aspect, 0.1, 100.0),
         background: theme::BACKGROUND,
+        caption: Vec::new(),
+        caption_corner: crate::scene::Corner::TopLeft,
     };
     let inset_rect = Rect::new((w * 0.68).round(), (h * 0.62).round(), (w * 0.3).round(), (h * 0.34).round());
     let inset_pose = Pose::orbit(DVec3::ZERO, DQuat::from_rotation_y(-0.6) * DQuat::from_rotation_x(-0.5), 4.0);
@@ -104,6 +106,8 @@ pub(super) fn render(width: u32, height: u32, scale: f32) -> Pixmap {
         view: inset_pose.view(),
         projection: perspective_gl(60f64.to_radians(), inset_rect.aspect(), 0.1, 100.0),
         background: theme::CAMERA_BACKGROUND,
+        caption: Vec::new(),
+        caption_corner: crate::scene::Corner::TopLeft,
     };
     let panels = [Panel { view: main, rect: Rect::new(0.0, 0.0, w, h) }, Panel { view: inset, rect: inset_rect }];
     render_panels(&panels, width, height, scale).expect("a valid size")

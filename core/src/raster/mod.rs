@@ -81,6 +81,7 @@ fn draw_view(pixmap: &mut Pixmap, view: &View, rect: Rect, scale: f32, font: Opt
     paint::paint_items(pixmap, &items, scale, mask.as_ref());
     if let Some(font) = font {
         text::draw_labels(pixmap, &view.list.labels, &vp, scale, font, view.background, pixels);
+        text::draw_caption(pixmap, &view.caption, view.caption_corner, rect, scale, font, view.background, pixels);
     }
 }
 

@@ -20,6 +20,8 @@ fn view(list: DisplayList, aspect: f64) -> View {
         view: pose.view(),
         projection: perspective_gl(60f64.to_radians(), aspect, 0.1, 100.0),
         background: BG,
+        caption: Vec::new(),
+        caption_corner: crate::scene::Corner::TopLeft,
     }
 }
 

@@ -19,6 +19,7 @@ use tiny_skia::{Pixmap, PremultipliedColorU8};
 use super::PixelRect;
 use crate::display::{Align, Label, Rgba};
 use crate::font;
+use crate::scene::Corner;
 use crate::viewport::Viewport;
 
 /// The halo's radius, CSS px.
@@ -58,11 +59,48 @@ pub(crate) fn draw_labels(
         if !centre.is_finite() {
             continue;
         }
-        let glyphs = layout(font, &label.text, em.min(MAX_EM_PX), label.align, centre);
-        if let Some(cov) = Coverage::of(&glyphs, HALO_RADIUS * scale, clip) {
-            cov.blend_halo(pixmap, halo, HALO_RADIUS * scale);
-            cov.blend(pixmap, label.color);
-        }
+        draw_text(pixmap, font, &label.text, em, label.align, centre, label.color, halo, scale, clip);
+    }
+}
+
+/// The caption of a view: lines of text at one of its corners, in screen space (they say
+/// what the view is and the numbers it shows, for a slide). The first line is the title.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn draw_caption(
+    pixmap: &mut Pixmap,
+    lines: &[String],
+    corner: Corner,
+    rect: crate::viewport::Rect,
+    scale: f32,
+    font: &FontRef<'_>,
+    halo: Rgba,
+    clip: PixelRect,
+) {
+    let em = CAPTION_EM * scale;
+    let pad = f64::from(CAPTION_PAD * scale);
+    let line = f64::from(1.3 * em);
+    let top = match corner {
+        Corner::TopLeft => rect.y + pad,
+        Corner::BottomLeft => rect.y + rect.h - pad - line * lines.len() as f64,
+    };
+    for (i, text) in lines.iter().enumerate() {
+        let color = if i == 0 { crate::theme::TEXT } else { crate::theme::TEXT_MUTED };
+        let centre = DVec2::new(rect.x + pad, top + (i as f64 + 0.5) * line);
+        draw_text(pixmap, font, text, em, Align::Left, centre, color, halo, scale, clip);
+    }
+}
+
+/// The caption's em size and its distance from the view's corner, CSS px.
+const CAPTION_EM: f32 = 13.5;
+const CAPTION_PAD: f32 = 9.0;
+
+/// One piece of text centred (vertically) on `centre`, with its halo.
+#[allow(clippy::too_many_arguments)]
+fn draw_text(pixmap: &mut Pixmap, font: &FontRef<'_>, text: &str, em: f32, align: Align, centre: DVec2, color: Rgba, halo: Rgba, scale: f32, clip: PixelRect) {
+    let glyphs = layout(font, text, em.min(MAX_EM_PX), align, centre);
+    if let Some(cov) = Coverage::of(&glyphs, HALO_RADIUS * scale, clip) {
+        cov.blend_halo(pixmap, halo, HALO_RADIUS * scale);
+        cov.blend(pixmap, color);
     }
 }
 

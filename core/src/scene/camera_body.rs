@@ -54,7 +54,6 @@ pub fn camera_body(pose: &Pose, lens: &Lens, dist: f64, target: DVec3) -> Displa
     let top_mid = corner(dist, 0.0, 1.0);
     let tab = 0.12 * half_w.min(half_h) * dist;
     list.triangle([top_mid - right * tab, top_mid + right * tab, top_mid + up * (tab * 1.3)], theme::Y.with_alpha(200));
-    list.label(top_mid + up * (tab * 1.3), "up", 12.0, theme::Y.mix(theme::TEXT, 0.4), [0.0, -9.0], Align::Center);
 
     // The camera's local axes (lower case: x, y, z of the camera; the world's are upper case).
     for axis in Axis::ALL {

@@ -6,6 +6,7 @@ use crate::display::{DisplayList, Rgba};
 use crate::viewport::{Rect, Viewport};
 
 mod camera_body;
+pub mod caption;
 pub mod layout;
 mod observer;
 mod shapes;
@@ -50,6 +51,16 @@ pub struct View {
     /// The lecture's OpenGL projection (depth to `[-1, 1]`).
     pub projection: DMat4,
     pub background: Rgba,
+    /// Lines of text for a corner of the view: its title, then the numbers it shows.
+    pub caption: Vec<String>,
+    pub caption_corner: Corner,
+}
+
+/// A corner of a view, for its caption.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Corner {
+    TopLeft,
+    BottomLeft,
 }
 
 impl View {

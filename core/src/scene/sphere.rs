@@ -24,6 +24,8 @@ use crate::quat;
 use crate::state::State;
 use crate::theme;
 
+/// The share of the view's height kept free at the bottom for the caption.
+const CAPTION_BAND: f64 = 0.12;
 /// The half extent of the picture: a little beyond the 270° shell.
 pub const EXTENT: f64 = 2.55;
 /// Points further out than this are pinned to the edge of the picture (and say how far they are).
@@ -32,7 +34,7 @@ const PIN: f64 = 2.85;
 /// The hypersphere view of a state, for a picture of `aspect`.
 #[must_use]
 pub fn hypersphere_view(state: &State, aspect: f64) -> View {
-    let (observer, projection) = observer(state.sphere, DVec3::ZERO, EXTENT, 0.86, aspect);
+    let (observer, projection) = observer(state.sphere, DVec3::ZERO, EXTENT, 0.86, aspect, -CAPTION_BAND);
     let eye = observer.eye;
     let mut list = DisplayList::new();
     shells(&mut list, eye);
@@ -42,7 +44,16 @@ pub fn hypersphere_view(state: &State, aspect: f64) -> View {
         interpolation(&mut list, i);
     }
     orientation(&mut list, state.orientation());
-    View { kind: ViewKind::Hypersphere, list, view: observer.view(), projection, background: theme::BACKGROUND }
+    View {
+        kind: ViewKind::Hypersphere,
+        list,
+        view: observer.view(),
+        projection,
+        background: theme::BACKGROUND,
+        caption: super::caption::hypersphere(state),
+        // The top is where j points; the bottom has only the faint negative half-axes.
+        caption_corner: super::Corner::BottomLeft,
+    }
 }
 
 /// The shells of 90°, 180° and 270° rotations: each drawn by its outline as the observer sees

@@ -1,0 +1,65 @@
+//! The captions of the views: a title and the numbers that view is about, so a picture on a
+//! slide says what it shows. Every number comes from the same state methods the views use.
+
+use crate::euler::Euler;
+use crate::hypersphere::{self, Stereo};
+use crate::numbers::{degrees, fixed, quaternion, vector};
+use crate::quat;
+use crate::report::euler_angles;
+use crate::state::{Rotation, State};
+
+/// The world view: which model drives the camera, with its values.
+#[must_use]
+pub fn world(state: &State) -> Vec<String> {
+    let q = state.orientation();
+    let mut lines = vec![format!("World · camera at distance {}", fixed(state.distance(), 3))];
+    match (&state.interp, state.rotation) {
+        (Some(i), _) => lines.push(format!("{}(a, b, t = {}), {} way", i.method.name(), fixed(i.t, 3), i.way.name())),
+        (None, Rotation::Euler { .. }) => {
+            let (e, deg, _) = euler_angles(state);
+            lines.push(euler_line(&e, deg));
+            if let Some(lock) = e.gimbal_lock() {
+                let (a, b) = (lock.first.letter(), lock.third.letter());
+                lines.push(format!("gimbal lock: 2 dof, only {a} {} {b} counts", lock.combination.symbol()));
+            }
+        }
+        (None, Rotation::Polar { azimuth, elevation, radius }) => {
+            lines.push(format!("polar: az {}°, el {}°, r {}", fixed(azimuth, 2), fixed(elevation, 2), fixed(radius, 3)));
+            if elevation.abs() == 90.0 {
+                lines.push("at the pole: azimuth only twists the view".to_owned());
+            }
+        }
+        (None, Rotation::Quat(_)) => {}
+    }
+    lines.push(format!("q = {}", quaternion(q)));
+    lines
+}
+
+fn euler_line(e: &Euler, deg: [f64; 3]) -> String {
+    let parts: Vec<String> =
+        e.order.axes().iter().zip(deg).map(|(a, d)| format!("{} {}°", a.letter(), fixed(d, 2))).collect();
+    format!("Euler {} (intrinsic): {}", e.order.name(), parts.join(", "))
+}
+
+/// The camera's own view (small: an inset has room for its title only).
+#[must_use]
+pub fn camera() -> Vec<String> {
+    vec!["Camera view".to_owned()]
+}
+
+/// The hypersphere view: the projection and where q and -q land.
+#[must_use]
+pub fn hypersphere(state: &State) -> Vec<String> {
+    let q = state.orientation();
+    let (axis, angle) = quat::to_axis_angle(q);
+    let at = |s: Stereo| match s {
+        Stereo::Finite(p) => format!("|s| = {}", fixed(p.length(), 3)),
+        Stereo::Infinity => "at infinity".to_owned(),
+    };
+    let s = hypersphere::stereographic(q);
+    vec![
+        "Hypersphere S³ · s = (x, y, z) / (1 + w)".to_owned(),
+        format!("q: {} about {}", degrees(angle), vector(axis, 3)),
+        format!("q {} = tan(θ/4), −q {}", at(s), at(hypersphere::antipode(s))),
+    ]
+}
