@@ -1,4 +1,5 @@
-// `npm run pictures`: re-render the README's pictures with the release CLI.
+// `npm run pictures`: re-render the README's picture with the release CLI. The trail is a
+// slerp from the identity to q, computed by the CLI itself (`inspect`), not re-derived here.
 import { execFileSync } from 'node:child_process';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -6,10 +7,14 @@ import { fileURLToPath } from 'node:url';
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 execFileSync('cargo', ['build', '--release', '--locked', '-p', 'hypercam-core', '--bin', 'hypercam'], { cwd: root, stdio: 'inherit' });
 const cli = join(root, 'target', 'release', 'hypercam');
-const pictures = [
-  ['hypercam.png', 'q=0.8535533905932737,0.1464466094067262,0.3535533905932738,0.3535533905932738&trail=1,0,0,0;0.9914448613738104,0,0.13052619222005157,0;0.9659258262890683,0.0333,0.25881904510252074,0.05;0.9238795325112867,0.07,0.3826834323650898,0.12;0.8880,0.11,0.37,0.25', ['--size', '1280x640']],
-];
-for (const [name, state, extra] of pictures) {
-  execFileSync(cli, ['render', state, '-o', join(root, 'docs', name), ...extra], { stdio: 'inherit' });
-  console.log(`docs/${name}`);
+const inspect = (state) => JSON.parse(execFileSync(cli, ['inspect', state], { encoding: 'utf8' }));
+
+const q = '0.26,0.5,0.8,0.2';
+const steps = 24;
+const trail = [];
+for (let i = 0; i <= steps; i++) {
+  trail.push(inspect(`a=1,0,0,0&b=${q}&t=${i / steps}`).interp.slerp.join(','));
 }
+const state = `q=${q}&trail=${trail.join(';')}`;
+execFileSync(cli, ['render', state, '-o', join(root, 'docs', 'hypercam.png'), '--size', '1280x640'], { stdio: 'inherit' });
+console.log('docs/hypercam.png');
