@@ -52,7 +52,7 @@ mod tests {
 
     #[test]
     fn examples() {
-        assert_eq!(fixed(0.7071067811865476, 4), "0.7071");
+        assert_eq!(fixed(std::f64::consts::FRAC_1_SQRT_2, 4), "0.7071");
         assert_eq!(fixed(1.0, 4), "1");
         assert_eq!(fixed(-0.00001, 4), "0");
         assert_eq!(fixed(-0.5, 4), "−0.5");

@@ -3,6 +3,7 @@
 
 use crate::euler::Euler;
 use crate::hypersphere::{self, Stereo};
+use crate::polar::Polar;
 use crate::numbers::{degrees, fixed, quaternion, vector};
 use crate::quat;
 use crate::report::euler_angles;
@@ -25,7 +26,8 @@ pub fn world(state: &State) -> Vec<String> {
         }
         (None, Rotation::Polar { azimuth, elevation, radius }) => {
             lines.push(format!("polar: az {}°, el {}°, r {}", fixed(azimuth, 2), fixed(elevation, 2), fixed(radius, 3)));
-            if elevation.abs() == 90.0 {
+            let polar = Polar { azimuth: azimuth.to_radians(), elevation: elevation.to_radians(), radius };
+            if polar.at_pole() {
                 lines.push("at the pole: azimuth only twists the view".to_owned());
             }
         }

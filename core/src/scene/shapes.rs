@@ -4,9 +4,9 @@ use glam::DVec3;
 
 use crate::display::{Align, DisplayList, Rgba};
 
-/// A circle of `radius` around `center` in the plane spanned by the unit vectors `u` and `v`,
+/// A circle of `radius` around `center` in the plane spanned by the orthonormal `(u, v)`,
 /// as `n` segments.
-pub fn circle(list: &mut DisplayList, center: DVec3, u: DVec3, v: DVec3, radius: f64, n: usize, width: f32, color: Rgba) {
+pub fn circle(list: &mut DisplayList, center: DVec3, (u, v): (DVec3, DVec3), radius: f64, n: usize, width: f32, color: Rgba) {
     let points: Vec<DVec3> = (0..=n)
         .map(|i| {
             let a = std::f64::consts::TAU * i as f64 / n as f64;
@@ -17,7 +17,7 @@ pub fn circle(list: &mut DisplayList, center: DVec3, u: DVec3, v: DVec3, radius:
 }
 
 /// The same circle, dashed: every other of its `n` arcs is drawn.
-pub fn dashed_circle(list: &mut DisplayList, center: DVec3, u: DVec3, v: DVec3, radius: f64, n: usize, width: f32, color: Rgba) {
+pub fn dashed_circle(list: &mut DisplayList, center: DVec3, (u, v): (DVec3, DVec3), radius: f64, n: usize, width: f32, color: Rgba) {
     let at = |i: usize| {
         let a = std::f64::consts::TAU * i as f64 / n as f64;
         center + radius * (a.cos() * u + a.sin() * v)

@@ -62,7 +62,7 @@ pub fn hypersphere_view(state: &State, aspect: f64) -> View {
 fn shells(list: &mut DisplayList, eye: DVec3) {
     let unit = 1.0;
     for (axis_u, axis_v) in [(DVec3::X, DVec3::Y), (DVec3::Y, DVec3::Z), (DVec3::Z, DVec3::X)] {
-        circle(list, DVec3::ZERO, axis_u, axis_v, unit, 96, 1.0, theme::SHELL_180.with_alpha(110));
+        circle(list, DVec3::ZERO, (axis_u, axis_v), unit, 96, 1.0, theme::SHELL_180.with_alpha(110));
     }
     let shells = [
         (90.0, theme::SHELL_90, 1.75, false),
@@ -78,9 +78,9 @@ fn shells(list: &mut DisplayList, eye: DVec3) {
         let center = eye * (r * r / (d * d));
         let radius = r * (1.0 - r * r / (d * d)).max(0.0).sqrt();
         if dashed {
-            dashed_circle(list, center, u, v, radius, 120, width, color);
+            dashed_circle(list, center, (u, v), radius, 120, width, color);
         } else {
-            circle(list, center, u, v, radius, 120, width, color);
+            circle(list, center, (u, v), radius, 120, width, color);
         }
         // The label sits on the outline, up and to the left, where no axis runs.
         let at = center + radius * (-0.6 * u + 0.8 * v).normalize();
@@ -100,16 +100,22 @@ fn axes(list: &mut DisplayList) {
     }
 }
 
-/// The recent path, fading from old to new; broken where it jumps (passing near the pole).
+/// The recent path, fading from old to new.
 fn trail(list: &mut DisplayList, trail: &[DQuat]) {
-    let n = trail.len();
+    let n = trail.len() as f64;
     let images: Vec<Option<DVec3>> = trail.iter().map(|q| finite_within(hypersphere::stereographic(*q), 6.0)).collect();
-    for (i, w) in images.windows(2).enumerate() {
-        if let [Some(a), Some(b)] = w
-            && (*a - *b).length() < 1.0
+    for_each_step(&images, |i, a, b| list.segment(a, b, 3.0, theme::Q.fade(0.15 + 0.75 * (i + 1) as f64 / n)));
+}
+
+/// Calls `f(i, a, b)` for each consecutive pair of points that are both drawn and close: a
+/// path is broken where a point is off the picture or where it jumps (passing near the pole,
+/// where the projection tears S³ open).
+fn for_each_step(points: &[Option<DVec3>], mut f: impl FnMut(usize, DVec3, DVec3)) {
+    for (i, w) in points.windows(2).enumerate() {
+        if let [Some(a), Some(b)] = *w
+            && (a - b).length() < 1.0
         {
-            let age = (i + 1) as f64 / n as f64;
-            list.segment(*a, *b, 3.0, theme::Q.fade(0.15 + 0.75 * age));
+            f(i, a, b);
         }
     }
 }
@@ -122,26 +128,19 @@ fn interpolation(list: &mut DisplayList, i: &crate::state::Interp) {
     let path: Vec<Option<DVec3>> = (0..=n)
         .map(|k| finite_within(hypersphere::stereographic(interp::slerp(i.a, i.b, k as f64 / n as f64, i.way)), 6.0))
         .collect();
-    for w in path.windows(2) {
-        if let [Some(a), Some(b)] = w
-            && (*a - *b).length() < 1.0
-        {
-            list.segment(*a, *b, 2.5, theme::SLERP);
-        }
-    }
+    for_each_step(&path, |_, a, b| list.segment(a, b, 2.5, theme::SLERP));
     let chord: Vec<Option<DVec3>> = (0..=16)
         .map(|k| {
             let l = interp::interpolate(Method::Lerp, i.a, i.b, k as f64 / 16.0, i.way);
             finite_within(hypersphere::project_r4(DVec4::new(l.x, l.y, l.z, l.w)), 6.0)
         })
         .collect();
-    for (k, w) in chord.windows(2).enumerate() {
-        if let [Some(a), Some(b)] = w
-            && k % 2 == 0
-        {
-            list.segment(*a, *b, 1.5, theme::LERP);
+    // Dashed: every other step.
+    for_each_step(&chord, |k, a, b| {
+        if k % 2 == 0 {
+            list.segment(a, b, 1.5, theme::LERP);
         }
-    }
+    });
     marker(list, hypersphere::stereographic(i.a), "a", theme::KEY_A, Marker::Disc);
     marker(list, hypersphere::stereographic(i.b), "b", theme::KEY_B, Marker::Disc);
     if quat::dot(b_end, i.b) < 0.0 {

@@ -36,7 +36,7 @@ mod tests {
         assert_eq!(format(-0.0), "0");
         assert_eq!(format(0.5), "0.5");
         assert_eq!(format(1e-7), "1e-7");
-        assert_eq!(format(0.7071067811865476), "0.7071067811865476");
+        assert_eq!(format(std::f64::consts::FRAC_1_SQRT_2), "0.7071067811865476");
         assert_eq!(format(1e300), "1e300");
         assert_eq!(parse("inf"), None);
         assert_eq!(parse("NaN"), None);

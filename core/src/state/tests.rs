@@ -162,6 +162,14 @@ fn settings_parse() {
     }
 }
 
+#[test]
+fn the_word_lists_agree_with_the_types() {
+    assert_eq!(keys::ORDERS, EulerOrder::ALL.map(EulerOrder::name));
+    assert_eq!(keys::METHODS, Method::ALL.map(Method::name));
+    assert_eq!(keys::WAYS, Way::ALL.map(Way::name));
+    assert_eq!(keys::MODELS, [Rotation::Quat(DQuat::IDENTITY), Rotation::Euler { deg: [0.0; 3] }, Rotation::Polar { azimuth: 0.0, elevation: 0.0, radius: 1.0 }].map(|r| r.model()));
+}
+
 fn arb_rotation() -> impl Strategy<Value = Rotation> {
     prop_oneof![
         arb_unit_quat().prop_map(Rotation::Quat),
