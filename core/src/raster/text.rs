@@ -19,7 +19,7 @@ use tiny_skia::{Pixmap, PremultipliedColorU8};
 use super::PixelRect;
 use crate::display::{Align, Label, Rgba};
 use crate::font;
-use crate::scene::Corner;
+use crate::scene::{Corner, caption};
 use crate::viewport::Viewport;
 
 /// The halo's radius, CSS px.
@@ -76,23 +76,14 @@ pub(crate) fn draw_caption(
     halo: Rgba,
     clip: PixelRect,
 ) {
-    let em = CAPTION_EM * scale;
-    let pad = f64::from(CAPTION_PAD * scale);
-    let line = f64::from(1.3 * em);
-    let top = match corner {
-        Corner::TopLeft => rect.y + pad,
-        Corner::BottomLeft => rect.y + rect.h - pad - line * lines.len() as f64,
-    };
+    let em = caption::EM * scale;
     for (i, text) in lines.iter().enumerate() {
         let color = if i == 0 { crate::theme::TEXT } else { crate::theme::TEXT_MUTED };
-        let centre = DVec2::new(rect.x + pad, top + (i as f64 + 0.5) * line);
+        let centre = caption::line_anchor(corner, rect, lines.len(), i, f64::from(scale));
         draw_text(pixmap, font, text, em, Align::Left, centre, color, halo, scale, clip);
     }
 }
 
-/// The caption's em size and its distance from the view's corner, CSS px.
-const CAPTION_EM: f32 = 13.5;
-const CAPTION_PAD: f32 = 9.0;
 
 /// One piece of text centred (vertically) on `centre`, with its halo.
 #[allow(clippy::too_many_arguments)]

@@ -1,7 +1,11 @@
 //! The captions of the views: a title and the numbers that view is about, so a picture on a
 //! slide says what it shows. Every number comes from the same state methods the views use.
 
+use glam::DVec2;
+
+use super::Corner;
 use crate::euler::Euler;
+use crate::viewport::Rect;
 use crate::hypersphere::{self, Stereo};
 use crate::polar::Polar;
 use crate::numbers::{degrees, fixed, quaternion, vector};
@@ -64,4 +68,23 @@ pub fn hypersphere(state: &State) -> Vec<String> {
         format!("q: {} about {}", degrees(angle), vector(axis, 3)),
         format!("q {} = tan(θ/4), −q {}", at(s), at(hypersphere::antipode(s))),
     ]
+}
+
+/// The caption's text size and its distance from the view's edges, CSS px.
+pub const EM: f32 = 13.5;
+pub const PAD: f32 = 9.0;
+/// The distance between caption lines, CSS px.
+pub const LINE: f32 = 1.3 * EM;
+
+/// Where line `i` of an `n`-line caption in `corner` of `rect` is anchored (left edge,
+/// vertical centre); `rect` and the result in device px, `scale` device px per CSS px. Both
+/// renderers place captions through this one function.
+#[must_use]
+pub fn line_anchor(corner: Corner, rect: Rect, n: usize, i: usize, scale: f64) -> DVec2 {
+    let (pad, line) = (f64::from(PAD) * scale, f64::from(LINE) * scale);
+    let top = match corner {
+        Corner::TopLeft => rect.y + pad,
+        Corner::BottomLeft => rect.y + rect.h - pad - line * n as f64,
+    };
+    DVec2::new(rect.x + pad, top + (i as f64 + 0.5) * line)
 }

@@ -1,0 +1,14 @@
+//! The Hypercam browser app: the core's state drawn as a 3D camera beside its quaternion on
+//! the hypersphere, with eframe (egui) and wgpu on WebGL2.
+//!
+//! Native builds exist only for `cargo test`; the product is the wasm module that
+//! `site/` loads. The wasm/native split is on `mod` lines only.
+
+pub mod app;
+pub mod fonts;
+pub mod gpu;
+pub mod labels;
+pub mod shared;
+
+#[cfg(target_arch = "wasm32")]
+mod web_entry;

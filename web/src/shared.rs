@@ -1,0 +1,41 @@
+//! What the app and the page's JavaScript API share: the frame counter, the report and the
+//! layout of the last frame drawn, the notice, and a state string waiting to be applied.
+//!
+//! The app writes the report and layout after it has built the frame's display lists from
+//! the same state, so `window.hypercam.state()` returns the numbers that frame drew.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use eframe::egui;
+
+/// The shared cell (the page is single-threaded).
+pub type SharedRef = Rc<RefCell<Shared>>;
+
+#[derive(Default)]
+pub struct Shared {
+    /// Frames drawn so far.
+    pub frames: u64,
+    /// The inspection report (JSON) of the state the last frame drew.
+    pub report: String,
+    /// The layout (JSON) of the last frame: view rectangles, arcball, q's position.
+    pub layout: String,
+    /// The canonical state string of the last frame.
+    pub canonical: String,
+    /// The notice shown to the user (e.g. a bad URL hash), empty when none.
+    pub notice: String,
+    /// A state string to apply at the next frame (from `set()` or a hash change).
+    pub pending: Option<String>,
+    /// Set by the app at start so the API can wake it up.
+    pub ctx: Option<egui::Context>,
+}
+
+impl Shared {
+    /// Queues a state string and asks for a frame.
+    pub fn request(&mut self, state: String) {
+        self.pending = Some(state);
+        if let Some(ctx) = &self.ctx {
+            ctx.request_repaint();
+        }
+    }
+}

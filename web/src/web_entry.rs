@@ -1,0 +1,82 @@
+//! The wasm entry: a handle the page's JavaScript starts the app with and reads from.
+//! (Compiled for wasm32 only.)
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use wasm_bindgen::prelude::*;
+
+use crate::app::HypercamApp;
+use crate::shared::{Shared, SharedRef};
+
+/// The page's handle on the app (`window.hypercam` wraps it, see `site/app.js`).
+#[wasm_bindgen]
+pub struct WebHandle {
+    runner: eframe::WebRunner,
+    shared: SharedRef,
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    #[wasm_bindgen(constructor)]
+    #[allow(clippy::new_without_default)]
+    pub fn new() -> WebHandle {
+        WebHandle { runner: eframe::WebRunner::new(), shared: Rc::new(RefCell::new(Shared::default())) }
+    }
+
+    /// Starts the app on `canvas` from the state string `initial` (the URL hash).
+    pub async fn start(&self, canvas: web_sys::HtmlCanvasElement, initial: String) -> Result<(), JsValue> {
+        let shared = self.shared.clone();
+        let options = eframe::WebOptions::default();
+        self.runner
+            .start(canvas, options, Box::new(move |cc| Ok(Box::new(HypercamApp::new(cc, shared, &initial)))))
+            .await
+    }
+
+    /// Frames drawn so far.
+    pub fn frames(&self) -> f64 {
+        self.shared.borrow().frames as f64
+    }
+
+    /// The report (JSON text) of the state the last frame drew.
+    pub fn state(&self) -> String {
+        self.shared.borrow().report.clone()
+    }
+
+    /// The canonical state string of the last frame.
+    pub fn canonical(&self) -> String {
+        self.shared.borrow().canonical.clone()
+    }
+
+    /// The layout (JSON text) of the last frame.
+    pub fn layout(&self) -> String {
+        self.shared.borrow().layout.clone()
+    }
+
+    /// The notice shown to the user, empty when none.
+    pub fn notice(&self) -> String {
+        self.shared.borrow().notice.clone()
+    }
+
+    /// Queues a state string for the next frame; returns the parse error, if any, at once
+    /// (the state is then left as it is).
+    pub fn set(&self, state: String) -> Option<String> {
+        if let Err(e) = hypercam_core::state::State::parse(&state) {
+            return Some(e.to_string());
+        }
+        self.shared.borrow_mut().request(state);
+        None
+    }
+
+    pub fn has_panicked(&self) -> bool {
+        self.runner.has_panicked()
+    }
+
+    pub fn panic_message(&self) -> Option<String> {
+        self.runner.panic_summary().map(|s| s.message())
+    }
+
+    pub fn destroy(&self) {
+        self.runner.destroy();
+    }
+}
