@@ -1,22 +1,24 @@
-// `npm start`: build the release `hypercam` CLI and render the default state, printing how to
-// use it. (The browser app is the next milestone; when it lands this script builds and serves
-// the site instead.)
-import { execFileSync } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+// `npm start`: build the site into dist/ (installing what a fresh clone lacks, skipping what
+// is up to date) and serve it on http://127.0.0.1:8080 (`npm start -- --port N`).
+import { build, DIST } from './build.mjs';
+import { serve } from './serve.mjs';
 
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const run = (cmd, args) => execFileSync(cmd, args, { cwd: root, stdio: 'inherit' });
+let port = 8080;
+const args = process.argv.slice(2);
+for (let i = 0; i < args.length; i++) {
+  if (args[i] === '--port') port = Number(args[++i]);
+  else if (args[i].startsWith('--port=')) port = Number(args[i].slice(7));
+  else {
+    console.error(`start: unknown argument ${args[i]} (use --port N)`);
+    process.exit(2);
+  }
+}
 
-run('cargo', ['build', '--release', '--locked', '-p', 'hypercam-core', '--bin', 'hypercam']);
-const cli = join(root, 'target', 'release', 'hypercam');
-mkdirSync(join(root, 'target', 'pictures'), { recursive: true });
-const out = join(root, 'target', 'pictures', 'default.png');
-run(cli, ['render', '', '-o', out]);
-console.log(`
-Rendered the default state to ${out}
-Try:
-  ${cli} render 'model=euler&euler=30,90,0' -o lock.png
-  ${cli} inspect 'q=1,1,0,0'
-`);
+try {
+  await build();
+} catch (e) {
+  console.error(`start: ${e.message}`);
+  process.exit(1);
+}
+const { url } = await serve({ root: DIST, port });
+console.log(`\nHypercam is served on ${url}  (Ctrl+C stops)`);

@@ -1,0 +1,226 @@
+// `npm run build`: the static site in `dist/`, ready for any static host.
+//
+//   dist/index.html, app.js, style.css, favicon.svg   copied from site/
+//   dist/pkg/hypercam_web.js, hypercam_web_bg.wasm      wasm-bindgen --target web
+//   dist/fallback.png                                   the default state, by the core's CLI
+//   dist/**/*.{br,gz}                                   brotli q11 / gzip -9 copies
+//
+// It installs what a fresh clone lacks (the wasm32 target, the wasm-bindgen CLI pinned to
+// Cargo.lock, into .tools/) and skips every step whose inputs have not changed since its
+// last run (a stamp of the inputs' size and mtime in target/site-stamps/); cargo itself is
+// incremental. Options: --release (cargo's release profile instead of wasm-release, to
+// compare sizes), --keep-names (keep the name and producers sections), --quiet.
+import { execFileSync } from 'node:child_process';
+import { copyFileSync, existsSync, mkdirSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';
+import { dirname, join, relative, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { promisify } from 'node:util';
+import zlib from 'node:zlib';
+
+export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
+export const DIST = join(ROOT, 'dist');
+const TOOLS = join(ROOT, '.tools');
+const STAMPS = join(ROOT, 'target', 'site-stamps');
+const TARGET = 'wasm32-unknown-unknown';
+const CRATE = 'hypercam-web';
+const WASM_NAME = 'hypercam_web';
+
+const brotli = promisify(zlib.brotliCompress);
+const gzip = promisify(zlib.gzip);
+
+let quiet = false;
+const say = (msg) => quiet || console.log(msg);
+const run = (cmd, args, opts = {}) => execFileSync(cmd, args, { cwd: ROOT, stdio: quiet ? ['ignore', 'ignore', 'inherit'] : 'inherit', ...opts });
+const output = (cmd, args) => execFileSync(cmd, args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+
+/** The version of a package in Cargo.lock (the first `[[package]]` of that name). */
+export function lockedVersion(name) {
+  const lock = readFileSync(join(ROOT, 'Cargo.lock'), 'utf8');
+  const m = lock.match(new RegExp(`\\[\\[package\\]\\]\\nname = "${name}"\\nversion = "([^"]+)"`));
+  if (!m) throw new Error(`Cargo.lock has no package ${name}`);
+  return m[1];
+}
+
+/** `rustup target add wasm32-unknown-unknown` unless it is installed. */
+export function ensureWasmTarget() {
+  let installed;
+  try {
+    installed = output('rustup', ['target', 'list', '--installed']);
+  } catch {
+    throw new Error(`rustup is needed to add the ${TARGET} target (https://rustup.rs)`);
+  }
+  if (!installed.split('\n').includes(TARGET)) {
+    say(`== rustup target add ${TARGET}`);
+    run('rustup', ['target', 'add', TARGET]);
+  }
+}
+
+/** The wasm-bindgen CLI of the exact version in Cargo.lock, installed into .tools/ if missing. */
+export function ensureWasmBindgen() {
+  const version = lockedVersion('wasm-bindgen');
+  const bin = join(TOOLS, 'bin', process.platform === 'win32' ? 'wasm-bindgen.exe' : 'wasm-bindgen');
+  let have = null;
+  if (existsSync(bin)) {
+    try {
+      have = output(bin, ['--version']).trim().split(/\s+/)[1];
+    } catch {
+      have = null;
+    }
+  }
+  if (have !== version) {
+    say(`== cargo install wasm-bindgen-cli ${version} into .tools/ (once; a few minutes)${have ? ` (had ${have})` : ''}`);
+    // Not --locked: the CLI's own lock file names a version the registry does not serve.
+    run('cargo', ['install', 'wasm-bindgen-cli', '--version', `=${version}`, '--root', TOOLS, '--force']);
+  }
+  return bin;
+}
+
+function fingerprint(paths) {
+  return paths.map((p) => {
+    const s = statSync(p);
+    return [relative(ROOT, p), s.size, Math.floor(s.mtimeMs)];
+  });
+}
+
+/**
+ * Runs `fn` unless the stamp of `name` records the same `key` and inputs (size, mtime) and
+ * every output exists. Returns whether it ran.
+ */
+async function step(name, { inputs, outputs, key = '' }, fn) {
+  const stampFile = join(STAMPS, name.replace(/[^\w.-]+/g, '_') + '.json');
+  const stamp = JSON.stringify({ key, inputs: fingerprint(inputs) });
+  if (outputs.every((o) => existsSync(o)) && existsSync(stampFile) && readFileSync(stampFile, 'utf8') === stamp) return false;
+  await fn();
+  mkdirSync(STAMPS, { recursive: true });
+  writeFileSync(stampFile, stamp);
+  return true;
+}
+
+function listFiles(dir) {
+  const out = [];
+  for (const e of readdirSync(dir, { withFileTypes: true })) {
+    const p = join(dir, e.name);
+    if (e.isDirectory()) out.push(...listFiles(p));
+    else out.push(p);
+  }
+  return out;
+}
+
+const COMPRESSED = /\.(wasm|js|mjs|html|css|svg|json)$/;
+
+/** brotli (quality 11, window 2^24) and gzip (level 9) copies of `file`. */
+async function compress(file) {
+  const data = readFileSync(file);
+  const [br, gz] = await Promise.all([
+    brotli(data, {
+      params: {
+        [zlib.constants.BROTLI_PARAM_QUALITY]: 11,
+        [zlib.constants.BROTLI_PARAM_LGWIN]: 24,
+        [zlib.constants.BROTLI_PARAM_SIZE_HINT]: data.length,
+      },
+    }),
+    gzip(data, { level: 9 }),
+  ]);
+  writeFileSync(file + '.br', br);
+  writeFileSync(file + '.gz', gz);
+}
+
+const kb = (n) => `${(n / 1024).toFixed(1)} KiB`.padStart(12);
+
+/** Raw, gzip and brotli sizes of the wasm and the JS (table text and numbers). */
+export function sizes(dist = DIST) {
+  const rows = [
+    ['pkg/' + WASM_NAME + '_bg.wasm', 'wasm'],
+    ['pkg/' + WASM_NAME + '.js', 'glue JS'],
+    ['app.js', 'page JS'],
+    ['index.html', 'html'],
+    ['style.css', 'css'],
+  ].map(([rel, what]) => {
+    const p = join(dist, rel);
+    const size = (f) => (existsSync(f) ? statSync(f).size : NaN);
+    return { file: rel, what, raw: size(p), gzip: size(p + '.gz'), brotli: size(p + '.br') };
+  });
+  const total = rows.reduce((t, r) => ({ raw: t.raw + r.raw, gzip: t.gzip + r.gzip, brotli: t.brotli + r.brotli }), { raw: 0, gzip: 0, brotli: 0 });
+  const line = (name, r) => `${name.padEnd(30)}${kb(r.raw)}${kb(r.gzip)}${kb(r.brotli)}`;
+  const text = [
+    `${'file'.padEnd(30)}${'raw'.padStart(12)}${'gzip -9'.padStart(12)}${'brotli 11'.padStart(12)}`,
+    ...rows.map((r) => line(r.file, r)),
+    line('total', total),
+  ].join('\n');
+  return { rows, total, text };
+}
+
+/** Builds the site into `dist`. */
+export async function build({ release = false, keepNames = false, dist = DIST } = {}) {
+  const t0 = Date.now();
+  ensureWasmTarget();
+  const bindgen = ensureWasmBindgen();
+
+  const profile = release ? 'release' : 'wasm-release';
+  say(`== cargo build --profile ${profile} --target ${TARGET} -p ${CRATE}`);
+  run('cargo', ['build', '--profile', profile, '--target', TARGET, '-p', CRATE, '--locked']);
+  const wasm = join(ROOT, 'target', TARGET, profile, WASM_NAME + '.wasm');
+
+  const pkg = join(dist, 'pkg');
+  const bindgenArgs = [wasm, '--out-dir', pkg, '--target', 'web', '--no-typescript'];
+  if (!keepNames) bindgenArgs.push('--remove-name-section', '--remove-producers-section');
+  const pkgFiles = [join(pkg, WASM_NAME + '_bg.wasm'), join(pkg, WASM_NAME + '.js')];
+  if (await step('wasm-bindgen', { inputs: [wasm, bindgen], outputs: pkgFiles, key: bindgenArgs.slice(1).join(' ') }, () => {
+    say('== wasm-bindgen ' + bindgenArgs.slice(3).join(' '));
+    mkdirSync(pkg, { recursive: true });
+    run(bindgen, bindgenArgs);
+  })) { /* ran */ } else say('== wasm-bindgen: up to date');
+
+  const site = join(ROOT, 'site');
+  for (const src of listFiles(site)) {
+    const out = join(dist, relative(site, src));
+    await step('copy ' + relative(site, src), { inputs: [src], outputs: [out], key: out }, () => {
+      mkdirSync(dirname(out), { recursive: true });
+      copyFileSync(src, out);
+    });
+  }
+
+  say('== cargo build --release -p hypercam-core --bin hypercam');
+  run('cargo', ['build', '--release', '--locked', '-p', 'hypercam-core', '--bin', 'hypercam']);
+  const cli = join(ROOT, 'target', 'release', process.platform === 'win32' ? 'hypercam.exe' : 'hypercam');
+  const fallback = join(dist, 'fallback.png');
+  const renderArgs = ['render', '', '-o', fallback, '--size', '1280x640'];
+  if (!(await step('fallback', { inputs: [cli], outputs: [fallback], key: renderArgs.join(' ') }, () => {
+    say(`== hypercam render '' -o dist/fallback.png --size 1280x640`);
+    run(cli, renderArgs);
+  }))) say('== fallback.png: up to date');
+
+  const toCompress = listFiles(dist).filter((f) => COMPRESSED.test(f));
+  let compressed = 0;
+  await Promise.all(toCompress.map((f) => step('compress ' + relative(dist, f), { inputs: [f], outputs: [f + '.br', f + '.gz'] }, async () => {
+    await compress(f);
+    compressed++;
+  })));
+  say(compressed ? `== compressed ${compressed} file(s) (brotli 11, gzip 9)` : '== compression: up to date');
+
+  const table = sizes(dist);
+  say('\n' + table.text);
+  say(`\nbuilt ${relative(process.cwd(), dist) || '.'}/ in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  return table;
+}
+
+function parseArgs(argv) {
+  const opts = {};
+  for (const a of argv) {
+    if (a === '--release') opts.release = true;
+    else if (a === '--keep-names') opts.keepNames = true;
+    else if (a === '--quiet') quiet = true;
+    else if (a.startsWith('--dist=')) opts.dist = resolve(a.slice(7));
+    else throw new Error(`build.mjs: unknown argument ${a} (--release, --keep-names, --dist=DIR, --quiet)`);
+  }
+  return opts;
+}
+
+if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
+  try {
+    await build(parseArgs(process.argv.slice(2)));
+  } catch (e) {
+    console.error(`build: ${e.message}`);
+    process.exit(1);
+  }
+}

@@ -1,0 +1,176 @@
+// Shared by the browser tests and scripts/measure.mjs: the static server on a free loopback
+// port, Debian's Chromium through playwright-core, page helpers, and a small PNG decoder for
+// screenshots.
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { inflateSync } from 'node:zlib';
+import { chromium } from 'playwright-core';
+import { serve } from '../../scripts/serve.mjs';
+
+export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
+export const DIST = join(ROOT, 'dist');
+export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+
+/** The flags that make headless Debian Chromium quiet, offline and WebGL2-capable (SwiftShader). */
+export const CHROMIUM_FLAGS = [
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--disable-quic',
+  '--enable-unsafe-swiftshader',
+];
+/** Added to test the page without WebGL (eframe then gets no context). */
+export const NO_WEBGL_FLAGS = ['--disable-gpu', '--disable-software-rasterizer'];
+
+export const VIEWPORT = { width: 1280, height: 720 };
+
+/**
+ * Starts the server on dist/ and Chromium with a fresh profile. Returns
+ * `{ origin, context, newPage, close }`; `newPage(hash)` opens the site with that hash and
+ * records console errors, page errors and every request URL on the page object.
+ */
+export async function launch({ flags = [] } = {}) {
+  const server = await serve({ root: DIST, port: 0 });
+  const origin = server.url.replace(/\/$/, '');
+  const userDataDir = mkdtempSync(join(tmpdir(), 'hypercam-chromium-'));
+  let context;
+  try {
+    context = await chromium.launchPersistentContext(userDataDir, {
+      executablePath: CHROMIUM,
+      headless: true,
+      args: [...CHROMIUM_FLAGS, ...flags],
+      viewport: VIEWPORT,
+      deviceScaleFactor: 1,
+    });
+  } catch (e) {
+    await server.close();
+    rmSync(userDataDir, { recursive: true, force: true });
+    throw e;
+  }
+  const newPage = async (hash = '', { waitReady = true } = {}) => {
+    const page = await context.newPage();
+    page.consoleErrors = [];
+    page.requests = [];
+    page.on('console', (m) => m.type() === 'error' && page.consoleErrors.push(m.text()));
+    page.on('pageerror', (e) => page.consoleErrors.push(`pageerror: ${e.message}`));
+    page.on('request', (r) => page.requests.push(r.url()));
+    await page.goto(`${origin}/${hash ? '#' + hash : ''}`);
+    if (waitReady) await ready(page);
+    return page;
+  };
+  const close = async () => {
+    await context.close().catch(() => {});
+    await server.close();
+    rmSync(userDataDir, { recursive: true, force: true });
+  };
+  return { origin, context, newPage, close };
+}
+
+/** Waits for `window.hypercam.ready` (the first frame). */
+export async function ready(page, timeout = 60_000) {
+  await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout, polling: 50 });
+  await page.evaluate(() => window.hypercam.ready);
+}
+
+/** Waits until the app has drawn everything queued: the frame count stays put for 3 animation frames. */
+export async function settle(page, timeout = 10_000) {
+  await page.evaluate((timeout) => new Promise((resolve, reject) => {
+    const t0 = performance.now();
+    let last = -1;
+    let still = 0;
+    const tick = () => {
+      const f = window.hypercam.frames();
+      still = f === last ? still + 1 : 0;
+      last = f;
+      if (still >= 3) return resolve();
+      if (performance.now() - t0 > timeout) return reject(new Error('the app kept drawing'));
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  }), timeout);
+}
+
+/** Decodes an 8-bit RGB or RGBA, non-interlaced PNG (what Chromium's screenshots are). */
+export function decodePng(buf) {
+  if (buf.readUInt32BE(0) !== 0x89504e47) throw new Error('not a PNG');
+  let off = 8;
+  let width, height, colorType, bitDepth, interlace;
+  const idat = [];
+  while (off < buf.length) {
+    const len = buf.readUInt32BE(off);
+    const type = buf.toString('latin1', off + 4, off + 8);
+    const data = buf.subarray(off + 8, off + 8 + len);
+    if (type === 'IHDR') {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      bitDepth = data[8];
+      colorType = data[9];
+      interlace = data[12];
+    } else if (type === 'IDAT') idat.push(data);
+    else if (type === 'IEND') break;
+    off += 12 + len;
+  }
+  const channels = { 2: 3, 6: 4 }[colorType];
+  if (bitDepth !== 8 || !channels || interlace) throw new Error(`unsupported PNG (depth ${bitDepth}, colour type ${colorType})`);
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = width * channels;
+  const px = Buffer.alloc(height * stride);
+  for (let y = 0; y < height; y++) {
+    const filter = raw[y * (stride + 1)];
+    const src = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    const row = px.subarray(y * stride, (y + 1) * stride);
+    const prev = y > 0 ? px.subarray((y - 1) * stride, y * stride) : Buffer.alloc(stride);
+    for (let i = 0; i < stride; i++) {
+      const a = i >= channels ? row[i - channels] : 0;
+      const b = prev[i];
+      const c = i >= channels ? prev[i - channels] : 0;
+      let v = src[i];
+      if (filter === 1) v += a;
+      else if (filter === 2) v += b;
+      else if (filter === 3) v += (a + b) >> 1;
+      else if (filter === 4) {
+        const p = a + b - c;
+        const pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      row[i] = v & 255;
+    }
+  }
+  return {
+    width,
+    height,
+    /** [r, g, b] at integer pixel (x, y). */
+    at(x, y) {
+      const i = y * stride + x * channels;
+      return [px[i], px[i + 1], px[i + 2]];
+    },
+  };
+}
+
+/** The colour of the page's pixel at CSS px (x, y) (deviceScaleFactor 1). */
+export async function pixelAt(page, x, y) {
+  const png = decodePng(await page.screenshot({ type: 'png' }));
+  return png.at(Math.floor(x), Math.floor(y));
+}
+
+// --- Quaternions [w, x, y, z] (Hamilton products, the lecture's) ---------------------------
+
+export const qmul = ([aw, ax, ay, az], [bw, bx, by, bz]) => [
+  aw * bw - ax * bx - ay * by - az * bz,
+  aw * bx + ax * bw + ay * bz - az * by,
+  aw * by - ax * bz + ay * bw + az * bx,
+  aw * bz + ax * by - ay * bx + az * bw,
+];
+export const qconj = ([w, x, y, z]) => [w, -x, -y, -z];
+export const qdot = (a, b) => a.reduce((s, v, i) => s + v * b[i], 0);
+/** The angle in degrees of the rotation from q to p (q and -q are the same rotation). */
+export const rotationAngleDeg = (q, p) => (2 * Math.acos(Math.min(1, Math.abs(qdot(q, p)))) * 180) / Math.PI;
+/** The unit axis of the rotation of quaternion r (world frame), or null for the identity. */
+export function rotationAxis(r) {
+  const n = Math.hypot(r[1], r[2], r[3]);
+  return n < 1e-12 ? null : [r[1] / n, r[2] / n, r[3] / n];
+}
