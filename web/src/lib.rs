@@ -5,9 +5,13 @@
 //! `site/` loads. The wasm/native split is on `mod` lines only.
 
 pub mod app;
+pub mod controls;
+pub mod drag;
 pub mod fonts;
 pub mod gpu;
 pub mod labels;
+pub mod layout_json;
+pub mod numbers;
 pub mod shared;
 
 #[cfg(target_arch = "wasm32")]

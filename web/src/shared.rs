@@ -12,6 +12,9 @@ use eframe::egui;
 /// The shared cell (the page is single-threaded).
 pub type SharedRef = Rc<RefCell<Shared>>;
 
+/// A listener for state changes (given the canonical state string).
+pub type OnChange = Box<dyn Fn(&str)>;
+
 #[derive(Default)]
 pub struct Shared {
     /// Frames drawn so far.
@@ -20,8 +23,12 @@ pub struct Shared {
     pub report: String,
     /// The layout (JSON) of the last frame: view rectangles, arcball, q's position.
     pub layout: String,
-    /// The canonical state string of the last frame.
+    /// The numbers the panel showed in the last frame (JSON: `[[label, text], ...]`).
+    pub numbers: String,
+    /// The canonical state string of the last frame (without the live trail).
     pub canonical: String,
+    /// Told the canonical state whenever it changes (the page writes it to the URL hash).
+    pub on_change: Option<OnChange>,
     /// The notice shown to the user (e.g. a bad URL hash), empty when none.
     pub notice: String,
     /// A state string to apply at the next frame (from `set()` or a hash change).

@@ -53,6 +53,18 @@ impl WebHandle {
         self.shared.borrow().layout.clone()
     }
 
+    /// The numbers the panel showed in the last frame (JSON `[[label, text], ...]`).
+    pub fn numbers(&self) -> String {
+        self.shared.borrow().numbers.clone()
+    }
+
+    /// Calls `f(canonical)` whenever the state changes (the page mirrors it in the URL hash).
+    pub fn on_change(&self, f: js_sys::Function) {
+        self.shared.borrow_mut().on_change = Some(Box::new(move |s: &str| {
+            let _ = f.call1(&JsValue::NULL, &JsValue::from_str(s));
+        }));
+    }
+
     /// The notice shown to the user, empty when none.
     pub fn notice(&self) -> String {
         self.shared.borrow().notice.clone()

@@ -161,18 +161,29 @@ fn orientation(list: &mut DisplayList, q: DQuat) {
 
 /// A labelled point at a projected position; one beyond the edge of the picture is pinned to
 /// the edge in its direction and its label says how far out it really is; infinity is said.
-fn marker(list: &mut DisplayList, s: Stereo, name: &str, color: crate::display::Rgba, marker: Marker) {
+/// Where a point with image `s` is drawn in the hypersphere view: at `s` itself, or pinned
+/// to the edge of the picture in its direction when it is further out; `None` at infinity.
+/// (The page's `layout()` reports q's position through this too.)
+#[must_use]
+pub fn marker_position(s: Stereo) -> Option<DVec3> {
     match s {
-        Stereo::Finite(p) if p.length() <= PIN => {
+        Stereo::Finite(p) if p.length() <= PIN => Some(p),
+        Stereo::Finite(p) => Some(p.normalize() * PIN),
+        Stereo::Infinity => None,
+    }
+}
+
+fn marker(list: &mut DisplayList, s: Stereo, name: &str, color: crate::display::Rgba, marker: Marker) {
+    match (s, marker_position(s)) {
+        (Stereo::Finite(p), Some(at)) if at == p => {
             list.point(p, 7.0, color, marker);
             list.label(p, name, 15.0, color.mix(theme::TEXT, 0.3), [14.0, -12.0], Align::Left);
         }
-        Stereo::Finite(p) => {
-            let pinned = p.normalize() * PIN;
+        (Stereo::Finite(p), Some(pinned)) => {
             list.point(pinned, 5.0, color.fade(0.6), marker);
             list.label(pinned, format!("{name} far out (|s| = {:.0})", p.length()), 13.0, color.mix(theme::TEXT, 0.3), [12.0, -12.0], Align::Left);
         }
-        Stereo::Infinity => {
+        _ => {
             // The pole -1 itself: no direction to pin it in, so say it in words at the bottom.
             list.label(DVec3::new(0.0, -PIN, 0.0), format!("{name} = −1 is at infinity (a 360° turn)"), 13.0, color.mix(theme::TEXT, 0.3), [0.0, 0.0], Align::Center);
         }

@@ -1,0 +1,235 @@
+//! The side panel's controls: the rotation model and its values, the lens, the arcball
+//! settings, reset, and the state string itself (copy it, or type one and press Enter).
+//!
+//! Every control edits the `State` directly; values it cannot hold (a zero quaternion,
+//! near ≥ far) are refused with a message rather than applied.
+
+use eframe::egui;
+use glam::DQuat;
+use hypercam_core::arcball::Mapping;
+use hypercam_core::axis::Axis;
+use hypercam_core::euler::EulerOrder;
+use hypercam_core::interp::{Method, Way};
+use hypercam_core::numbers::fixed;
+use hypercam_core::quat;
+use hypercam_core::state::{State, keys};
+
+/// What the controls remember between frames.
+#[derive(Default)]
+pub struct Controls {
+    /// The quaternion as typed (before normalization), so its length can be shown.
+    typed: Option<[f64; 4]>,
+    /// The state string being edited, and the error of the last attempt to apply it.
+    editing: Option<String>,
+    error: String,
+}
+
+impl Controls {
+    /// Forgets what was being typed (the state was replaced from outside).
+    pub fn reset_from(&mut self, _state: &State) {
+        self.typed = None;
+        self.editing = None;
+        self.error.clear();
+    }
+
+    /// Shows the controls; returns true when the state was replaced as a whole (reset or a
+    /// typed state string), so the caller clears the trail.
+    pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State) -> bool {
+        let mut replaced = false;
+        ui.horizontal(|ui| {
+            ui.heading("Hypercam");
+            if ui.button("Reset").on_hover_text("Back to the default state").clicked() {
+                *state = State::default();
+                self.reset_from(state);
+                replaced = true;
+            }
+        });
+        replaced |= self.state_string(ui, state);
+        ui.separator();
+        self.model(ui, state);
+        ui.separator();
+        lens(ui, state);
+        ui.separator();
+        arcball(ui, state);
+        ui.separator();
+        replaced
+    }
+
+    /// The canonical state string, editable: Enter applies it (or says what is wrong).
+    fn state_string(&mut self, ui: &mut egui::Ui, state: &mut State) -> bool {
+        let canonical = state.to_string();
+        let text = self.editing.get_or_insert_with(|| canonical.clone());
+        let response = ui.add(egui::TextEdit::singleline(text).hint_text("state, e.g. model=euler&euler=30,90,0").desired_width(f32::INFINITY));
+        let mut replaced = false;
+        if response.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
+            match State::parse(text) {
+                Ok(p) => {
+                    *state = p.state;
+                    self.error = p.warnings.iter().map(ToString::to_string).collect::<Vec<_>>().join("; ");
+                    self.typed = None;
+                    replaced = true;
+                }
+                Err(e) => self.error = e.to_string(),
+            }
+        }
+        if !response.has_focus() {
+            // Not being edited: follow the state.
+            self.editing = Some(state.to_string());
+        }
+        if !self.error.is_empty() {
+            ui.colored_label(egui::Color32::from_rgb(0xa0, 0x30, 0x10), &self.error);
+        }
+        replaced
+    }
+
+    fn model(&mut self, ui: &mut egui::Ui, state: &mut State) {
+        let current = state.rotation.model();
+        let mut chosen = current;
+        ui.horizontal(|ui| {
+            ui.label("Model:");
+            for (m, name) in [("quat", "Quaternion"), ("euler", "Euler"), ("polar", "Polar")] {
+                ui.selectable_value(&mut chosen, m, name);
+            }
+        });
+        if chosen != current {
+            let (next, dropped) = state.with_model(chosen);
+            *state = next;
+            self.typed = None;
+            if dropped.abs() > 1e-9 {
+                self.error = format!("polar coordinates cannot roll: dropped a roll of {}°", fixed(dropped.to_degrees(), 2));
+            }
+        }
+        if state.interp.is_some() {
+            interp(ui, state);
+            return;
+        }
+        match state.rotation {
+            hypercam_core::state::Rotation::Quat(q) => self.quaternion(ui, state, q),
+            hypercam_core::state::Rotation::Euler { deg } => euler(ui, state, deg),
+            hypercam_core::state::Rotation::Polar { azimuth, elevation, radius } => polar(ui, state, [azimuth, elevation, radius]),
+        }
+        if !matches!(state.rotation, hypercam_core::state::Rotation::Polar { .. }) {
+            ui.add(egui::Slider::new(&mut state.dist, 0.5..=30.0).text("distance").logarithmic(true));
+        }
+    }
+
+    /// Four typed components, normalized visibly: the typed length is shown next to them.
+    fn quaternion(&mut self, ui: &mut egui::Ui, state: &mut State, q: DQuat) {
+        let mut c = self.typed.unwrap_or(quat::to_wxyz(q));
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            for (v, name) in c.iter_mut().zip(["w", "x", "y", "z"]) {
+                ui.label(name);
+                changed |= ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(4)).changed();
+            }
+        });
+        if changed {
+            match quat::normalize(quat::from_wxyz(c)) {
+                Some(n) => {
+                    state.rotation = hypercam_core::state::Rotation::Quat(n);
+                    self.typed = Some(c);
+                }
+                None => self.error = "q: a zero quaternion has no orientation".to_owned(),
+            }
+        } else if self.typed.is_some_and(|t| quat::normalize(quat::from_wxyz(t)) != Some(q)) {
+            // The orientation changed by other means (a drag): show the real q again.
+            self.typed = None;
+        }
+        if let Some(t) = self.typed {
+            let len = quat::length(quat::from_wxyz(t));
+            if (len - 1.0).abs() > 1e-12 {
+                ui.label(format!("typed |q| = {}, normalized to 1", fixed(len, 4)));
+            }
+        }
+    }
+}
+
+fn euler(ui: &mut egui::Ui, state: &mut State, mut deg: [f64; 3]) {
+    egui::ComboBox::from_label("order (intrinsic)").selected_text(state.order.name()).show_ui(ui, |ui| {
+        for o in EulerOrder::ALL {
+            ui.selectable_value(&mut state.order, o, o.name());
+        }
+    });
+    let axes = state.order.axes();
+    let mut changed = false;
+    for (i, (d, axis)) in deg.iter_mut().zip(axes).enumerate() {
+        let range = if i == 1 { -90.0..=90.0 } else { -180.0..=180.0 };
+        let text = format!("{} about {} ({})", ["1st", "2nd", "3rd"][i], axis.letter(), axis_name(axis));
+        changed |= ui.add(egui::Slider::new(d, range).text(text).suffix("°").max_decimals(2)).changed();
+    }
+    if changed {
+        state.rotation = hypercam_core::state::Rotation::Euler { deg };
+    }
+}
+
+/// The usual Y-up names (ERRATA point 4: names are a convention; the axis is what counts).
+fn axis_name(a: Axis) -> &'static str {
+    match a {
+        Axis::X => "pitch",
+        Axis::Y => "yaw",
+        Axis::Z => "roll",
+    }
+}
+
+fn polar(ui: &mut egui::Ui, state: &mut State, mut v: [f64; 3]) {
+    let mut changed = ui.add(egui::Slider::new(&mut v[0], -180.0..=180.0).text("azimuth (about Y)").suffix("°")).changed();
+    changed |= ui.add(egui::Slider::new(&mut v[1], -90.0..=90.0).text("elevation").suffix("°")).changed();
+    changed |= ui.add(egui::Slider::new(&mut v[2], 0.5..=30.0).text("radius").logarithmic(true)).changed();
+    if changed {
+        state.rotation = hypercam_core::state::Rotation::Polar { azimuth: v[0], elevation: v[1], radius: v[2] };
+    }
+    ui.horizontal(|ui| {
+        ui.label("center");
+        for c in [&mut state.target.x, &mut state.target.y, &mut state.target.z] {
+            ui.add(egui::DragValue::new(c).speed(0.05).max_decimals(3));
+        }
+    });
+}
+
+fn interp(ui: &mut egui::Ui, state: &mut State) {
+    let Some(i) = state.interp.as_mut() else { return };
+    ui.add(egui::Slider::new(&mut i.t, 0.0..=1.0).text("t"));
+    ui.horizontal(|ui| {
+        for m in Method::ALL {
+            ui.selectable_value(&mut i.method, m, m.name());
+        }
+    });
+    ui.horizontal(|ui| {
+        for w in Way::ALL {
+            ui.selectable_value(&mut i.way, w, format!("{} way", w.name()));
+        }
+    });
+}
+
+fn lens(ui: &mut egui::Ui, state: &mut State) {
+    let l = &mut state.lens;
+    ui.add(egui::Slider::new(&mut l.fov, 5.0..=150.0).text("fov (vertical)").suffix("°"));
+    ui.add(egui::Slider::new(&mut l.aspect, 0.5..=3.0).text("aspect"));
+    let (mut near, mut far) = (l.near, l.far);
+    ui.horizontal(|ui| {
+        ui.label("near");
+        ui.add(egui::DragValue::new(&mut near).speed(0.01).range(0.001..=1000.0).max_decimals(3));
+        ui.label("far");
+        ui.add(egui::DragValue::new(&mut far).speed(0.5).range(0.002..=10000.0).max_decimals(3));
+    });
+    // near < far always: a change that would break it is not taken.
+    if near < far {
+        (l.near, l.far) = (near, far);
+    }
+}
+
+fn arcball(ui: &mut egui::Ui, state: &mut State) {
+    let a = &mut state.arcball;
+    ui.horizontal(|ui| {
+        ui.label("Drag:");
+        ui.selectable_value(&mut a.mapping, Mapping::Shoemake, "Shoemake arcball");
+        ui.selectable_value(&mut a.mapping, Mapping::Screen, "screen = full turns");
+    });
+    egui::ComboBox::from_label("constraint").selected_text(keys::constraint_name(a.constraint)).show_ui(ui, |ui| {
+        for name in keys::CONSTRAINTS {
+            if let Some(c) = keys::parse_constraint(name) {
+                ui.selectable_value(&mut a.constraint, c, *name);
+            }
+        }
+    });
+}

@@ -1,0 +1,80 @@
+//! Dragging: the arcball turns the camera (in the camera panel), or turns the hypersphere
+//! view on its own (in the hypersphere panel).
+//!
+//! A drag is tracked from the raw pointer state rather than from a widget response, so it
+//! keeps going when the pointer leaves the canvas (eframe listens for moves and releases on
+//! the whole document) and ends only when the button is released. Every frame the
+//! orientation is recomputed from the press point ([`arcball::Drag::orientation_at`]), so
+//! dragging back to the start restores the start exactly.
+
+use eframe::egui;
+use glam::{DQuat, DVec2};
+use hypercam_core::arcball::{self, Ball};
+use hypercam_core::state::ArcballSettings;
+
+/// What a drag turns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    Camera,
+    Sphere,
+}
+
+/// A drag in progress.
+#[derive(Clone, Copy, Debug)]
+pub struct Active {
+    pub target: Target,
+    pub drag: arcball::Drag,
+    /// The last known pointer position (kept while the pointer is outside the page).
+    pub last: DVec2,
+}
+
+/// The ball of a view rectangle: centred, radius half its shorter side.
+#[must_use]
+pub fn ball(rect: egui::Rect) -> Ball {
+    let c = rect.center();
+    Ball { center: DVec2::new(f64::from(c.x), f64::from(c.y)), radius: 0.5 * f64::from(rect.width().min(rect.height())) }
+}
+
+/// Starts a drag if the primary button was just pressed inside one of the targets' rects.
+#[must_use]
+pub fn begin(
+    input: &egui::InputState,
+    camera_rect: egui::Rect,
+    sphere_rect: egui::Rect,
+    camera_q: DQuat,
+    sphere_q: DQuat,
+    settings: ArcballSettings,
+) -> Option<Active> {
+    if !input.pointer.primary_pressed() && !input.pointer.secondary_pressed() {
+        return None;
+    }
+    let press = input.pointer.press_origin()?;
+    // A right-drag anywhere turns the hypersphere view; a left-drag turns what is under it.
+    let (target, rect, start) = if input.pointer.secondary_pressed() || sphere_rect.contains(press) {
+        (Target::Sphere, sphere_rect, sphere_q)
+    } else if camera_rect.contains(press) {
+        (Target::Camera, camera_rect, camera_q)
+    } else {
+        return None;
+    };
+    let p = DVec2::new(f64::from(press.x), f64::from(press.y));
+    let size = DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
+    // The hypersphere view always turns freely with Shoemake's ball; the camera uses the settings.
+    let (mapping, constraint) = match target {
+        Target::Camera => (settings.mapping, settings.constraint),
+        Target::Sphere => (arcball::Mapping::Shoemake, arcball::Constraint::Free),
+    };
+    let drag = arcball::Drag::new(ball(rect), mapping, constraint, start, p, size);
+    Some(Active { target, drag, last: p })
+}
+
+impl Active {
+    /// The orientation for the pointer now, and whether the drag goes on (false once the
+    /// buttons are up: the orientation of the release is the last one).
+    pub fn update(&mut self, input: &egui::InputState) -> (DQuat, bool) {
+        if let Some(p) = input.pointer.latest_pos() {
+            self.last = DVec2::new(f64::from(p.x), f64::from(p.y));
+        }
+        (self.drag.orientation_at(self.last), input.pointer.any_down())
+    }
+}
