@@ -8,8 +8,10 @@
 //                       rejects with the parse error (and leaves the state as it is)
 //   hypercam.layout()   views, arcball and q's point, in CSS px of the page (null until known)
 //   hypercam.notice()   the notice shown to the user ("" when none)
+//   hypercam.numbers()  the numbers panel's rows of the last frame, [[label, text], ...]
 //   hypercam.frames()   frames drawn so far
 //   hypercam.canonical() the canonical state string of the last frame
+//   hypercam.firstFrameMs  ms from navigation start to the first frame (null before)
 import init, { WebHandle } from './pkg/hypercam_web.js';
 
 const $ = (id) => document.getElementById(id);
@@ -26,6 +28,7 @@ function hashState() {
 }
 
 let handle = null;
+let hasOnChange = false; // the app tells us of state changes (else the frame loop polls)
 let stopped = false;
 let resolveReady;
 let rejectReady;
@@ -39,6 +42,23 @@ ready.catch(() => {}); // a page without WebGL2 rejects it; that is shown, not a
 let frameWaiters = [];
 
 const parseJson = (text) => (text ? JSON.parse(text) : null);
+
+/** The app's layout is relative to the canvas; the page's API gives page coordinates. */
+function toPage(layout) {
+  if (!layout) return layout;
+  const { left, top } = canvas.getBoundingClientRect();
+  const dx = left + window.scrollX;
+  const dy = top + window.scrollY;
+  if (dx === 0 && dy === 0) return layout;
+  const pt = (p) => (Array.isArray(p) ? [p[0] + dx, p[1] + dy] : p);
+  for (const v of Object.values(layout.views || {})) {
+    v.x += dx;
+    v.y += dy;
+  }
+  if (layout.arcball) layout.arcball.center = pt(layout.arcball.center);
+  layout.q_point = pt(layout.q_point);
+  return layout;
+}
 const needHandle = () => {
   if (!handle) throw new Error('hypercam has not started');
   return handle;
@@ -50,8 +70,9 @@ const api = {
   frames: () => (handle ? handle.frames() : 0),
   state: () => parseJson(needHandle().state()),
   canonical: () => needHandle().canonical(),
-  layout: () => parseJson(needHandle().layout()),
-  notice: () => (handle ? handle.notice() || jsNotice : jsNotice),
+  layout: () => toPage(parseJson(needHandle().layout())),
+  numbers: () => parseJson(needHandle().numbers()),
+  notice: () => jsNotice || (handle ? handle.notice() : ''),
   set(s) {
     const h = needHandle();
     const error = h.set(String(s));
@@ -92,11 +113,14 @@ function showNoWebGL(reason) {
   rejectReady(new Error(`WebGL2 is not available${reason ? ': ' + reason : ''}`));
 }
 
-/** A notice of the page's own (a bad hash after start), shown until the app's replaces it. */
+/**
+ * The page's own notice (a bad hash after start, which the app never saw), shown over the
+ * canvas until the state changes; the app shows its own notices in its panel.
+ */
 let jsNotice = '';
 let shownNotice = null;
 function updateNotice() {
-  const text = api.notice();
+  const text = jsNotice;
   if (text === shownNotice) return;
   shownNotice = text;
   $('notice').textContent = text;
@@ -127,8 +151,10 @@ function writeHash() {
   if (target !== base + location.hash) history.replaceState(history.state, '', target);
 }
 
+/** The state changed (by the user, a hash change or set()): mirror it in the hash, throttled. */
 function canonicalChanged(canonical) {
   lastCanonical = canonical;
+  jsNotice = ''; // the page's notice was about an older state
   if (hashTimer !== null) return;
   const wait = Math.max(0, HASH_INTERVAL_MS - (performance.now() - lastHashWrite));
   hashTimer = setTimeout(writeHash, wait);
@@ -155,7 +181,7 @@ function onAnimationFrame() {
     seenFrames = frames;
     if (frames > 0 && api.firstFrameMs === null) {
       api.firstFrameMs = performance.now();
-      lastCanonical = handle.canonical();
+      if (lastCanonical === null) lastCanonical = handle.canonical();
       hideLoading();
       resolveReady();
     }
@@ -164,11 +190,9 @@ function onAnimationFrame() {
       frameWaiters = frameWaiters.filter((w) => frames <= w.after);
       for (const w of due) w.resolve();
     }
-    const canonical = handle.canonical();
-    if (lastCanonical !== null && canonical !== lastCanonical) {
-      // A change by the user or by set(): the app's notice then speaks for the new state.
-      jsNotice = '';
-      canonicalChanged(canonical);
+    if (!hasOnChange) {
+      const canonical = handle.canonical();
+      if (lastCanonical !== null && canonical !== lastCanonical) canonicalChanged(canonical);
     }
     updateNotice();
   }
@@ -193,10 +217,15 @@ async function main() {
   try {
     await init();
     handle = new WebHandle();
+    hasOnChange = typeof handle.on_change === 'function';
   } catch (e) {
     return showPanic(`The app could not be loaded: ${e && e.message ? e.message : e}`);
   }
   try {
+    if (hasOnChange) {
+      // Called from inside the app's frame: only note the string here, touch no handle method.
+      handle.on_change((canonical) => canonicalChanged(canonical));
+    }
     await handle.start(canvas, hashState());
   } catch (e) {
     if (checkPanic()) return;
