@@ -108,14 +108,16 @@ function listFiles(dir) {
 
 const COMPRESSED = /\.(wasm|js|mjs|html|css|svg|json)$/;
 
-/** brotli (quality 11, window 2^24) and gzip (level 9) copies of `file`. */
+/**
+ * brotli (quality 11, the default 4 MiB window: 2^24 made the wasm 0.9 KB larger) and gzip
+ * (level 9) copies of `file`.
+ */
 async function compress(file) {
   const data = readFileSync(file);
   const [br, gz] = await Promise.all([
     brotli(data, {
       params: {
         [zlib.constants.BROTLI_PARAM_QUALITY]: 11,
-        [zlib.constants.BROTLI_PARAM_LGWIN]: 24,
         [zlib.constants.BROTLI_PARAM_SIZE_HINT]: data.length,
       },
     }),
