@@ -38,7 +38,7 @@ const ready = new Promise((ok, fail) => {
 });
 ready.catch(() => {}); // a page without WebGL2 rejects it; that is shown, not an uncaught error
 
-/** Callbacks waiting for a frame count above a number: [{ after, resolve }]. */
+/** Promises waiting for a frame count above a number: [{ after, resolve, reject }]. */
 let frameWaiters = [];
 
 const parseJson = (text) => (text ? JSON.parse(text) : null);
@@ -78,7 +78,7 @@ const api = {
     const error = h.set(String(s));
     if (error !== undefined && error !== null) return Promise.reject(new Error(error));
     const after = h.frames();
-    return new Promise((resolve) => frameWaiters.push({ after, resolve }));
+    return new Promise((resolve, reject) => frameWaiters.push({ after, resolve, reject }));
   },
 };
 window.hypercam = api;
@@ -96,7 +96,9 @@ function showPanic(message) {
   $('panic-message').textContent = message || 'unknown error';
   $('panic').hidden = false;
   canvas.hidden = true;
-  rejectReady(new Error(`hypercam panicked: ${message}`));
+  const error = new Error(`hypercam panicked: ${message}`);
+  rejectReady(error);
+  for (const w of frameWaiters.splice(0)) w.reject(error);
 }
 
 function showNoWebGL(reason) {
@@ -166,7 +168,7 @@ window.addEventListener('hashchange', () => {
   if (s === lastCanonical) return;
   jsNotice = '';
   api.set(s).catch((e) => {
-    jsNotice = `Bad state in the URL, kept the previous one: ${e.message}`;
+    jsNotice = `Bad state in the URL (${e.message}); showing the previous state instead.`;
     updateNotice();
   });
 });
