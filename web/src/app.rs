@@ -136,6 +136,8 @@ impl HypercamApp {
 impl eframe::App for HypercamApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        // The page's tests check that a panic is shown to the user instead of a frozen canvas.
+        assert!(!self.shared.borrow().panic_requested, "a test panic, requested by the page");
         let pending = self.shared.borrow_mut().pending.take();
         if let Some(text) = pending {
             self.apply(&text, "state given");

@@ -33,6 +33,8 @@ pub struct Shared {
     pub notice: String,
     /// A state string to apply at the next frame (from `set()` or a hash change).
     pub pending: Option<String>,
+    /// Asks the app to panic at its next frame (tests of the page's panic display).
+    pub panic_requested: bool,
     /// Set by the app at start so the API can wake it up.
     pub ctx: Option<egui::Context>,
 }

@@ -80,6 +80,15 @@ impl WebHandle {
         None
     }
 
+    /// Makes the app panic at its next frame, so the page's panic display can be tested.
+    pub fn test_panic(&self) {
+        let mut shared = self.shared.borrow_mut();
+        shared.panic_requested = true;
+        if let Some(ctx) = &shared.ctx {
+            ctx.request_repaint();
+        }
+    }
+
     pub fn has_panicked(&self) -> bool {
         self.runner.has_panicked()
     }
