@@ -69,7 +69,7 @@ impl HypercamApp {
                 let warnings: Vec<String> = parsed.warnings.iter().map(ToString::to_string).collect();
                 if warnings.is_empty() { String::new() } else { format!("Ignored in the {source}: {}", warnings.join("; ")) }
             }
-            Err(e) => format!("Bad state in the {source} ({e}); showing the previous state instead."),
+            Err(e) => format!("Bad state in the {source}: {e}. Showing the last good state instead."),
         };
         self.shared.borrow_mut().notice = notice;
     }
