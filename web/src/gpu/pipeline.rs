@@ -1,0 +1,216 @@
+//! The render pipelines, created once in [`super::install`]: six for the scene (triangles,
+//! lines, points; each opaque and translucent) drawn into a view's offscreen target, and the
+//! blit that copies a finished picture into egui's render pass.
+
+use eframe::wgpu;
+
+use super::mesh::{LineInstance, PointInstance, TriVertex};
+
+/// The format of the offscreen colour targets: 8-bit, NOT sRGB, so blending happens on the
+/// encoded values (see `scene.wgsl`).
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// The MSAA sample count we ask for (WebGL2 guarantees 4 for RGBA8 and depth formats).
+const WANTED_SAMPLES: u32 = 4;
+
+/// What the adapter lets us use for the offscreen targets.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TargetSetup {
+    pub samples: u32,
+    pub depth_format: wgpu::TextureFormat,
+}
+
+impl TargetSetup {
+    /// 4x MSAA with the first depth format that supports it together with the colour
+    /// format (and a resolve of it); otherwise single-sampled with `Depth24Plus`, which
+    /// every backend can render to.
+    #[must_use]
+    pub fn choose(adapter: &wgpu::Adapter) -> TargetSetup {
+        let flags = |f| adapter.get_texture_format_features(f).flags;
+        let color = flags(COLOR_FORMAT);
+        let color_ok = color.sample_count_supported(WANTED_SAMPLES) && color.contains(wgpu::TextureFormatFeatureFlags::MULTISAMPLE_RESOLVE);
+        let depth = [wgpu::TextureFormat::Depth24Plus, wgpu::TextureFormat::Depth32Float]
+            .into_iter()
+            .find(|&f| flags(f).sample_count_supported(WANTED_SAMPLES));
+        match depth {
+            Some(depth_format) if color_ok => TargetSetup { samples: WANTED_SAMPLES, depth_format },
+            _ => TargetSetup { samples: 1, depth_format: wgpu::TextureFormat::Depth24Plus },
+        }
+    }
+}
+
+/// Which draws write depth: opaque ones do, translucent ones only test it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Pass {
+    Opaque,
+    Translucent,
+}
+
+/// Every pipeline and bind group layout of the renderer.
+pub struct Pipelines {
+    pub setup: TargetSetup,
+    /// The per-view uniform (`Frame` in `scene.wgsl`).
+    pub frame_layout: wgpu::BindGroupLayout,
+    /// The picture a blit reads.
+    pub blit_layout: wgpu::BindGroupLayout,
+    pub triangles: [wgpu::RenderPipeline; 2],
+    pub lines: [wgpu::RenderPipeline; 2],
+    pub points: [wgpu::RenderPipeline; 2],
+    pub blit: wgpu::RenderPipeline,
+}
+
+/// Premultiplied-alpha "over".
+const PREMULTIPLIED: wgpu::BlendState = wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING;
+
+impl Pipelines {
+    /// `target_format` is egui's (the canvas's) format; egui's pass is single-sampled and
+    /// has no depth attachment (eframe's default `WebOptions`).
+    #[must_use]
+    pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat, setup: TargetSetup) -> Pipelines {
+        let scene = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("hypercam_scene"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("scene.wgsl").into()),
+        });
+        let blit_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("hypercam_blit"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
+        });
+
+        let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("hypercam_frame_layout"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<super::frame::FrameUniform>() as u64),
+                },
+                count: None,
+            }],
+        });
+        let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("hypercam_blit_layout"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            }],
+        });
+
+        let scene_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("hypercam_scene_layout"),
+            bind_group_layouts: &[Some(&frame_layout)],
+            immediate_size: 0,
+        });
+        let blit_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("hypercam_blit_pipeline_layout"),
+            bind_group_layouts: &[Some(&blit_layout)],
+            immediate_size: 0,
+        });
+
+        let tri_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Unorm8x4];
+        let tri_buffer = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<TriVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &tri_attrs,
+        };
+        let line_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32, 3 => Unorm8x4];
+        let line_buffer = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<LineInstance>() as u64,
+            step_mode: wgpu::VertexStepMode::Instance,
+            attributes: &line_attrs,
+        };
+        let point_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32, 2 => Float32, 3 => Unorm8x4, 4 => Unorm8x4];
+        let point_buffer = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<PointInstance>() as u64,
+            step_mode: wgpu::VertexStepMode::Instance,
+            attributes: &point_attrs,
+        };
+
+        let scene_pipeline = |name: &str, vs: &str, fs: &str, buffer: &wgpu::VertexBufferLayout<'_>, pass: Pass| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(name),
+                layout: Some(&scene_layout),
+                vertex: wgpu::VertexState {
+                    module: &scene,
+                    entry_point: Some(vs),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    buffers: &[Some(buffer.clone())],
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    // Display-list triangles have no agreed winding, and quads are built in
+                    // either orientation: nothing is culled.
+                    cull_mode: None,
+                    ..wgpu::PrimitiveState::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: setup.depth_format,
+                    depth_write_enabled: Some(pass == Pass::Opaque),
+                    // LessEqual: the joints of a polyline meet at the same depth, and a
+                    // segment must not be cut by its neighbour's fringe there.
+                    depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                    stencil: wgpu::StencilState::default(),
+                    bias: wgpu::DepthBiasState::default(),
+                }),
+                multisample: wgpu::MultisampleState { count: setup.samples, mask: !0, alpha_to_coverage_enabled: false },
+                fragment: Some(wgpu::FragmentState {
+                    module: &scene,
+                    entry_point: Some(fs),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: COLOR_FORMAT,
+                        blend: Some(PREMULTIPLIED),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let both = |name: &str, vs: &str, fs: &str, buffer: &wgpu::VertexBufferLayout<'_>| {
+            [Pass::Opaque, Pass::Translucent].map(|pass| scene_pipeline(&format!("hypercam_{name}_{pass:?}"), vs, fs, buffer, pass))
+        };
+        let triangles = both("triangles", "vs_triangle", "fs_triangle", &tri_buffer);
+        let lines = both("lines", "vs_line", "fs_line", &line_buffer);
+        let points = both("points", "vs_point", "fs_point", &point_buffer);
+
+        let blit = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("hypercam_blit"),
+            layout: Some(&blit_pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &blit_module,
+                entry_point: Some("vs_blit"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &blit_module,
+                entry_point: Some(if target_format.is_srgb() { "fs_blit_linear" } else { "fs_blit_gamma" }),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: target_format,
+                    blend: Some(PREMULTIPLIED),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+
+        Pipelines { setup, frame_layout, blit_layout, triangles, lines, points, blit }
+    }
+}
+
+/// Index of the pipeline for opaque (0) or translucent (1) draws in the arrays above.
+pub const OPAQUE: usize = 0;
+pub const TRANSLUCENT: usize = 1;

@@ -1,0 +1,255 @@
+// The 3D scene of one view, drawn into its own offscreen target (MSAA colour + depth).
+//
+// Colours arrive as sRGB bytes with straight alpha and are written premultiplied into an
+// Rgba8Unorm (NOT sRGB) target, blended with (One, OneMinusSrcAlpha): blending happens on
+// the encoded sRGB values, as tiny-skia and the browser's 2D canvas do, so a translucent
+// colour looks the same in the snapshots and in the browser.
+//
+// Depth is wgpu's [0, 1] (the uniform matrix already contains GL_TO_ZERO_ONE). Lines and
+// points are expanded into quads here, in pixels of the target, and emitted with w = 1:
+// their NDC z is affine in screen position along a projected straight line, so linear
+// interpolation in screen space gives the exact depth of the 3D segment under each pixel.
+
+struct Frame {
+    // clip_from_world: pixel-rect adjust * GL_TO_ZERO_ONE * projection * view.
+    clip_from_world: mat4x4<f32>,
+    // The target's size in device px.
+    viewport: vec2<f32>,
+    // Device px per CSS px (widths and radii in the lists are CSS px).
+    scale: f32,
+    _pad: f32,
+};
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+
+// Below this w a clip-space point is treated as at (or behind) the eye.
+const W_EPSILON: f32 = 1e-6;
+// Depth bias towards the viewer, relative: z' = z - bias * (1 - z). For a perspective depth
+// z = f/(f-n) (1 - n/d) (eye distance d, d << f), 1 - z is about n/d and dz/dd = n/d^2, so
+// this moves a fragment about bias * d towards the eye, whatever near plane the user picks:
+// lines drawn on a face (the cube's edges) win against it, and points win against lines.
+const LINE_BIAS: f32 = 0.002;
+const POINT_BIAS: f32 = 0.004;
+// The anti-aliasing margin around lines and markers, device px.
+const AA_MARGIN: f32 = 1.0;
+
+fn biased(z: f32, bias: f32) -> f32 {
+    return max(z - bias * (1.0 - z), 0.0);
+}
+
+// A vertex that produces nothing (all vertices of the quad collapse onto it).
+fn nowhere() -> vec4<f32> {
+    return vec4<f32>(0.0, 0.0, -2.0, 1.0);
+}
+
+// Target pixels (x right, y UP, origin bottom-left) to clip space with w = 1.
+fn px_to_clip(px: vec2<f32>, z: f32) -> vec4<f32> {
+    return vec4<f32>(px / frame.viewport * 2.0 - 1.0, z, 1.0);
+}
+
+fn clip_to_px(c: vec4<f32>) -> vec2<f32> {
+    return (c.xy / c.w * 0.5 + 0.5) * frame.viewport;
+}
+
+fn premultiply(c: vec4<f32>) -> vec4<f32> {
+    return vec4<f32>(c.rgb * c.a, c.a);
+}
+
+// ---------------------------------------------------------------------------------------
+// Triangles: world positions through the matrix; the rasterizer clips them against the near
+// plane itself (z >= 0 in clip space).
+
+struct TriOut {
+    @builtin(position) position: vec4<f32>,
+    @location(0) color: vec4<f32>,
+};
+
+@vertex
+fn vs_triangle(@location(0) pos: vec3<f32>, @location(1) color: vec4<f32>) -> TriOut {
+    var out: TriOut;
+    out.position = frame.clip_from_world * vec4<f32>(pos, 1.0);
+    out.color = premultiply(color);
+    return out;
+}
+
+@fragment
+fn fs_triangle(in: TriOut) -> @location(0) vec4<f32> {
+    return in.color;
+}
+
+// ---------------------------------------------------------------------------------------
+// Thick lines. Each instance is one segment a-b; six vertices (two triangles) make its quad.
+//
+// 1. Near clipping, in clip space, BEFORE the perspective divide (a point behind the eye has
+//    w < 0 and would flip to the other side of the screen). The visible side of the near
+//    plane is z >= 0; z is linear along the clip-space segment, so the cut point is exact:
+//    P = inside + (outside - inside) * t with t = z_in / (z_in - z_out), and P.z = 0 there.
+//    Both behind: nothing. (For a perspective projection z >= 0 implies w >= near > 0, so the
+//    divide is safe; w is still checked against W_EPSILON for odd matrices.)
+// 2. Both endpoints to target pixels: pa, pb. t = (pb - pa) / |pb - pa| along the line (any
+//    direction for a zero-length segment, which becomes a round dot), n = (-t.y, t.x) across.
+// 3. The quad reaches e = w/2 + AA_MARGIN (w = width * scale) beyond each end along t and to
+//    each side along n: corner = end ± e t ± e n. Its local coordinates (u along from pa, v
+//    across) are interpolated; the fragment shader takes the distance to the segment,
+//    d = |(max(-u, u - L, 0), v)|, so the caps are half discs, and covers
+//    clamp(w/2 + 1/2 - d, 0, 1): a 1 px smooth edge. MSAA takes care of the triangles.
+// 4. Depth is the line's own NDC z, extrapolated linearly to the cap corners
+//    (z_a + (z_b - z_a) * u / L) so that every pixel on the line gets exactly the segment's
+//    depth, then biased towards the viewer.
+
+struct LineOut {
+    @builtin(position) position: vec4<f32>,
+    @location(0) color: vec4<f32>,
+    // (u, v): px along from a, px across.
+    @location(1) local: vec2<f32>,
+    // (length L, half width w/2), px.
+    @location(2) shape: vec2<f32>,
+};
+
+@vertex
+fn vs_line(
+    @builtin(vertex_index) vertex: u32,
+    @location(0) a: vec3<f32>,
+    @location(1) b: vec3<f32>,
+    @location(2) width: f32,
+    @location(3) color: vec4<f32>,
+) -> LineOut {
+    var out: LineOut;
+    out.color = vec4<f32>(0.0);
+    out.local = vec2<f32>(0.0);
+    out.shape = vec2<f32>(0.0);
+    out.position = nowhere();
+
+    var ca = frame.clip_from_world * vec4<f32>(a, 1.0);
+    var cb = frame.clip_from_world * vec4<f32>(b, 1.0);
+    if ca.z < 0.0 && cb.z < 0.0 {
+        return out;
+    }
+    if ca.z < 0.0 {
+        ca = cb + (ca - cb) * (cb.z / (cb.z - ca.z));
+        ca.z = 0.0;
+    } else if cb.z < 0.0 {
+        cb = ca + (cb - ca) * (ca.z / (ca.z - cb.z));
+        cb.z = 0.0;
+    }
+    if ca.w <= W_EPSILON || cb.w <= W_EPSILON {
+        return out;
+    }
+
+    let pa = clip_to_px(ca);
+    let pb = clip_to_px(cb);
+    let za = ca.z / ca.w;
+    let zb = cb.z / cb.w;
+    let d = pb - pa;
+    let len = length(d);
+    var t = vec2<f32>(1.0, 0.0);
+    if len > 1e-4 {
+        t = d / len;
+    }
+    let n = vec2<f32>(-t.y, t.x);
+
+    // A line thinner than 1 px is drawn 1 px wide and proportionally fainter.
+    let w = width * frame.scale;
+    let half_w = 0.5 * max(w, 1.0);
+    let e = half_w + AA_MARGIN;
+
+    // Corners: (0,-1) (1,-1) (1,1) and (0,-1) (1,1) (0,1) in (end, side).
+    var corners = array<vec2<f32>, 6>(
+        vec2<f32>(0.0, -1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
+        vec2<f32>(0.0, -1.0), vec2<f32>(1.0, 1.0), vec2<f32>(0.0, 1.0),
+    );
+    let corner = corners[vertex % 6u];
+    let along = corner.x * 2.0 - 1.0; // -1 at a, +1 at b
+    let end = mix(pa, pb, corner.x);
+    let px = end + t * (along * e) + n * (corner.y * e);
+    let u = corner.x * len + along * e;
+
+    var z = mix(za, zb, corner.x);
+    if len > 1e-4 {
+        z = za + (zb - za) * clamp(u / len, -1.0, 2.0);
+    }
+
+    out.position = px_to_clip(px, biased(z, LINE_BIAS));
+    out.local = vec2<f32>(u, corner.y * e);
+    out.shape = vec2<f32>(len, half_w);
+    out.color = vec4<f32>(color.rgb, color.a * min(w, 1.0));
+    return out;
+}
+
+@fragment
+fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
+    let du = max(max(-in.local.x, in.local.x - in.shape.x), 0.0);
+    let d = length(vec2<f32>(du, in.local.y));
+    let coverage = clamp(in.shape.y + 0.5 - d, 0.0, 1.0);
+    let a = in.color.a * coverage;
+    // Nothing, and no depth written, outside the line and its fringe.
+    if a < 1.0 / 512.0 {
+        discard;
+    }
+    return vec4<f32>(in.color.rgb * a, a);
+}
+
+// ---------------------------------------------------------------------------------------
+// Point markers: a square of half side r + AA_MARGIN px around the projected centre, at the
+// centre's depth (biased), skipped when the centre is behind the near plane. The fragment
+// shader draws a disc of radius r (1 px smooth edge) whose outer band of width
+// min(edge_width * scale, r) has the edge colour: a disc with a dark outline, or a ring.
+
+struct PointOut {
+    @builtin(position) position: vec4<f32>,
+    @location(0) fill: vec4<f32>,
+    @location(1) edge: vec4<f32>,
+    // px from the centre.
+    @location(2) local: vec2<f32>,
+    // (radius r, edge band width), px.
+    @location(3) shape: vec2<f32>,
+};
+
+@vertex
+fn vs_point(
+    @builtin(vertex_index) vertex: u32,
+    @location(0) p: vec3<f32>,
+    @location(1) radius: f32,
+    @location(2) edge_width: f32,
+    @location(3) fill: vec4<f32>,
+    @location(4) edge: vec4<f32>,
+) -> PointOut {
+    var out: PointOut;
+    out.fill = vec4<f32>(0.0);
+    out.edge = vec4<f32>(0.0);
+    out.local = vec2<f32>(0.0);
+    out.shape = vec2<f32>(0.0);
+    out.position = nowhere();
+
+    let c = frame.clip_from_world * vec4<f32>(p, 1.0);
+    if c.z < 0.0 || c.w <= W_EPSILON {
+        return out;
+    }
+    let r = radius * frame.scale;
+    let e = r + AA_MARGIN;
+    var corners = array<vec2<f32>, 6>(
+        vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
+        vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, 1.0), vec2<f32>(-1.0, 1.0),
+    );
+    let corner = corners[vertex % 6u];
+    let local = corner * e;
+    out.position = px_to_clip(clip_to_px(c) + local, biased(c.z / c.w, POINT_BIAS));
+    out.local = local;
+    out.shape = vec2<f32>(r, min(edge_width * frame.scale, r));
+    out.fill = premultiply(fill);
+    out.edge = premultiply(edge);
+    return out;
+}
+
+@fragment
+fn fs_point(in: PointOut) -> @location(0) vec4<f32> {
+    let d = length(in.local);
+    let r = in.shape.x;
+    let coverage = clamp(r + 0.5 - d, 0.0, 1.0);
+    let in_edge = clamp(d - (r - in.shape.y) + 0.5, 0.0, 1.0);
+    let c = mix(in.fill, in.edge, in_edge) * coverage;
+    if c.a < 1.0 / 512.0 {
+        discard;
+    }
+    return c;
+}
