@@ -167,7 +167,7 @@ impl eframe::App for HypercamApp {
         if narrow {
             egui::Panel::bottom("controls").resizable(true).default_size(280.0).show(ui, |ui| panel(ui, self));
         } else {
-            egui::Panel::left("controls").resizable(true).default_size(340.0).show(ui, |ui| panel(ui, self));
+            egui::Panel::left("controls").resizable(true).default_size(310.0).show(ui, |ui| panel(ui, self));
         }
         if self.state != before && self.drag.map(|d| d.target) != Some(Target::Camera) {
             self.record_trail();
