@@ -20,9 +20,9 @@
 
 use bytemuck::{Pod, Zeroable};
 use eframe::egui;
-use glam::{DMat4, DVec4};
+use glam::{DMat4, DVec3, DVec4};
 
-/// The uniform of `scene.wgsl` (`Frame`), 80 bytes.
+/// The uniform of `scene.wgsl` (`Frame`), 96 bytes.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct FrameUniform {
@@ -30,6 +30,8 @@ pub struct FrameUniform {
     pub viewport: [f32; 2],
     pub scale: f32,
     pub pad: f32,
+    /// The eye in the same clip space (for the depth bias).
+    pub eye_clip: [f32; 4],
 }
 
 /// A view's place on the canvas for one frame.
@@ -42,10 +44,11 @@ pub struct Placement {
 
 impl Placement {
     /// The placement of `rect` (egui points) with `pixels_per_point` on a canvas of
-    /// `screen_px`, for `clip_from_world` in wgpu's depth `[0, 1]`. `None` when nothing of it
-    /// would be visible (empty, off the canvas, not finite) or the matrix is not finite in f32.
+    /// `screen_px`, for `clip_from_world` in wgpu's depth `[0, 1]` and the eye at world
+    /// point `eye`. `None` when nothing of it would be visible (empty, off the canvas, not
+    /// finite) or the matrix is not finite in f32.
     #[must_use]
-    pub fn new(rect: egui::Rect, pixels_per_point: f32, screen_px: [u32; 2], clip_from_world: DMat4) -> Option<Placement> {
+    pub fn new(rect: egui::Rect, pixels_per_point: f32, screen_px: [u32; 2], clip_from_world: DMat4, eye: DVec3) -> Option<Placement> {
         if !(rect.is_finite() && pixels_per_point.is_finite() && pixels_per_point > 0.0) {
             return None;
         }
@@ -66,8 +69,10 @@ impl Placement {
             DVec4::new(0.0, 0.0, 1.0, 0.0),
             DVec4::new(tx, ty, 0.0, 1.0),
         );
-        let m = (adjust * clip_from_world).as_mat4();
-        if !m.is_finite() {
+        let m = adjust * clip_from_world;
+        let eye_clip = (m * eye.extend(1.0)).as_vec4();
+        let m = m.as_mat4();
+        if !(m.is_finite() && eye_clip.is_finite()) {
             return None;
         }
         let size = [vp.width_px as u32, vp.height_px as u32];
@@ -76,6 +81,7 @@ impl Placement {
             viewport: [size[0] as f32, size[1] as f32],
             scale: pixels_per_point,
             pad: 0.0,
+            eye_clip: eye_clip.to_array(),
         };
         Some(Placement { size, uniform })
     }
@@ -84,7 +90,7 @@ impl Placement {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::{DVec2, DVec3};
+    use glam::DVec2;
     use hypercam_core::camera::{GL_TO_ZERO_ONE, Pose, perspective_gl};
     use hypercam_core::viewport::{Rect, Viewport};
 
@@ -94,7 +100,7 @@ mod tests {
         let view = Pose::orbit(DVec3::ZERO, glam::DQuat::from_rotation_y(0.3), 5.0).view();
         let rect = egui::Rect::from_min_size(egui::pos2(10.3, 20.7), egui::vec2(300.4, 200.2));
         for ppp in [1.0f32, 1.5, 2.0] {
-            let p = Placement::new(rect, ppp, [2000, 2000], GL_TO_ZERO_ONE * proj * view).unwrap();
+            let p = Placement::new(rect, ppp, [2000, 2000], GL_TO_ZERO_ONE * proj * view, DVec3::ZERO).unwrap();
             let vp = egui::epaint::ViewportInPixels::from_points(&rect, ppp, [2000, 2000]);
             let core = Viewport::new(proj, view, Rect::new(10.3, 20.7, 300.4, 200.2).scaled(f64::from(ppp)));
             let m = glam::Mat4::from_cols_array_2d(&p.uniform.clip_from_world).as_dmat4();
@@ -114,9 +120,9 @@ mod tests {
     #[test]
     fn empty_or_odd_rects_are_skipped() {
         let m = DMat4::IDENTITY;
-        assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(0.0, 10.0)), 1.0, [100, 100], m).is_none());
-        assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(200.0, 0.0), egui::vec2(10.0, 10.0)), 1.0, [100, 100], m).is_none());
-        assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(10.0, 10.0)), f32::NAN, [100, 100], m).is_none());
-        assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(10.0, 10.0)), 1.0, [100, 100], DMat4::NAN).is_none());
+        assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(0.0, 10.0)), 1.0, [100, 100], m, DVec3::ZERO).is_none());
+        assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(200.0, 0.0), egui::vec2(10.0, 10.0)), 1.0, [100, 100], m, DVec3::ZERO).is_none());
+        assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(10.0, 10.0)), f32::NAN, [100, 100], m, DVec3::ZERO).is_none());
+        assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(10.0, 10.0)), 1.0, [100, 100], DMat4::NAN, DVec3::ZERO).is_none());
     }
 }

@@ -37,7 +37,9 @@ pub struct TriVertex {
     pub color: [u8; 4],
 }
 
-/// One segment: both world endpoints, its width in CSS px and its colour.
+/// One segment: both world endpoints, its width in CSS px and its colour; `caps` says
+/// whether each end (a, b) gets a round cap (255) or stops flat (0) because the segment
+/// continues a polyline there.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct LineInstance {
@@ -45,6 +47,7 @@ pub struct LineInstance {
     pub b: [f32; 3],
     pub width: f32,
     pub color: [u8; 4],
+    pub caps: [u8; 4],
 }
 
 /// One point marker: its world centre, outer radius and edge width (CSS px), the colour
@@ -107,12 +110,22 @@ impl Mesh {
 
         let mut opaque_lines = Vec::new();
         let mut translucent_lines = Vec::new();
-        for s in &list.segments {
+        // Consecutive segments of one colour and width where one ends at the next one's start
+        // are pieces of a polyline (what `DisplayList::polyline` emits): no caps between them.
+        let joined = |i: usize| {
+            let (s, t) = (&list.segments[i], &list.segments[i + 1]);
+            s.b == t.a && s.color == t.color && s.width == t.width
+        };
+        let n = list.segments.len();
+        for (i, s) in list.segments.iter().enumerate() {
             let (Some(a), Some(b)) = (f32x3(s.a), f32x3(s.b)) else { continue };
             if !(s.width.is_finite() && s.width > 0.0) || s.color.a == 0 {
                 continue;
             }
-            let item = Keyed { depth: depth(&[s.a, s.b]), item: LineInstance { a, b, width: s.width, color: rgba(s.color) } };
+            let cap_a = if i > 0 && joined(i - 1) { 0 } else { 255 };
+            let cap_b = if i + 1 < n && joined(i) { 0 } else { 255 };
+            let line = LineInstance { a, b, width: s.width, color: rgba(s.color), caps: [cap_a, cap_b, 0, 0] };
+            let item = Keyed { depth: depth(&[s.a, s.b]), item: line };
             if s.color.a == 255 { opaque_lines.push(item) } else { translucent_lines.push(item) }
         }
 
@@ -198,9 +211,23 @@ mod tests {
         assert_eq!(m.triangles[3].pos[2], -2.0, "the far translucent triangle first");
         assert_eq!((m.lines.len(), m.opaque_lines), (3, 2));
         assert_eq!(m.lines[0].a[2], -2.0, "far line first");
+        assert!(m.lines.iter().all(|l| l.caps == [255, 255, 0, 0]));
         assert_eq!((m.points.len(), m.opaque_points), (2, 1));
         assert_eq!(m.points[0].edge_width, DISC_OUTLINE_WIDTH);
         assert_eq!(m.points[1].fill, [255, 255, 255, 110]);
+    }
+
+    #[test]
+    fn polylines_have_caps_only_at_their_ends() {
+        let mut list = DisplayList::new();
+        let p = [DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y];
+        list.polyline(&p, 1.0, RED);
+        list.segment(p[3], p[0], 2.0, RED);
+        let caps: Vec<_> = Mesh::build(&list, clip_from_world()).lines.iter().map(|l| [l.caps[0], l.caps[1]]).collect();
+        // Sorted by depth, so compare as a set.
+        for want in [[255, 0], [0, 0], [0, 255], [255, 255]] {
+            assert!(caps.contains(&want), "{caps:?}");
+        }
     }
 
     #[test]

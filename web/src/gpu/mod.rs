@@ -64,6 +64,7 @@ pub fn paint_view(painter: &egui::Painter, rect: egui::Rect, view: &View, key: V
         rect,
         mesh: Mesh::build(&view.list, clip_from_world),
         clip_from_world: GL_TO_ZERO_ONE * clip_from_world,
+        eye: view.view.inverse().w_axis.truncate(),
         background: view.background,
     };
     painter.add(egui_wgpu::Callback::new_paint_callback(rect, callback));
@@ -76,6 +77,8 @@ struct ViewCallback {
     mesh: Mesh,
     /// wgpu's depth `[0, 1]`.
     clip_from_world: glam::DMat4,
+    /// The camera's position in the world (for the depth bias).
+    eye: glam::DVec3,
     background: Rgba,
 }
 
@@ -89,7 +92,7 @@ impl egui_wgpu::CallbackTrait for ViewCallback {
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         let Some(renderer) = resources.get_mut::<Renderer>() else { return Vec::new() };
-        let placement = Placement::new(self.rect, screen.pixels_per_point, screen.size_in_pixels, self.clip_from_world);
+        let placement = Placement::new(self.rect, screen.pixels_per_point, screen.size_in_pixels, self.clip_from_world, self.eye);
         renderer.prepare(device, queue, self.key, placement, &self.mesh, self.background)
     }
 

@@ -18,23 +18,32 @@ struct Frame {
     // Device px per CSS px (widths and radii in the lists are CSS px).
     scale: f32,
     _pad: f32,
+    // The eye (camera position) in the same clip space, for the depth bias.
+    eye_clip: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 
 // Below this w a clip-space point is treated as at (or behind) the eye.
 const W_EPSILON: f32 = 1e-6;
-// Depth bias towards the viewer, relative: z' = z - bias * (1 - z). For a perspective depth
-// z = f/(f-n) (1 - n/d) (eye distance d, d << f), 1 - z is about n/d and dz/dd = n/d^2, so
-// this moves a fragment about bias * d towards the eye, whatever near plane the user picks:
-// lines drawn on a face (the cube's edges) win against it, and points win against lines.
+// Depth bias towards the viewer, as a fraction of the distance to the eye: the point P is
+// replaced by P + k (eye - P) for its depth only. Clip coordinates are linear in the world
+// point, so that is mix(c, eye_clip, k) in clip space, exact for any projection and any near
+// and far planes (a constant in NDC z would vanish near the far plane of a tight frustum).
+// It moves along the ray through the eye, so the pixel does not change. Lines drawn on a face
+// (the cube's edges) win against it, and points win against lines.
 const LINE_BIAS: f32 = 0.002;
 const POINT_BIAS: f32 = 0.004;
 // The anti-aliasing margin around lines and markers, device px.
 const AA_MARGIN: f32 = 1.0;
 
-fn biased(z: f32, bias: f32) -> f32 {
-    return max(z - bias * (1.0 - z), 0.0);
+// The NDC depth of clip-space point c moved the fraction k towards the eye.
+fn biased_depth(c: vec4<f32>, k: f32) -> f32 {
+    let m = mix(c, frame.eye_clip, k);
+    if m.w <= W_EPSILON {
+        return max(c.z / c.w, 0.0);
+    }
+    return max(m.z / m.w, 0.0);
 }
 
 // A vertex that produces nothing (all vertices of the quad collapse onto it).
@@ -93,9 +102,14 @@ fn fs_triangle(in: TriOut) -> @location(0) vec4<f32> {
 //    across) are interpolated; the fragment shader takes the distance to the segment,
 //    d = |(max(-u, u - L, 0), v)|, so the caps are half discs, and covers
 //    clamp(w/2 + 1/2 - d, 0, 1): a 1 px smooth edge. MSAA takes care of the triangles.
-// 4. Depth is the line's own NDC z, extrapolated linearly to the cap corners
-//    (z_a + (z_b - z_a) * u / L) so that every pixel on the line gets exactly the segment's
-//    depth, then biased towards the viewer.
+//    Where the segment continues a polyline (same colour and width, its end is the next
+//    one's start) there is no cap and no extension at that end: overlapping round caps of a
+//    translucent polyline would be blended twice and show as beads at every joint. The
+//    bend between two pieces of a drawn curve is a few degrees, so butt joints leave no
+//    visible crack.
+// 4. Depth is the line's own NDC z (biased towards the viewer at both ends), extrapolated
+//    linearly to the cap corners (z_a + (z_b - z_a) * u / L) so that every pixel on the line
+//    gets exactly the segment's depth.
 
 struct LineOut {
     @builtin(position) position: vec4<f32>,
@@ -113,6 +127,7 @@ fn vs_line(
     @location(1) b: vec3<f32>,
     @location(2) width: f32,
     @location(3) color: vec4<f32>,
+    @location(4) caps: vec4<f32>,
 ) -> LineOut {
     var out: LineOut;
     out.color = vec4<f32>(0.0);
@@ -138,8 +153,8 @@ fn vs_line(
 
     let pa = clip_to_px(ca);
     let pb = clip_to_px(cb);
-    let za = ca.z / ca.w;
-    let zb = cb.z / cb.w;
+    let za = biased_depth(ca, LINE_BIAS);
+    let zb = biased_depth(cb, LINE_BIAS);
     let d = pb - pa;
     let len = length(d);
     var t = vec2<f32>(1.0, 0.0);
@@ -161,15 +176,18 @@ fn vs_line(
     let corner = corners[vertex % 6u];
     let along = corner.x * 2.0 - 1.0; // -1 at a, +1 at b
     let end = mix(pa, pb, corner.x);
-    let px = end + t * (along * e) + n * (corner.y * e);
-    let u = corner.x * len + along * e;
+    // No cap where the segment continues a polyline (see mesh.rs): the quad stops at the end.
+    let cap = mix(caps.x, caps.y, corner.x);
+    let reach = along * e * step(0.5, cap);
+    let px = end + t * reach + n * (corner.y * e);
+    let u = corner.x * len + reach;
 
     var z = mix(za, zb, corner.x);
     if len > 1e-4 {
         z = za + (zb - za) * clamp(u / len, -1.0, 2.0);
     }
 
-    out.position = px_to_clip(px, biased(z, LINE_BIAS));
+    out.position = px_to_clip(px, max(z, 0.0));
     out.local = vec2<f32>(u, corner.y * e);
     out.shape = vec2<f32>(len, half_w);
     out.color = vec4<f32>(color.rgb, color.a * min(w, 1.0));
@@ -233,7 +251,7 @@ fn vs_point(
     );
     let corner = corners[vertex % 6u];
     let local = corner * e;
-    out.position = px_to_clip(clip_to_px(c) + local, biased(c.z / c.w, POINT_BIAS));
+    out.position = px_to_clip(clip_to_px(c) + local, biased_depth(c, POINT_BIAS));
     out.local = local;
     out.shape = vec2<f32>(r, min(edge_width * frame.scale, r));
     out.fill = premultiply(fill);
