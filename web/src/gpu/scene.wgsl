@@ -31,9 +31,11 @@ const W_EPSILON: f32 = 1e-6;
 // point, so that is mix(c, eye_clip, k) in clip space, exact for any projection and any near
 // and far planes (a constant in NDC z would vanish near the far plane of a tight frustum).
 // It moves along the ray through the eye, so the pixel does not change. Lines drawn on a face
-// (the cube's edges) win against it, and points win against lines.
-const LINE_BIAS: f32 = 0.002;
-const POINT_BIAS: f32 = 0.004;
+// (the cube's edges, which the core pushes 0.4% out of the faces: seen from inside the cube
+// they are behind them) win against it, and points win against lines. 1% of the distance is
+// invisible where a line really goes behind a face (it hides 1% later).
+const LINE_BIAS: f32 = 0.01;
+const POINT_BIAS: f32 = 0.015;
 // The anti-aliasing margin around lines and markers, device px.
 const AA_MARGIN: f32 = 1.0;
 
