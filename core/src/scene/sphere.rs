@@ -104,7 +104,9 @@ fn axes(list: &mut DisplayList) {
 fn trail(list: &mut DisplayList, trail: &[DQuat]) {
     let n = trail.len() as f64;
     let images: Vec<Option<DVec3>> = trail.iter().map(|q| finite_within(hypersphere::stereographic(*q), 6.0)).collect();
-    for_each_step(&images, |i, a, b| list.segment(a, b, 3.0, theme::Q.fade(0.15 + 0.75 * (i + 1) as f64 / n)));
+    // Faded by mixing towards the background rather than by alpha: opaque pieces overlap at
+    // their round caps without darker beads at the joints.
+    for_each_step(&images, |i, a, b| list.segment(a, b, 3.0, theme::Q.mix(theme::BACKGROUND, 0.85 - 0.75 * (i + 1) as f64 / n)));
 }
 
 /// Calls `f(i, a, b)` for each consecutive pair of points that are both drawn and close: a
