@@ -69,7 +69,7 @@ impl HypercamApp {
                 let warnings: Vec<String> = parsed.warnings.iter().map(ToString::to_string).collect();
                 if warnings.is_empty() { String::new() } else { format!("Ignored in the {source}: {}", warnings.join("; ")) }
             }
-            Err(e) => format!("Bad state in the {source} ({e}); showing the previous state instead."),
+            Err(e) => format!("Bad state in the {source}: {e}. Showing the last good state instead."),
         };
         self.shared.borrow_mut().notice = notice;
     }
@@ -136,6 +136,8 @@ impl HypercamApp {
 impl eframe::App for HypercamApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        // The page's tests check that a panic is shown to the user instead of a frozen canvas.
+        assert!(!self.shared.borrow().panic_requested, "a test panic, requested by the page");
         let pending = self.shared.borrow_mut().pending.take();
         if let Some(text) = pending {
             self.apply(&text, "state given");
@@ -165,7 +167,7 @@ impl eframe::App for HypercamApp {
         if narrow {
             egui::Panel::bottom("controls").resizable(true).default_size(280.0).show(ui, |ui| panel(ui, self));
         } else {
-            egui::Panel::left("controls").resizable(true).default_size(340.0).show(ui, |ui| panel(ui, self));
+            egui::Panel::left("controls").resizable(true).default_size(310.0).show(ui, |ui| panel(ui, self));
         }
         if self.state != before && self.drag.map(|d| d.target) != Some(Target::Camera) {
             self.record_trail();
