@@ -12,6 +12,7 @@
 //   hypercam.frames()   frames drawn so far
 //   hypercam.canonical() the canonical state string of the last frame
 //   hypercam.firstFrameMs  ms from navigation start to the first frame (null before)
+//   hypercam.testPanic() makes the app panic at its next frame (tests the panic display)
 import init, { WebHandle } from './pkg/hypercam_web.js';
 
 const $ = (id) => document.getElementById(id);
@@ -72,6 +73,7 @@ const api = {
   canonical: () => needHandle().canonical(),
   layout: () => toPage(parseJson(needHandle().layout())),
   numbers: () => parseJson(needHandle().numbers()),
+  testPanic: () => needHandle().test_panic(),
   notice: () => jsNotice || (handle ? handle.notice() : ''),
   set(s) {
     const h = needHandle();

@@ -162,43 +162,22 @@ test('the numbers panel shows the numbers of state()', async () => {
   await page.close();
 });
 
-// A stand-in for the wasm module whose app reports a panic after a few frames: this checks
-// the page's side (polling has_panicked() and showing panic_message()). It does not make the
-// real app panic; the app has no test hook for that yet.
-const PANICKING_MODULE = `
-export default async function init() {}
-export class WebHandle {
-  constructor() { this.n = 0; this.panicked = false; }
-  async start(canvas, initial) {
-    const tick = () => { if (!this.panicked) { this.n++; requestAnimationFrame(tick); } };
-    requestAnimationFrame(tick);
-    setTimeout(() => { this.panicked = true; }, 400);
-  }
-  frames() { return this.n; }
-  state() { return '{"state":""}'; }
-  canonical() { return ''; }
-  layout() { return ''; }
-  numbers() { return ''; }
-  notice() { return ''; }
-  on_change(f) {}
-  set(s) { return undefined; }
-  has_panicked() { return this.panicked; }
-  panic_message() { return 'panicked at web/src/app.rs:1:1: a test panic'; }
-  destroy() {}
-}`;
-
 test('a panic shows its message in the page instead of a frozen canvas', async () => {
-  const page = await browser.context.newPage();
-  await page.route('**/pkg/hypercam_web.js', (route) => route.fulfill({ contentType: 'text/javascript', body: PANICKING_MODULE }));
-  await page.goto(browser.origin + '/');
+  const page = await browser.newPage('q=0,0,1,0');
+  const pending = page.evaluate(() => {
+    window.hypercam.testPanic(); // the app panics at its next frame
+    return window.hypercam.set('q=0,1,0,0').then(() => 'resolved', (e) => e.message);
+  });
   await page.waitForSelector('#panic', { state: 'visible', timeout: 10_000 });
   const shown = await page.evaluate(() => ({
     message: document.getElementById('panic-message').textContent,
     canvasHidden: document.getElementById('hypercam-canvas').hidden,
     loadingHidden: document.getElementById('loading').hidden,
   }));
-  assert.equal(shown.message, 'panicked at web/src/app.rs:1:1: a test panic');
+  assert.match(shown.message, /a test panic/);
   assert.ok(shown.canvasHidden);
   assert.ok(shown.loadingHidden);
+  // A set() waiting for a frame that will never come is rejected, not left hanging.
+  assert.match(await pending, /panicked/);
   await page.close();
 });
