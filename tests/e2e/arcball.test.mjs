@@ -34,6 +34,7 @@ test('a drag by half the radius turns the camera 60° about its vertical axis; b
   const [cx, cy] = arcball.center;
   const d = 0.5 * arcball.radius;
 
+  const historyLength = await page.evaluate(() => history.length);
   await page.mouse.move(cx, cy);
   await page.mouse.down();
   await page.mouse.move(cx + d, cy, { steps: 8 });
@@ -50,6 +51,11 @@ test('a drag by half the radius turns the camera 60° about its vertical axis; b
   const cos = Math.abs(axis.reduce((s, a, i) => s + a * up[i], 0));
   const off = (Math.acos(Math.min(1, cos)) * 180) / Math.PI;
   assert.ok(off < 1.5, `the axis ${axis} is ${off}° off the camera's vertical axis ${up}`);
+
+  // The URL follows while dragging (the canonical state: without the live trail), replacing
+  // its entry rather than adding one.
+  await page.waitForFunction(() => location.hash === '#' + window.hypercam.canonical() && location.hash.startsWith('#q='), null, { timeout: 5000 });
+  assert.equal(await page.evaluate(() => history.length), historyLength);
 
   // Back to the press point, still holding the button: the start exactly (no hysteresis).
   await page.mouse.move(cx, cy, { steps: 8 });
