@@ -199,14 +199,19 @@ impl eframe::App for HypercamApp {
             self.shared.borrow_mut().layout = layout_json::layout(&self.rects, world.map(drag::ball), q_point).to_text();
         });
 
-        let mut shared = self.shared.borrow_mut();
         let canonical = self.state.to_string();
-        if canonical != shared.canonical {
-            shared.canonical.clone_from(&canonical);
-            if let Some(on_change) = &shared.on_change {
-                on_change(&canonical);
+        let on_change = {
+            let mut shared = self.shared.borrow_mut();
+            shared.frames += 1;
+            let changed = canonical != shared.canonical;
+            if changed {
+                shared.canonical.clone_from(&canonical);
             }
+            changed.then(|| shared.on_change.clone()).flatten()
+        };
+        // Called with the shared state released: the listener may call back into the handle.
+        if let Some(on_change) = on_change {
+            on_change(&canonical);
         }
-        shared.frames += 1;
     }
 }

@@ -13,7 +13,7 @@ use eframe::egui;
 pub type SharedRef = Rc<RefCell<Shared>>;
 
 /// A listener for state changes (given the canonical state string).
-pub type OnChange = Box<dyn Fn(&str)>;
+pub type OnChange = Rc<dyn Fn(&str)>;
 
 #[derive(Default)]
 pub struct Shared {

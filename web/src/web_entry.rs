@@ -60,7 +60,7 @@ impl WebHandle {
 
     /// Calls `f(canonical)` whenever the state changes (the page mirrors it in the URL hash).
     pub fn on_change(&self, f: js_sys::Function) {
-        self.shared.borrow_mut().on_change = Some(Box::new(move |s: &str| {
+        self.shared.borrow_mut().on_change = Some(Rc::new(move |s: &str| {
             let _ = f.call1(&JsValue::NULL, &JsValue::from_str(s));
         }));
     }
