@@ -12,14 +12,14 @@ if (!existsSync(join(DIST, 'index.html'))) {
 const out = join(ROOT, 'docs', 'page.png');
 const site = await launch();
 try {
-  const page = await site.newPage('q=0.8,0.25,0.5,0.2');
+  const page = await site.newPage('q=0.9,0.1,0.3,0.1');
   // A drag from the ball's centre, so the picture shows the trail of q on the hypersphere.
   const { arcball } = await page.evaluate(() => window.hypercam.layout());
   const [cx, cy] = arcball.center;
   await page.mouse.move(cx, cy);
   await page.mouse.down();
   for (let i = 1; i <= 24; i++) {
-    await page.mouse.move(cx + i * 0.03 * arcball.radius, cy + i * 0.018 * arcball.radius);
+    await page.mouse.move(cx + i * 0.035 * arcball.radius, cy - i * 0.02 * arcball.radius);
   }
   await page.mouse.up();
   await settle(page);
