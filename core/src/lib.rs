@@ -21,6 +21,7 @@ pub mod font;
 pub mod hypersphere;
 pub mod interp;
 pub mod json;
+pub mod lessons;
 pub mod numbers;
 pub mod polar;
 pub mod quat;

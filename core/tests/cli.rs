@@ -71,3 +71,16 @@ fn render_writes_a_png_of_the_asked_size() {
     assert!(stderr(&o).contains("cannot write /nonexistent-dir/x.png"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn lessons_lists_the_registry() {
+    let o = hypercam(&["lessons"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    for name in ["matrices", "polar", "euler", "algebra", "doublecover", "arcball", "slerp"] {
+        assert!(text.contains(&format!("\"name\":\"{name}\"")), "missing {name}");
+    }
+    // Every opening state renders.
+    assert!(text.contains("\"state\":\"lesson=euler&model=euler&euler=30,-90,0\""), "{text}");
+    assert_eq!(hypercam(&["lessons", "x"]).status.code(), Some(2));
+}

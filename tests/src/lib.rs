@@ -4,12 +4,13 @@
 //! The state string is exactly what a lecturer would put in the URL hash or give the CLI
 //! (`hypercam render 'STATE' -o NAME.png --size 800x450 --view ...` makes the same picture).
 
+use hypercam_core::lessons::LESSONS;
 use hypercam_core::scene::ViewChoice;
 
 /// One snapshot: a file name, a state string and the views drawn.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Snapshot {
-    pub name: &'static str,
+    pub name: String,
     pub state: &'static str,
     pub view: ViewChoice,
 }
@@ -20,11 +21,20 @@ pub const SIZE: (u32, u32) = (800, 450);
 /// A golden may take at most this many bytes, so the repository stays small.
 pub const MAX_GOLDEN_BYTES: usize = 160 * 1024;
 
-const fn both(name: &'static str, state: &'static str) -> Snapshot {
-    Snapshot { name, state, view: ViewChoice::Both }
+/// A named state of both views.
+#[derive(Clone, Copy, Debug)]
+pub struct Named {
+    pub name: &'static str,
+    pub state: &'static str,
+    pub view: ViewChoice,
 }
 
-pub const SNAPSHOTS: &[Snapshot] = &[
+const fn both(name: &'static str, state: &'static str) -> Named {
+    Named { name, state, view: ViewChoice::Both }
+}
+
+/// The states of the core's conventions; [`snapshots`] adds every lesson's key states.
+pub const NAMED: &[Named] = &[
     both("identity", ""),
     both("x-90", "q=1,1,0,0"),
     both("y-90", "q=1,0,1,0"),
@@ -43,6 +53,21 @@ pub const SNAPSHOTS: &[Snapshot] = &[
 0.7332,0.3419,0.5327,-0.2484;0.6735,0.3141,0.6064,-0.2828;0.6064,0.2828,0.6735,-0.3141;0.5327,0.2484,0.7332,-0.3419;\
 0.4532,0.2113,0.7849,-0.366;0.3686,0.1719,0.828,-0.3861",
     ),
-    Snapshot { name: "camera-only", state: "q=0.9,0.2,0.35,0.1&fov=45", view: ViewChoice::Camera },
-    Snapshot { name: "hypersphere-only", state: "q=-0.3,0.5,0.7,0.4", view: ViewChoice::Hypersphere },
+    Named { name: "camera-only", state: "q=0.9,0.2,0.35,0.1&fov=45", view: ViewChoice::Camera },
+    Named { name: "hypersphere-only", state: "q=-0.3,0.5,0.7,0.4", view: ViewChoice::Hypersphere },
 ];
+
+/// Every snapshot: the named states, then each lesson's key states (`lesson-NAME-KEY`), walked
+/// from the lesson registry so that no lesson can go without its goldens.
+#[must_use]
+pub fn snapshots() -> Vec<Snapshot> {
+    let named = NAMED.iter().map(|n| Snapshot { name: n.name.to_owned(), state: n.state, view: n.view });
+    let lessons = LESSONS.iter().flat_map(|l| {
+        l.key_states.iter().map(move |(key, state)| Snapshot {
+            name: format!("lesson-{}-{key}", l.lesson.name()),
+            state,
+            view: ViewChoice::Both,
+        })
+    });
+    named.chain(lessons).collect()
+}

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use hypercam_core::raster;
 use hypercam_core::scene;
 use hypercam_core::state::State;
-use hypercam_tests::{MAX_GOLDEN_BYTES, SIZE, SNAPSHOTS, Snapshot};
+use hypercam_tests::{MAX_GOLDEN_BYTES, SIZE, Snapshot, snapshots};
 
 fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("snapshots")
@@ -28,7 +28,7 @@ fn render(s: &Snapshot) -> tiny_skia::Pixmap {
 fn snapshots_match_their_goldens() {
     let update = std::env::var_os("UPDATE_SNAPSHOTS").is_some_and(|v| v == "1");
     let mut failures = Vec::new();
-    for s in SNAPSHOTS {
+    for s in &snapshots() {
         let golden_path = dir().join(format!("{}.png", s.name));
         let new_path = dir().join(format!("{}.new.png", s.name));
         let diff_path = dir().join(format!("{}.diff.png", s.name));
@@ -58,12 +58,13 @@ fn snapshots_match_their_goldens() {
 
 #[test]
 fn snapshot_names_are_unique_and_goldens_are_small() {
-    let mut names: Vec<&str> = SNAPSHOTS.iter().map(|s| s.name).collect();
+    let all = snapshots();
+    let mut names: Vec<&str> = all.iter().map(|s| s.name.as_str()).collect();
     names.sort_unstable();
     let count = names.len();
     names.dedup();
     assert_eq!(names.len(), count, "duplicate snapshot names");
-    for s in SNAPSHOTS {
+    for s in &all {
         if let Ok(meta) = std::fs::metadata(dir().join(format!("{}.png", s.name))) {
             assert!(meta.len() as usize <= MAX_GOLDEN_BYTES, "{}.png is {} bytes (budget {MAX_GOLDEN_BYTES})", s.name, meta.len());
         }
@@ -78,7 +79,7 @@ fn every_golden_belongs_to_a_snapshot() {
             && !stem.ends_with(".new")
             && !stem.ends_with(".diff")
         {
-            assert!(SNAPSHOTS.iter().any(|s| s.name == stem), "{name} has no entry in SNAPSHOTS: remove it");
+            assert!(snapshots().iter().any(|s| s.name == stem), "{name} has no entry in snapshots(): remove it");
         }
     }
 }

@@ -10,6 +10,7 @@ use hypercam_core::arcball::Mapping;
 use hypercam_core::axis::Axis;
 use hypercam_core::euler::EulerOrder;
 use hypercam_core::interp::{Method, Way};
+use hypercam_core::lessons::{self, LESSONS};
 use hypercam_core::numbers::fixed;
 use hypercam_core::quat;
 use hypercam_core::state::{State, keys};
@@ -44,6 +45,7 @@ impl Controls {
                 replaced = true;
             }
         });
+        replaced |= self.lessons(ui, state);
         replaced |= self.state_string(ui, state);
         ui.separator();
         self.model(ui, state);
@@ -52,6 +54,36 @@ impl Controls {
         ui.separator();
         arcball(ui, state);
         ui.separator();
+        replaced
+    }
+
+    /// The lessons in the lecture's order (from the core's registry) and the free camera;
+    /// the active lesson's text below them.
+    fn lessons(&mut self, ui: &mut egui::Ui, state: &mut State) -> bool {
+        let mut chosen: Option<State> = None;
+        egui::CollapsingHeader::new("Lessons").default_open(state.lesson.is_none()).show(ui, |ui| {
+            if ui.selectable_label(state.lesson.is_none(), "Free camera · turn it any way you like").clicked() {
+                chosen = Some(State::default());
+            }
+            for l in &LESSONS {
+                let entry = ui.selectable_label(state.lesson == Some(l.lesson), format!("{} · {}", l.title, l.summary));
+                if entry.clicked() {
+                    // The registry's tests guarantee that every lesson state parses.
+                    chosen = State::parse(l.state).ok().map(|p| p.state);
+                }
+            }
+        });
+        if let Some(l) = state.lesson.map(lessons::info) {
+            egui::Frame::group(ui.style()).show(ui, |ui| {
+                ui.strong(l.title);
+                ui.label(l.text);
+            });
+        }
+        let replaced = chosen.is_some();
+        if let Some(next) = chosen {
+            *state = next;
+            self.reset_from(state);
+        }
         replaced
     }
 

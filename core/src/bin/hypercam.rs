@@ -3,12 +3,15 @@
 //! ```text
 //! hypercam render STATE -o out.png [--view camera|world|hypersphere|both] [--size WxH] [--scale S]
 //! hypercam inspect STATE
+//! hypercam lessons
 //! ```
 //! Exit status: 0 on success, 2 for a bad STATE or bad arguments (one line on stderr naming
 //! what is wrong), 1 when the picture cannot be written.
 
 use std::process::ExitCode;
 
+use hypercam_core::json::Json;
+use hypercam_core::lessons::LESSONS;
 use hypercam_core::raster;
 use hypercam_core::report::report;
 use hypercam_core::scene::{self, ViewChoice};
@@ -17,6 +20,7 @@ use hypercam_core::state::State;
 const USAGE: &str = "usage:
   hypercam render STATE -o out.png [--view camera|world|hypersphere|both] [--size WxH] [--scale S]
   hypercam inspect STATE
+  hypercam lessons
 STATE is the demo's state string (the page's URL hash), e.g. 'model=euler&euler=30,90,0'.
 Quote it: '&' means something to the shell. The empty string '' is the default state.";
 
@@ -53,6 +57,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
     match args.first().map(String::as_str) {
         Some("render") => render(&args[1..]),
         Some("inspect") => inspect(&args[1..]),
+        Some("lessons") => lessons(&args[1..]),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
             Ok(())
@@ -77,6 +82,29 @@ fn inspect(args: &[String]) -> Result<(), Failure> {
     };
     let state = parse_state(text)?;
     println!("{}", report(&state).to_text());
+    Ok(())
+}
+
+/// The lesson registry as one JSON array: name, title, summary, text, opening state and key
+/// states (the page's tests walk it).
+fn lessons(args: &[String]) -> Result<(), Failure> {
+    if !args.is_empty() {
+        return Err(Failure::Usage("lessons takes no arguments".to_owned()));
+    }
+    let list = LESSONS.iter().map(|l| {
+        Json::obj([
+            ("name", Json::Str(l.lesson.name().to_owned())),
+            ("title", Json::Str(l.title.to_owned())),
+            ("summary", Json::Str(l.summary.to_owned())),
+            ("text", Json::Str(l.text.to_owned())),
+            ("state", Json::Str(l.state.to_owned())),
+            (
+                "key_states",
+                Json::Arr(l.key_states.iter().map(|(k, s)| Json::obj([("name", Json::Str((*k).to_owned())), ("state", Json::Str((*s).to_owned()))])).collect()),
+            ),
+        ])
+    });
+    println!("{}", Json::Arr(list.collect()).to_text());
     Ok(())
 }
 

@@ -17,7 +17,11 @@ use crate::state::{Rotation, State};
 #[must_use]
 pub fn world(state: &State) -> Vec<String> {
     let q = state.orientation();
-    let mut lines = vec![format!("World · camera at distance {}", fixed(state.distance(), 3))];
+    let title = match state.lesson {
+        Some(l) => format!("{} · world view", crate::lessons::info(l).title),
+        None => format!("World · camera at distance {}", fixed(state.distance(), 3)),
+    };
+    let mut lines = vec![title];
     match (&state.interp, state.rotation) {
         (Some(i), _) => lines.push(format!("{}(a, b, t = {}), {} way", i.method.name(), fixed(i.t, 3), i.way.name())),
         (None, Rotation::Euler { .. }) => {

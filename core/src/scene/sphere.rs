@@ -41,9 +41,11 @@ pub fn hypersphere_view(state: &State, aspect: f64) -> View {
     axes(&mut list);
     trail(&mut list, &state.trail);
     if let Some(i) = &state.interp {
-        interpolation(&mut list, i);
+        interpolation(&mut list, i, observer.axes()[0]);
     }
-    orientation(&mut list, state.orientation());
+    // Which way is right on screen: labels of points pinned at the edge go inwards.
+    let right = observer.axes()[0];
+    orientation(&mut list, state.orientation(), right);
     View {
         kind: ViewKind::Hypersphere,
         list,
@@ -124,7 +126,7 @@ fn for_each_step(points: &[Option<DVec3>], mut f: impl FnMut(usize, DVec3, DVec3
 
 /// The keys a and b, the slerp path between them (a great arc of S³, a circle arc here) and
 /// the naive lerp's chord through the inside of S³ (central projection keeps it straight).
-fn interpolation(list: &mut DisplayList, i: &crate::state::Interp) {
+fn interpolation(list: &mut DisplayList, i: &crate::state::Interp, right: DVec3) {
     let b_end = interp::slerp(i.a, i.b, 1.0, i.way);
     let n = 64;
     let path: Vec<Option<DVec3>> = (0..=n)
@@ -143,22 +145,22 @@ fn interpolation(list: &mut DisplayList, i: &crate::state::Interp) {
             list.segment(a, b, 1.5, theme::LERP);
         }
     });
-    marker(list, hypersphere::stereographic(i.a), "a", theme::KEY_A, Marker::Disc);
-    marker(list, hypersphere::stereographic(i.b), "b", theme::KEY_B, Marker::Disc);
+    marker(list, hypersphere::stereographic(i.a), "a", theme::KEY_A, Marker::Disc, right);
+    marker(list, hypersphere::stereographic(i.b), "b", theme::KEY_B, Marker::Disc, right);
     if quat::dot(b_end, i.b) < 0.0 {
-        marker(list, hypersphere::stereographic(b_end), "−b", theme::KEY_B, Marker::Ring);
+        marker(list, hypersphere::stereographic(b_end), "−b", theme::KEY_B, Marker::Ring, right);
     }
 }
 
 /// q, its antipode -q, and the dashed line through the origin that joins them.
-fn orientation(list: &mut DisplayList, q: DQuat) {
+fn orientation(list: &mut DisplayList, q: DQuat, right: DVec3) {
     let s = hypersphere::stereographic(q);
     let anti = hypersphere::antipode(s);
     if let (Some(a), Some(b)) = (finite_within(s, PIN), finite_within(anti, PIN)) {
         list.dashed(a, b, 9, 1.25, theme::TEXT_MUTED);
     }
-    marker(list, anti, "−q", theme::ANTIPODE, Marker::Ring);
-    marker(list, s, "q", theme::Q, Marker::Disc);
+    marker(list, anti, "−q", theme::ANTIPODE, Marker::Ring, right);
+    marker(list, s, "q", theme::Q, Marker::Disc, right);
 }
 
 /// A labelled point at a projected position; one beyond the edge of the picture is pinned to
@@ -175,7 +177,7 @@ pub fn marker_position(s: Stereo) -> Option<DVec3> {
     }
 }
 
-fn marker(list: &mut DisplayList, s: Stereo, name: &str, color: crate::display::Rgba, marker: Marker) {
+fn marker(list: &mut DisplayList, s: Stereo, name: &str, color: crate::display::Rgba, marker: Marker, right: DVec3) {
     match (s, marker_position(s)) {
         (Stereo::Finite(p), Some(at)) if at == p => {
             list.point(p, 7.0, color, marker);
@@ -183,7 +185,9 @@ fn marker(list: &mut DisplayList, s: Stereo, name: &str, color: crate::display::
         }
         (Stereo::Finite(p), Some(pinned)) => {
             list.point(pinned, 5.0, color.fade(0.6), marker);
-            list.label(pinned, format!("{name} far out (|s| = {:.0})", p.length()), 13.0, color.mix(theme::TEXT, 0.3), [12.0, -12.0], Align::Left);
+            // On the right half of the picture the text runs leftwards, so it stays inside.
+            let (offset, align) = if pinned.dot(right) > 0.0 { ([-12.0, -12.0], Align::Right) } else { ([12.0, -12.0], Align::Left) };
+            list.label(pinned, format!("{name} far out (|s| = {:.0})", p.length()), 13.0, color.mix(theme::TEXT, 0.3), offset, align);
         }
         _ => {
             // The pole -1 itself: no direction to pin it in, so say it in words at the bottom.

@@ -1,0 +1,53 @@
+// Every lesson of the core's registry (`hypercam lessons`) opens from its URL in the browser
+// without console errors, and the page reports the same numbers as `hypercam inspect` of that
+// state: a new lesson is tested here without touching this file.
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+import { ROOT, launch, settle } from './helpers.mjs';
+
+const cli = join(ROOT, 'target', 'release', 'hypercam');
+const lessons = JSON.parse(execFileSync(cli, ['lessons'], { encoding: 'utf8' }));
+
+let browser;
+before(async () => {
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+});
+
+test('the registry lists the lecture\'s seven lessons in order', () => {
+  assert.deepEqual(
+    lessons.map((l) => l.name),
+    ['matrices', 'polar', 'euler', 'algebra', 'doublecover', 'arcball', 'slerp'],
+  );
+});
+
+for (const lesson of lessons) {
+  test(`lesson ${lesson.name} opens from its URL with the numbers of hypercam inspect`, async () => {
+    const page = await browser.newPage(lesson.state);
+    await settle(page);
+    const state = await page.evaluate(() => window.hypercam.state());
+    assert.equal(state.lesson, lesson.name);
+    assert.equal(await page.evaluate(() => window.hypercam.notice()), '');
+    assert.deepEqual(page.consoleErrors, []);
+    const expected = JSON.parse(execFileSync(cli, ['inspect', lesson.state], { encoding: 'utf8' }));
+    // wasm's and the native libm's sin and cos may differ in the last bit.
+    state.q.forEach((x, i) => assert.ok(Math.abs(x - expected.q[i]) < 1e-12, `q[${i}]: ${x} vs ${expected.q[i]}`));
+    assert.equal(state.euler.gimbal_lock, expected.euler.gimbal_lock);
+    assert.equal(state.euler.dof, expected.euler.dof);
+    await page.close();
+  });
+}
+
+test('at the Euler lesson\'s opening state the angles have 2 degrees of freedom', async () => {
+  const euler = lessons.find((l) => l.name === 'euler');
+  const page = await browser.newPage(euler.state);
+  await settle(page);
+  const state = await page.evaluate(() => window.hypercam.state());
+  assert.equal(state.euler.gimbal_lock, true);
+  assert.equal(state.euler.dof, 2);
+  await page.close();
+});
