@@ -1,6 +1,7 @@
 // `npm run pictures`: re-render the README's picture with the release CLI. The trail is a
 // slerp from the identity to q, computed by the CLI itself (`inspect`), not re-derived here.
 import { execFileSync } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -18,3 +19,12 @@ for (let i = 0; i <= steps; i++) {
 const state = `q=${q}&trail=${trail.join(';')}`;
 execFileSync(cli, ['render', state, '-o', join(root, 'docs', 'hypercam.png'), '--size', '1280x640'], { stdio: 'inherit' });
 console.log('docs/hypercam.png');
+
+// One small picture per lesson, from the core's registry, for the README's list.
+mkdirSync(join(root, 'docs', 'lessons'), { recursive: true });
+const lessons = JSON.parse(execFileSync(cli, ['lessons'], { encoding: 'utf8' }));
+for (const l of lessons) {
+  const out = join(root, 'docs', 'lessons', `${l.name}.png`);
+  execFileSync(cli, ['render', l.state, '-o', out, '--size', '640x320', '--scale', '1'], { stdio: 'inherit' });
+  console.log(`docs/lessons/${l.name}.png`);
+}

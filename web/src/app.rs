@@ -181,7 +181,7 @@ impl eframe::App for HypercamApp {
             let mut sphere_view = None;
             for (kind, r) in scene::layout(ViewChoice::Both, f64::from(area.width()), f64::from(area.height()), state.lens.aspect) {
                 let rect = egui::Rect::from_min_size(area.min + egui::vec2(r.x as f32, r.y as f32), egui::vec2(r.w as f32, r.h as f32));
-                let view = scene::build(&state, kind, r.aspect());
+                let view = scene::build(&state, kind, glam::DVec2::new(r.w, r.h));
                 crate::gpu::paint_view(painter, rect, &view, kind);
                 labels::draw(painter, rect, &view);
                 painter.rect_stroke(rect, 0.0, egui::Stroke::new(1.0, labels::color(hypercam_core::theme::PANEL_BORDER)), egui::StrokeKind::Inside);

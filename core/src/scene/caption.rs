@@ -92,3 +92,13 @@ pub fn line_anchor(corner: Corner, rect: Rect, n: usize, i: usize, scale: f64) -
     };
     DVec2::new(rect.x + pad, top + (i as f64 + 0.5) * line)
 }
+
+/// The share of a view's height that an `n`-line caption takes, with its padding: the observer
+/// keeps that band free (at most 45%, for tiny pictures).
+#[must_use]
+pub fn band(n: usize, height: f64) -> f64 {
+    if n == 0 || height.is_nan() || height <= 0.0 {
+        return 0.0;
+    }
+    ((n as f64 * f64::from(LINE) + 2.0 * f64::from(PAD)) / height).clamp(0.0, 0.45)
+}

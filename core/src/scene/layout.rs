@@ -3,6 +3,8 @@
 //! Rectangles are computed in CSS pixels and scaled to device pixels at the end, so a 4K
 //! render is the 1080p one with every line and letter twice as large.
 
+use glam::DVec2;
+
 use super::sphere::hypersphere_view;
 use super::world::{camera_view, world_view};
 use super::{Panel, View, ViewKind};
@@ -66,13 +68,13 @@ pub fn layout(choice: ViewChoice, w: f64, h: f64, camera_aspect: f64) -> Vec<(Vi
     }
 }
 
-/// The view of `kind` for a rectangle of `aspect`.
+/// The view of `kind` for a rectangle of `size` CSS px.
 #[must_use]
-pub fn build(state: &State, kind: ViewKind, aspect: f64) -> View {
+pub fn build(state: &State, kind: ViewKind, size: DVec2) -> View {
     match kind {
-        ViewKind::World => world_view(state, aspect),
+        ViewKind::World => world_view(state, size),
         ViewKind::Camera => camera_view(state),
-        ViewKind::Hypersphere => hypersphere_view(state, aspect),
+        ViewKind::Hypersphere => hypersphere_view(state, size),
     }
 }
 
@@ -82,7 +84,7 @@ pub fn panels(state: &State, choice: ViewChoice, width: u32, height: u32, scale:
     let (w, h) = (f64::from(width) / scale, f64::from(height) / scale);
     layout(choice, w, h, state.lens.aspect)
         .into_iter()
-        .map(|(kind, rect)| Panel { view: build(state, kind, rect.aspect()), rect: rect.scaled(scale) })
+        .map(|(kind, rect)| Panel { view: build(state, kind, DVec2::new(rect.w, rect.h)), rect: rect.scaled(scale) })
         .collect()
 }
 

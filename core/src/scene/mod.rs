@@ -94,7 +94,7 @@ mod tests {
     #[test]
     fn the_q_point_is_drawn_at_its_stereographic_image() {
         let s = state("q=0.5,0.5,0.5,0.5");
-        let v = hypersphere_view(&s, 1.0);
+        let v = hypersphere_view(&s, glam::DVec2::new(500.0, 500.0));
         let Stereo::Finite(want) = hypersphere::stereographic(s.orientation()) else { panic!() };
         let q = v.list.points.iter().find(|p| p.marker == Marker::Disc && p.color == crate::theme::Q).unwrap();
         assert!((q.p - want).length() < 1e-15);
@@ -105,7 +105,7 @@ mod tests {
 
     #[test]
     fn minus_one_is_said_in_words_not_drawn() {
-        let v = hypersphere_view(&state("q=-1,0,0,0"), 1.0);
+        let v = hypersphere_view(&state("q=-1,0,0,0"), glam::DVec2::new(500.0, 500.0));
         assert!(v.list.labels.iter().any(|l| l.text.contains("infinity")));
         assert!(v.list.is_finite());
     }

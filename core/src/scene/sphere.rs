@@ -11,7 +11,7 @@
 //!   orientation appears twice (the double cover), once inside the unit sphere and once
 //!   outside (or both on it for 180°).
 
-use glam::{DQuat, DVec3, DVec4};
+use glam::{DQuat, DVec2, DVec3, DVec4};
 
 use super::observer::observer;
 use super::shapes::{arrow, circle, dashed_circle, plane_basis, tip_label};
@@ -24,17 +24,18 @@ use crate::quat;
 use crate::state::State;
 use crate::theme;
 
-/// The share of the view's height kept free at the bottom for the caption.
-const CAPTION_BAND: f64 = 0.12;
 /// The half extent of the picture: a little beyond the 270° shell.
 pub const EXTENT: f64 = 2.55;
 /// Points further out than this are pinned to the edge of the picture (and say how far they are).
 const PIN: f64 = 2.85;
 
-/// The hypersphere view of a state, for a picture of `aspect`.
+/// The hypersphere view of a state; `size` is the view's size in CSS px (for its aspect, and
+/// the band its caption takes).
 #[must_use]
-pub fn hypersphere_view(state: &State, aspect: f64) -> View {
-    let (observer, projection) = observer(state.sphere, DVec3::ZERO, EXTENT, 0.86, aspect, -CAPTION_BAND);
+pub fn hypersphere_view(state: &State, size: DVec2) -> View {
+    let caption = super::caption::hypersphere(state);
+    let band = super::caption::band(caption.len(), size.y);
+    let (observer, projection) = observer(state.sphere, DVec3::ZERO, EXTENT, 0.86, size.x / size.y, -band);
     let eye = observer.eye;
     let mut list = DisplayList::new();
     shells(&mut list, eye);
@@ -52,7 +53,7 @@ pub fn hypersphere_view(state: &State, aspect: f64) -> View {
         view: observer.view(),
         projection,
         background: theme::BACKGROUND,
-        caption: super::caption::hypersphere(state),
+        caption,
         // The top is where j points; the bottom has only the faint negative half-axes.
         caption_corner: super::Corner::BottomLeft,
     }

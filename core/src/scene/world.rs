@@ -1,5 +1,7 @@
 //! The world view (subject and camera, from an observer) and the camera's own view.
 
+use glam::DVec2;
+
 use super::camera_body::camera_body;
 use super::observer::observer;
 use super::subject::subject;
@@ -8,26 +10,26 @@ use crate::polar::Polar;
 use crate::state::State;
 use crate::theme;
 
-/// The share of the world view's height kept free at the top for its caption.
-const CAPTION_BAND: f64 = 0.18;
-
 /// The world seen from a fixed observer (from the front right, a little above), framing the
 /// camera's orbit around the target whatever the orientation, so dragging never reframes it.
+/// `size` is the view's size in CSS px (for its aspect, and the band its caption takes).
 #[must_use]
-pub fn world_view(state: &State, aspect: f64) -> View {
+pub fn world_view(state: &State, size: DVec2) -> View {
     let pose = state.pose();
     let mut list = subject();
     list.extend(camera_body(&pose, &state.lens, state.distance(), state.target));
     let look = Polar { azimuth: 35f64.to_radians(), elevation: 24f64.to_radians(), radius: 1.0 }.orientation();
     let radius = state.distance() + 1.2 * (state.distance() / 5.0).clamp(0.4, 4.0);
-    let (observer, projection) = observer(look, state.target, radius, 0.95, aspect, CAPTION_BAND);
+    let caption = super::caption::world(state);
+    let band = super::caption::band(caption.len(), size.y);
+    let (observer, projection) = observer(look, state.target, radius, 0.95, size.x / size.y, band);
     View {
         kind: ViewKind::World,
         list,
         view: observer.view(),
         projection,
         background: theme::BACKGROUND,
-        caption: super::caption::world(state),
+        caption,
         caption_corner: super::Corner::TopLeft,
     }
 }
