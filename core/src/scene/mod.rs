@@ -7,6 +7,7 @@ use crate::viewport::{Rect, Viewport};
 
 mod camera_body;
 pub mod caption;
+mod gimbal;
 pub mod layout;
 mod observer;
 mod shapes;
@@ -15,6 +16,7 @@ pub mod subject;
 mod world;
 
 pub use camera_body::camera_body;
+pub use gimbal::gimbal_rings;
 pub use layout::{ViewChoice, build, default_scale, layout, panels};
 pub use sphere::hypersphere_view;
 pub use world::{camera_view, world_view};

@@ -3,6 +3,9 @@
 use glam::DVec2;
 
 use super::camera_body::camera_body;
+use super::gimbal::gimbal_rings;
+use crate::report::euler_angles;
+use crate::state::Rotation;
 use super::observer::observer;
 use super::subject::subject;
 use super::{View, ViewKind};
@@ -18,6 +21,12 @@ pub fn world_view(state: &State, size: DVec2) -> View {
     let pose = state.pose();
     let mut list = subject();
     list.extend(camera_body(&pose, &state.lens, state.distance(), state.target));
+    // In the Euler model the camera hangs in its three gimbal rings, driven by the angles.
+    if let (Rotation::Euler { .. }, None) = (state.rotation, &state.interp) {
+        let (euler, _, _) = euler_angles(state);
+        let size = (state.distance() / 5.0).clamp(0.4, 4.0);
+        list.extend(gimbal_rings(&euler, pose.eye, 1.3 * size));
+    }
     let look = Polar { azimuth: 35f64.to_radians(), elevation: 24f64.to_radians(), radius: 1.0 }.orientation();
     let radius = state.distance() + 1.2 * (state.distance() / 5.0).clamp(0.4, 4.0);
     let caption = super::caption::world(state);
