@@ -157,7 +157,8 @@ impl eframe::App for HypercamApp {
                 if app.controls.show(ui, &mut app.state) {
                     app.trail.clear();
                 }
-                let report = report(&app.drawn_state());
+                // The live trail changes no number (and is not part of the URL): report the state.
+                let report = report(&app.state);
                 let shown = numbers::show(ui, &report);
                 let mut shared = app.shared.borrow_mut();
                 shared.report = report.to_text();

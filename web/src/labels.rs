@@ -45,10 +45,13 @@ pub fn draw(painter: &egui::Painter, area: egui::Rect, view: &View) {
 /// Text with a soft halo of the background behind it, so it reads over lines (as in the
 /// snapshots).
 fn halo_text(painter: &egui::Painter, pos: egui::Pos2, align: egui::Align2, text: &str, size: f32, fg: egui::Color32, bg: egui::Color32) {
-    let font = egui::FontId::proportional(size);
+    // Laid out once, painted five times: four offset copies in the background colour make
+    // the halo, the fifth is the text.
+    let galley = painter.layout_no_wrap(text.to_owned(), egui::FontId::proportional(size), fg);
+    let top_left = align.anchor_size(pos, galley.size()).min;
     let halo = bg.gamma_multiply(0.8);
     for (dx, dy) in [(-1.0, 0.0), (1.0, 0.0), (0.0, -1.0), (0.0, 1.0)] {
-        painter.text(pos + egui::vec2(dx, dy), align, text, font.clone(), halo);
+        painter.galley_with_override_text_color(top_left + egui::vec2(dx, dy), galley.clone(), halo);
     }
-    painter.text(pos, align, text, font, fg);
+    painter.galley(top_left, galley, fg);
 }
