@@ -180,7 +180,7 @@ impl eframe::App for HypercamApp {
             let painter = ui.painter();
             self.rects.clear();
             let mut sphere_view = None;
-            for (kind, r) in scene::layout(ViewChoice::Both, f64::from(area.width()), f64::from(area.height()), state.lens.aspect) {
+            for (kind, r) in scene::layout(ViewChoice::Both, f64::from(area.width()), f64::from(area.height()), &state) {
                 let rect = egui::Rect::from_min_size(area.min + egui::vec2(r.x as f32, r.y as f32), egui::vec2(r.w as f32, r.h as f32));
                 let view = scene::build(&state, kind, glam::DVec2::new(r.w, r.h));
                 crate::gpu::paint_view(painter, rect, &view, kind);

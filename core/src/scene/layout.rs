@@ -43,9 +43,11 @@ impl ViewChoice {
 const INSET_MARGIN: f64 = 10.0;
 
 /// The rectangles (CSS px) of the views of `choice` on a `w` x `h` CSS px picture, in drawing
-/// order (an inset comes after the view it sits on).
+/// order (an inset or overlay comes after the view it sits on). The state decides the shape:
+/// the camera inset has its lens' aspect, and a lesson may show views of its own.
 #[must_use]
-pub fn layout(choice: ViewChoice, w: f64, h: f64, camera_aspect: f64) -> Vec<(ViewKind, Rect)> {
+pub fn layout(choice: ViewChoice, w: f64, h: f64, state: &State) -> Vec<(ViewKind, Rect)> {
+    let camera_aspect = state.lens.aspect;
     let full = Rect::new(0.0, 0.0, w, h);
     match choice {
         ViewChoice::Camera => vec![(ViewKind::Camera, full.fit_aspect(camera_aspect))],
@@ -82,7 +84,7 @@ pub fn build(state: &State, kind: ViewKind, size: DVec2) -> View {
 #[must_use]
 pub fn panels(state: &State, choice: ViewChoice, width: u32, height: u32, scale: f64) -> Vec<Panel> {
     let (w, h) = (f64::from(width) / scale, f64::from(height) / scale);
-    layout(choice, w, h, state.lens.aspect)
+    layout(choice, w, h, state)
         .into_iter()
         .map(|(kind, rect)| Panel { view: build(state, kind, DVec2::new(rect.w, rect.h)), rect: rect.scaled(scale) })
         .collect()
@@ -101,20 +103,21 @@ mod tests {
 
     #[test]
     fn both_puts_world_and_sphere_side_by_side_with_the_inset_inside_the_world() {
-        let l = layout(ViewChoice::Both, 960.0, 540.0, 1.5);
+        let s = State::default();
+        let l = layout(ViewChoice::Both, 960.0, 540.0, &s);
         assert_eq!(l[0], (ViewKind::World, Rect::new(0.0, 0.0, 480.0, 540.0)));
         assert_eq!(l[1], (ViewKind::Hypersphere, Rect::new(480.0, 0.0, 480.0, 540.0)));
         let (kind, inset) = l[2];
         assert_eq!(kind, ViewKind::Camera);
         assert!((inset.aspect() - 1.5).abs() < 1e-12);
         assert!(inset.x >= 0.0 && inset.x + inset.w <= 480.0 && inset.y + inset.h <= 540.0);
-        let tall = layout(ViewChoice::Both, 400.0, 800.0, 1.5);
+        let tall = layout(ViewChoice::Both, 400.0, 800.0, &s);
         assert_eq!(tall[1].1, Rect::new(0.0, 400.0, 400.0, 400.0));
     }
 
     #[test]
     fn camera_is_letterboxed_to_the_lens() {
-        let l = layout(ViewChoice::Camera, 1000.0, 500.0, 1.5);
+        let l = layout(ViewChoice::Camera, 1000.0, 500.0, &State::default());
         assert_eq!(l[0].1, Rect::new(125.0, 0.0, 750.0, 500.0));
     }
 }
