@@ -93,6 +93,9 @@ pub fn report(state: &State) -> Json {
         ("stereo", stereo_json(stereo)),
         ("stereo_antipode", stereo_json(hypersphere::antipode(stereo))),
     ];
+    if state.lesson == Some(crate::state::Lesson::Matrices) {
+        fields.push(("matrices", crate::matrices::report(state)));
+    }
     if let Some(i) = &state.interp {
         let lerp = i.value(Method::Lerp);
         fields.push((

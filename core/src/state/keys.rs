@@ -16,6 +16,7 @@
 //! | `fov`    | vertical field of view, degrees, in (0, 180) | `60`       |
 //! | `aspect` | width / height of the camera image, > 0 | `1.5`           |
 //! | `near`, `far` | clip planes, 0 < near < far        | `0.1`, `100`     |
+//! | `probe`  | `x,y,z`, a world point traced to NDC (lesson=matrices only), each coordinate within ±1000 | `1.2,1,0.6` |
 //! | `sphere` | `w,x,y,z`, the hypersphere view's observer orientation | a view from the front right |
 //! | `trail`  | `w,x,y,z;w,x,y,z;...`, recent orientations, oldest first | empty |
 //! | `arcball`| `shoemake`, `screen` (the lecture's screen-as-full-turns mapping) | `shoemake` |
@@ -27,7 +28,7 @@ use crate::axis::Axis;
 /// Every key, in the order the canonical string writes them.
 pub const ALL: &[&str] = &[
     "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov",
-    "aspect", "near", "far", "sphere", "trail", "arcball", "axis",
+    "aspect", "near", "far", "probe", "sphere", "trail", "arcball", "axis",
 ];
 
 pub const MODELS: &[&str] = &["quat", "euler", "polar"];

@@ -132,6 +132,8 @@ pub struct State {
     /// Recent orientations, oldest first, drawn as a fading path on the hypersphere.
     pub trail: Vec<DQuat>,
     pub arcball: ArcballSettings,
+    /// The camera-matrices lesson's probe, a world point traced to NDC (only that lesson uses it).
+    pub probe: DVec3,
 }
 
 /// The default orientation of the hypersphere view's observer: a little from the right and
@@ -154,6 +156,7 @@ impl Default for State {
             sphere: default_sphere_view(),
             trail: Vec::new(),
             arcball: ArcballSettings::default(),
+            probe: crate::matrices::DEFAULT_PROBE,
         }
     }
 }

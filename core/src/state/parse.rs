@@ -139,6 +139,17 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
     }
 
     s.lens = lens(p)?;
+    if let Some(v) = p.get("probe") {
+        let probe = DVec3::from_array(numbers::<3>("probe", v)?);
+        if let Some(c) = probe.to_array().into_iter().find(|c| c.abs() > crate::matrices::PROBE_LIMIT) {
+            return Err(out_of_range("probe", c, "each coordinate must be within ±1000"));
+        }
+        if s.lesson == Some(Lesson::Matrices) {
+            s.probe = probe;
+        } else {
+            ignored(warnings, "probe", "only lesson=matrices has a probe");
+        }
+    }
     if let Some(v) = p.get("sphere") {
         s.sphere = quaternion("sphere", v)?;
     }

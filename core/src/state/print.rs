@@ -65,6 +65,9 @@ pub(super) fn print(s: &State) -> String {
             out.push((key, format(value)));
         }
     }
+    if s.lesson == Some(Lesson::Matrices) && s.probe != defaults.probe {
+        out.push(("probe", list(&s.probe.to_array())));
+    }
     if s.sphere != default_sphere_view() {
         out.push(("sphere", quaternion(s.sphere)));
     }

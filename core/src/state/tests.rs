@@ -38,6 +38,8 @@ fn canonical_strings_round_trip() {
         "trail=1,0,0,0;0,1,0,0;0,0,1,0",
         "arcball=screen&axis=body-y",
         "q=0.5,0.5,0.5,0.5&dist=1e-7",
+        "lesson=matrices&probe=0,0,-3",
+        "lesson=matrices&far=8&probe=-1000,0.25,1000",
     ] {
         assert_eq!(parse(c).to_string(), c, "canonical string changed");
     }
@@ -97,6 +99,10 @@ fn errors_name_the_key() {
         ("arcball=trackball", "arcball", "arcball: 'trackball' is not one of shoemake, screen"),
         ("axis=w", "axis", "axis: 'w' is not one of free, camera-x, camera-y, camera-z, body-x, body-y, body-z"),
         ("a=1,0,0,0&b=1,0,0,0&t=0&way=longer", "way", "way: 'longer' is not one of short, long"),
+        ("lesson=matrices&probe=1,2", "probe", "probe: needs 3 comma-separated numbers, got 2"),
+        ("lesson=matrices&probe=1,nan,0", "probe", "probe: 'nan' is not a finite number"),
+        ("lesson=matrices&probe=0,0,-1000.5", "probe", "probe: -1000.5 is out of range (each coordinate must be within ±1000)"),
+        ("probe=1e9,0,0", "probe", "probe: 1000000000 is out of range (each coordinate must be within ±1000)"),
     ];
     for (input, key, message) in cases {
         let e = error(input);
@@ -130,6 +136,15 @@ fn unknown_and_ignored_keys_are_warnings() {
     assert_eq!(p.state.to_string(), "a=1,0,0,0&b=0,1,0,0&t=0");
     let p = State::parse("interp=lerp").unwrap();
     assert_eq!(p.warnings[0].key, "interp");
+    // The probe belongs to the matrices lesson: elsewhere it is ignored, and not kept.
+    let p = State::parse("lesson=polar&probe=1,2,3").unwrap();
+    assert_eq!(p.warnings[0].to_string(), "probe: ignored: only lesson=matrices has a probe");
+    assert_eq!(p.state.probe, crate::matrices::DEFAULT_PROBE);
+    assert_eq!(p.state.to_string(), "lesson=polar");
+    let p = State::parse("lesson=matrices&probe=1,2,3").unwrap();
+    assert!(p.warnings.is_empty());
+    assert_eq!(p.state.probe, DVec3::new(1.0, 2.0, 3.0));
+    assert_eq!(State::parse("lesson=matrices&probe=1.2,1,0.6").unwrap().state.to_string(), "lesson=matrices", "the default is left out");
 }
 
 #[test]
@@ -197,8 +212,9 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
         interp,
         (0.1..179.9f64, 0.1..10.0f64, 0.001..10.0f64, 0.001..1000.0f64),
         (arb_unit_quat(), proptest::collection::vec(arb_unit_quat(), 0..5), 0..7usize, any::<bool>(), proptest::option::of(0..7usize)),
+        [-1000.0..=1000.0f64, -1000.0..=1000.0f64, -1000.0..=1000.0f64],
     )
-        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson))| {
+        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson), probe)| {
             let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
             let polar = matches!(rotation, Rotation::Polar { .. });
             State {
@@ -215,6 +231,8 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
                     mapping: if screen { crate::arcball::Mapping::Screen } else { Default::default() },
                     constraint: keys::parse_constraint(keys::CONSTRAINTS[c]).unwrap(),
                 },
+                // Only the matrices lesson keeps a probe (elsewhere it is ignored, so default).
+                probe: if lesson == Some(Lesson::Matrices as usize) { DVec3::from_array(probe) } else { crate::matrices::DEFAULT_PROBE },
             }
         })
 }
