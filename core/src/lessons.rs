@@ -32,7 +32,11 @@ pub const LESSONS: [LessonInfo; 7] = [
 The projection maps the frustum to the cube [−1, 1]³ (OpenGL's depth, as in the lecture); WebGPU wants depth in [0, 1], one more matrix away. \
 Change fov, aspect, near and far and watch the frustum and the matrices.",
         state: "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8",
-        key_states: &[("frustum", "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8")],
+        key_states: &[
+            ("frustum", "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8"),
+            ("probe-outside", "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8&probe=3,0.5,4"),
+            ("probe-near", "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8&probe=-3.2,1.8,2.2"),
+        ],
     },
     LessonInfo {
         lesson: Lesson::Polar,

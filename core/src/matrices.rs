@@ -21,6 +21,7 @@ use crate::camera::{GL_TO_ZERO_ONE, Pose};
 use crate::state::State;
 use crate::viewport::{Rect, Viewport};
 
+pub mod clip;
 mod report;
 pub use report::report;
 
@@ -66,7 +67,7 @@ impl Trace {
         if c.w <= 0.0 {
             Some("behind the eye (w ≤ 0)")
         } else if c.z < -c.w {
-            Some("in front of the near plane")
+            Some("nearer than the near plane")
         } else if c.z > c.w {
             Some("beyond the far plane")
         } else if c.x.abs() > c.w || c.y.abs() > c.w {
@@ -101,16 +102,7 @@ pub fn trace(state: &State, p: DVec3) -> Trace {
     let pixel = ndc.map(|n| image.ndc_to_px(n.truncate()));
     let w = clip.w;
     let inside = w > 0.0 && clip.x.abs() <= w && clip.y.abs() <= w && clip.z.abs() <= w;
-    Trace {
-        world: p,
-        view,
-        clip,
-        clip_zero_one,
-        ndc,
-        depth_zero_one,
-        pixel,
-        inside,
-    }
+    Trace { world: p, view, clip, clip_zero_one, ndc, depth_zero_one, pixel, inside }
 }
 
 /// The camera's world transform and the view matrix, multiplied.
@@ -133,16 +125,8 @@ pub fn inverse_check(pose: &Pose) -> Inverse {
     let camera_to_world = pose.world_from_camera();
     let view = pose.view();
     let product = view * camera_to_world;
-    let max_deviation = (product - DMat4::IDENTITY)
-        .to_cols_array()
-        .iter()
-        .fold(0.0f64, |m, x| m.max(x.abs()));
-    Inverse {
-        camera_to_world,
-        view,
-        product,
-        max_deviation,
-    }
+    let max_deviation = (product - DMat4::IDENTITY).to_cols_array().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    Inverse { camera_to_world, view, product, max_deviation }
 }
 
 #[cfg(test)]
@@ -187,14 +171,11 @@ mod tests {
         for (d, gl, zero_one) in [(1.0, -1.0, 0.0), (8.0, 1.0, 1.0)] {
             let t = trace(&s, pose.eye + forward * d);
             assert!((t.ndc.unwrap().z - gl).abs() < 1e-12, "{t:?}");
-            assert!(
-                (t.depth_zero_one.unwrap() - zero_one).abs() < 1e-12,
-                "{t:?}"
-            );
+            assert!((t.depth_zero_one.unwrap() - zero_one).abs() < 1e-12, "{t:?}");
             assert!(t.inside);
         }
         let t = trace(&s, pose.eye + forward * 0.5);
-        assert_eq!(t.outside_reason(), Some("in front of the near plane"));
+        assert_eq!(t.outside_reason(), Some("nearer than the near plane"));
         let t = trace(&s, pose.eye + forward * 9.0);
         assert_eq!(t.outside_reason(), Some("beyond the far plane"));
     }
@@ -203,16 +184,10 @@ mod tests {
     fn behind_the_eye_there_is_no_ndc_and_no_nan() {
         let s = state(OPENING);
         let pose = s.pose();
-        for p in [
-            pose.eye,
-            pose.eye + pose.axes()[2] * 2.0,
-            pose.eye + pose.axes()[0],
-        ] {
+        for p in [pose.eye, pose.eye + pose.axes()[2] * 2.0, pose.eye + pose.axes()[0]] {
             let t = trace(&s, p);
             assert!(t.clip.w <= 1e-12, "{t:?}");
-            assert!(
-                t.ndc.is_none() && t.depth_zero_one.is_none() && t.pixel.is_none() && !t.inside
-            );
+            assert!(t.ndc.is_none() && t.depth_zero_one.is_none() && t.pixel.is_none() && !t.inside);
             assert_eq!(t.outside_reason(), Some("behind the eye (w ≤ 0)"));
             assert!(t.clip.is_finite() && t.view.is_finite());
         }
@@ -228,11 +203,7 @@ mod tests {
         let tl = pose.eye + 3.0 * (-back - 2.0 * half_h * right + half_h * up);
         let br = pose.eye + 3.0 * (-back + 2.0 * half_h * right - half_h * up);
         assert_close(trace(&s, tl).pixel.unwrap().to_array(), [0.0, 0.0], 1e-9);
-        assert_close(
-            trace(&s, br).pixel.unwrap().to_array(),
-            [2160.0, 1080.0],
-            1e-9,
-        );
+        assert_close(trace(&s, br).pixel.unwrap().to_array(), [2160.0, 1080.0], 1e-9);
     }
 
     #[test]

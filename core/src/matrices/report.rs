@@ -30,27 +30,17 @@ pub fn report(state: &State) -> Json {
                 ("w", Json::Num(t.clip.w)),
                 ("ndc", opt(ndc.as_ref().map(|n| &n[..]))),
                 ("depth", ndc.map_or(Json::Null, |n| Json::Num(n[2]))),
-                (
-                    "depth_zero_one",
-                    t.depth_zero_one.map_or(Json::Null, Json::Num),
-                ),
+                ("depth_zero_one", t.depth_zero_one.map_or(Json::Null, Json::Num)),
                 ("pixel", opt(pixel.as_ref().map(|p| &p[..]))),
                 ("image_size", Json::nums(&image_size(state).to_array())),
                 ("inside", Json::Bool(t.inside)),
-                (
-                    "outside",
-                    t.outside_reason()
-                        .map_or(Json::Null, |r| Json::Str(r.to_owned())),
-                ),
+                ("outside", t.outside_reason().map_or(Json::Null, |r| Json::Str(r.to_owned()))),
             ]),
         ),
         ("camera_to_world", Json::rows(&rows4(i.camera_to_world))),
         ("view_times_world", Json::rows(&rows4(i.product))),
         ("max_deviation", Json::Num(i.max_deviation)),
-        (
-            "clip_from_world",
-            Json::rows(&rows4(state.lens.projection() * i.view)),
-        ),
+        ("clip_from_world", Json::rows(&rows4(state.lens.projection() * i.view))),
     ])
 }
 
@@ -59,24 +49,12 @@ mod tests {
     use super::*;
 
     fn matrices(s: &str) -> Json {
-        crate::report::report(&State::parse(s).unwrap().state)
-            .get("matrices")
-            .cloned()
-            .unwrap_or(Json::Null)
+        crate::report::report(&State::parse(s).unwrap().state).get("matrices").cloned().unwrap_or(Json::Null)
     }
 
     fn nums(j: &Json) -> Vec<f64> {
         match j {
-            Json::Arr(xs) => xs
-                .iter()
-                .map(|x| {
-                    if let Json::Num(v) = x {
-                        *v
-                    } else {
-                        panic!("{x:?}")
-                    }
-                })
-                .collect(),
+            Json::Arr(xs) => xs.iter().map(|x| if let Json::Num(v) = x { *v } else { panic!("{x:?}") }).collect(),
             other => panic!("not an array: {other:?}"),
         }
     }
@@ -90,8 +68,7 @@ mod tests {
 
     #[test]
     fn the_probe_numbers_are_the_trace() {
-        let j =
-            matrices("lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8&probe=0,0,0");
+        let j = matrices("lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8&probe=0,0,0");
         let p = j.get("probe").unwrap();
         assert_eq!(nums(p.get("world").unwrap()), [0.0, 0.0, 0.0]);
         let ndc = nums(p.get("ndc").unwrap());
@@ -103,9 +80,7 @@ mod tests {
         assert!((d01 - (ndc[2] + 1.0) / 2.0).abs() < 1e-12);
         assert_eq!(p.get("inside"), Some(&Json::Bool(true)));
         assert_eq!(p.get("outside"), Some(&Json::Null));
-        let Some(Json::Arr(rows)) = j.get("view_times_world") else {
-            panic!()
-        };
+        let Some(Json::Arr(rows)) = j.get("view_times_world") else { panic!() };
         for (r, row) in rows.iter().enumerate() {
             for (c, x) in nums(row).into_iter().enumerate() {
                 let want = if r == c { 1.0 } else { 0.0 };
@@ -122,14 +97,7 @@ mod tests {
         assert_eq!(p.get("ndc"), Some(&Json::Null));
         assert_eq!(p.get("pixel"), Some(&Json::Null));
         assert_eq!(p.get("inside"), Some(&Json::Bool(false)));
-        assert_eq!(
-            p.get("outside"),
-            Some(&Json::Str("behind the eye (w ≤ 0)".into()))
-        );
-        assert_eq!(
-            p.get("w"),
-            Some(&Json::Num(-2.0)),
-            "w is the distance in front of the eye"
-        );
+        assert_eq!(p.get("outside"), Some(&Json::Str("behind the eye (w ≤ 0)".into())));
+        assert_eq!(p.get("w"), Some(&Json::Num(-2.0)), "w is the distance in front of the eye");
     }
 }

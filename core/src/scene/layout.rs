@@ -65,7 +65,9 @@ pub fn layout(choice: ViewChoice, w: f64, h: f64, state: &State) -> Vec<(ViewKin
             let inset_w = (0.36 * world.w).min(0.42 * world.h * camera_aspect);
             let inset_h = inset_w / camera_aspect;
             let inset = Rect::new(world.x + INSET_MARGIN, world.y + world.h - inset_h - INSET_MARGIN, inset_w, inset_h);
-            vec![(ViewKind::World, world), (ViewKind::Hypersphere, sphere), (ViewKind::Camera, inset)]
+            // The camera-matrices lesson shows where the scene lands in NDC instead of S³.
+            let right = if state.lesson == Some(crate::state::Lesson::Matrices) { ViewKind::Ndc } else { ViewKind::Hypersphere };
+            vec![(ViewKind::World, world), (right, sphere), (ViewKind::Camera, inset)]
         }
     }
 }
@@ -77,6 +79,7 @@ pub fn build(state: &State, kind: ViewKind, size: DVec2) -> View {
         ViewKind::World => world_view(state, size),
         ViewKind::Camera => camera_view(state),
         ViewKind::Hypersphere => hypersphere_view(state, size),
+        ViewKind::Ndc => super::ndc::ndc_view(state, size),
     }
 }
 
@@ -113,6 +116,8 @@ mod tests {
         assert!(inset.x >= 0.0 && inset.x + inset.w <= 480.0 && inset.y + inset.h <= 540.0);
         let tall = layout(ViewChoice::Both, 400.0, 800.0, &s);
         assert_eq!(tall[1].1, Rect::new(0.0, 400.0, 400.0, 400.0));
+        let matrices = State::parse("lesson=matrices").unwrap().state;
+        assert_eq!(layout(ViewChoice::Both, 960.0, 540.0, &matrices)[1], (ViewKind::Ndc, l[1].1));
     }
 
     #[test]

@@ -9,6 +9,8 @@ mod camera_body;
 pub mod caption;
 mod gimbal;
 pub mod layout;
+pub mod lesson_matrices;
+pub mod ndc;
 mod observer;
 mod shapes;
 pub mod sphere;
@@ -30,6 +32,8 @@ pub enum ViewKind {
     Camera,
     /// The camera's orientation as a point of S³, stereographically projected.
     Hypersphere,
+    /// The camera-matrices lesson: the scene in normalized device coordinates, the cube [−1, 1]³.
+    Ndc,
 }
 
 impl ViewKind {
@@ -39,6 +43,7 @@ impl ViewKind {
             ViewKind::World => "world",
             ViewKind::Camera => "camera",
             ViewKind::Hypersphere => "hypersphere",
+            ViewKind::Ndc => "ndc",
         }
     }
 }
