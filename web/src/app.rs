@@ -77,7 +77,9 @@ impl HypercamApp {
     /// Continues the drag in progress or starts one.
     fn handle_drag(&mut self, ctx: &egui::Context) {
         let rect_of = |k: ViewKind| self.rects.iter().find(|(kind, _)| *kind == k).map(|(_, r)| *r);
-        let (Some(world), Some(sphere)) = (rect_of(ViewKind::World), rect_of(ViewKind::Hypersphere)) else { return };
+        let Some(world) = rect_of(ViewKind::World) else { return };
+        // A lesson may show another view in the hypersphere's place: then there is no sphere to turn.
+        let sphere = rect_of(ViewKind::Hypersphere).unwrap_or(egui::Rect::NOTHING);
         let started = ctx.input(|i| {
             if self.drag.is_none() {
                 drag::begin(i, world, sphere, self.state.orientation(), self.state.sphere, self.state.arcball)

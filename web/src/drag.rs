@@ -50,7 +50,9 @@ pub fn begin(
     }
     let press = input.pointer.press_origin()?;
     // A right-drag anywhere turns the hypersphere view; a left-drag turns what is under it.
-    let (target, rect, start) = if input.pointer.secondary_pressed() || sphere_rect.contains(press) {
+    // (Only when the hypersphere is shown: `sphere_rect` is empty when it is not.)
+    let on_sphere = sphere_rect.is_positive() && (input.pointer.secondary_pressed() || sphere_rect.contains(press));
+    let (target, rect, start) = if on_sphere {
         (Target::Sphere, sphere_rect, sphere_q)
     } else if camera_rect.contains(press) {
         (Target::Camera, camera_rect, camera_q)

@@ -9,14 +9,14 @@ use hypercam_core::numbers::{fixed, list};
 /// Decimals shown for every number.
 const DECIMALS: usize = 4;
 
-fn nums(j: Option<&Json>) -> Vec<f64> {
+pub(crate) fn nums(j: Option<&Json>) -> Vec<f64> {
     match j {
         Some(Json::Arr(items)) => items.iter().filter_map(|i| if let Json::Num(x) = i { Some(*x) } else { None }).collect(),
         _ => Vec::new(),
     }
 }
 
-fn num(j: Option<&Json>) -> f64 {
+pub(crate) fn num(j: Option<&Json>) -> f64 {
     match j {
         Some(Json::Num(x)) => *x,
         _ => f64::NAN,
@@ -32,20 +32,20 @@ fn text(j: Option<&Json>) -> String {
 }
 
 /// Collects the rows shown, so the page can check them.
-struct Rows<'a> {
+pub(crate) struct Rows<'a> {
     ui: &'a mut egui::Ui,
     shown: Vec<(String, String)>,
 }
 
 impl Rows<'_> {
-    fn row(&mut self, label: &str, value: String) {
+    pub(crate) fn row(&mut self, label: &str, value: String) {
         self.ui.label(egui::RichText::new(label).color(crate::labels::color(hypercam_core::theme::TEXT_MUTED)));
         self.ui.label(egui::RichText::new(&value).monospace());
         self.ui.end_row();
         self.shown.push((label.to_owned(), value));
     }
 
-    fn matrix(&mut self, label: &str, m: Option<&Json>) {
+    pub(crate) fn matrix(&mut self, label: &str, m: Option<&Json>) {
         let rows: Vec<Vec<f64>> = match m {
             Some(Json::Arr(rows)) => rows.iter().map(|r| nums(Some(r))).collect(),
             _ => Vec::new(),
@@ -81,6 +81,7 @@ pub fn show(ui: &mut egui::Ui, report: &Json) -> String {
             rows.matrix("rotation (lecture)", get("rotation"));
             rows.matrix("view", get("view"));
             rows.matrix("projection", get("projection"));
+            crate::lesson_matrices::rows(&mut rows, report);
             rows.row("eye", list(&nums(get("eye")), DECIMALS));
             let stereo = nums(get("stereo"));
             rows.row("s of q", if stereo.is_empty() { "∞".to_owned() } else { list(&stereo, DECIMALS) });
