@@ -28,7 +28,7 @@ pub fn controls(ui: &mut egui::Ui, state: &mut State) {
             state.probe = DEFAULT_PROBE;
         }
     });
-    ui.label("Move p and change fov, aspect, near and far under Lens: the NDC view and the numbers follow.");
+    ui.label("Move p, and change fov, aspect, near and far below: the NDC view and the numbers follow.");
 }
 
 /// The rows of the report's `matrices` object (absent outside the lesson).
