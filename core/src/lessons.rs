@@ -30,7 +30,7 @@ pub const LESSONS: [LessonInfo; 7] = [
         summary: "Projection and view: the frustum, clip space and NDC",
         text: "The view matrix is the inverse of the camera's world transform, V = Rᵀ·T(−eye), so the two multiply to the identity. \
 The projection maps the frustum to the cube [−1, 1]³ (OpenGL's depth, as in the lecture); WebGPU wants depth in [0, 1], one more matrix away. \
-Change fov, aspect, near and far and watch the frustum and the matrices.",
+Move the probe p and change fov, aspect, near and far: the NDC view follows p through view space, clip space and the divide by w.",
         state: "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8",
         key_states: &[
             ("frustum", "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8"),
