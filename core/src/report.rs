@@ -111,6 +111,9 @@ pub fn report(state: &State) -> Json {
             ]),
         ));
     }
+    if state.lesson == Some(crate::state::Lesson::Algebra) {
+        fields.push(("algebra", crate::algebra::report::algebra(&state.algebra, q)));
+    }
     Json::obj(fields)
 }
 
@@ -166,6 +169,17 @@ mod tests {
         assert_eq!(e.get("deg"), Some(&Json::nums(&[30.0, 90.0, 0.0])));
         let j = inspect("model=euler&euler=30,60,0");
         assert_eq!(j.get("euler").unwrap().get("dof"), Some(&Json::Num(3.0)));
+    }
+
+    #[test]
+    fn the_algebra_lesson_reports_its_pair() {
+        let j = inspect("lesson=algebra&q1=2,0,0,0");
+        let a = j.get("algebra").unwrap();
+        assert_eq!(a.get("q1").unwrap().get("length"), Some(&Json::Num(2.0)));
+        // A real number commutes with everything; the default pair (90° about X and Y) does not.
+        assert_eq!(a.get("commute"), Some(&Json::Bool(true)));
+        assert_eq!(inspect("lesson=algebra").get("algebra").unwrap().get("commute"), Some(&Json::Bool(false)));
+        assert!(inspect("").get("algebra").is_none());
     }
 
     #[test]

@@ -20,6 +20,7 @@
 //! | `trail`  | `w,x,y,z;w,x,y,z;...`, recent orientations, oldest first | empty |
 //! | `arcball`| `shoemake`, `screen` (the lecture's screen-as-full-turns mapping) | `shoemake` |
 //! | `axis`   | `free`, `camera-x`, `camera-y`, `camera-z`, `body-x`, `body-y`, `body-z` | `free` |
+//! | `q1`, `q2` | `w,x,y,z` as typed (not normalized), components in [-1000, 1000], length ≥ 1e-6; with `lesson=algebra` | 90° about X, 90° about Y |
 
 use crate::arcball::Constraint;
 use crate::axis::Axis;
@@ -28,6 +29,7 @@ use crate::axis::Axis;
 pub const ALL: &[&str] = &[
     "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov",
     "aspect", "near", "far", "sphere", "trail", "arcball", "axis",
+    "q1", "q2",
 ];
 
 pub const MODELS: &[&str] = &["quat", "euler", "polar"];

@@ -132,6 +132,8 @@ pub struct State {
     /// Recent orientations, oldest first, drawn as a fading path on the hypersphere.
     pub trail: Vec<DQuat>,
     pub arcball: ArcballSettings,
+    /// The algebra lesson's q1 and q2, as typed (meaningful with `lesson=algebra`).
+    pub algebra: crate::algebra::Pair,
 }
 
 /// The default orientation of the hypersphere view's observer: a little from the right and
@@ -154,6 +156,7 @@ impl Default for State {
             sphere: default_sphere_view(),
             trail: Vec::new(),
             arcball: ArcballSettings::default(),
+            algebra: crate::algebra::Pair::default(),
         }
     }
 }

@@ -161,6 +161,16 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
             Some(v) => keys::parse_constraint(v).ok_or_else(|| unknown("axis", v, keys::CONSTRAINTS))?,
         },
     };
+    if s.lesson == Some(Lesson::Algebra) {
+        for (key, q) in [("q1", &mut s.algebra.q1), ("q2", &mut s.algebra.q2)] {
+            if let Some(v) = p.get(key) {
+                *q = crate::algebra::check(numbers::<4>(key, v)?).map_err(|e| StateError::new(key, e))?;
+            }
+        }
+    } else {
+        ignored(warnings, "q1", "it needs lesson=algebra");
+        ignored(warnings, "q2", "it needs lesson=algebra");
+    }
     Ok(s)
 }
 

@@ -81,6 +81,14 @@ pub(super) fn print(s: &State) -> String {
     if s.arcball.constraint != Default::default() {
         out.push(("axis", keys::constraint_name(s.arcball.constraint).to_owned()));
     }
+    if s.lesson == Some(Lesson::Algebra) {
+        let d = crate::algebra::Pair::default();
+        for (key, q, default) in [("q1", s.algebra.q1, d.q1), ("q2", s.algebra.q2, d.q2)] {
+            if q != default {
+                out.push((key, quaternion(q)));
+            }
+        }
+    }
     out.sort_by_key(|(k, _)| key_index(k));
     out.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join("&")
 }

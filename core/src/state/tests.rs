@@ -38,6 +38,8 @@ fn canonical_strings_round_trip() {
         "trail=1,0,0,0;0,1,0,0;0,0,1,0",
         "arcball=screen&axis=body-y",
         "q=0.5,0.5,0.5,0.5&dist=1e-7",
+        "lesson=algebra&q1=2,0,0,0&q2=0,-1,0.5,0.00001",
+        "lesson=algebra&q2=1,0,0,0",
     ] {
         assert_eq!(parse(c).to_string(), c, "canonical string changed");
     }
@@ -53,6 +55,15 @@ fn input_is_normalized_and_sign_is_kept() {
     // Huge and tiny components are fine: the scale comes out before the length is taken.
     assert_eq!(parse("q=1e300,0,0,0").to_string(), "");
     assert_eq!(parse("q=0,1e-320,0,0").to_string(), "q=0,1,0,0");
+}
+
+#[test]
+fn the_algebra_pair_is_kept_as_typed() {
+    let s = parse("lesson=algebra&q1=2,0,0,0&q2=0,3,4,0");
+    assert_eq!(quat::to_wxyz(s.algebra.q1), [2.0, 0.0, 0.0, 0.0]);
+    assert_eq!(quat::length(s.algebra.q2), 5.0);
+    // The defaults (90° about X and about Y) are left out of the canonical string.
+    assert_eq!(parse("lesson=algebra&q1=0.7071067811865476,0.7071067811865476,0,0").to_string(), "lesson=algebra");
 }
 
 #[test]
@@ -97,6 +108,11 @@ fn errors_name_the_key() {
         ("arcball=trackball", "arcball", "arcball: 'trackball' is not one of shoemake, screen"),
         ("axis=w", "axis", "axis: 'w' is not one of free, camera-x, camera-y, camera-z, body-x, body-y, body-z"),
         ("a=1,0,0,0&b=1,0,0,0&t=0&way=longer", "way", "way: 'longer' is not one of short, long"),
+        ("lesson=algebra&q1=0,0,0,0", "q1", "q1: a zero quaternion has no orientation"),
+        ("lesson=algebra&q2=1,2,3", "q2", "q2: needs 4 comma-separated numbers, got 3"),
+        ("lesson=algebra&q2=1,2,3,1001", "q2", "q2: 1001 is out of range (each component must be in [-1000, 1000])"),
+        ("lesson=algebra&q1=1e-7,0,0,0", "q1", "q1: 0.0000001 is out of range (its length must be at least 1e-6, to normalize it)"),
+        ("lesson=algebra&q1=inf,0,0,0", "q1", "q1: 'inf' is not a finite number"),
     ];
     for (input, key, message) in cases {
         let e = error(input);
@@ -130,6 +146,9 @@ fn unknown_and_ignored_keys_are_warnings() {
     assert_eq!(p.state.to_string(), "a=1,0,0,0&b=0,1,0,0&t=0");
     let p = State::parse("interp=lerp").unwrap();
     assert_eq!(p.warnings[0].key, "interp");
+    let p = State::parse("lesson=slerp&q1=1,0,0,0").unwrap();
+    assert_eq!(p.warnings[0].to_string(), "q1: ignored: it needs lesson=algebra");
+    assert_eq!(p.state.algebra, crate::algebra::Pair::default());
 }
 
 #[test]
@@ -197,12 +216,18 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
         interp,
         (0.1..179.9f64, 0.1..10.0f64, 0.001..10.0f64, 0.001..1000.0f64),
         (arb_unit_quat(), proptest::collection::vec(arb_unit_quat(), 0..5), 0..7usize, any::<bool>(), proptest::option::of(0..7usize)),
+        crate::test_util::arb_quat(),
+        crate::test_util::arb_quat(),
     )
-        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson))| {
+        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson), q1, q2)| {
             let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
             let polar = matches!(rotation, Rotation::Polar { .. });
+            let lesson = lesson.map(|i| Lesson::ALL[i]);
+            // q1 and q2 belong to the algebra lesson (elsewhere they are ignored).
+            let algebra = if lesson == Some(Lesson::Algebra) { crate::algebra::Pair { q1, q2 } } else { Default::default() };
             State {
-                lesson: lesson.map(|i| Lesson::ALL[i]),
+                lesson,
+                algebra,
                 rotation,
                 order: EulerOrder::ALL[order],
                 target: DVec3::from_array(target),
