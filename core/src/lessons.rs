@@ -61,8 +61,14 @@ That is gimbal lock, and it happens exactly where the order predicts.",
         text: "i, j and k are imaginary units: i² = j² = k² = ijk = −1, ij = k, jk = i, ki = j, and kj = −i (the lecture's slide says −j). \
 Multiplication is non-commutative, not anti-commutative: q₁q₂ − q₂q₁ = 2(0, v₁ × v₂), so two products agree exactly when the vector parts are parallel. \
 Only a unit quaternion gives a rotation matrix by the lecture's formula: normalize first.",
-        state: "lesson=algebra&q=0.7071067811865476,0.7071067811865476,0,0",
-        key_states: &[("x-90", "lesson=algebra&q=0.7071067811865476,0.7071067811865476,0,0")],
+        // The default pair q1 = 1 + i, q2 = 1 + j, and the camera turned 120° about (−1, −1, 0),
+        // where q1 in the world frame and in its own frame put it in two clearly different places.
+        state: "lesson=algebra&q=0.5,-0.6123724356957945,-0.6123724356957945,0",
+        key_states: &[
+            ("opening", "lesson=algebra&q=0.5,-0.6123724356957945,-0.6123724356957945,0"),
+            // q2 = i: parallel to the vector part of q1 = 1 + i, so the two products are one point.
+            ("commuting", "lesson=algebra&q=0.5,-0.6123724356957945,-0.6123724356957945,0&q2=0,1,0,0"),
+        ],
     },
     LessonInfo {
         lesson: Lesson::DoubleCover,

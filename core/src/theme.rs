@@ -46,3 +46,12 @@ pub const fn axis(a: Axis) -> Rgba {
         Axis::Z => Z,
     }
 }
+
+/// The algebra lesson: q1, q2 and their two products on the hypersphere, and the camera
+/// turned by q1 in the world frame (q1·q) and in its own frame (q·q1).
+pub const Q1: Rgba = Rgba::rgb(0x00, 0x86, 0x8b);
+pub const Q2: Rgba = Rgba::rgb(0xb0, 0x3a, 0x8c);
+pub const Q1Q2: Rgba = Rgba::rgb(0x8a, 0x6a, 0x00);
+pub const Q2Q1: Rgba = Rgba::rgb(0x3f, 0x4f, 0xc0);
+pub const GHOST_WORLD: Rgba = Rgba::rgb(0x1a, 0x8f, 0x4e);
+pub const GHOST_LOCAL: Rgba = Rgba::rgb(0xc0, 0x39, 0x2b);

@@ -33,11 +33,12 @@ pub struct Pair {
 }
 
 impl Default for Pair {
-    /// 90° about X and 90° about Y: orthogonal vector parts, so the two products differ at
-    /// once (q1 q2 = [½, ½, ½, ½], q2 q1 = [½, ½, ½, −½]).
+    /// `1 + i` and `1 + j`: 90° about X and 90° about Y, typed as a student would, with length
+    /// √2 (so normalize and the matrix's need of a unit quaternion show at once). Their vector
+    /// parts are orthogonal, so the products differ at once: q1 q2 = [1, 1, 1, 1],
+    /// q2 q1 = [1, 1, 1, −1], and the difference is 2 (0, i × j) = [0, 0, 0, 2].
     fn default() -> Pair {
-        let h = std::f64::consts::FRAC_1_SQRT_2;
-        Pair { q1: quat::from_wxyz([h, h, 0.0, 0.0]), q2: quat::from_wxyz([h, 0.0, h, 0.0]) }
+        Pair { q1: quat::from_wxyz([1.0, 1.0, 0.0, 0.0]), q2: quat::from_wxyz([1.0, 0.0, 1.0, 0.0]) }
     }
 }
 

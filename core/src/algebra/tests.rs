@@ -11,8 +11,12 @@ fn the_default_pair_does_not_commute() {
     let p = Pair::default();
     let a = product(p.q1, p.q2, "1", "2");
     let b = product(p.q2, p.q1, "2", "1");
-    assert_close(quat::to_wxyz(a.value), [0.5, 0.5, 0.5, 0.5], 1e-15);
-    assert_close(quat::to_wxyz(b.value), [0.5, 0.5, 0.5, -0.5], 1e-15);
+    assert_eq!(quat::to_wxyz(a.value), [1.0, 1.0, 1.0, 1.0]);
+    assert_eq!(quat::to_wxyz(b.value), [1.0, 1.0, 1.0, -1.0]);
+    assert_eq!(quat::to_wxyz(a.value - b.value), [0.0, 0.0, 0.0, 2.0], "2 (0, i × j)");
+    // As typed they are not unit, so the lecture's matrix of q1 is no rotation.
+    assert_eq!(quat::length(p.q1), 2f64.sqrt());
+    assert!(!matrix_check(p.q1).is_rotation);
     assert!(!commute(p.q1, p.q2));
     // Nor do they anti-commute: the slide's "q1q2 = −q2q1" is false here (ERRATA point 2).
     assert!(!anticommute(p.q1, p.q2));

@@ -8,6 +8,7 @@ use crate::viewport::{Rect, Viewport};
 mod camera_body;
 pub mod caption;
 mod gimbal;
+mod lesson_algebra;
 pub mod layout;
 mod observer;
 mod shapes;

@@ -33,7 +33,8 @@ const PIN: f64 = 2.85;
 /// the band its caption takes).
 #[must_use]
 pub fn hypersphere_view(state: &State, size: DVec2) -> View {
-    let caption = super::caption::hypersphere(state);
+    let mut caption = super::caption::hypersphere(state);
+    super::lesson_algebra::sphere_caption(state, &mut caption);
     let band = super::caption::band(caption.len(), size.y);
     let (observer, projection) = observer(state.sphere, DVec3::ZERO, EXTENT, 0.86, size.x / size.y, -band);
     let eye = observer.eye;
@@ -46,6 +47,7 @@ pub fn hypersphere_view(state: &State, size: DVec2) -> View {
     }
     // Which way is right on screen: labels of points pinned at the edge go inwards.
     let right = observer.axes()[0];
+    super::lesson_algebra::sphere(state, &mut list, observer.axes());
     orientation(&mut list, state.orientation(), right);
     View {
         kind: ViewKind::Hypersphere,
@@ -178,7 +180,7 @@ pub fn marker_position(s: Stereo) -> Option<DVec3> {
     }
 }
 
-fn marker(list: &mut DisplayList, s: Stereo, name: &str, color: crate::display::Rgba, marker: Marker, right: DVec3) {
+pub(super) fn marker(list: &mut DisplayList, s: Stereo, name: &str, color: crate::display::Rgba, marker: Marker, right: DVec3) {
     match (s, marker_position(s)) {
         (Stereo::Finite(p), Some(at)) if at == p => {
             list.point(p, 7.0, color, marker);

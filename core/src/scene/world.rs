@@ -29,7 +29,8 @@ pub fn world_view(state: &State, size: DVec2) -> View {
     }
     let look = Polar { azimuth: 35f64.to_radians(), elevation: 24f64.to_radians(), radius: 1.0 }.orientation();
     let radius = state.distance() + 1.2 * (state.distance() / 5.0).clamp(0.4, 4.0);
-    let caption = super::caption::world(state);
+    let mut caption = super::caption::world(state);
+    super::lesson_algebra::world(state, &mut list, &mut caption);
     let band = super::caption::band(caption.len(), size.y);
     let (observer, projection) = observer(look, state.target, radius, 0.95, size.x / size.y, band);
     View {

@@ -20,7 +20,7 @@
 //! | `trail`  | `w,x,y,z;w,x,y,z;...`, recent orientations, oldest first | empty |
 //! | `arcball`| `shoemake`, `screen` (the lecture's screen-as-full-turns mapping) | `shoemake` |
 //! | `axis`   | `free`, `camera-x`, `camera-y`, `camera-z`, `body-x`, `body-y`, `body-z` | `free` |
-//! | `q1`, `q2` | `w,x,y,z` as typed (not normalized), components in [-1000, 1000], length ≥ 1e-6; with `lesson=algebra` | 90° about X, 90° about Y |
+//! | `q1`, `q2` | `w,x,y,z` as typed (not normalized), components in [-1000, 1000], length ≥ 1e-6; with `lesson=algebra` | `1,1,0,0`, `1,0,1,0` |
 
 use crate::arcball::Constraint;
 use crate::axis::Axis;

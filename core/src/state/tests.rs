@@ -62,8 +62,8 @@ fn the_algebra_pair_is_kept_as_typed() {
     let s = parse("lesson=algebra&q1=2,0,0,0&q2=0,3,4,0");
     assert_eq!(quat::to_wxyz(s.algebra.q1), [2.0, 0.0, 0.0, 0.0]);
     assert_eq!(quat::length(s.algebra.q2), 5.0);
-    // The defaults (90° about X and about Y) are left out of the canonical string.
-    assert_eq!(parse("lesson=algebra&q1=0.7071067811865476,0.7071067811865476,0,0").to_string(), "lesson=algebra");
+    // The defaults (1 + i and 1 + j: 90° about X and about Y) are left out of the canonical string.
+    assert_eq!(parse("lesson=algebra&q1=1,1,0,0&q2=1,0,1,0").to_string(), "lesson=algebra");
 }
 
 #[test]
