@@ -79,6 +79,7 @@ impl Controls {
                 ui.label(l.text);
             });
         }
+        crate::lesson_algebra::show(ui, state);
         let replaced = chosen.is_some();
         if let Some(next) = chosen {
             *state = next;

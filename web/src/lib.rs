@@ -11,6 +11,7 @@ pub mod fonts;
 pub mod gpu;
 pub mod labels;
 pub mod layout_json;
+pub mod lesson_algebra;
 pub mod numbers;
 pub mod shared;
 
