@@ -84,7 +84,7 @@ pub fn show(ui: &mut egui::Ui, state: &mut State) {
         .default_open(true)
         .show(ui, |ui| table(ui, a));
     egui::CollapsingHeader::new("Matrix of q₁ (the lecture's formula)")
-        .default_open(false)
+        .default_open(true)
         .show(ui, |ui| matrix(ui, a));
     egui::CollapsingHeader::new("q₁ applied to the camera")
         .default_open(true)
