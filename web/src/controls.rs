@@ -80,6 +80,7 @@ impl Controls {
             });
         }
         crate::lesson_matrices::controls(ui, state);
+        crate::lesson_algebra::show(ui, state);
         let replaced = chosen.is_some();
         if let Some(next) = chosen {
             *state = next;

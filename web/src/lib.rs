@@ -12,6 +12,7 @@ pub mod gpu;
 pub mod labels;
 pub mod layout_json;
 pub mod lesson_matrices;
+pub mod lesson_algebra;
 pub mod numbers;
 pub mod shared;
 

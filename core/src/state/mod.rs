@@ -134,6 +134,8 @@ pub struct State {
     pub arcball: ArcballSettings,
     /// The camera-matrices lesson's probe, a world point traced to NDC (only that lesson uses it).
     pub probe: DVec3,
+    /// The algebra lesson's q1 and q2, as typed (meaningful with `lesson=algebra`).
+    pub algebra: crate::algebra::Pair,
 }
 
 /// The default orientation of the hypersphere view's observer: a little from the right and
@@ -157,6 +159,7 @@ impl Default for State {
             trail: Vec::new(),
             arcball: ArcballSettings::default(),
             probe: crate::matrices::DEFAULT_PROBE,
+            algebra: crate::algebra::Pair::default(),
         }
     }
 }
