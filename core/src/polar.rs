@@ -153,6 +153,28 @@ impl Polar {
         debug_assert!(pitch.abs() <= FRAC_PI_2);
         (Polar { azimuth, elevation: 0.0 - pitch, radius }, roll)
     }
+
+    /// The twist of the view of `q` about its line of sight, radians in (-π, π]: its roll
+    /// against the look-at camera with world up +Y that looks the same way, and at a pole,
+    /// where that camera has no up vector, against its limit along the meridian of azimuth 0.
+    ///
+    /// Away from the poles this is the roll of [`Polar::from_quat`] (0 for every polar camera).
+    /// At a pole `from_quat` puts the whole twist into the azimuth (its roll is 0 there), and
+    /// `orientation(az, ±90°) = orientation(0, ±90°) Rz(±az)` (north `+`, south `-`): a polar
+    /// camera at the pole is the azimuth-0 camera rolled by `±az`. So the twist there is
+    /// `±az`, and changing the azimuth by Δ changes it by ±Δ while the eye stays put: the
+    /// lecture's pole problem as a number.
+    #[must_use]
+    pub fn twist(q: DQuat) -> f64 {
+        let (polar, roll) = Polar::from_quat(q, 1.0);
+        if !polar.at_pole() {
+            return roll;
+        }
+        let t = roll + polar.elevation.signum() * polar.azimuth;
+        // Back into (-π, π]: the azimuth and the roll are each in that range.
+        let t = t.rem_euclid(std::f64::consts::TAU);
+        if t > std::f64::consts::PI { t - std::f64::consts::TAU } else { t }
+    }
 }
 
 #[cfg(test)]
@@ -296,6 +318,24 @@ mod tests {
         assert_eq!(Polar::from_quat(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), 2.0), (Polar { azimuth: 0.0, elevation: 0.0, radius: 2.0 }, 0.0));
     }
 
+    #[test]
+    fn at_the_pole_the_azimuth_is_a_twist() {
+        for (el, sign) in [(FRAC_PI_2, 1.0), (-FRAC_PI_2, -1.0)] {
+            for az in [0.0, 0.3, -1.2, 2.5, PI] {
+                let q = p(az, el).orientation();
+                let twist = Polar::twist(q);
+                assert_close([circle_diff(twist, sign * az)], [0.0], 1e-12);
+                assert!(twist > -PI && twist <= PI);
+                // It is the roll from the azimuth-0 camera on the same pole.
+                assert_same_orientation(quat::hamilton(p(0.0, el).orientation(), rz(twist)), q, 1e-12);
+            }
+        }
+        // Away from the poles a polar camera has no twist, and a rolled one has its roll.
+        assert_close([Polar::twist(p(0.4, 0.3).orientation())], [0.0], 1e-15);
+        let rolled = quat::hamilton(p(0.4, 0.3).orientation(), rz(0.7));
+        assert_close([Polar::twist(rolled)], [0.7], 1e-12);
+    }
+
     proptest! {
         #[test]
         fn orientation_equals_look_at(az in -10.0..10.0f64, el in -89.9..89.9f64, radius in 0.1..100.0f64, center in arb_vec3()) {
@@ -350,6 +390,17 @@ mod tests {
                 prop_assert_eq!(roll, 0.0);
                 assert_close([circle_diff(back.azimuth, az)], [0.0], 1e-12);
             }
+        }
+
+        #[test]
+        fn twist_is_the_roll_against_the_reference(q in arb_unit_quat()) {
+            let twist = Polar::twist(q);
+            prop_assert!(twist.is_finite() && twist > -PI && twist <= PI);
+            // q is a polar camera (looking where q looks) rolled by the twist; at a pole that
+            // camera is the azimuth-0 one.
+            let (polar, _) = Polar::from_quat(q, 1.0);
+            let reference = if polar.at_pole() { Polar { azimuth: 0.0, ..polar } } else { polar };
+            assert_same_orientation(quat::hamilton(reference.orientation(), rz(twist)), q, 1e-9);
         }
 
         #[test]

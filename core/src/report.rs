@@ -72,6 +72,7 @@ pub fn report(state: &State) -> Json {
                 ("elevation_deg", Json::Num(polar.elevation.to_degrees())),
                 ("radius", Json::Num(polar.radius)),
                 ("roll_deg", Json::Num(roll.to_degrees())),
+                ("twist_deg", Json::Num(Polar::twist(q).to_degrees())),
             ]),
         ),
         ("rotation", Json::rows(&rows3(quat::to_matrix(q)))),

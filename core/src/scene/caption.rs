@@ -41,6 +41,9 @@ pub fn world(state: &State) -> Vec<String> {
         }
         (None, Rotation::Quat(_)) => {}
     }
+    if state.lesson == Some(crate::state::Lesson::Polar) {
+        lines.extend(super::lesson_polar::caption_lines(state));
+    }
     lines.push(format!("q = {}", quaternion(q)));
     lines
 }

@@ -8,6 +8,7 @@ use crate::viewport::{Rect, Viewport};
 mod camera_body;
 pub mod caption;
 mod gimbal;
+pub mod lesson_polar;
 pub mod layout;
 mod observer;
 mod shapes;
