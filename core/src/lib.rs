@@ -14,6 +14,7 @@
 
 pub mod arcball;
 pub mod axis;
+pub mod ball_drag;
 pub mod camera;
 pub mod display;
 pub mod euler;

@@ -13,6 +13,8 @@ use crate::polar::Polar;
 use crate::quat;
 use crate::state::{Rotation, State};
 
+mod arcball;
+
 /// The Euler angles the UI shows for a state, with their degrees and whether they are at
 /// gimbal lock: the state's own angles in the Euler model (the degrees exactly as typed, not
 /// re-extracted), otherwise the angles read off its orientation in its order.
@@ -111,6 +113,9 @@ pub fn report(state: &State) -> Json {
                 ("angle_deg", Json::Num(quat::angle_between(i.a, i.b).to_degrees())),
             ]),
         ));
+    }
+    if let Some(d) = &state.ball_drag {
+        fields.push(("arcball", arcball::arcball(state, d)));
     }
     Json::obj(fields)
 }

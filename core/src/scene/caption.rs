@@ -44,6 +44,9 @@ pub fn world(state: &State) -> Vec<String> {
     if state.lesson == Some(crate::state::Lesson::Polar) {
         lines.extend(super::lesson_polar::caption_lines(state));
     }
+    if state.lesson == Some(crate::state::Lesson::Arcball) {
+        lines.extend(super::lesson_arcball::caption_lines(state));
+    }
     lines.push(format!("q = {}", quaternion(q)));
     lines
 }

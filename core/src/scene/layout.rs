@@ -51,7 +51,7 @@ pub fn layout(choice: ViewChoice, w: f64, h: f64, state: &State) -> Vec<(ViewKin
     let full = Rect::new(0.0, 0.0, w, h);
     match choice {
         ViewChoice::Camera => vec![(ViewKind::Camera, full.fit_aspect(camera_aspect))],
-        ViewChoice::World => vec![(ViewKind::World, full)],
+        ViewChoice::World => with_lesson_overlays(vec![(ViewKind::World, full)], state, full),
         ViewChoice::Hypersphere => vec![(ViewKind::Hypersphere, full)],
         ViewChoice::Both => {
             // Side by side on a landscape picture, stacked on a portrait one.
@@ -65,9 +65,18 @@ pub fn layout(choice: ViewChoice, w: f64, h: f64, state: &State) -> Vec<(ViewKin
             let inset_w = (0.36 * world.w).min(0.42 * world.h * camera_aspect);
             let inset_h = inset_w / camera_aspect;
             let inset = Rect::new(world.x + INSET_MARGIN, world.y + world.h - inset_h - INSET_MARGIN, inset_w, inset_h);
-            vec![(ViewKind::World, world), (ViewKind::Hypersphere, sphere), (ViewKind::Camera, inset)]
+            with_lesson_overlays(vec![(ViewKind::World, world), (ViewKind::Hypersphere, sphere), (ViewKind::Camera, inset)], state, world)
         }
     }
+}
+
+/// The arcball lesson's ball lies on the world view, drawn last (over the inset too: the
+/// drag uses the whole ball, wherever the inset is).
+fn with_lesson_overlays(mut views: Vec<(ViewKind, Rect)>, state: &State, world: Rect) -> Vec<(ViewKind, Rect)> {
+    if state.lesson == Some(crate::state::Lesson::Arcball) {
+        views.push((ViewKind::Ball, world));
+    }
+    views
 }
 
 /// The view of `kind` for a rectangle of `size` CSS px.
@@ -77,6 +86,7 @@ pub fn build(state: &State, kind: ViewKind, size: DVec2) -> View {
         ViewKind::World => world_view(state, size),
         ViewKind::Camera => camera_view(state),
         ViewKind::Hypersphere => hypersphere_view(state, size),
+        ViewKind::Ball => super::lesson_arcball::ball_view(state, size),
     }
 }
 

@@ -8,6 +8,7 @@ use crate::viewport::{Rect, Viewport};
 mod camera_body;
 pub mod caption;
 mod gimbal;
+pub mod lesson_arcball;
 pub mod lesson_polar;
 pub mod layout;
 mod observer;
@@ -31,6 +32,8 @@ pub enum ViewKind {
     Camera,
     /// The camera's orientation as a point of S³, stereographically projected.
     Hypersphere,
+    /// The arcball lesson's ball, an overlay on the world view (transparent, ball units).
+    Ball,
 }
 
 impl ViewKind {
@@ -40,6 +43,7 @@ impl ViewKind {
             ViewKind::World => "world",
             ViewKind::Camera => "camera",
             ViewKind::Hypersphere => "hypersphere",
+            ViewKind::Ball => "ball",
         }
     }
 }

@@ -20,6 +20,7 @@
 //! | `trail`  | `w,x,y,z;w,x,y,z;...`, recent orientations, oldest first | empty |
 //! | `arcball`| `shoemake`, `screen` (the lecture's screen-as-full-turns mapping) | `shoemake` |
 //! | `axis`   | `free`, `camera-x`, `camera-y`, `camera-z`, `body-x`, `body-y`, `body-z` | `free` |
+//! | `p0`, `p1` | `x,y` each, an arcball drag's press and current point in ball coordinates (centre 0, radius 1, y up; each in [-100, 100]); together, model=quat only: the camera is `q` followed by the drag | none |
 
 use crate::arcball::Constraint;
 use crate::axis::Axis;
@@ -27,7 +28,7 @@ use crate::axis::Axis;
 /// Every key, in the order the canonical string writes them.
 pub const ALL: &[&str] = &[
     "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov",
-    "aspect", "near", "far", "sphere", "trail", "arcball", "axis",
+    "aspect", "near", "far", "sphere", "trail", "arcball", "axis", "p0", "p1",
 ];
 
 pub const MODELS: &[&str] = &["quat", "euler", "polar"];

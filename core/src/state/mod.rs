@@ -10,6 +10,7 @@
 use glam::{DQuat, DVec3};
 
 use crate::arcball::{Constraint, Mapping};
+use crate::ball_drag::BallDrag;
 use crate::camera::{Pose, perspective_gl};
 use crate::euler::{Euler, EulerOrder};
 use crate::interp::{self, Method, Way};
@@ -132,6 +133,8 @@ pub struct State {
     /// Recent orientations, oldest first, drawn as a fading path on the hypersphere.
     pub trail: Vec<DQuat>,
     pub arcball: ArcballSettings,
+    /// An arcball drag (`p0`, `p1`, quaternion model only): the camera is `q` followed by it.
+    pub ball_drag: Option<BallDrag>,
 }
 
 /// The default orientation of the hypersphere view's observer: a little from the right and
@@ -154,6 +157,7 @@ impl Default for State {
             sphere: default_sphere_view(),
             trail: Vec::new(),
             arcball: ArcballSettings::default(),
+            ball_drag: None,
         }
     }
 }
@@ -165,7 +169,13 @@ impl State {
     pub fn orientation(&self) -> DQuat {
         match &self.interp {
             Some(i) => crate::quat::normalize(i.value(i.method)).unwrap_or(i.a),
-            None => self.rotation.orientation(self.order),
+            None => {
+                let q0 = self.rotation.orientation(self.order);
+                match self.ball_drag {
+                    Some(d) => d.orientation(q0, self.arcball),
+                    None => q0,
+                }
+            }
         }
     }
 
@@ -197,6 +207,8 @@ impl State {
         let q = self.orientation();
         let mut next = self.clone();
         next.interp = None;
+        // The drag is folded into q: keeping it would apply it twice.
+        next.ball_drag = None;
         let mut dropped_roll = 0.0;
         next.rotation = match model {
             "euler" => {

@@ -161,7 +161,32 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
             Some(v) => keys::parse_constraint(v).ok_or_else(|| unknown("axis", v, keys::CONSTRAINTS))?,
         },
     };
+    s.ball_drag = ball_drag(p, &s)?;
     Ok(s)
+}
+
+/// `p0` and `p1`: both or neither, finite, within [`crate::ball_drag::LIMIT`], and only where
+/// the quaternion model's q is what they turn.
+fn ball_drag(p: &Pairs, s: &State) -> Result<Option<crate::ball_drag::BallDrag>> {
+    let (p0, p1) = match (p.get("p0"), p.get("p1")) {
+        (None, None) => return Ok(None),
+        (Some(a), Some(b)) => (a, b),
+        (None, Some(_)) => return Err(StateError::new("p0", Problem::Missing { needs: "p0 and p1 (they come together)" })),
+        (Some(_), None) => return Err(StateError::new("p1", Problem::Missing { needs: "p0 and p1 (they come together)" })),
+    };
+    if !matches!(s.rotation, Rotation::Quat(_)) || s.interp.is_some() {
+        return Err(StateError::new("p0", Problem::Conflict("p0 and p1 drag the quaternion model's q: they need model=quat without a, b, t")));
+    }
+    let point = |key: &str, v: &str| -> Result<glam::DVec2> {
+        let xy = numbers::<2>(key, v)?;
+        for c in xy {
+            if c.abs() > crate::ball_drag::LIMIT {
+                return Err(out_of_range(key, c, "ball coordinates must be in [-100, 100]"));
+            }
+        }
+        Ok(glam::DVec2::from_array(xy))
+    };
+    Ok(Some(crate::ball_drag::BallDrag { p0: point("p0", p0)?, p1: point("p1", p1)? }))
 }
 
 fn interp(p: &Pairs) -> Result<Option<Interp>> {

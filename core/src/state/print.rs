@@ -81,6 +81,10 @@ pub(super) fn print(s: &State) -> String {
     if s.arcball.constraint != Default::default() {
         out.push(("axis", keys::constraint_name(s.arcball.constraint).to_owned()));
     }
+    if let Some(d) = &s.ball_drag {
+        out.push(("p0", list(&d.p0.to_array())));
+        out.push(("p1", list(&d.p1.to_array())));
+    }
     out.sort_by_key(|(k, _)| key_index(k));
     out.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join("&")
 }

@@ -38,6 +38,8 @@ fn canonical_strings_round_trip() {
         "trail=1,0,0,0;0,1,0,0;0,0,1,0",
         "arcball=screen&axis=body-y",
         "q=0.5,0.5,0.5,0.5&dist=1e-7",
+        "lesson=arcball&q=0.5,0.5,0.5,0.5&p0=0.25,-0.5&p1=1.5,0",
+        "arcball=screen&axis=camera-y&p0=0,0&p1=-100,100",
     ] {
         assert_eq!(parse(c).to_string(), c, "canonical string changed");
     }
@@ -97,6 +99,13 @@ fn errors_name_the_key() {
         ("arcball=trackball", "arcball", "arcball: 'trackball' is not one of shoemake, screen"),
         ("axis=w", "axis", "axis: 'w' is not one of free, camera-x, camera-y, camera-z, body-x, body-y, body-z"),
         ("a=1,0,0,0&b=1,0,0,0&t=0&way=longer", "way", "way: 'longer' is not one of short, long"),
+        ("p0=0,0", "p1", "p1: needs p0 and p1 (they come together) as well"),
+        ("p1=0,0", "p0", "p0: needs p0 and p1 (they come together) as well"),
+        ("p0=0&p1=0,0", "p0", "p0: needs 2 comma-separated numbers, got 1"),
+        ("p0=0,0&p1=0,101", "p1", "p1: 101 is out of range (ball coordinates must be in [-100, 100])"),
+        ("p0=nan,0&p1=0,0", "p0", "p0: 'nan' is not a finite number"),
+        ("model=euler&p0=0,0&p1=0,0", "p0", "p0: p0 and p1 drag the quaternion model's q: they need model=quat without a, b, t"),
+        ("a=1,0,0,0&b=1,0,0,0&t=0&p0=0,0&p1=0,0", "p0", "p0: p0 and p1 drag the quaternion model's q: they need model=quat without a, b, t"),
     ];
     for (input, key, message) in cases {
         let e = error(input);
@@ -197,8 +206,9 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
         interp,
         (0.1..179.9f64, 0.1..10.0f64, 0.001..10.0f64, 0.001..1000.0f64),
         (arb_unit_quat(), proptest::collection::vec(arb_unit_quat(), 0..5), 0..7usize, any::<bool>(), proptest::option::of(0..7usize)),
+        proptest::option::of(proptest::array::uniform4(-100.0..=100.0f64)),
     )
-        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson))| {
+        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson), drag)| {
             let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
             let polar = matches!(rotation, Rotation::Polar { .. });
             State {
@@ -215,6 +225,10 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
                     mapping: if screen { crate::arcball::Mapping::Screen } else { Default::default() },
                     constraint: keys::parse_constraint(keys::CONSTRAINTS[c]).unwrap(),
                 },
+                // A drag turns the quaternion model's q only.
+                ball_drag: drag.filter(|_| matches!(rotation, Rotation::Quat(_)) && interp.is_none()).map(|[a, b, c, d]| {
+                    crate::ball_drag::BallDrag { p0: glam::DVec2::new(a, b), p1: glam::DVec2::new(c, d) }
+                }),
             }
         })
 }
