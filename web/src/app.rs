@@ -31,6 +31,8 @@ pub struct HypercamApp {
     /// The recent path of q, shown on the hypersphere; ephemeral, so not part of the URL.
     trail: Vec<DQuat>,
     drag: Option<drag::Active>,
+    /// A lesson's own drag in the world view (polar orbit, arcball-lesson drag), if any.
+    lesson_drag: Option<crate::lesson_drag::Active>,
     /// The view rectangles of the last frame (points), for starting drags.
     rects: Vec<(ViewKind, egui::Rect)>,
     controls: controls::Controls,
@@ -52,6 +54,7 @@ impl HypercamApp {
             state: State::default(),
             trail: Vec::new(),
             drag: None,
+            lesson_drag: None,
             rects: Vec::new(),
             controls: controls::Controls::default(),
         };
@@ -78,6 +81,11 @@ impl HypercamApp {
     fn handle_drag(&mut self, ctx: &egui::Context) {
         let rect_of = |k: ViewKind| self.rects.iter().find(|(kind, _)| *kind == k).map(|(_, r)| *r);
         let (Some(world), Some(sphere)) = (rect_of(ViewKind::World), rect_of(ViewKind::Hypersphere)) else { return };
+        // A lesson's own mouse comes first; the live trail follows it.
+        if self.drag.is_none() && ctx.input(|i| crate::lesson_drag::handle(i, &mut self.lesson_drag, world, &mut self.state)) {
+            self.record_trail();
+            return;
+        }
         let started = ctx.input(|i| {
             if self.drag.is_none() {
                 drag::begin(i, world, sphere, self.state.orientation(), self.state.sphere, self.state.arcball)

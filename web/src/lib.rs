@@ -11,6 +11,9 @@ pub mod fonts;
 pub mod gpu;
 pub mod labels;
 pub mod layout_json;
+pub mod lesson_arcball;
+pub mod lesson_drag;
+pub mod lesson_polar;
 pub mod numbers;
 pub mod shared;
 

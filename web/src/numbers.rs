@@ -8,6 +8,8 @@ use hypercam_core::numbers::{fixed, list};
 
 /// Decimals shown for every number.
 const DECIMALS: usize = 4;
+/// The widest usual value: four negative numbers (q, the matrices' rows).
+const WIDEST: &str = "[−0.0000, −0.0000, −0.0000, −0.0000]";
 
 fn nums(j: Option<&Json>) -> Vec<f64> {
     match j {
@@ -40,7 +42,17 @@ struct Rows<'a> {
 impl Rows<'_> {
     fn row(&mut self, label: &str, value: String) {
         self.ui.label(egui::RichText::new(label).color(crate::labels::color(hypercam_core::theme::TEXT_MUTED)));
-        self.ui.label(egui::RichText::new(&value).monospace());
+        // The value column is at least as wide as four negative numbers, so that values
+        // changing sign while dragging do not widen the panel and move the views under the
+        // pointer (the drag's ball would move mid-drag).
+        let min = egui::WidgetText::from(egui::RichText::new(WIDEST).monospace())
+            .into_galley(self.ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, egui::TextStyle::Monospace)
+            .size()
+            .x;
+        self.ui.scope(|ui| {
+            ui.set_min_width(min);
+            ui.label(egui::RichText::new(&value).monospace());
+        });
         self.ui.end_row();
         self.shown.push((label.to_owned(), value));
     }
@@ -86,6 +98,22 @@ pub fn show(ui: &mut egui::Ui, report: &Json) -> String {
             rows.row("s of q", if stereo.is_empty() { "∞".to_owned() } else { list(&stereo, DECIMALS) });
             let anti = nums(get("stereo_antipode"));
             rows.row("s of −q", if anti.is_empty() { "∞".to_owned() } else { list(&anti, DECIMALS) });
+            if text(get("lesson")) == "polar"
+                && let Some(p) = get("polar")
+            {
+                let (az, el, r) = (num(p.get("azimuth_deg")), num(p.get("elevation_deg")), num(p.get("radius")));
+                rows.row("polar az, el, r", format!("{}°, {}°, {}", fixed(az, 2), fixed(el, 2), fixed(r, DECIMALS)));
+                rows.row("view twist", format!("{}°", fixed(num(p.get("twist_deg")), 2)));
+            }
+            if let Some(a) = get("arcball") {
+                // Short rows: a wider one would widen the panel and move the views mid-drag.
+                rows.row("drag p₀", list(&nums(a.get("p0")), DECIMALS));
+                rows.row("drag p₁", list(&nums(a.get("p1")), DECIMALS));
+                rows.row("drag arc α", format!("{}°", fixed(num(a.get("arc_deg")), 2)));
+                let r = a.get("rotation");
+                rows.row("turn", format!("{}°", fixed(num(r.and_then(|r| r.get("angle_deg"))), 2)));
+                rows.row("turn axis (view)", list(&nums(r.and_then(|r| r.get("axis"))), DECIMALS));
+            }
             if let Some(i) = get("interp") {
                 rows.row("slerp", list(&nums(i.get("slerp")), DECIMALS));
                 rows.row("nlerp", list(&nums(i.get("nlerp")), DECIMALS));
