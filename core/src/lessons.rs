@@ -40,7 +40,8 @@ Change fov, aspect, near and far and watch the frustum and the matrices.",
         summary: "Azimuth, elevation and radius, and the trouble at the pole",
         text: "The eye sits on a sphere around the center: azimuth about Y, elevation above the horizon, the radius for zoom. \
 At the pole (elevation ±90°) the azimuth no longer moves the eye: it only twists the view about the line of sight. \
-Two numbers cannot hold the three degrees of freedom of an orientation.",
+Two numbers cannot hold the three degrees of freedom of an orientation. \
+Drag in the world view to orbit (shift-drag pans the center, the wheel zooms) and watch the eye's trail and its up vector.",
         state: "lesson=polar&model=polar&polar=40,90,5",
         key_states: &[
             ("pole", "lesson=polar&model=polar&polar=40,90,5"),
@@ -111,7 +112,8 @@ The angle between two orientations is 2·acos(|q₁·q₂|): without the absolut
         summary: "Shoemake's arcball: drag to turn by twice the arc",
         text: "A drag lifts the press point p₀ and the current point p₁ onto a ball and turns by q = p₁p₀*: about p₀ × p₁, by twice the arc between them, so a drag across the whole ball is a full turn. \
 It is computed from the press point, so a drag that comes back to its start restores the orientation. \
-The lecture's own mapping, the screen's width and height as full turns, is the other choice under Drag.",
+The lecture's own mapping, the screen's width and height as full turns, is the other choice under Drag. \
+Drag in the world view: p₀ and p₁ stay in the URL until the next press starts a new drag from the turned camera.",
         state: "lesson=arcball&q=0.9,0.1,0.3,0.1",
         key_states: &[
             ("start", "lesson=arcball&q=0.9,0.1,0.3,0.1"),

@@ -111,6 +111,9 @@ impl HypercamApp {
         if self.state.interp.is_some() {
             self.state = self.state.with_model("quat").0;
         }
+        // q comes from the drag's start, self.state.orientation(), which includes a held
+        // arcball-lesson drag (p0, p1): it is folded in, not applied twice.
+        self.state.ball_drag = None;
         self.state.rotation = match self.state.rotation {
             Rotation::Quat(_) => Rotation::Quat(q),
             _ => {

@@ -246,6 +246,18 @@ mod tests {
     }
 
     #[test]
+    fn the_overlay_lies_on_the_world_view_in_the_arcball_lesson_only() {
+        use crate::scene::{ViewChoice, layout};
+        for choice in [ViewChoice::Both, ViewChoice::World] {
+            let l = layout(choice, 960.0, 540.0, &state("lesson=arcball"));
+            let world = l.iter().find(|(k, _)| *k == ViewKind::World).unwrap().1;
+            assert_eq!(l.last(), Some(&(ViewKind::Ball, world)), "drawn last, over the world view");
+            assert!(layout(choice, 960.0, 540.0, &state("lesson=polar")).iter().all(|(k, _)| *k != ViewKind::Ball));
+        }
+        assert!(layout(ViewChoice::Camera, 960.0, 540.0, &state("lesson=arcball")).iter().all(|(k, _)| *k != ViewKind::Ball));
+    }
+
+    #[test]
     fn the_rotation_arc_is_twice_the_drag_arc() {
         let s = state("lesson=arcball&p0=-0.3,0.2&p1=0.4,-0.1");
         let v = ball_view(&s, DVec2::new(400.0, 400.0));
