@@ -44,9 +44,41 @@ Move the probe p and change fov, aspect, near and far: the NDC view follows p th
         summary: "Azimuth, elevation and radius, and the trouble at the pole",
         text: "The eye sits on a sphere around the center: azimuth about Y, elevation above the horizon, the radius for zoom. \
 At the pole (elevation ±90°) the azimuth no longer moves the eye: it only twists the view about the line of sight. \
-Two numbers cannot hold the three degrees of freedom of an orientation.",
+Two numbers cannot hold the three degrees of freedom of an orientation. \
+Drag in the world view to orbit (shift-drag pans the center, the wheel zooms) and watch the eye's trail and its up vector.",
         state: "lesson=polar&model=polar&polar=40,90,5",
-        key_states: &[("pole", "lesson=polar&model=polar&polar=40,90,5"), ("equator", "lesson=polar&model=polar&polar=40,20,5")],
+        key_states: &[
+            ("pole", "lesson=polar&model=polar&polar=40,90,5"),
+            ("equator", "lesson=polar&model=polar&polar=40,20,5"),
+            // The azimuth turned from -140° to 40° at the pole: one eye, the up ticks fanning.
+            (
+                "pole-twist",
+                "lesson=polar&model=polar&polar=40,90,5&trail=0.24184476264797533,-0.2418447626479753,-0.6644630243886747,-0.6644630243886746;\
+0.35355339059327384,-0.3535533905932738,-0.6123724356957946,-0.6123724356957945;\
+0.45451947767204376,-0.45451947767204365,-0.5416752204197018,-0.5416752204197018;\
+0.5416752204197018,-0.5416752204197018,-0.45451947767204365,-0.4545194776720436;\
+0.6123724356957946,-0.6123724356957945,-0.35355339059327373,-0.3535533905932737;\
+0.6644630243886748,-0.6644630243886747,-0.24184476264797528,-0.24184476264797522;\
+0.696364240320019,-0.6963642403200189,-0.12278780396897285,-0.12278780396897282;\
+0.7071067811865476,-0.7071067811865475,0,0;\
+0.696364240320019,-0.6963642403200189,0.12278780396897285,0.12278780396897282;\
+0.6644630243886748,-0.6644630243886747,0.24184476264797528,0.24184476264797522",
+            ),
+            // The same turn at elevation 20°: the eye moves along its circle of latitude.
+            (
+                "orbit",
+                "lesson=polar&model=polar&polar=40,20,5&trail=0.33682408883346526,-0.05939117461388472,-0.9254165783983233,-0.1631759111665348;\
+0.4924038765061041,-0.08682408883346518,-0.8528685319524432,-0.15038373318043527;\
+0.6330222215594891,-0.11161889704894966,-0.7544065067354889,-0.133022221559489;\
+0.7544065067354889,-0.133022221559489,-0.633022221559489,-0.11161889704894963;\
+0.8528685319524433,-0.1503837331804353,-0.49240387650610395,-0.08682408883346515;\
+0.9254165783983234,-0.16317591116653482,-0.33682408883346515,-0.0593911746138847;\
+0.9698463103929541,-0.17101007166283433,-0.17101007166283433,-0.030153689607045803;\
+0.984807753012208,-0.17364817766693033,0,0;\
+0.9698463103929541,-0.17101007166283433,0.17101007166283433,0.030153689607045803;\
+0.9254165783983234,-0.16317591116653482,0.33682408883346515,0.0593911746138847",
+            ),
+        ],
     },
     LessonInfo {
         lesson: Lesson::Euler,
@@ -90,9 +122,18 @@ The angle between two orientations is 2·acos(|q₁·q₂|): without the absolut
         summary: "Shoemake's arcball: drag to turn by twice the arc",
         text: "A drag lifts the press point p₀ and the current point p₁ onto a ball and turns by q = p₁p₀*: about p₀ × p₁, by twice the arc between them, so a drag across the whole ball is a full turn. \
 It is computed from the press point, so a drag that comes back to its start restores the orientation. \
-The lecture's own mapping, the screen's width and height as full turns, is the other choice under Drag.",
+The lecture's own mapping, the screen's width and height as full turns, is the other choice under Drag. \
+Drag in the world view: p₀ and p₁ stay in the URL until the next press starts a new drag from the turned camera.",
         state: "lesson=arcball&q=0.9,0.1,0.3,0.1",
-        key_states: &[("start", "lesson=arcball&q=0.9,0.1,0.3,0.1")],
+        key_states: &[
+            ("start", "lesson=arcball&q=0.9,0.1,0.3,0.1"),
+            // A drag in progress: p₀ at the press, p₁ now; the rotation arc is twice the drag arc.
+            ("drag", "lesson=arcball&q=0.9,0.1,0.3,0.1&p0=-0.45,0.25&p1=0.25,0.4"),
+            // Constrained to the body's Y axis: both points go onto the great circle around it.
+            ("constrained", "lesson=arcball&q=0.9,0.1,0.3,0.1&axis=body-y&p0=-0.45,0.25&p1=0.25,0.4"),
+            // The lecture's mapping, the same drag: the square's sides are full turns.
+            ("screen", "lesson=arcball&q=0.9,0.1,0.3,0.1&arcball=screen&p0=-0.45,0.25&p1=0.25,0.4"),
+        ],
     },
     LessonInfo {
         lesson: Lesson::Slerp,

@@ -15,6 +15,7 @@
 pub mod algebra;
 pub mod arcball;
 pub mod axis;
+pub mod ball_drag;
 pub mod camera;
 pub mod display;
 pub mod euler;

@@ -13,6 +13,8 @@ use crate::polar::Polar;
 use crate::quat;
 use crate::state::{Rotation, State};
 
+mod arcball;
+
 /// The Euler angles the UI shows for a state, with their degrees and whether they are at
 /// gimbal lock: the state's own angles in the Euler model (the degrees exactly as typed, not
 /// re-extracted), otherwise the angles read off its orientation in its order.
@@ -72,6 +74,7 @@ pub fn report(state: &State) -> Json {
                 ("elevation_deg", Json::Num(polar.elevation.to_degrees())),
                 ("radius", Json::Num(polar.radius)),
                 ("roll_deg", Json::Num(roll.to_degrees())),
+                ("twist_deg", Json::Num(Polar::twist(q).to_degrees())),
             ]),
         ),
         ("rotation", Json::rows(&rows3(quat::to_matrix(q)))),
@@ -116,6 +119,9 @@ pub fn report(state: &State) -> Json {
     }
     if state.lesson == Some(crate::state::Lesson::Algebra) {
         fields.push(("algebra", crate::algebra::report::algebra(&state.algebra, q)));
+    }
+    if let Some(d) = &state.ball_drag {
+        fields.push(("arcball", arcball::arcball(state, d)));
     }
     Json::obj(fields)
 }

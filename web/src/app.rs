@@ -31,6 +31,8 @@ pub struct HypercamApp {
     /// The recent path of q, shown on the hypersphere; ephemeral, so not part of the URL.
     trail: Vec<DQuat>,
     drag: Option<drag::Active>,
+    /// A lesson's own drag in the world view (polar orbit, arcball-lesson drag), if any.
+    lesson_drag: Option<crate::lesson_drag::Active>,
     /// The view rectangles of the last frame (points), for starting drags.
     rects: Vec<(ViewKind, egui::Rect)>,
     controls: controls::Controls,
@@ -52,6 +54,7 @@ impl HypercamApp {
             state: State::default(),
             trail: Vec::new(),
             drag: None,
+            lesson_drag: None,
             rects: Vec::new(),
             controls: controls::Controls::default(),
         };
@@ -80,6 +83,11 @@ impl HypercamApp {
         let Some(world) = rect_of(ViewKind::World) else { return };
         // A lesson may show another view in the hypersphere's place: then there is no sphere to turn.
         let sphere = rect_of(ViewKind::Hypersphere).unwrap_or(egui::Rect::NOTHING);
+        // A lesson's own mouse comes first; the live trail follows it.
+        if self.drag.is_none() && ctx.input(|i| crate::lesson_drag::handle(i, &mut self.lesson_drag, world, &mut self.state)) {
+            self.record_trail();
+            return;
+        }
         let started = ctx.input(|i| {
             if self.drag.is_none() {
                 drag::begin(i, world, sphere, self.state.orientation(), self.state.sphere, self.state.arcball)
@@ -105,6 +113,9 @@ impl HypercamApp {
         if self.state.interp.is_some() {
             self.state = self.state.with_model("quat").0;
         }
+        // q comes from the drag's start, self.state.orientation(), which includes a held
+        // arcball-lesson drag (p0, p1): it is folded in, not applied twice.
+        self.state.ball_drag = None;
         self.state.rotation = match self.state.rotation {
             Rotation::Quat(_) => Rotation::Quat(q),
             _ => {

@@ -13,6 +13,9 @@ pub mod labels;
 pub mod layout_json;
 pub mod lesson_matrices;
 pub mod lesson_algebra;
+pub mod lesson_arcball;
+pub mod lesson_drag;
+pub mod lesson_polar;
 pub mod numbers;
 pub mod shared;
 

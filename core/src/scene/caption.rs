@@ -41,6 +41,12 @@ pub fn world(state: &State) -> Vec<String> {
         }
         (None, Rotation::Quat(_)) => {}
     }
+    if state.lesson == Some(crate::state::Lesson::Polar) {
+        lines.extend(super::lesson_polar::caption_lines(state));
+    }
+    if state.lesson == Some(crate::state::Lesson::Arcball) {
+        lines.extend(super::lesson_arcball::caption_lines(state));
+    }
     lines.push(format!("q = {}", quaternion(q)));
     lines
 }

@@ -9,6 +9,8 @@ mod camera_body;
 pub mod caption;
 mod gimbal;
 mod lesson_algebra;
+pub mod lesson_arcball;
+pub mod lesson_polar;
 pub mod layout;
 pub mod lesson_matrices;
 pub mod ndc;
@@ -35,6 +37,8 @@ pub enum ViewKind {
     Hypersphere,
     /// The camera-matrices lesson: the scene in normalized device coordinates, the cube [−1, 1]³.
     Ndc,
+    /// The arcball lesson's ball, an overlay on the world view (transparent, ball units).
+    Ball,
 }
 
 impl ViewKind {
@@ -45,6 +49,7 @@ impl ViewKind {
             ViewKind::Camera => "camera",
             ViewKind::Hypersphere => "hypersphere",
             ViewKind::Ndc => "ndc",
+            ViewKind::Ball => "ball",
         }
     }
 }

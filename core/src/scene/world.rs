@@ -30,6 +30,9 @@ pub fn world_view(state: &State, size: DVec2) -> View {
     if state.lesson == Some(crate::state::Lesson::Matrices) {
         list.extend(super::lesson_matrices::world_extras(state));
     }
+    if state.lesson == Some(crate::state::Lesson::Polar) {
+        list.extend(super::lesson_polar::polar_extras(state));
+    }
     let look = Polar { azimuth: 35f64.to_radians(), elevation: 24f64.to_radians(), radius: 1.0 }.orientation();
     let radius = state.distance() + 1.2 * (state.distance() / 5.0).clamp(0.4, 4.0);
     let mut caption = super::caption::world(state);

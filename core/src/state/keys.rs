@@ -22,6 +22,7 @@
 //! | `arcball`| `shoemake`, `screen` (the lecture's screen-as-full-turns mapping) | `shoemake` |
 //! | `axis`   | `free`, `camera-x`, `camera-y`, `camera-z`, `body-x`, `body-y`, `body-z` | `free` |
 //! | `q1`, `q2` | `w,x,y,z` as typed (not normalized), components in [-1000, 1000], length ≥ 1e-6; with `lesson=algebra` | `1,1,0,0`, `1,0,1,0` |
+//! | `p0`, `p1` | `x,y` each, an arcball drag's press and current point in ball coordinates (centre 0, radius 1, y up; each in [-100, 100]); together, model=quat only: the camera is `q` followed by the drag | none |
 
 use crate::arcball::Constraint;
 use crate::axis::Axis;
@@ -29,9 +30,7 @@ use crate::axis::Axis;
 /// Every key, in the order the canonical string writes them.
 pub const ALL: &[&str] = &[
     "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov",
-    "aspect", "near", "far", "probe", "sphere", "trail", "arcball", "axis",
-    "aspect", "near", "far", "sphere", "trail", "arcball", "axis",
-    "q1", "q2",
+    "aspect", "near", "far", "probe", "sphere", "trail", "arcball", "axis", "q1", "q2", "p0", "p1",
 ];
 
 pub const MODELS: &[&str] = &["quat", "euler", "polar"];

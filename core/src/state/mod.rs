@@ -10,6 +10,7 @@
 use glam::{DQuat, DVec3};
 
 use crate::arcball::{Constraint, Mapping};
+use crate::ball_drag::BallDrag;
 use crate::camera::{Pose, perspective_gl};
 use crate::euler::{Euler, EulerOrder};
 use crate::interp::{self, Method, Way};
@@ -136,6 +137,8 @@ pub struct State {
     pub probe: DVec3,
     /// The algebra lesson's q1 and q2, as typed (meaningful with `lesson=algebra`).
     pub algebra: crate::algebra::Pair,
+    /// An arcball drag (`p0`, `p1`, quaternion model only): the camera is `q` followed by it.
+    pub ball_drag: Option<BallDrag>,
 }
 
 /// The default orientation of the hypersphere view's observer: a little from the right and
@@ -160,6 +163,7 @@ impl Default for State {
             arcball: ArcballSettings::default(),
             probe: crate::matrices::DEFAULT_PROBE,
             algebra: crate::algebra::Pair::default(),
+            ball_drag: None,
         }
     }
 }
@@ -171,7 +175,13 @@ impl State {
     pub fn orientation(&self) -> DQuat {
         match &self.interp {
             Some(i) => crate::quat::normalize(i.value(i.method)).unwrap_or(i.a),
-            None => self.rotation.orientation(self.order),
+            None => {
+                let q0 = self.rotation.orientation(self.order);
+                match self.ball_drag {
+                    Some(d) => d.orientation(q0, self.arcball),
+                    None => q0,
+                }
+            }
         }
     }
 
@@ -203,6 +213,8 @@ impl State {
         let q = self.orientation();
         let mut next = self.clone();
         next.interp = None;
+        // The drag is folded into q: keeping it would apply it twice.
+        next.ball_drag = None;
         let mut dropped_roll = 0.0;
         next.rotation = match model {
             "euler" => {

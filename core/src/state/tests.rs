@@ -42,6 +42,8 @@ fn canonical_strings_round_trip() {
         "lesson=matrices&far=8&probe=-1000,0.25,1000",
         "lesson=algebra&q1=2,0,0,0&q2=0,-1,0.5,0.00001",
         "lesson=algebra&q2=1,0,0,0",
+        "lesson=arcball&q=0.5,0.5,0.5,0.5&p0=0.25,-0.5&p1=1.5,0",
+        "arcball=screen&axis=camera-y&p0=0,0&p1=-100,100",
     ] {
         assert_eq!(parse(c).to_string(), c, "canonical string changed");
     }
@@ -119,6 +121,13 @@ fn errors_name_the_key() {
         ("lesson=algebra&q2=1,2,3,1001", "q2", "q2: 1001 is out of range (each component must be in [-1000, 1000])"),
         ("lesson=algebra&q1=1e-7,0,0,0", "q1", "q1: 0.0000001 is out of range (its length must be at least 1e-6, to normalize it)"),
         ("lesson=algebra&q1=inf,0,0,0", "q1", "q1: 'inf' is not a finite number"),
+        ("p0=0,0", "p1", "p1: needs p0 and p1 (they come together) as well"),
+        ("p1=0,0", "p0", "p0: needs p0 and p1 (they come together) as well"),
+        ("p0=0&p1=0,0", "p0", "p0: needs 2 comma-separated numbers, got 1"),
+        ("p0=0,0&p1=0,101", "p1", "p1: 101 is out of range (ball coordinates must be in [-100, 100])"),
+        ("p0=nan,0&p1=0,0", "p0", "p0: 'nan' is not a finite number"),
+        ("model=euler&p0=0,0&p1=0,0", "p0", "p0: p0 and p1 drag the quaternion model's q: they need model=quat without a, b, t"),
+        ("a=1,0,0,0&b=1,0,0,0&t=0&p0=0,0&p1=0,0", "p0", "p0: p0 and p1 drag the quaternion model's q: they need model=quat without a, b, t"),
     ];
     for (input, key, message) in cases {
         let e = error(input);
@@ -231,10 +240,15 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
         interp,
         (0.1..179.9f64, 0.1..10.0f64, 0.001..10.0f64, 0.001..1000.0f64),
         (arb_unit_quat(), proptest::collection::vec(arb_unit_quat(), 0..5), 0..7usize, any::<bool>(), proptest::option::of(0..7usize)),
-        // The lessons' own keys: the probe, q1 and q2.
-        ([-1000.0..=1000.0f64, -1000.0..=1000.0f64, -1000.0..=1000.0f64], crate::test_util::arb_quat(), crate::test_util::arb_quat()),
+        // The lessons' own keys: the probe, q1 and q2, an arcball drag.
+        (
+            [-1000.0..=1000.0f64, -1000.0..=1000.0f64, -1000.0..=1000.0f64],
+            crate::test_util::arb_quat(),
+            crate::test_util::arb_quat(),
+            proptest::option::of(proptest::array::uniform4(-100.0..=100.0f64)),
+        ),
     )
-        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson), (probe, q1, q2))| {
+        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson), (probe, q1, q2, drag))| {
             let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
             let polar = matches!(rotation, Rotation::Polar { .. });
             let lesson = lesson.map(|i| Lesson::ALL[i]);
@@ -257,6 +271,10 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
                 },
                 // Only the matrices lesson keeps a probe (elsewhere it is ignored, so default).
                 probe: if lesson == Some(Lesson::Matrices) { DVec3::from_array(probe) } else { crate::matrices::DEFAULT_PROBE },
+                // A drag turns the quaternion model's q only.
+                ball_drag: drag.filter(|_| matches!(rotation, Rotation::Quat(_)) && interp.is_none()).map(|[a, b, c, d]| {
+                    crate::ball_drag::BallDrag { p0: glam::DVec2::new(a, b), p1: glam::DVec2::new(c, d) }
+                }),
             }
         })
 }
