@@ -22,6 +22,7 @@ pub mod hypersphere;
 pub mod interp;
 pub mod json;
 pub mod lessons;
+pub mod motion;
 pub mod numbers;
 pub mod polar;
 pub mod quat;

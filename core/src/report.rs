@@ -13,13 +13,18 @@ use crate::polar::Polar;
 use crate::quat;
 use crate::state::{Rotation, State};
 
+pub mod doublecover;
+pub mod replay;
+pub mod slerp;
+
 /// The Euler angles the UI shows for a state, with their degrees and whether they are at
 /// gimbal lock: the state's own angles in the Euler model (the degrees exactly as typed, not
 /// re-extracted), otherwise the angles read off its orientation in its order.
 #[must_use]
 pub fn euler_angles(state: &State) -> (Euler, [f64; 3], bool) {
     match state.rotation {
-        Rotation::Euler { deg } if state.interp.is_none() => {
+        // (A replay turns the camera away from its angles: then they are read off it.)
+        Rotation::Euler { deg } if state.interp.is_none() && state.replay == 0.0 => {
             let e = Euler { order: state.order, angles: deg.map(f64::to_radians) };
             (e, deg, e.dof() < 3)
         }
@@ -63,6 +68,7 @@ pub fn report(state: &State) -> Json {
                 ("deg", Json::nums(&euler_deg)),
                 ("gimbal_lock", Json::Bool(gimbal_lock)),
                 ("dof", Json::Num(euler.dof() as f64)),
+                ("lost_axis", replay::lost_axis(&euler).map_or(Json::Null, |a| Json::nums(&a.to_array()))),
             ]),
         ),
         (
@@ -108,8 +114,15 @@ pub fn report(state: &State) -> Json {
                 ("lerp", Json::nums(&quat::to_wxyz(lerp))),
                 ("lerp_norm", Json::Num(quat::length(lerp))),
                 ("angle_deg", Json::Num(quat::angle_between(i.a, i.b).to_degrees())),
+                ("plot", slerp::json(i)),
             ]),
         ));
+    }
+    if let Some(d) = doublecover::numbers(state) {
+        fields.push(("doublecover", doublecover::json(&d)));
+    }
+    if let Some(r) = replay::json(state) {
+        fields.push(("replay", r));
     }
     Json::obj(fields)
 }

@@ -20,6 +20,8 @@
 //! | `trail`  | `w,x,y,z;w,x,y,z;...`, recent orientations, oldest first | empty |
 //! | `arcball`| `shoemake`, `screen` (the lecture's screen-as-full-turns mapping) | `shoemake` |
 //! | `axis`   | `free`, `camera-x`, `camera-y`, `camera-z`, `body-x`, `body-y`, `body-z` | `free` |
+//! | `turn`   | degrees in [0, 720] the camera is turned about world Y (`lesson=doublecover`, `model=quat`, no a, b, t) | `0` |
+//! | `replay` | s in [0, 1] of the turn about the lost axis (`lesson=euler`, `model=euler`) | `0` |
 
 use crate::arcball::Constraint;
 use crate::axis::Axis;
@@ -27,7 +29,7 @@ use crate::axis::Axis;
 /// Every key, in the order the canonical string writes them.
 pub const ALL: &[&str] = &[
     "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov",
-    "aspect", "near", "far", "sphere", "trail", "arcball", "axis",
+    "aspect", "near", "far", "sphere", "trail", "arcball", "axis", "turn", "replay",
 ];
 
 pub const MODELS: &[&str] = &["quat", "euler", "polar"];

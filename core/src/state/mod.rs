@@ -132,6 +132,10 @@ pub struct State {
     /// Recent orientations, oldest first, drawn as a fading path on the hypersphere.
     pub trail: Vec<DQuat>,
     pub arcball: ArcballSettings,
+    /// Lesson `doublecover`: degrees in [0, 720] the camera is turned about world Y (see [`crate::motion`]).
+    pub turn: f64,
+    /// Lesson `euler`: s in [0, 1] of the replay about the lost axis (see [`crate::motion`]).
+    pub replay: f64,
 }
 
 /// The default orientation of the hypersphere view's observer: a little from the right and
@@ -154,18 +158,28 @@ impl Default for State {
             sphere: default_sphere_view(),
             trail: Vec::new(),
             arcball: ArcballSettings::default(),
+            turn: 0.0,
+            replay: 0.0,
         }
     }
 }
 
 impl State {
     /// The camera's orientation: the interpolant when interpolating (normalized, since the
-    /// naive lerp leaves the sphere), else the rotation model's.
+    /// naive lerp leaves the sphere), else the rotation model's; then a lesson's motion
+    /// (`turn`, `replay`) on top. Every view, the report and the app read it here.
     #[must_use]
     pub fn orientation(&self) -> DQuat {
-        match &self.interp {
+        let q = match &self.interp {
             Some(i) => crate::quat::normalize(i.value(i.method)).unwrap_or(i.a),
             None => self.rotation.orientation(self.order),
+        };
+        match self.rotation {
+            _ if self.turn != 0.0 => crate::motion::turned(q, self.turn),
+            Rotation::Euler { deg } if self.replay != 0.0 => {
+                crate::motion::replayed(&Euler { order: self.order, angles: deg.map(f64::to_radians) }, self.replay)
+            }
+            _ => q,
         }
     }
 
@@ -197,6 +211,8 @@ impl State {
         let q = self.orientation();
         let mut next = self.clone();
         next.interp = None;
+        // A motion is folded into the new model's values.
+        (next.turn, next.replay) = (0.0, 0.0);
         let mut dropped_roll = 0.0;
         next.rotation = match model {
             "euler" => {

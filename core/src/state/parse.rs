@@ -161,7 +161,33 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
             Some(v) => keys::parse_constraint(v).ok_or_else(|| unknown("axis", v, keys::CONSTRAINTS))?,
         },
     };
+    motion(p, &mut s, warnings)?;
     Ok(s)
+}
+
+/// `turn` and `replay`, the lessons' animated parameters: each belongs to its lesson and to the
+/// model it turns, and is ignored (with a warning) elsewhere.
+fn motion(p: &Pairs, s: &mut State, warnings: &mut Vec<Warning>) -> Result<()> {
+    let quat_model = matches!(s.rotation, Rotation::Quat(_)) && s.interp.is_none();
+    let euler_model = matches!(s.rotation, Rotation::Euler { .. });
+    for (key, lesson, model_ok, max, why) in [
+        ("turn", Lesson::DoubleCover, quat_model, crate::motion::MAX_TURN, "it needs lesson=doublecover and model=quat without a, b, t"),
+        ("replay", Lesson::Euler, euler_model, 1.0, "it needs lesson=euler and model=euler"),
+    ] {
+        let Some(v) = p.get(key) else { continue };
+        let x = single(key, v)?;
+        if !(0.0..=max).contains(&x) {
+            return Err(out_of_range(key, x, if key == "turn" { "must be in [0, 720] degrees" } else { "must be in [0, 1]" }));
+        }
+        if s.lesson != Some(lesson) || !model_ok {
+            warnings.push(Warning { key: key.to_owned(), message: format!("ignored: {why}") });
+            continue;
+        }
+        // -0 is 0: one canonical form.
+        let x = x + 0.0;
+        if key == "turn" { s.turn = x } else { s.replay = x }
+    }
+    Ok(())
 }
 
 fn interp(p: &Pairs) -> Result<Option<Interp>> {

@@ -81,6 +81,11 @@ pub(super) fn print(s: &State) -> String {
     if s.arcball.constraint != Default::default() {
         out.push(("axis", keys::constraint_name(s.arcball.constraint).to_owned()));
     }
+    for (key, value) in [("turn", s.turn), ("replay", s.replay)] {
+        if value != 0.0 {
+            out.push((key, format(value)));
+        }
+    }
     out.sort_by_key(|(k, _)| key_index(k));
     out.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join("&")
 }

@@ -38,6 +38,8 @@ fn canonical_strings_round_trip() {
         "trail=1,0,0,0;0,1,0,0;0,0,1,0",
         "arcball=screen&axis=body-y",
         "q=0.5,0.5,0.5,0.5&dist=1e-7",
+        "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=360",
+        "lesson=euler&model=euler&euler=30,-90,0&replay=0.5",
     ] {
         assert_eq!(parse(c).to_string(), c, "canonical string changed");
     }
@@ -97,6 +99,9 @@ fn errors_name_the_key() {
         ("arcball=trackball", "arcball", "arcball: 'trackball' is not one of shoemake, screen"),
         ("axis=w", "axis", "axis: 'w' is not one of free, camera-x, camera-y, camera-z, body-x, body-y, body-z"),
         ("a=1,0,0,0&b=1,0,0,0&t=0&way=longer", "way", "way: 'longer' is not one of short, long"),
+        ("lesson=doublecover&turn=721", "turn", "turn: 721 is out of range (must be in [0, 720] degrees)"),
+        ("lesson=doublecover&turn=-1", "turn", "turn: -1 is out of range (must be in [0, 720] degrees)"),
+        ("lesson=euler&model=euler&replay=1.5", "replay", "replay: 1.5 is out of range (must be in [0, 1])"),
     ];
     for (input, key, message) in cases {
         let e = error(input);
@@ -130,6 +135,14 @@ fn unknown_and_ignored_keys_are_warnings() {
     assert_eq!(p.state.to_string(), "a=1,0,0,0&b=0,1,0,0&t=0");
     let p = State::parse("interp=lerp").unwrap();
     assert_eq!(p.warnings[0].key, "interp");
+    // The motions belong to their lesson and model.
+    for s in ["turn=90", "lesson=doublecover&model=euler&turn=90", "lesson=doublecover&a=1,0,0,0&b=0,1,0,0&t=0&turn=90"] {
+        let p = State::parse(s).unwrap();
+        assert_eq!(p.warnings[0].to_string(), "turn: ignored: it needs lesson=doublecover and model=quat without a, b, t", "{s}");
+        assert_eq!(p.state.turn, 0.0);
+    }
+    let p = State::parse("lesson=euler&replay=0.5").unwrap();
+    assert_eq!(p.warnings[0].to_string(), "replay: ignored: it needs lesson=euler and model=euler");
 }
 
 #[test]
@@ -197,12 +210,25 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
         interp,
         (0.1..179.9f64, 0.1..10.0f64, 0.001..10.0f64, 0.001..1000.0f64),
         (arb_unit_quat(), proptest::collection::vec(arb_unit_quat(), 0..5), 0..7usize, any::<bool>(), proptest::option::of(0..7usize)),
+        (proptest::option::of(0.0..=720.0f64), proptest::option::of(0.0..=1.0f64)),
     )
-        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson))| {
+        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson), (turn, replay))| {
             let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
             let polar = matches!(rotation, Rotation::Polar { .. });
+            let lesson = lesson.map(|i| Lesson::ALL[i]);
+            // The motions exist only in their lesson and model (else parse ignores them).
+            let turn = match (lesson, rotation, &interp) {
+                (Some(Lesson::DoubleCover), Rotation::Quat(_), None) => turn.unwrap_or(0.0),
+                _ => 0.0,
+            };
+            let replay = match (lesson, rotation) {
+                (Some(Lesson::Euler), Rotation::Euler { .. }) => replay.unwrap_or(0.0),
+                _ => 0.0,
+            };
             State {
-                lesson: lesson.map(|i| Lesson::ALL[i]),
+                turn,
+                replay,
+                lesson,
                 rotation,
                 order: EulerOrder::ALL[order],
                 target: DVec3::from_array(target),
