@@ -72,7 +72,14 @@ Only a unit quaternion gives a rotation matrix by the lecture's formula: normali
 An arc of x radians on S³ is a rotation by 2x: a full 360° turn takes q to −q, and only 720° brings it back. \
 The angle between two orientations is 2·acos(|q₁·q₂|): without the absolute value q and −q would be 360° apart.",
         state: "lesson=doublecover&q=0.5,0.5,0.5,0.5",
-        key_states: &[("q", "lesson=doublecover&q=0.5,0.5,0.5,0.5"), ("minus-q", "lesson=doublecover&q=-0.5,-0.5,-0.5,-0.5")],
+        key_states: &[
+            ("q", "lesson=doublecover&q=0.5,0.5,0.5,0.5"),
+            ("minus-q", "lesson=doublecover&q=-0.5,-0.5,-0.5,-0.5"),
+            ("turn-120", "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=120"),
+            // A full turn of the camera: half of the great circle, q₀ to −q₀.
+            ("full-turn", "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=360"),
+            ("turn-540", "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=540"),
+        ],
     },
     LessonInfo {
         lesson: Lesson::Arcball,

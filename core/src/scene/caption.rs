@@ -67,11 +67,13 @@ pub fn hypersphere(state: &State) -> Vec<String> {
         Stereo::Infinity => "at infinity".to_owned(),
     };
     let s = hypersphere::stereographic(q);
-    vec![
+    let mut lines = vec![
         "Hypersphere S³ · s = (x, y, z) / (1 + w)".to_owned(),
         format!("q: {} about {}", degrees(angle), vector(axis, 3)),
         format!("q {} = tan(θ/4), −q {}", at(s), at(hypersphere::antipode(s))),
-    ]
+    ];
+    lines.extend(super::lesson_doublecover::caption(state));
+    lines
 }
 
 /// The caption's text size and its distance from the view's edges, CSS px.

@@ -8,7 +8,7 @@ use glam::DVec2;
 use super::sphere::hypersphere_view;
 use super::world::{camera_view, world_view};
 use super::{Panel, View, ViewKind};
-use crate::state::State;
+use crate::state::{Lesson, State};
 use crate::viewport::Rect;
 
 /// Which views a picture shows.
@@ -65,6 +65,10 @@ pub fn layout(choice: ViewChoice, w: f64, h: f64, state: &State) -> Vec<(ViewKin
             let inset_w = (0.36 * world.w).min(0.42 * world.h * camera_aspect);
             let inset_h = inset_w / camera_aspect;
             let inset = Rect::new(world.x + INSET_MARGIN, world.y + world.h - inset_h - INSET_MARGIN, inset_w, inset_h);
+            if state.lesson == Some(Lesson::DoubleCover) {
+                let (q, minus) = super::lesson_doublecover::insets(world, camera_aspect);
+                return vec![(ViewKind::World, world), (ViewKind::Hypersphere, sphere), (ViewKind::Camera, q), (ViewKind::CameraMinus, minus)];
+            }
             vec![(ViewKind::World, world), (ViewKind::Hypersphere, sphere), (ViewKind::Camera, inset)]
         }
     }
@@ -75,7 +79,9 @@ pub fn layout(choice: ViewChoice, w: f64, h: f64, state: &State) -> Vec<(ViewKin
 pub fn build(state: &State, kind: ViewKind, size: DVec2) -> View {
     match kind {
         ViewKind::World => world_view(state, size),
+        ViewKind::Camera if state.lesson == Some(Lesson::DoubleCover) => super::lesson_doublecover::camera_q_view(state),
         ViewKind::Camera => camera_view(state),
+        ViewKind::CameraMinus => super::lesson_doublecover::camera_minus_view(state),
         ViewKind::Hypersphere => hypersphere_view(state, size),
     }
 }

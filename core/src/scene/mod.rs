@@ -8,6 +8,7 @@ use crate::viewport::{Rect, Viewport};
 mod camera_body;
 pub mod caption;
 mod gimbal;
+mod lesson_doublecover;
 pub mod layout;
 mod observer;
 mod shapes;
@@ -28,6 +29,8 @@ pub enum ViewKind {
     World,
     /// What the camera itself sees.
     Camera,
+    /// The same camera with its quaternion negated (lesson `doublecover`): the same picture.
+    CameraMinus,
     /// The camera's orientation as a point of S³, stereographically projected.
     Hypersphere,
 }
@@ -38,6 +41,7 @@ impl ViewKind {
         match self {
             ViewKind::World => "world",
             ViewKind::Camera => "camera",
+            ViewKind::CameraMinus => "camera-minus",
             ViewKind::Hypersphere => "hypersphere",
         }
     }

@@ -41,6 +41,7 @@ pub fn hypersphere_view(state: &State, size: DVec2) -> View {
     shells(&mut list, eye);
     axes(&mut list);
     trail(&mut list, &state.trail);
+    super::lesson_doublecover::sphere_extras(&mut list, state);
     if let Some(i) = &state.interp {
         interpolation(&mut list, i, observer.axes()[0]);
     }
@@ -115,7 +116,7 @@ fn trail(list: &mut DisplayList, trail: &[DQuat]) {
 /// Calls `f(i, a, b)` for each consecutive pair of points that are both drawn and close: a
 /// path is broken where a point is off the picture or where it jumps (passing near the pole,
 /// where the projection tears S³ open).
-fn for_each_step(points: &[Option<DVec3>], mut f: impl FnMut(usize, DVec3, DVec3)) {
+pub(super) fn for_each_step(points: &[Option<DVec3>], mut f: impl FnMut(usize, DVec3, DVec3)) {
     for (i, w) in points.windows(2).enumerate() {
         if let [Some(a), Some(b)] = *w
             && (a - b).length() < 1.0
@@ -197,7 +198,7 @@ fn marker(list: &mut DisplayList, s: Stereo, name: &str, color: crate::display::
     }
 }
 
-fn finite_within(s: Stereo, limit: f64) -> Option<DVec3> {
+pub(super) fn finite_within(s: Stereo, limit: f64) -> Option<DVec3> {
     match s {
         Stereo::Finite(p) if p.length() <= limit => Some(p),
         _ => None,
