@@ -73,6 +73,7 @@ pub fn hypersphere(state: &State) -> Vec<String> {
         format!("q {} = tan(θ/4), −q {}", at(s), at(hypersphere::antipode(s))),
     ];
     lines.extend(super::lesson_doublecover::caption(state));
+    lines.extend(super::lesson_slerp::caption(state));
     lines
 }
 

@@ -45,6 +45,7 @@ pub fn hypersphere_view(state: &State, size: DVec2) -> View {
     if let Some(i) = &state.interp {
         interpolation(&mut list, i, observer.axes()[0]);
     }
+    super::lesson_slerp::sphere_extras(&mut list, state);
     // Which way is right on screen: labels of points pinned at the edge go inwards.
     let right = observer.axes()[0];
     orientation(&mut list, state.orientation(), right);
