@@ -52,7 +52,7 @@ function toPage(layout) {
   const dy = top + window.scrollY;
   if (dx === 0 && dy === 0) return layout;
   const pt = (p) => (Array.isArray(p) ? [p[0] + dx, p[1] + dy] : p);
-  for (const v of Object.values(layout.views || {})) {
+  for (const v of [...Object.values(layout.views || {}), ...Object.values(layout.buttons || {})]) {
     v.x += dx;
     v.y += dy;
   }

@@ -100,6 +100,9 @@ impl HypercamApp {
     /// Sets the camera's orientation in the current model (an interpolation becomes a free
     /// quaternion; the polar model keeps what it can, dropping the roll).
     fn set_orientation(&mut self, q: DQuat) {
+        // A lesson's motion (q is the turned orientation) is folded into the model's values.
+        (self.state.turn, self.state.replay) = (0.0, 0.0);
+        self.controls.stop_animations();
         if self.state.interp.is_some() {
             self.state = self.state.with_model("quat").0;
         }
@@ -197,7 +200,7 @@ impl eframe::App for HypercamApp {
                 view.viewport(labels::rect(rect)).project(at).map(|p| [p.px.x, p.px.y])
             });
             let world = self.rects.iter().find(|(k, _)| *k == ViewKind::World).map(|(_, r)| *r);
-            self.shared.borrow_mut().layout = layout_json::layout(&self.rects, world.map(drag::ball), q_point).to_text();
+            self.shared.borrow_mut().layout = layout_json::layout(&self.rects, world.map(drag::ball), q_point, &self.controls.buttons).to_text();
         });
 
         let canonical = self.state.to_string();

@@ -23,6 +23,12 @@ pub struct Controls {
     /// The state string being edited, and the error of the last attempt to apply it.
     editing: Option<String>,
     error: String,
+    /// The animated lessons' panels (each holds its player).
+    doublecover: crate::lesson_doublecover::Panel,
+    slerp: crate::lesson_slerp::Panel,
+    euler: crate::lesson_euler::Panel,
+    /// Buttons of this frame by name, for the page's `layout()` (tests click them).
+    pub buttons: Vec<(&'static str, egui::Rect)>,
 }
 
 impl Controls {
@@ -31,12 +37,21 @@ impl Controls {
         self.typed = None;
         self.editing = None;
         self.error.clear();
+        self.stop_animations();
+    }
+
+    /// Pauses every animation (the state was replaced, or the camera is being dragged).
+    pub fn stop_animations(&mut self) {
+        self.doublecover.stop();
+        self.slerp.stop();
+        self.euler.stop();
     }
 
     /// Shows the controls; returns true when the state was replaced as a whole (reset or a
     /// typed state string), so the caller clears the trail.
     pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State) -> bool {
         let mut replaced = false;
+        self.buttons.clear();
         ui.horizontal(|ui| {
             ui.heading("Hypercam");
             if ui.button("Reset").on_hover_text("Back to the default state").clicked() {
@@ -77,6 +92,9 @@ impl Controls {
             egui::Frame::group(ui.style()).show(ui, |ui| {
                 ui.strong(l.title);
                 ui.label(l.text);
+                self.doublecover.show(ui, state, &mut self.buttons);
+                self.slerp.show(ui, state, &mut self.buttons);
+                self.euler.show(ui, state, &mut self.buttons);
             });
         }
         let replaced = chosen.is_some();
@@ -132,7 +150,10 @@ impl Controls {
             }
         }
         if state.interp.is_some() {
-            interp(ui, state);
+            // The interpolation lesson's panel has these controls (and more).
+            if state.lesson != Some(hypercam_core::state::Lesson::Slerp) {
+                interp(ui, state);
+            }
             return;
         }
         match state.rotation {

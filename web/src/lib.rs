@@ -4,6 +4,7 @@
 //! Native builds exist only for `cargo test`; the product is the wasm module that
 //! `site/` loads. The wasm/native split is on `mod` lines only.
 
+pub mod animation;
 pub mod app;
 pub mod controls;
 pub mod drag;
@@ -11,6 +12,9 @@ pub mod fonts;
 pub mod gpu;
 pub mod labels;
 pub mod layout_json;
+pub mod lesson_doublecover;
+pub mod lesson_euler;
+pub mod lesson_slerp;
 pub mod numbers;
 pub mod shared;
 

@@ -9,14 +9,14 @@ use hypercam_core::numbers::{fixed, list};
 /// Decimals shown for every number.
 const DECIMALS: usize = 4;
 
-fn nums(j: Option<&Json>) -> Vec<f64> {
+pub(crate) fn nums(j: Option<&Json>) -> Vec<f64> {
     match j {
         Some(Json::Arr(items)) => items.iter().filter_map(|i| if let Json::Num(x) = i { Some(*x) } else { None }).collect(),
         _ => Vec::new(),
     }
 }
 
-fn num(j: Option<&Json>) -> f64 {
+pub(crate) fn num(j: Option<&Json>) -> f64 {
     match j {
         Some(Json::Num(x)) => *x,
         _ => f64::NAN,

@@ -1,0 +1,225 @@
+//! The interpolation lesson's panel: the keys a and b (typed, or taken from the camera after a
+//! drag), t with Play/Pause, the method and the way, and two plots over t of |q(t)| and of the
+//! angular speed for each method, drawn from the report's `interp.plot` samples (the core
+//! computes them, so the plots show exactly the report's numbers).
+
+use eframe::egui;
+use glam::DQuat;
+use hypercam_core::interp::{Method, Way};
+use hypercam_core::json::Json;
+use hypercam_core::lessons;
+use hypercam_core::numbers::fixed;
+use hypercam_core::quat;
+use hypercam_core::report::report;
+use hypercam_core::scene::lesson_slerp::color;
+use hypercam_core::state::{Interp, Lesson, Rotation, State};
+
+use crate::animation::{End, Player};
+use crate::labels;
+use crate::numbers::{num, nums};
+
+/// t per second while playing: a to b in 4 s.
+const T_PER_S: f64 = 0.25;
+
+#[derive(Default)]
+pub struct Panel {
+    player: Player,
+    /// The last interpolation seen, so that after a drag (which makes the camera a free
+    /// quaternion) the camera can become one of its keys again.
+    last: Option<Interp>,
+}
+
+impl Panel {
+    pub fn stop(&mut self) {
+        self.player.stop();
+    }
+
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        state: &mut State,
+        buttons: &mut Vec<(&'static str, egui::Rect)>,
+    ) {
+        if state.lesson != Some(Lesson::Slerp) {
+            return;
+        }
+        let Some(mut i) = state.interp else {
+            self.dragged(ui, state);
+            return;
+        };
+        self.player
+            .advance(ui.ctx(), &mut i.t, 0.0..=1.0, T_PER_S, End::Loop);
+        ui.horizontal(|ui| {
+            buttons.push(("play-t", self.player.button(ui, "Play t").rect));
+            if ui
+                .add(egui::Slider::new(&mut i.t, 0.0..=1.0).text("t"))
+                .drag_started()
+            {
+                self.player.stop();
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label("camera follows");
+            for m in Method::ALL {
+                ui.selectable_value(
+                    &mut i.method,
+                    m,
+                    egui::RichText::new(m.name()).color(labels::color(color(m))),
+                );
+            }
+        });
+        ui.horizontal(|ui| {
+            for w in Way::ALL {
+                ui.selectable_value(&mut i.way, w, format!("{} way", w.name()));
+            }
+        });
+        let camera = state.orientation();
+        key(ui, "a", &mut i.a);
+        key(ui, "b", &mut i.b);
+        ui.horizontal(|ui| {
+            // The camera is the interpolant now: it becomes the key, and t moves to that key so
+            // the camera stays where it is.
+            if ui.button("Set a from camera").clicked() {
+                (i.a, i.t) = (camera, 0.0);
+            }
+            if ui.button("Set b from camera").clicked() {
+                (i.b, i.t) = (camera, 1.0);
+            }
+        });
+        state.interp = Some(i);
+        self.last = Some(i);
+        plots(ui, &report(state));
+    }
+
+    /// After a drag the camera is a free quaternion: offer to make it a key again.
+    fn dragged(&mut self, ui: &mut egui::Ui, state: &mut State) {
+        let keys = self.last.unwrap_or_else(|| {
+            let opening = State::parse(lessons::info(Lesson::Slerp).state)
+                .ok()
+                .and_then(|p| p.state.interp);
+            opening.expect("the lesson's registry state interpolates (tested)")
+        });
+        ui.label("The camera was dragged: make it a key of the interpolation.");
+        let camera = state.orientation();
+        let mut chosen = None;
+        ui.horizontal(|ui| {
+            if ui.button("Set a from camera").clicked() {
+                chosen = Some(Interp {
+                    a: camera,
+                    t: 0.0,
+                    ..keys
+                });
+            }
+            if ui.button("Set b from camera").clicked() {
+                chosen = Some(Interp {
+                    b: camera,
+                    t: 1.0,
+                    ..keys
+                });
+            }
+        });
+        if let Some(i) = chosen {
+            // An interpolating state is the quaternion model with the identity under it (its
+            // one canonical form); the distance is kept.
+            let (mut next, _) = state.with_model("quat");
+            next.rotation = Rotation::Quat(DQuat::IDENTITY);
+            next.interp = Some(i);
+            *state = next;
+        }
+    }
+}
+
+/// A key's four components, typed; normalized when changed (a zero key is refused).
+fn key(ui: &mut egui::Ui, name: &str, q: &mut DQuat) {
+    let mut c = quat::to_wxyz(*q);
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        ui.label(format!("{name} ="));
+        for v in &mut c {
+            changed |= ui
+                .add(egui::DragValue::new(v).speed(0.01).max_decimals(4))
+                .changed();
+        }
+    });
+    if changed && let Some(n) = quat::normalize(quat::from_wxyz(c)) {
+        *q = n;
+    }
+}
+
+/// The two plots of the report's samples, with the current t marked.
+fn plots(ui: &mut egui::Ui, r: &Json) {
+    let Some(i) = r.get("interp") else { return };
+    let Some(p) = i.get("plot") else { return };
+    let ts = nums(p.get("t"));
+    let t_now = num(i.get("t"));
+    let curve = |m: Method, k: &str| nums(p.get(m.name()).and_then(|c| c.get(k)));
+    let norms: Vec<_> = Method::ALL.iter().map(|&m| (m, curve(m, "norm"))).collect();
+    let speeds: Vec<_> = Method::ALL
+        .iter()
+        .map(|&m| (m, curve(m, "speed_deg")))
+        .collect();
+    let lerp_mid = norms[2].1.get(ts.len() / 2).copied().unwrap_or(f64::NAN);
+    ui.label(format!(
+        "|q(t)|: slerp and nlerp stay on S³; lerp dips to {} at t = 0.5",
+        fixed(lerp_mid, 3)
+    ));
+    plot(ui, &ts, &norms, 1.05, t_now);
+    let top = speeds
+        .iter()
+        .flat_map(|(_, v)| v.iter().copied())
+        .filter(|v| v.is_finite())
+        .fold(1.0, f64::max);
+    ui.label(format!(
+        "angular speed, degrees per unit t (top {}): slerp's is flat",
+        fixed(top, 1)
+    ));
+    plot(ui, &ts, &speeds, 1.1 * top, t_now);
+}
+
+/// One plot: each method's samples over t in [0, 1] from 0 to `y_max`, a line at t now.
+fn plot(ui: &mut egui::Ui, ts: &[f64], curves: &[(Method, Vec<f64>)], y_max: f64, t_now: f64) {
+    let size = egui::vec2(ui.available_width().min(300.0), 80.0);
+    let (rect, _) = ui.allocate_exact_size(size, egui::Sense::hover());
+    let painter = ui.painter_at(rect);
+    painter.rect_filled(rect, 2.0, labels::color(hypercam_core::theme::BACKGROUND));
+    painter.rect_stroke(
+        rect,
+        2.0,
+        egui::Stroke::new(1.0, labels::color(hypercam_core::theme::PANEL_BORDER)),
+        egui::StrokeKind::Inside,
+    );
+    let at = |t: f64, y: f64| {
+        let y = (y / y_max).clamp(0.0, 1.0);
+        egui::pos2(
+            rect.left() + (t as f32) * rect.width(),
+            rect.bottom() - (y as f32) * rect.height(),
+        )
+    };
+    // The value 1 (|q| = 1, or the first gridline) as a faint line.
+    if y_max > 1.0 {
+        painter.line_segment(
+            [at(0.0, 1.0), at(1.0, 1.0)],
+            egui::Stroke::new(1.0, labels::color(hypercam_core::theme::GRID)),
+        );
+    }
+    for (m, ys) in curves {
+        let points: Vec<egui::Pos2> = ts
+            .iter()
+            .zip(ys)
+            .filter(|(_, y)| y.is_finite())
+            .map(|(t, y)| at(*t, *y))
+            .collect();
+        painter.add(egui::Shape::line(
+            points,
+            egui::Stroke::new(
+                if *m == Method::Slerp { 2.5 } else { 1.5 },
+                labels::color(color(*m)),
+            ),
+        ));
+    }
+    let x = at(t_now.clamp(0.0, 1.0), 0.0).x;
+    painter.line_segment(
+        [egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())],
+        egui::Stroke::new(1.0, labels::color(hypercam_core::theme::TEXT)),
+    );
+}
