@@ -52,7 +52,12 @@ Two numbers cannot hold the three degrees of freedom of an orientation.",
 When the middle rotation reaches ±90°, the first and third axes line up: the three angles control only two degrees of freedom. \
 That is gimbal lock, and it happens exactly where the order predicts.",
         state: "lesson=euler&model=euler&euler=30,-90,0",
-        key_states: &[("lock", "lesson=euler&model=euler&euler=30,-90,0"), ("free", "lesson=euler&model=euler&euler=30,-45,20")],
+        key_states: &[
+            ("lock", "lesson=euler&model=euler&euler=30,-90,0"),
+            ("free", "lesson=euler&model=euler&euler=30,-45,20"),
+            // Halfway through the replay: 60° about the lost axis, by quaternions.
+            ("replay", "lesson=euler&model=euler&euler=30,-90,0&replay=0.5"),
+        ],
     },
     LessonInfo {
         lesson: Lesson::Algebra,

@@ -31,6 +31,7 @@ pub fn world(state: &State) -> Vec<String> {
                 let (a, b) = (lock.first.letter(), lock.third.letter());
                 lines.push(format!("gimbal lock: 2 dof, only {a} {} {b} counts", lock.combination.symbol()));
             }
+            lines.extend(super::lesson_euler_replay::caption(state));
         }
         (None, Rotation::Polar { azimuth, elevation, radius }) => {
             lines.push(format!("polar: az {}°, el {}°, r {}", fixed(azimuth, 2), fixed(elevation, 2), fixed(radius, 3)));

@@ -9,6 +9,7 @@ mod camera_body;
 pub mod caption;
 mod gimbal;
 mod lesson_doublecover;
+mod lesson_euler_replay;
 pub mod lesson_slerp;
 pub mod layout;
 mod observer;

@@ -31,6 +31,7 @@ pub fn world_view(state: &State, size: DVec2) -> View {
         super::lesson_doublecover::world_extras(&mut list, state);
     }
     super::lesson_slerp::world_extras(&mut list, state);
+    super::lesson_euler_replay::world_extras(&mut list, state);
     let look = Polar { azimuth: 35f64.to_radians(), elevation: 24f64.to_radians(), radius: 1.0 }.orientation();
     let radius = state.distance() + 1.2 * (state.distance() / 5.0).clamp(0.4, 4.0);
     let caption = super::caption::world(state);
