@@ -103,15 +103,15 @@ The lecture's own mapping, the screen's width and height as full turns, is the o
         text: "slerp(t) = sin((1−t)θ)/sin θ · q₁ + sin(tθ)/sin θ · q₂, with cos θ = q₁·q₂ (q₂ negated first when that is negative, to go the short way), moves along the great arc at constant speed. \
 The naive (1−t)q₁ + tq₂ cuts the chord: its norm dips below 1 and its speed is not constant. \
 nlerp normalizes it back onto the sphere, but its speed still varies.",
-        // Keys of 240° about Y and about X: on the picture the arc runs outside the unit sphere
+        // Keys of 2·acos(−0.6) ≈ 254° about Y and about X (exact decimals): on the picture the arc runs outside the unit sphere
         // and the chord well inside it.
-        state: "lesson=slerp&a=-0.5,0,0.866,0&b=-0.5,0.866,0,0&t=0.5",
+        state: "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.5",
         key_states: &[
-            ("midpoint", "lesson=slerp&a=-0.5,0,0.866,0&b=-0.5,0.866,0,0&t=0.5"),
-            ("quarter", "lesson=slerp&a=-0.5,0,0.866,0&b=-0.5,0.866,0,0&t=0.25&interp=nlerp"),
-            ("long-way", "lesson=slerp&a=-0.5,0,0.866,0&b=-0.5,0.866,0,0&t=0.25&way=long"),
-            ("nearly-equal", "lesson=slerp&a=-0.5,0,0.866,0&b=-0.5,0.000001,0.866,0&t=0.5"),
-            ("nearly-opposite", "lesson=slerp&a=-0.5,0,0.866,0&b=0.5,0.000001,-0.866,0&t=0.5&interp=lerp"),
+            ("midpoint", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.5"),
+            ("quarter", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.25&interp=nlerp"),
+            ("long-way", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.25&way=long"),
+            ("nearly-equal", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.000001,0.8,0&t=0.5"),
+            ("nearly-opposite", "lesson=slerp&a=-0.6,0,0.8,0&b=0.6,0.000001,-0.8,0&t=0.5&interp=lerp"),
         ],
     },
 ];

@@ -202,19 +202,20 @@ fn plot(ui: &mut egui::Ui, ts: &[f64], curves: &[(Method, Vec<f64>)], y_max: f64
             egui::Stroke::new(1.0, labels::color(hypercam_core::theme::GRID)),
         );
     }
-    for (m, ys) in curves {
+    // Drawn lerp, nlerp, slerp, each thinner than the last, so curves that coincide (nlerp's
+    // and lerp's speed are one curve for the short way: q/|q| is the same orientation) show
+    // as stripes rather than one hiding the other.
+    for (k, (m, ys)) in curves.iter().rev().enumerate() {
         let points: Vec<egui::Pos2> = ts
             .iter()
             .zip(ys)
             .filter(|(_, y)| y.is_finite())
             .map(|(t, y)| at(*t, *y))
             .collect();
+        let width = 4.5 - 1.5 * k as f32;
         painter.add(egui::Shape::line(
             points,
-            egui::Stroke::new(
-                if *m == Method::Slerp { 2.5 } else { 1.5 },
-                labels::color(color(*m)),
-            ),
+            egui::Stroke::new(width, labels::color(color(*m))),
         ));
     }
     let x = at(t_now.clamp(0.0, 1.0), 0.0).x;

@@ -111,13 +111,7 @@ pub fn sphere_extras(list: &mut DisplayList, state: &State) {
     let lerp = image(i.value(Method::Lerp));
     let text = |m: Method| color(m).mix(theme::TEXT, 0.3);
     if let Some(p) = lerp {
-        let norm = quat::length(i.value(Method::Lerp));
-        // A norm below the shown digits is written in full, so "0" never hides a tiny one.
-        let norm = if norm >= 1e-3 {
-            fixed(norm, 3)
-        } else {
-            format!("{norm:.1e}")
-        };
+        let norm = norm_text(quat::length(i.value(Method::Lerp)));
         list.label(
             p,
             format!("lerp, |q| = {norm}"),
@@ -126,6 +120,15 @@ pub fn sphere_extras(list: &mut DisplayList, state: &State) {
             [10.0, 14.0],
             Align::Left,
         );
+    }
+}
+
+/// A norm with 3 decimals, or in full when below them, so "0" never hides a tiny one.
+fn norm_text(norm: f64) -> String {
+    if norm >= 1e-3 {
+        fixed(norm, 3)
+    } else {
+        format!("{norm:.1e}")
     }
 }
 
@@ -145,7 +148,7 @@ pub fn caption(state: &State) -> Vec<String> {
         "dots at t = 0, 1/8, …, 1: their spacing is the speed".to_owned(),
         format!(
             "lerp: its 4D point projected{off}, |q(t)| = {}",
-            fixed(quat::length(lerp), 3)
+            norm_text(quat::length(lerp))
         ),
     ]
 }
