@@ -3,7 +3,7 @@
 // button advances `turn` in the state by real time.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, settle } from './helpers.mjs';
+import { launch, rotationAngleDeg, settle } from './helpers.mjs';
 
 let browser;
 before(async () => {
@@ -81,5 +81,25 @@ test('Play advances the turn in the state; Pause stops it', async () => {
   await page.waitForTimeout(300);
   assert.equal((await state(page)).doublecover.turn_deg, paused);
   assert.deepEqual(page.consoleErrors, []);
+  await page.close();
+});
+
+test('dragging the camera folds the turn into q', async () => {
+  const page = await browser.newPage(`${OPEN}&turn=200`);
+  await settle(page);
+  const before = await state(page);
+  const { arcball } = await page.evaluate(() => window.hypercam.layout());
+  const [cx, cy] = arcball.center;
+  // Press and release without moving: the orientation is kept, the turn is now in q.
+  await page.mouse.move(cx, cy - 20);
+  await page.mouse.down();
+  await page.mouse.move(cx + 1, cy - 20, { steps: 2 });
+  await page.mouse.up();
+  await settle(page);
+  const after = await state(page);
+  assert.ok(!after.state.includes('turn='), after.state);
+  assert.equal(after.doublecover.turn_deg, 0);
+  assert.ok(rotationAngleDeg(before.q, after.q) < 2, `the camera jumped by ${rotationAngleDeg(before.q, after.q)}°`);
+  assert.deepEqual(after.doublecover.q0, after.q);
   await page.close();
 });

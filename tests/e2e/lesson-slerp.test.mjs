@@ -3,7 +3,7 @@
 // keys give finite numbers, and Play advances t.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, settle } from './helpers.mjs';
+import { launch, rotationAngleDeg, settle } from './helpers.mjs';
 
 let browser;
 before(async () => {
@@ -94,6 +94,30 @@ test('Play advances t', async () => {
   const paused = (await state(page)).interp.t;
   await page.waitForTimeout(300);
   assert.equal((await state(page)).interp.t, paused, 'paused');
+  assert.deepEqual(page.consoleErrors, []);
+  await page.close();
+});
+
+test('after a drag the camera can become key a again', async () => {
+  const page = await browser.newPage(OPEN);
+  await settle(page);
+  const { arcball } = await page.evaluate(() => window.hypercam.layout());
+  const [cx, cy] = arcball.center;
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx + 0.3 * arcball.radius, cy, { steps: 6 });
+  await page.mouse.up();
+  await settle(page);
+  const dragged = await state(page);
+  assert.equal(dragged.interp, undefined, 'a drag makes the camera a free quaternion');
+  const b = (await page.evaluate(() => window.hypercam.layout())).buttons['set-a'];
+  assert.ok(b, 'the Set a button is offered');
+  await page.mouse.click(b.x + b.w / 2, b.y + b.h / 2);
+  await settle(page);
+  const keyed = await state(page);
+  assert.equal(keyed.interp.t, 0);
+  assert.ok(rotationAngleDeg(keyed.interp.a, dragged.q) < 1e-9, 'a is the dragged camera');
+  assert.ok(rotationAngleDeg(keyed.q, dragged.q) < 1e-9, 'and the camera did not move');
   assert.deepEqual(page.consoleErrors, []);
   await page.close();
 });

@@ -4,6 +4,7 @@
 //! The replay is the state's `replay` parameter, advanced by the shared player.
 
 use eframe::egui;
+use hypercam_core::json::Json;
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::report::report;
 use hypercam_core::state::{Lesson, Rotation, State};
@@ -39,12 +40,13 @@ impl Panel {
         self.player
             .advance(ui.ctx(), &mut state.replay, 0.0..=1.0, S_PER_S, End::Once);
         let r = report(state);
-        let (Some(replay), Some(euler)) = (r.get("replay"), r.get("euler")) else {
+        let Some(replay) = r.get("replay") else {
             return;
         };
-        let lost = nums(euler.get("lost_axis"));
+        // Whether the slider angles (not the ones read off the turned camera) are at lock.
+        let lost = replay.get("axis_is_lost") == Some(&Json::Bool(true));
         let axis = nums(replay.get("axis"));
-        if lost.is_empty() {
+        if !lost {
             ui.label(format!(
                 "3 degrees of freedom: no axis is lost. The replay turns about {} anyway.",
                 list(&axis, 3)
@@ -52,7 +54,7 @@ impl Panel {
         } else {
             ui.label(format!(
                 "Lost: no small change of the three angles turns the camera about {} (world).",
-                list(&lost, 3)
+                list(&axis, 3)
             ));
         }
         ui.horizontal(|ui| {

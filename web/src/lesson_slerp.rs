@@ -44,7 +44,7 @@ impl Panel {
             return;
         }
         let Some(mut i) = state.interp else {
-            self.dragged(ui, state);
+            self.dragged(ui, state, buttons);
             return;
         };
         self.player
@@ -79,10 +79,13 @@ impl Panel {
         ui.horizontal(|ui| {
             // The camera is the interpolant now: it becomes the key, and t moves to that key so
             // the camera stays where it is.
-            if ui.button("Set a from camera").clicked() {
+            let set_a = ui.button("Set a from camera");
+            let set_b = ui.button("Set b from camera");
+            buttons.extend([("set-a", set_a.rect), ("set-b", set_b.rect)]);
+            if set_a.clicked() {
                 (i.a, i.t) = (camera, 0.0);
             }
-            if ui.button("Set b from camera").clicked() {
+            if set_b.clicked() {
                 (i.b, i.t) = (camera, 1.0);
             }
         });
@@ -92,7 +95,12 @@ impl Panel {
     }
 
     /// After a drag the camera is a free quaternion: offer to make it a key again.
-    fn dragged(&mut self, ui: &mut egui::Ui, state: &mut State) {
+    fn dragged(
+        &mut self,
+        ui: &mut egui::Ui,
+        state: &mut State,
+        buttons: &mut Vec<(&'static str, egui::Rect)>,
+    ) {
         let keys = self.last.unwrap_or_else(|| {
             let opening = State::parse(lessons::info(Lesson::Slerp).state)
                 .ok()
@@ -103,14 +111,17 @@ impl Panel {
         let camera = state.orientation();
         let mut chosen = None;
         ui.horizontal(|ui| {
-            if ui.button("Set a from camera").clicked() {
+            let set_a = ui.button("Set a from camera");
+            let set_b = ui.button("Set b from camera");
+            buttons.extend([("set-a", set_a.rect), ("set-b", set_b.rect)]);
+            if set_a.clicked() {
                 chosen = Some(Interp {
                     a: camera,
                     t: 0.0,
                     ..keys
                 });
             }
-            if ui.button("Set b from camera").clicked() {
+            if set_b.clicked() {
                 chosen = Some(Interp {
                     b: camera,
                     t: 1.0,
