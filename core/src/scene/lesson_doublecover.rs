@@ -152,12 +152,9 @@ mod tests {
         ] {
             let s = state(s);
             let (q, minus) = (camera_q_view(&s), camera_minus_view(&s));
-            assert!(
-                (q.view - minus.view).abs_diff_eq(glam::DMat4::ZERO, 1e-15),
-                "{s}: {:?} vs {:?}",
-                q.view,
-                minus.view
-            );
+            // Exactly: every entry of the rotation matrix is a product of two components
+            // (or 1 minus twice a sum of squares), unchanged by negating all four.
+            assert_eq!(q.view, minus.view, "{s}");
             assert_eq!(q.projection, minus.projection);
             assert_eq!(q.list, minus.list);
             assert_eq!(q.view, s.pose().view());
