@@ -88,7 +88,12 @@ Drag in the world view to orbit (shift-drag pans the center, the wheel zooms) an
 When the middle rotation reaches ±90°, the first and third axes line up: the three angles control only two degrees of freedom. \
 That is gimbal lock, and it happens exactly where the order predicts.",
         state: "lesson=euler&model=euler&euler=30,-90,0",
-        key_states: &[("lock", "lesson=euler&model=euler&euler=30,-90,0"), ("free", "lesson=euler&model=euler&euler=30,-45,20")],
+        key_states: &[
+            ("lock", "lesson=euler&model=euler&euler=30,-90,0"),
+            ("free", "lesson=euler&model=euler&euler=30,-45,20"),
+            // Halfway through the replay: 60° about the lost axis, by quaternions.
+            ("replay", "lesson=euler&model=euler&euler=30,-90,0&replay=0.5"),
+        ],
     },
     LessonInfo {
         lesson: Lesson::Algebra,
@@ -114,7 +119,14 @@ Only a unit quaternion gives a rotation matrix by the lecture's formula: normali
 An arc of x radians on S³ is a rotation by 2x: a full 360° turn takes q to −q, and only 720° brings it back. \
 The angle between two orientations is 2·acos(|q₁·q₂|): without the absolute value q and −q would be 360° apart.",
         state: "lesson=doublecover&q=0.5,0.5,0.5,0.5",
-        key_states: &[("q", "lesson=doublecover&q=0.5,0.5,0.5,0.5"), ("minus-q", "lesson=doublecover&q=-0.5,-0.5,-0.5,-0.5")],
+        key_states: &[
+            ("q", "lesson=doublecover&q=0.5,0.5,0.5,0.5"),
+            ("minus-q", "lesson=doublecover&q=-0.5,-0.5,-0.5,-0.5"),
+            ("turn-120", "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=120"),
+            // A full turn of the camera: half of the great circle, q₀ to −q₀.
+            ("full-turn", "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=360"),
+            ("turn-540", "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=540"),
+        ],
     },
     LessonInfo {
         lesson: Lesson::Arcball,
@@ -142,8 +154,16 @@ Drag in the world view: p₀ and p₁ stay in the URL until the next press start
         text: "slerp(t) = sin((1−t)θ)/sin θ · q₁ + sin(tθ)/sin θ · q₂, with cos θ = q₁·q₂ (q₂ negated first when that is negative, to go the short way), moves along the great arc at constant speed. \
 The naive (1−t)q₁ + tq₂ cuts the chord: its norm dips below 1 and its speed is not constant. \
 nlerp normalizes it back onto the sphere, but its speed still varies.",
-        state: "lesson=slerp&a=1,0,0,0&b=0,0.6,0.8,0&t=0.5",
-        key_states: &[("midpoint", "lesson=slerp&a=1,0,0,0&b=0,0.6,0.8,0&t=0.5"), ("long-way", "lesson=slerp&a=1,0,0,0&b=0,0.6,0.8,0&t=0.25&way=long")],
+        // Keys of 2·acos(−0.6) ≈ 254° about Y and about X (exact decimals): on the picture the arc runs outside the unit sphere
+        // and the chord well inside it.
+        state: "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.5",
+        key_states: &[
+            ("midpoint", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.5"),
+            ("quarter", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.25&interp=nlerp"),
+            ("long-way", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.25&way=long"),
+            ("nearly-equal", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.000001,0.8,0&t=0.5"),
+            ("nearly-opposite", "lesson=slerp&a=-0.6,0,0.8,0&b=0.6,0.000001,-0.8,0&t=0.5&interp=lerp"),
+        ],
     },
 ];
 

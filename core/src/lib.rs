@@ -25,6 +25,7 @@ pub mod interp;
 pub mod json;
 pub mod lessons;
 pub mod matrices;
+pub mod motion;
 pub mod numbers;
 pub mod polar;
 pub mod quat;

@@ -4,6 +4,7 @@
 //! Native builds exist only for `cargo test`; the product is the wasm module that
 //! `site/` loads. The wasm/native split is on `mod` lines only.
 
+pub mod animation;
 pub mod app;
 pub mod controls;
 pub mod drag;
@@ -16,6 +17,9 @@ pub mod lesson_algebra;
 pub mod lesson_arcball;
 pub mod lesson_drag;
 pub mod lesson_polar;
+pub mod lesson_doublecover;
+pub mod lesson_euler;
+pub mod lesson_slerp;
 pub mod numbers;
 pub mod shared;
 

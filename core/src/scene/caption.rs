@@ -31,6 +31,7 @@ pub fn world(state: &State) -> Vec<String> {
                 let (a, b) = (lock.first.letter(), lock.third.letter());
                 lines.push(format!("gimbal lock: 2 dof, only {a} {} {b} counts", lock.combination.symbol()));
             }
+            lines.extend(super::lesson_euler_replay::caption(state));
         }
         (None, Rotation::Polar { azimuth, elevation, radius }) => {
             lines.push(format!("polar: az {}°, el {}°, r {}", fixed(azimuth, 2), fixed(elevation, 2), fixed(radius, 3)));
@@ -73,11 +74,14 @@ pub fn hypersphere(state: &State) -> Vec<String> {
         Stereo::Infinity => "at infinity".to_owned(),
     };
     let s = hypersphere::stereographic(q);
-    vec![
+    let mut lines = vec![
         "Hypersphere S³ · s = (x, y, z) / (1 + w)".to_owned(),
         format!("q: {} about {}", degrees(angle), vector(axis, 3)),
         format!("q {} = tan(θ/4), −q {}", at(s), at(hypersphere::antipode(s))),
-    ]
+    ];
+    lines.extend(super::lesson_doublecover::caption(state));
+    lines.extend(super::lesson_slerp::caption(state));
+    lines
 }
 
 /// The caption's text size and its distance from the view's edges, CSS px.

@@ -8,7 +8,7 @@ use glam::DVec2;
 use super::sphere::hypersphere_view;
 use super::world::{camera_view, world_view};
 use super::{Panel, View, ViewKind};
-use crate::state::State;
+use crate::state::{Lesson, State};
 use crate::viewport::Rect;
 
 /// Which views a picture shows.
@@ -65,6 +65,10 @@ pub fn layout(choice: ViewChoice, w: f64, h: f64, state: &State) -> Vec<(ViewKin
             let inset_w = (0.36 * world.w).min(0.42 * world.h * camera_aspect);
             let inset_h = inset_w / camera_aspect;
             let inset = Rect::new(world.x + INSET_MARGIN, world.y + world.h - inset_h - INSET_MARGIN, inset_w, inset_h);
+            if state.lesson == Some(Lesson::DoubleCover) {
+                let (q, minus) = super::lesson_doublecover::insets(world, camera_aspect);
+                return vec![(ViewKind::World, world), (ViewKind::Hypersphere, sphere), (ViewKind::Camera, q), (ViewKind::CameraMinus, minus)];
+            }
             // The camera-matrices lesson shows where the scene lands in NDC instead of S³.
             let right = if state.lesson == Some(crate::state::Lesson::Matrices) { ViewKind::Ndc } else { ViewKind::Hypersphere };
             with_lesson_overlays(vec![(ViewKind::World, world), (right, sphere), (ViewKind::Camera, inset)], state, world)
@@ -86,7 +90,9 @@ fn with_lesson_overlays(mut views: Vec<(ViewKind, Rect)>, state: &State, world: 
 pub fn build(state: &State, kind: ViewKind, size: DVec2) -> View {
     match kind {
         ViewKind::World => world_view(state, size),
+        ViewKind::Camera if state.lesson == Some(Lesson::DoubleCover) => super::lesson_doublecover::camera_q_view(state),
         ViewKind::Camera => camera_view(state),
+        ViewKind::CameraMinus => super::lesson_doublecover::camera_minus_view(state),
         ViewKind::Hypersphere => hypersphere_view(state, size),
         ViewKind::Ndc => super::ndc::ndc_view(state, size),
         ViewKind::Ball => super::lesson_arcball::ball_view(state, size),

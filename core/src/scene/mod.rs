@@ -11,6 +11,9 @@ mod gimbal;
 mod lesson_algebra;
 pub mod lesson_arcball;
 pub mod lesson_polar;
+mod lesson_doublecover;
+mod lesson_euler_replay;
+pub mod lesson_slerp;
 pub mod layout;
 pub mod lesson_matrices;
 pub mod ndc;
@@ -33,6 +36,8 @@ pub enum ViewKind {
     World,
     /// What the camera itself sees.
     Camera,
+    /// The same camera with its quaternion negated (lesson `doublecover`): the same picture.
+    CameraMinus,
     /// The camera's orientation as a point of S³, stereographically projected.
     Hypersphere,
     /// The camera-matrices lesson: the scene in normalized device coordinates, the cube [−1, 1]³.
@@ -47,6 +52,7 @@ impl ViewKind {
         match self {
             ViewKind::World => "world",
             ViewKind::Camera => "camera",
+            ViewKind::CameraMinus => "camera-minus",
             ViewKind::Hypersphere => "hypersphere",
             ViewKind::Ndc => "ndc",
             ViewKind::Ball => "ball",

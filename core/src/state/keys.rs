@@ -23,6 +23,8 @@
 //! | `axis`   | `free`, `camera-x`, `camera-y`, `camera-z`, `body-x`, `body-y`, `body-z` | `free` |
 //! | `q1`, `q2` | `w,x,y,z` as typed (not normalized), components in [-1000, 1000], length ≥ 1e-6; with `lesson=algebra` | `1,1,0,0`, `1,0,1,0` |
 //! | `p0`, `p1` | `x,y` each, an arcball drag's press and current point in ball coordinates (centre 0, radius 1, y up; each in [-100, 100]); together, model=quat only: the camera is `q` followed by the drag | none |
+//! | `turn`   | degrees in [0, 720] the camera is turned about world Y (`lesson=doublecover`, `model=quat`, no a, b, t) | `0` |
+//! | `replay` | s in [0, 1] of the turn about the lost axis (`lesson=euler`, `model=euler`) | `0` |
 
 use crate::arcball::Constraint;
 use crate::axis::Axis;
@@ -30,7 +32,7 @@ use crate::axis::Axis;
 /// Every key, in the order the canonical string writes them.
 pub const ALL: &[&str] = &[
     "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov",
-    "aspect", "near", "far", "probe", "sphere", "trail", "arcball", "axis", "q1", "q2", "p0", "p1",
+    "aspect", "near", "far", "probe", "sphere", "trail", "arcball", "axis", "q1", "q2", "p0", "p1", "turn", "replay",
 ];
 
 pub const MODELS: &[&str] = &["quat", "euler", "polar"];

@@ -139,6 +139,10 @@ pub struct State {
     pub algebra: crate::algebra::Pair,
     /// An arcball drag (`p0`, `p1`, quaternion model only): the camera is `q` followed by it.
     pub ball_drag: Option<BallDrag>,
+    /// Lesson `doublecover`: degrees in [0, 720] the camera is turned about world Y (see [`crate::motion`]).
+    pub turn: f64,
+    /// Lesson `euler`: s in [0, 1] of the replay about the lost axis (see [`crate::motion`]).
+    pub replay: f64,
 }
 
 /// The default orientation of the hypersphere view's observer: a little from the right and
@@ -164,16 +168,19 @@ impl Default for State {
             probe: crate::matrices::DEFAULT_PROBE,
             algebra: crate::algebra::Pair::default(),
             ball_drag: None,
+            turn: 0.0,
+            replay: 0.0,
         }
     }
 }
 
 impl State {
     /// The camera's orientation: the interpolant when interpolating (normalized, since the
-    /// naive lerp leaves the sphere), else the rotation model's.
+    /// naive lerp leaves the sphere), else the rotation model's; then a lesson's motion
+    /// (`turn`, `replay`) on top. Every view, the report and the app read it here.
     #[must_use]
     pub fn orientation(&self) -> DQuat {
-        match &self.interp {
+        let q = match &self.interp {
             Some(i) => crate::quat::normalize(i.value(i.method)).unwrap_or(i.a),
             None => {
                 let q0 = self.rotation.orientation(self.order);
@@ -182,6 +189,13 @@ impl State {
                     None => q0,
                 }
             }
+        };
+        match self.rotation {
+            _ if self.turn != 0.0 => crate::motion::turned(q, self.turn),
+            Rotation::Euler { deg } if self.replay != 0.0 => {
+                crate::motion::replayed(&Euler { order: self.order, angles: deg.map(f64::to_radians) }, self.replay)
+            }
+            _ => q,
         }
     }
 
@@ -215,6 +229,8 @@ impl State {
         next.interp = None;
         // The drag is folded into q: keeping it would apply it twice.
         next.ball_drag = None;
+        // A motion is folded into the new model's values.
+        (next.turn, next.replay) = (0.0, 0.0);
         let mut dropped_roll = 0.0;
         next.rotation = match model {
             "euler" => {

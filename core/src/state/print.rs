@@ -96,6 +96,11 @@ pub(super) fn print(s: &State) -> String {
         out.push(("p0", list(&d.p0.to_array())));
         out.push(("p1", list(&d.p1.to_array())));
     }
+    for (key, value) in [("turn", s.turn), ("replay", s.replay)] {
+        if value != 0.0 {
+            out.push((key, format(value)));
+        }
+    }
     out.sort_by_key(|(k, _)| key_index(k));
     out.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join("&")
 }

@@ -44,6 +44,8 @@ fn canonical_strings_round_trip() {
         "lesson=algebra&q2=1,0,0,0",
         "lesson=arcball&q=0.5,0.5,0.5,0.5&p0=0.25,-0.5&p1=1.5,0",
         "arcball=screen&axis=camera-y&p0=0,0&p1=-100,100",
+        "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=360",
+        "lesson=euler&model=euler&euler=30,-90,0&replay=0.5",
     ] {
         assert_eq!(parse(c).to_string(), c, "canonical string changed");
     }
@@ -128,6 +130,9 @@ fn errors_name_the_key() {
         ("p0=nan,0&p1=0,0", "p0", "p0: 'nan' is not a finite number"),
         ("model=euler&p0=0,0&p1=0,0", "p0", "p0: p0 and p1 drag the quaternion model's q: they need model=quat without a, b, t"),
         ("a=1,0,0,0&b=1,0,0,0&t=0&p0=0,0&p1=0,0", "p0", "p0: p0 and p1 drag the quaternion model's q: they need model=quat without a, b, t"),
+        ("lesson=doublecover&turn=721", "turn", "turn: 721 is out of range (must be in [0, 720] degrees)"),
+        ("lesson=doublecover&turn=-1", "turn", "turn: -1 is out of range (must be in [0, 720] degrees)"),
+        ("lesson=euler&model=euler&replay=1.5", "replay", "replay: 1.5 is out of range (must be in [0, 1])"),
     ];
     for (input, key, message) in cases {
         let e = error(input);
@@ -173,6 +178,14 @@ fn unknown_and_ignored_keys_are_warnings() {
     let p = State::parse("lesson=slerp&q1=1,0,0,0").unwrap();
     assert_eq!(p.warnings[0].to_string(), "q1: ignored: it needs lesson=algebra");
     assert_eq!(p.state.algebra, crate::algebra::Pair::default());
+    // The motions belong to their lesson and model.
+    for s in ["turn=90", "lesson=doublecover&model=euler&turn=90", "lesson=doublecover&a=1,0,0,0&b=0,1,0,0&t=0&turn=90"] {
+        let p = State::parse(s).unwrap();
+        assert_eq!(p.warnings[0].to_string(), "turn: ignored: it needs lesson=doublecover and model=quat without a, b, t", "{s}");
+        assert_eq!(p.state.turn, 0.0);
+    }
+    let p = State::parse("lesson=euler&replay=0.5").unwrap();
+    assert_eq!(p.warnings[0].to_string(), "replay: ignored: it needs lesson=euler and model=euler");
 }
 
 #[test]
@@ -240,23 +253,37 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
         interp,
         (0.1..179.9f64, 0.1..10.0f64, 0.001..10.0f64, 0.001..1000.0f64),
         (arb_unit_quat(), proptest::collection::vec(arb_unit_quat(), 0..5), 0..7usize, any::<bool>(), proptest::option::of(0..7usize)),
-        // The lessons' own keys: the probe, q1 and q2, an arcball drag.
+        // The lessons' own keys: the probe, q1 and q2, an arcball drag, the motions.
         (
             [-1000.0..=1000.0f64, -1000.0..=1000.0f64, -1000.0..=1000.0f64],
             crate::test_util::arb_quat(),
             crate::test_util::arb_quat(),
             proptest::option::of(proptest::array::uniform4(-100.0..=100.0f64)),
+            proptest::option::of(0.0..=720.0f64),
+            proptest::option::of(0.0..=1.0f64),
         ),
     )
-        .prop_map(|(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson), (probe, q1, q2, drag))| {
+        .prop_map(
+            |(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson), (probe, q1, q2, drag, turn, replay))| {
             let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
             let polar = matches!(rotation, Rotation::Polar { .. });
             let lesson = lesson.map(|i| Lesson::ALL[i]);
             // q1 and q2 belong to the algebra lesson (elsewhere they are ignored).
             let algebra = if lesson == Some(Lesson::Algebra) { crate::algebra::Pair { q1, q2 } } else { Default::default() };
+            // The motions exist only in their lesson and model (else parse ignores them).
+            let turn = match (lesson, rotation, &interp) {
+                (Some(Lesson::DoubleCover), Rotation::Quat(_), None) => turn.unwrap_or(0.0),
+                _ => 0.0,
+            };
+            let replay = match (lesson, rotation) {
+                (Some(Lesson::Euler), Rotation::Euler { .. }) => replay.unwrap_or(0.0),
+                _ => 0.0,
+            };
             State {
                 lesson,
                 algebra,
+                turn,
+                replay,
                 rotation,
                 order: EulerOrder::ALL[order],
                 target: DVec3::from_array(target),
@@ -276,7 +303,8 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
                     crate::ball_drag::BallDrag { p0: glam::DVec2::new(a, b), p1: glam::DVec2::new(c, d) }
                 }),
             }
-        })
+        },
+        )
 }
 
 proptest! {
