@@ -136,9 +136,9 @@ The angle between two orientations is 2·acos(|q₁·q₂|): without the absolut
 It is computed from the press point, so a drag that comes back to its start restores the orientation. \
 The lecture's own mapping, the screen's width and height as full turns, is the other choice under Drag. \
 Drag in the world view: p₀ and p₁ stay in the URL until the next press starts a new drag from the turned camera.",
-        state: "lesson=arcball&q=0.9,0.1,0.3,0.1",
+        // It opens on a drag in progress, so the arcs show at once; the next press starts anew.
+        state: "lesson=arcball&q=0.9,0.1,0.3,0.1&p0=-0.45,0.25&p1=0.25,0.4",
         key_states: &[
-            ("start", "lesson=arcball&q=0.9,0.1,0.3,0.1"),
             // A drag in progress: p₀ at the press, p₁ now; the rotation arc is twice the drag arc.
             ("drag", "lesson=arcball&q=0.9,0.1,0.3,0.1&p0=-0.45,0.25&p1=0.25,0.4"),
             // Constrained to the body's Y axis: both points go onto the great circle around it.
