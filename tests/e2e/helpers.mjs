@@ -70,6 +70,13 @@ export async function launch({ flags = [] } = {}) {
   return { origin, context, newPage, close };
 }
 
+/** The page's `window.hypercam.state()`: the report of the state drawn. */
+export const state = (page) => page.evaluate(() => window.hypercam.state());
+/** The page's `window.hypercam.layout()`: where the views are, CSS px. */
+export const layout = (page) => page.evaluate(() => window.hypercam.layout());
+/** Queues a state string, as a changed URL hash would. */
+export const set = (page, s) => page.evaluate((s) => window.hypercam.set(s), s);
+
 /** Waits for `window.hypercam.ready` (the first frame). */
 export async function ready(page, timeout = 60_000) {
   await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout, polling: 50 });

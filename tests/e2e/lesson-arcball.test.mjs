@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { ROOT, launch, pixelAt, settle } from './helpers.mjs';
+import { ROOT, launch, layout, pixelAt, settle, state } from './helpers.mjs';
 
 const cli = join(ROOT, 'target', 'release', 'hypercam');
 const OPENING = 'lesson=arcball&q=0.9,0.1,0.3,0.1';
@@ -19,8 +19,6 @@ after(async () => {
   await browser?.close();
 });
 
-const state = (page) => page.evaluate(() => window.hypercam.state());
-const layout = (page) => page.evaluate(() => window.hypercam.layout());
 const maxDiff = (a, b) => Math.max(...a.map((v, i) => Math.abs(v - b[i])));
 /** Shoemake's lift of a ball point (x, y): onto the front of the unit sphere, or its rim. */
 const lift = ([x, y]) => {

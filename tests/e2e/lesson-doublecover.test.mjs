@@ -3,7 +3,7 @@
 // button advances `turn` in the state by real time.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, rotationAngleDeg, settle } from './helpers.mjs';
+import { launch, rotationAngleDeg, set, settle, state } from './helpers.mjs';
 
 let browser;
 before(async () => {
@@ -14,8 +14,6 @@ after(async () => {
 });
 
 const OPEN = 'lesson=doublecover&q=0.5,0.5,0.5,0.5';
-const state = (page) => page.evaluate(() => window.hypercam.state());
-const set = (page, s) => page.evaluate((s) => window.hypercam.set(s), s);
 const close = (a, b, eps, what) =>
   a.flat().forEach((x, i) => assert.ok(Math.abs(x - b.flat()[i]) <= eps, `${what}[${i}]: ${x} vs ${b.flat()[i]}`));
 

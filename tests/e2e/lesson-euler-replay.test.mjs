@@ -3,7 +3,7 @@
 // change of the angles can do.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, qconj, qmul, rotationAngleDeg, rotationAxis, settle } from './helpers.mjs';
+import { launch, qconj, qmul, rotationAngleDeg, rotationAxis, set, settle, state } from './helpers.mjs';
 
 let browser;
 before(async () => {
@@ -14,8 +14,6 @@ after(async () => {
 });
 
 const LOCK = 'lesson=euler&model=euler&euler=30,-90,0';
-const state = (page) => page.evaluate(() => window.hypercam.state());
-const set = (page, s) => page.evaluate((s) => window.hypercam.set(s), s);
 
 test('at lock, +10° on the first angle is the same motion as ±10° on the third', async () => {
   const page = await browser.newPage(LOCK);

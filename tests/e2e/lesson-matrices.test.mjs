@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { ROOT, launch, settle } from './helpers.mjs';
+import { ROOT, launch, set, settle, state } from './helpers.mjs';
 
 const cli = join(ROOT, 'target', 'release', 'hypercam');
 const lesson = JSON.parse(execFileSync(cli, ['lessons'], { encoding: 'utf8' })).find((l) => l.name === 'matrices');
@@ -18,8 +18,6 @@ after(async () => {
   await browser?.close();
 });
 
-const state = (page) => page.evaluate(() => window.hypercam.state());
-const set = (page, s) => page.evaluate((s) => window.hypercam.set(s), s);
 
 /** rows (4x4) times a column vector. */
 const mul = (m, v) => m.map((row) => row.reduce((s, x, i) => s + x * v[i], 0));

@@ -5,7 +5,7 @@
 // center, the wheel zooms.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, settle } from './helpers.mjs';
+import { launch, layout, settle, state } from './helpers.mjs';
 
 let browser;
 before(async () => {
@@ -16,8 +16,6 @@ after(async () => {
 });
 
 const OPENING = 'lesson=polar&model=polar&polar=40,90,5';
-const state = (page) => page.evaluate(() => window.hypercam.state());
-const layout = (page) => page.evaluate(() => window.hypercam.layout());
 const set = async (page, s) => {
   await page.evaluate((s) => window.hypercam.set(s), s);
   await settle(page);

@@ -3,7 +3,7 @@
 // keys give finite numbers, and Play advances t.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, rotationAngleDeg, settle } from './helpers.mjs';
+import { launch, rotationAngleDeg, set, settle, state } from './helpers.mjs';
 
 let browser;
 before(async () => {
@@ -14,8 +14,6 @@ after(async () => {
 });
 
 const OPEN = 'lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.5';
-const state = (page) => page.evaluate(() => window.hypercam.state());
-const set = (page, s) => page.evaluate((s) => window.hypercam.set(s), s);
 const dot = (a, b) => a.reduce((s, x, i) => s + x * b[i], 0);
 
 test('the naive lerp leaves the sphere: |lerp(0.5)| = cos(θ/2) < 1', async () => {

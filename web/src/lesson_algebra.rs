@@ -16,24 +16,9 @@ use hypercam_core::quat;
 use hypercam_core::report::report;
 use hypercam_core::state::{Lesson, State};
 
+use crate::numbers::{num, nums};
+
 const DECIMALS: usize = 4;
-
-fn nums(j: Option<&Json>) -> Vec<f64> {
-    match j {
-        Some(Json::Arr(items)) => items
-            .iter()
-            .filter_map(|i| if let Json::Num(x) = i { Some(*x) } else { None })
-            .collect(),
-        _ => Vec::new(),
-    }
-}
-
-fn num(j: Option<&Json>) -> f64 {
-    match j {
-        Some(Json::Num(x)) => *x,
-        _ => f64::NAN,
-    }
-}
 
 fn text(j: Option<&Json>) -> String {
     match j {
