@@ -51,3 +51,22 @@ test('at the Euler lesson\'s opening state the angles have 2 degrees of freedom'
   assert.equal(state.euler.dof, 2);
   await page.close();
 });
+
+test('a URL that names only the lesson offers its opening state: Start the lesson', async () => {
+  const euler = lessons.find((l) => l.name === 'euler');
+  const page = await browser.newPage('lesson=euler');
+  await settle(page);
+  const before = await page.evaluate(() => window.hypercam.state());
+  assert.equal(before.state, 'lesson=euler');
+  assert.equal(before.euler.dof, 3, 'the default camera is not at lock');
+  const b = (await page.evaluate(() => window.hypercam.layout())).buttons['lesson-start'];
+  assert.ok(b, 'the lesson panel has the button');
+  await page.mouse.click(b.x + b.w / 2, b.y + b.h / 2);
+  await settle(page);
+  const after = await page.evaluate(() => window.hypercam.state());
+  const expected = JSON.parse(execFileSync(cli, ['inspect', euler.state], { encoding: 'utf8' }));
+  assert.equal(after.state, expected.state);
+  assert.equal(after.euler.dof, 2);
+  assert.deepEqual(page.consoleErrors, []);
+  await page.close();
+});

@@ -90,7 +90,16 @@ impl Controls {
         });
         if let Some(l) = state.lesson.map(lessons::info) {
             egui::Frame::group(ui.style()).show(ui, |ui| {
-                ui.strong(l.title);
+                ui.horizontal(|ui| {
+                    ui.strong(l.title);
+                    // A URL may name just the lesson (`#lesson=euler`): this opens the
+                    // lesson's own state, the one that shows its point (also a restart).
+                    let start = ui.small_button("Start the lesson").on_hover_text("Open the lesson's opening state");
+                    self.buttons.push(("lesson-start", start.rect));
+                    if start.clicked() {
+                        chosen = State::parse(l.state).ok().map(|p| p.state);
+                    }
+                });
                 ui.label(l.text);
                 self.doublecover.show(ui, state, &mut self.buttons);
                 self.slerp.show(ui, state, &mut self.buttons);
