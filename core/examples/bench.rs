@@ -6,6 +6,7 @@
 
 use std::time::Instant;
 
+use hypercam_core::lessons::LESSONS;
 use hypercam_core::raster;
 use hypercam_core::report::report;
 use hypercam_core::scene::{self, ViewChoice};
@@ -76,6 +77,30 @@ fn main() {
     });
     let prims: usize = scene::panels(&states[0], ViewChoice::Both, 1920, 1080, 2.0).iter().map(|p| p.view.list.len()).sum();
     println!("display lists (3 views): {:.3} ms per state, {prims} primitives for the default state", ms / states.len() as f64);
+
+    // Each lesson's opening state against the free camera's default state, in the same run:
+    // the lessons' extra views, overlays and report objects, as ratios.
+    let free = &states[0];
+    let lists = |s: &State| median_ms(41, || {
+        std::hint::black_box(scene::panels(s, ViewChoice::Both, 1920, 1080, 2.0));
+    });
+    let reports = |s: &State| median_ms(41, || {
+        std::hint::black_box(report(s).to_text());
+    });
+    let (free_lists, free_report, (free_render, _)) = (lists(free), reports(free), render_ms(free, 960, 540, 9));
+    println!("free camera: display lists {free_lists:.3} ms, report {:.1} µs, render 960x540 {free_render:.1} ms", free_report * 1e3);
+    for l in &LESSONS {
+        let s = State::parse(l.state).expect("lesson state").state;
+        let (d, r, (p, _)) = (lists(&s), reports(&s), render_ms(&s, 960, 540, 9));
+        println!(
+            "lesson {:<12} display lists {d:.3} ms ({:.2}x), report {:.1} µs ({:.2}x), render {p:.1} ms ({:.2}x)",
+            l.lesson.name(),
+            d / free_lists,
+            r * 1e3,
+            r / free_report,
+            p / free_render
+        );
+    }
 
     let state = &states[5];
     let (base, _) = render_ms(state, 960, 540, 15);
