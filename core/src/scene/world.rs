@@ -13,6 +13,9 @@ use crate::polar::Polar;
 use crate::state::State;
 use crate::theme;
 
+/// The outer gimbal ring's radius, world units at the default distance of 5.
+const RING_RADIUS: f64 = 1.9;
+
 /// The world seen from a fixed observer (from the front right, a little above), framing the
 /// camera's orbit around the target whatever the orientation, so dragging never reframes it.
 /// `size` is the view's size in CSS px (for its aspect, and the band its caption takes).
@@ -21,11 +24,15 @@ pub fn world_view(state: &State, size: DVec2) -> View {
     let pose = state.pose();
     let mut list = subject();
     list.extend(camera_body(&pose, &state.lens, state.distance(), state.target));
-    // In the Euler model the camera hangs in its three gimbal rings, driven by the angles.
-    if let (Rotation::Euler { .. }, None) = (state.rotation, &state.interp) {
+    // The scale of what is drawn around the camera, and the margin the framing leaves for it
+    // beyond the orbit: the camera's body, or in the Euler model its three gimbal rings (large
+    // enough to read on a projector: they are the lesson), driven by the angles.
+    let scale = (state.distance() / 5.0).clamp(0.4, 4.0);
+    let rings = matches!((state.rotation, &state.interp), (Rotation::Euler { .. }, None));
+    let margin = if rings { RING_RADIUS } else { 1.2 } * scale;
+    if rings {
         let (euler, _, _) = euler_angles(state);
-        let size = (state.distance() / 5.0).clamp(0.4, 4.0);
-        list.extend(gimbal_rings(&euler, pose.eye, 1.3 * size));
+        list.extend(gimbal_rings(&euler, pose.eye, RING_RADIUS * scale));
     }
     if state.lesson == Some(crate::state::Lesson::Matrices) {
         list.extend(super::lesson_matrices::world_extras(state));
@@ -39,7 +46,7 @@ pub fn world_view(state: &State, size: DVec2) -> View {
     super::lesson_slerp::world_extras(&mut list, state);
     super::lesson_euler_replay::world_extras(&mut list, state);
     let look = Polar { azimuth: 35f64.to_radians(), elevation: 24f64.to_radians(), radius: 1.0 }.orientation();
-    let radius = state.distance() + 1.2 * (state.distance() / 5.0).clamp(0.4, 4.0);
+    let radius = state.distance() + margin;
     let mut caption = super::caption::world(state);
     super::lesson_algebra::world(state, &mut list, &mut caption);
     let band = super::caption::band(caption.len(), size.y);
