@@ -199,6 +199,16 @@ mod tests {
     }
 
     #[test]
+    fn each_lesson_opens_in_the_model_its_panel_drives() {
+        let open = |l: Lesson| State::parse(info(l).state).unwrap().state;
+        assert!(open(Lesson::Slerp).interp.is_some(), "the slerp panel's keys come from its opening state");
+        assert!(matches!(open(Lesson::Euler).rotation, crate::state::Rotation::Euler { .. }));
+        assert!(matches!(open(Lesson::Polar).rotation, crate::state::Rotation::Polar { .. }));
+        assert!(matches!(open(Lesson::DoubleCover).rotation, crate::state::Rotation::Quat(_)));
+        assert!(open(Lesson::Arcball).ball_drag.is_some(), "the arcball lesson opens on a drag");
+    }
+
+    #[test]
     fn texts_have_two_to_four_sentences() {
         for l in &LESSONS {
             let sentences = l.text.matches(". ").count() + 1;

@@ -101,14 +101,12 @@ impl Panel {
         state: &mut State,
         buttons: &mut Vec<(&'static str, egui::Rect)>,
     ) {
-        let keys = self.last.unwrap_or_else(|| {
-            let opening = State::parse(lessons::info(Lesson::Slerp).state)
-                .ok()
-                .and_then(|p| p.state.interp);
-            opening.expect("the lesson's registry state interpolates (tested)")
-        });
-        ui.label("The camera was dragged: make it a key of the interpolation.");
+        // The keys last seen, else the lesson's opening ones (the registry's tests check that
+        // it interpolates; were it not to, the other key is the camera itself).
+        let keys = self.last.or_else(|| State::parse(lessons::info(Lesson::Slerp).state).ok().and_then(|p| p.state.interp));
         let camera = state.orientation();
+        let keys = keys.unwrap_or(Interp { a: camera, b: camera, t: 0.0, method: Default::default(), way: Default::default() });
+        ui.label("The camera was dragged: make it a key of the interpolation.");
         let mut chosen = None;
         ui.horizontal(|ui| {
             let set_a = ui.button("Set a from camera");
