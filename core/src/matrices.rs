@@ -133,12 +133,8 @@ pub fn inverse_check(pose: &Pose) -> Inverse {
 mod tests {
     use super::*;
     use crate::camera::rows4;
-    use crate::test_util::{arb_unit_quat, arb_vec3, assert_close};
+    use crate::test_util::{arb_unit_quat, arb_vec3, assert_close, state};
     use proptest::prelude::*;
-
-    fn state(s: &str) -> State {
-        State::parse(s).unwrap_or_else(|e| panic!("{s}: {e}")).state
-    }
 
     const OPENING: &str = "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8";
 

@@ -4,6 +4,12 @@
 use glam::{DQuat, DVec3};
 use proptest::prelude::*;
 
+/// The state a test string names (the string is the test's own, so it parses).
+#[track_caller]
+pub fn state(s: &str) -> crate::state::State {
+    crate::state::State::parse(s).unwrap_or_else(|e| panic!("{s}: {e}")).state
+}
+
 /// Panics (with both values and the worst difference) unless every component is within `eps`.
 #[track_caller]
 pub fn assert_close<const N: usize>(got: [f64; N], want: [f64; N], eps: f64) {

@@ -174,12 +174,10 @@ pub fn sphere(state: &State, list: &mut DisplayList, axes: [DVec3; 3]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_util::state;
     use crate::scene::{hypersphere_view, world_view};
     use glam::DVec2;
 
-    fn state(s: &str) -> State {
-        State::parse(s).unwrap().state
-    }
 
     #[test]
     fn the_ghosts_are_only_in_the_algebra_lesson() {

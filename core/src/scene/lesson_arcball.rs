@@ -216,12 +216,10 @@ pub fn caption_lines(state: &State) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_util::state;
     use crate::arcball::Ball;
     use crate::viewport::Rect;
 
-    fn state(s: &str) -> State {
-        State::parse(s).unwrap().state
-    }
 
     #[test]
     fn the_ball_is_drawn_where_the_drag_lifts() {

@@ -136,12 +136,10 @@ pub fn caption(state: &State) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_util::state;
     use crate::scene::{ViewChoice, layout};
     use glam::DVec2;
 
-    fn state(s: &str) -> State {
-        State::parse(s).unwrap().state
-    }
 
     #[test]
     fn q_and_minus_q_give_the_same_camera() {

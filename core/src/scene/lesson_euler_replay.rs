@@ -67,11 +67,9 @@ pub fn caption(state: &State) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_util::state;
     use crate::report::euler_angles;
 
-    fn state(s: &str) -> State {
-        State::parse(s).unwrap().state
-    }
 
     #[test]
     fn the_replay_moves_the_camera_a_little_and_the_angles_a_lot() {

@@ -100,10 +100,8 @@ pub fn caption_lines(state: &State) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_util::state;
 
-    fn state(s: &str) -> State {
-        State::parse(s).unwrap().state
-    }
 
     /// The up ticks of the trail: segments of theme::Y of width 2.
     fn ticks(list: &DisplayList) -> Vec<(DVec3, DVec3)> {

@@ -100,15 +100,12 @@ pub struct Panel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_util::state;
     use crate::display::Marker;
     use crate::hypersphere::{self, Stereo};
-    use crate::state::State;
     use crate::state::tests::arb_state;
     use proptest::prelude::*;
 
-    fn state(s: &str) -> State {
-        State::parse(s).unwrap().state
-    }
 
     #[test]
     fn the_q_point_is_drawn_at_its_stereographic_image() {

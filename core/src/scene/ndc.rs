@@ -160,12 +160,10 @@ fn caption(state: &State, t: &Trace) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_util::state;
     use crate::state::tests::arb_state;
     use proptest::prelude::*;
 
-    fn state(s: &str) -> State {
-        State::parse(s).unwrap().state
-    }
 
     #[test]
     fn the_probe_is_drawn_at_its_ndc() {
