@@ -37,6 +37,14 @@ const P1_COLOUR = [0xd9, 0x5f, 0x02];
 const TOLERANCE = 24;
 /** Pointer positions are whole CSS px in Chromium's events: go there, and say where that is. */
 const pixel = ([x, y]) => [Math.round(x), Math.round(y)];
+/**
+ * Between ball coordinates (centre 0, radius 1, y up) and page pixels for the page's ball:
+ * `at` goes to the whole pixel the pointer can be at, `ball` comes back from a pixel.
+ */
+const ballPixels = ({ center: [cx, cy], radius: r }) => ({
+  at: ([x, y]) => pixel([cx + x * r, cy - y * r]),
+  ball: ([x, y]) => [(x - cx) / r, (cy - y) / r],
+});
 const assertColour = (rgb, expected, what) =>
   assert.ok(rgb.every((c, i) => Math.abs(c - expected[i]) <= TOLERANCE), `${what}: rgb(${rgb}), expected rgb(${expected}) ±${TOLERANCE}`);
 
@@ -59,10 +67,7 @@ test('a real drag shows p0 and p1 in state(), turns by twice the arc, and is dra
   await settle(page);
   const start = await state(page);
   const { arcball } = await layout(page);
-  const [cx, cy] = arcball.center;
-  const r = arcball.radius;
-  const at = ([x, y]) => pixel([cx + x * r, cy - y * r]);
-  const ball = ([x, y]) => [(x - cx) / r, (cy - y) / r];
+  const { at, ball } = ballPixels(arcball);
   const [a, b] = [ball(at([-0.3, 0.2])), ball(at([0.35, -0.1]))];
   await page.mouse.move(...at(a));
   await page.mouse.down();
@@ -113,9 +118,7 @@ test('a closed loop drag that returns to its start returns q to its start', asyn
   await settle(page);
   const start = await state(page);
   const { arcball } = await layout(page);
-  const [cx, cy] = arcball.center;
-  const r = arcball.radius;
-  const at = ([x, y]) => pixel([cx + x * r, cy - y * r]);
+  const { at } = ballPixels(arcball);
   const press = [0.15, -0.2];
   await page.mouse.move(...at(press));
   await page.mouse.down();
