@@ -163,19 +163,30 @@ impl eframe::App for HypercamApp {
         let narrow = ctx.content_rect().width() < NARROW;
         let before = self.state.clone();
         let notice = self.shared.borrow().notice.clone();
-        // The controls may change the state; the report is made after them, from the final state.
+        // The lesson panels among the controls show the numbers of the state the frame began
+        // with (after the drag). The controls may change the state: then the report is made
+        // again, from the final state, for the numbers panel, `state()` and the views, and the
+        // next frame is asked for, so the lesson panels catch up at once.
+        let start_report = report(&self.state);
         let panel = |ui: &mut egui::Ui, app: &mut HypercamApp| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 if !notice.is_empty() {
                     ui.colored_label(egui::Color32::from_rgb(0xa0, 0x30, 0x10), &notice);
                     ui.separator();
                 }
-                if app.controls.show(ui, &mut app.state) {
+                if app.controls.show(ui, &mut app.state, &start_report) {
                     app.trail.clear();
                 }
                 // The live trail changes no number (and is not part of the URL): report the state.
-                let report = report(&app.state);
-                let shown = numbers::show(ui, &report);
+                let remade;
+                let report = if app.state == before {
+                    &start_report
+                } else {
+                    ui.ctx().request_repaint();
+                    remade = report(&app.state);
+                    &remade
+                };
+                let shown = numbers::show(ui, report);
                 let mut shared = app.shared.borrow_mut();
                 shared.report = report.to_text();
                 shared.numbers = shown;

@@ -5,6 +5,7 @@
 //! near ≥ far) are refused with a message rather than applied.
 
 use eframe::egui;
+use hypercam_core::json::Json;
 use glam::DQuat;
 use hypercam_core::arcball::Mapping;
 use hypercam_core::axis::Axis;
@@ -49,7 +50,7 @@ impl Controls {
 
     /// Shows the controls; returns true when the state was replaced as a whole (reset or a
     /// typed state string), so the caller clears the trail.
-    pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State) -> bool {
+    pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json) -> bool {
         let mut replaced = false;
         self.buttons.clear();
         ui.horizontal(|ui| {
@@ -60,7 +61,7 @@ impl Controls {
                 replaced = true;
             }
         });
-        replaced |= self.lessons(ui, state);
+        replaced |= self.lessons(ui, state, report);
         replaced |= self.state_string(ui, state);
         ui.separator();
         self.model(ui, state);
@@ -74,7 +75,7 @@ impl Controls {
 
     /// The lessons in the lecture's order (from the core's registry) and the free camera;
     /// the active lesson's text below them.
-    fn lessons(&mut self, ui: &mut egui::Ui, state: &mut State) -> bool {
+    fn lessons(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json) -> bool {
         let mut chosen: Option<State> = None;
         egui::CollapsingHeader::new("Lessons").default_open(state.lesson.is_none()).show(ui, |ui| {
             if ui.selectable_label(state.lesson.is_none(), "Free camera · turn it any way you like").clicked() {
@@ -101,13 +102,13 @@ impl Controls {
                     }
                 });
                 ui.label(l.text);
-                self.doublecover.show(ui, state, &mut self.buttons);
-                self.slerp.show(ui, state, &mut self.buttons);
-                self.euler.show(ui, state, &mut self.buttons);
+                self.doublecover.show(ui, state, report, &mut self.buttons);
+                self.slerp.show(ui, state, report, &mut self.buttons);
+                self.euler.show(ui, state, report, &mut self.buttons);
             });
         }
         crate::lesson_matrices::controls(ui, state);
-        crate::lesson_algebra::show(ui, state);
+        crate::lesson_algebra::show(ui, state, report);
         let replaced = chosen.is_some();
         if let Some(next) = chosen {
             *state = next;

@@ -13,7 +13,6 @@ use hypercam_core::algebra::{self, MAX_COMPONENT};
 use hypercam_core::json::Json;
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::quat;
-use hypercam_core::report::report;
 use hypercam_core::state::{Lesson, State};
 
 use crate::numbers::{num, nums};
@@ -41,13 +40,13 @@ fn muted(ui: &mut egui::Ui, s: impl Into<String>) {
     );
 }
 
-/// Shows the lesson's panel when the state is in the algebra lesson; edits q1 and q2.
-pub fn show(ui: &mut egui::Ui, state: &mut State) {
+/// Shows the lesson's panel when the state is in the algebra lesson; edits q1 and q2. The
+/// numbers are the frame's `report` (an edit shows in the next frame, which the app asks for).
+pub fn show(ui: &mut egui::Ui, state: &mut State, report: &Json) {
     if state.lesson != Some(Lesson::Algebra) {
         return;
     }
-    let before = report(state);
-    let Some(a) = before.get("algebra") else {
+    let Some(a) = report.get("algebra") else {
         return;
     };
     egui::CollapsingHeader::new("q₁ and q₂")
@@ -58,10 +57,6 @@ pub fn show(ui: &mut egui::Ui, state: &mut State) {
             edit(ui, "q₂", a.get("q2"), &mut pair.q2);
             state.algebra = pair;
         });
-    let after = report(state);
-    let Some(a) = after.get("algebra") else {
-        return;
-    };
     egui::CollapsingHeader::new("Products")
         .default_open(true)
         .show(ui, |ui| products(ui, a));

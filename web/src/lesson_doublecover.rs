@@ -5,7 +5,6 @@ use eframe::egui;
 use hypercam_core::json::Json;
 use hypercam_core::motion::MAX_TURN;
 use hypercam_core::numbers::{fixed, list};
-use hypercam_core::report::report;
 use hypercam_core::state::{Lesson, Rotation, State};
 
 use crate::animation::{End, Player};
@@ -29,6 +28,7 @@ impl Panel {
         &mut self,
         ui: &mut egui::Ui,
         state: &mut State,
+        report: &Json,
         buttons: &mut Vec<(&'static str, egui::Rect)>,
     ) {
         if state.lesson != Some(Lesson::DoubleCover) {
@@ -57,7 +57,7 @@ impl Panel {
             }
         });
         // The numbers of the state as it is now (after the slider and the player).
-        let r = report(state);
+        let r = report;
         let Some(d) = r.get("doublecover") else {
             return;
         };

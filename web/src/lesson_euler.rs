@@ -6,7 +6,6 @@
 use eframe::egui;
 use hypercam_core::json::Json;
 use hypercam_core::numbers::{fixed, list};
-use hypercam_core::report::report;
 use hypercam_core::state::{Lesson, Rotation, State};
 
 use crate::animation::{End, Player};
@@ -29,6 +28,7 @@ impl Panel {
         &mut self,
         ui: &mut egui::Ui,
         state: &mut State,
+        report: &Json,
         buttons: &mut Vec<(&'static str, egui::Rect)>,
     ) {
         if state.lesson != Some(Lesson::Euler)
@@ -39,7 +39,7 @@ impl Panel {
         }
         self.player
             .advance(ui.ctx(), &mut state.replay, 0.0..=1.0, S_PER_S, End::Once);
-        let r = report(state);
+        let r = report;
         let Some(replay) = r.get("replay") else {
             return;
         };

@@ -10,7 +10,6 @@ use hypercam_core::json::Json;
 use hypercam_core::lessons;
 use hypercam_core::numbers::fixed;
 use hypercam_core::quat;
-use hypercam_core::report::report;
 use hypercam_core::scene::lesson_slerp::color;
 use hypercam_core::state::{Interp, Lesson, Rotation, State};
 
@@ -38,6 +37,7 @@ impl Panel {
         &mut self,
         ui: &mut egui::Ui,
         state: &mut State,
+        report: &Json,
         buttons: &mut Vec<(&'static str, egui::Rect)>,
     ) {
         if state.lesson != Some(Lesson::Slerp) {
@@ -91,7 +91,7 @@ impl Panel {
         });
         state.interp = Some(i);
         self.last = Some(i);
-        plots(ui, &report(state));
+        plots(ui, report);
     }
 
     /// After a drag the camera is a free quaternion: offer to make it a key again.
