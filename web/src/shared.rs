@@ -37,6 +37,9 @@ pub struct Shared {
     pub panic_requested: bool,
     /// Set by the app at start so the API can wake it up.
     pub ctx: Option<egui::Context>,
+    /// The user asked for reduced motion (`prefers-reduced-motion: reduce`, set by the page
+    /// before start and on change): animations start paused.
+    pub reduced_motion: bool,
 }
 
 impl Shared {

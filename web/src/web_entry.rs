@@ -100,4 +100,33 @@ impl WebHandle {
     pub fn destroy(&self) {
         self.runner.destroy();
     }
+
+    /// Tells the app whether the user prefers reduced motion (the page calls it before
+    /// `start` from `matchMedia('(prefers-reduced-motion: reduce)')`, and on its change).
+    pub fn set_reduced_motion(&self, on: bool) {
+        let mut shared = self.shared.borrow_mut();
+        shared.reduced_motion = on;
+        if let Some(ctx) = &shared.ctx {
+            ctx.request_repaint();
+        }
+    }
+
+    /// The lesson registry as JSON, `[{name, title, summary, text, state}, ...]`: the page
+    /// mirrors the current lesson's title and text for screen readers (egui draws text into
+    /// the canvas only).
+    pub fn lessons(&self) -> String {
+        use hypercam_core::json::Json;
+        use hypercam_core::lessons::LESSONS;
+        let s = |t: &str| Json::Str(t.to_owned());
+        let list = LESSONS.iter().map(|l| {
+            Json::obj([
+                ("name", s(l.lesson.name())),
+                ("title", s(l.title)),
+                ("summary", s(l.summary)),
+                ("text", s(l.text)),
+                ("state", s(l.state)),
+            ])
+        });
+        Json::Arr(list.collect()).to_text()
+    }
 }
