@@ -1,8 +1,10 @@
 // A small static file server for `dist/` (no dependencies), loopback only.
 //
-//   node scripts/serve.mjs [--port 8080] [--root dist]
+//   node scripts/serve.mjs [--port 8080] [--root dist] [--delay-wasm MS]
 //   import { serve } from './serve.mjs'; const { port, url, close } = await serve({ root, port: 0 });
 //
+// `--delay-wasm MS` (`delayWasmMs`) holds every .wasm response back by MS milliseconds: the
+// browser tests use it to check that an app arriving late still behaves (no focus taken).
 // It serves the precompressed `NAME.br` / `NAME.gz` written by the build when the request's
 // Accept-Encoding allows it (with Content-Encoding and Vary: Accept-Encoding), answers 404 for
 // anything outside the root or missing, and sends ETags so `no-cache` costs a 304.
@@ -65,8 +67,16 @@ export function resolvePath(root, urlPath) {
   return path;
 }
 
-function handler(root, log) {
+function handler(root, log, delayWasmMs) {
   return (req, res) => {
+    if (delayWasmMs > 0 && /\.wasm(?:$|[?#])/.test(req.url || '')) {
+      const timer = setTimeout(() => respond(req, res), delayWasmMs);
+      res.on('close', () => clearTimeout(timer));
+      return;
+    }
+    respond(req, res);
+  };
+  function respond(req, res) {
     const send = (status, body, headers = {}) => {
       res.writeHead(status, { 'Content-Type': 'text/plain; charset=utf-8', 'Content-Length': Buffer.byteLength(body), ...headers });
       res.end(req.method === 'HEAD' ? undefined : body);
@@ -115,16 +125,16 @@ function handler(root, log) {
     if (log) console.log(`200 ${req.method} ${req.url}${headers['Content-Encoding'] ? ' (' + headers['Content-Encoding'] + ')' : ''}`);
     if (req.method === 'HEAD') return res.end();
     createReadStream(file).on('error', () => res.destroy()).pipe(res);
-  };
+  }
 }
 
 /**
  * Serves `root` on 127.0.0.1:`port` (0 picks a free port). Resolves to
  * `{ port, url, close }`; `close()` resolves when the server has stopped.
  */
-export function serve({ root, port = 8080, host = '127.0.0.1', log = false } = {}) {
+export function serve({ root, port = 8080, host = '127.0.0.1', log = false, delayWasmMs = 0 } = {}) {
   const absRoot = resolve(root);
-  const server = createServer(handler(absRoot, log));
+  const server = createServer(handler(absRoot, log, delayWasmMs));
   return new Promise((ok, fail) => {
     server.once('error', fail);
     server.listen(port, host, () => {
@@ -150,9 +160,12 @@ function parseArgs(argv) {
     else if (a === '--root') opts.root = argv[++i];
     else if (a.startsWith('--root=')) opts.root = a.slice(7);
     else if (a === '--log') opts.log = true;
-    else throw new Error(`serve.mjs: unknown argument ${a} (use --port N, --root DIR, --log)`);
+    else if (a === '--delay-wasm') opts.delayWasmMs = Number(argv[++i]);
+    else if (a.startsWith('--delay-wasm=')) opts.delayWasmMs = Number(a.slice(13));
+    else throw new Error(`serve.mjs: unknown argument ${a} (use --port N, --root DIR, --delay-wasm MS, --log)`);
   }
   if (!Number.isInteger(opts.port) || opts.port < 0 || opts.port > 65535) throw new Error('serve.mjs: --port takes 0..65535');
+  if (opts.delayWasmMs !== undefined && !(opts.delayWasmMs >= 0)) throw new Error('serve.mjs: --delay-wasm takes a number of milliseconds');
   return opts;
 }
 

@@ -70,6 +70,65 @@ export async function launch({ flags = [] } = {}) {
   return { origin, context, newPage, close };
 }
 
+/** Chromium with a fresh profile: `{ context, userDataDir }` (for launchTwoSites). */
+async function startChromium(flags = [], viewport = VIEWPORT) {
+  const userDataDir = mkdtempSync(join(tmpdir(), 'hypercam-chromium-'));
+  try {
+    const context = await chromium.launchPersistentContext(userDataDir, {
+      executablePath: CHROMIUM,
+      headless: true,
+      args: [...CHROMIUM_FLAGS, ...flags],
+      viewport,
+      deviceScaleFactor: 1,
+    });
+    return { context, userDataDir };
+  } catch (e) {
+    rmSync(userDataDir, { recursive: true, force: true });
+    throw e;
+  }
+}
+
+/**
+ * The deck and the app on two sites, as a lecture embedding Hypercam from elsewhere has them:
+ * dist/ served twice, the deck's side as `http://localhost:P1` and the app's as
+ * `http://127.0.0.1:P2` (a cross-site iframe, in its own renderer process). `delayWasmMs`
+ * holds the app's wasm back (an app that arrives late). Returns `{ deckOrigin, appOrigin,
+ * context, newPage(path), close }`; `newPage(path)` opens `deckOrigin + path` (`{app}` in the
+ * path becomes the app's URL) and records console errors (also the iframes') and requests.
+ */
+export async function launchTwoSites({ flags = [], delayWasmMs = 0, viewport = VIEWPORT } = {}) {
+  const deckServer = await serve({ root: DIST, port: 0 });
+  const appServer = await serve({ root: DIST, port: 0, delayWasmMs });
+  const deckOrigin = `http://localhost:${deckServer.port}`;
+  const appOrigin = `http://127.0.0.1:${appServer.port}`;
+  let context, userDataDir;
+  try {
+    ({ context, userDataDir } = await startChromium(flags, viewport));
+  } catch (e) {
+    await deckServer.close();
+    await appServer.close();
+    throw e;
+  }
+  const newPage = async (path) => {
+    const page = await context.newPage();
+    page.consoleErrors = [];
+    page.requests = [];
+    // Console messages of cross-site iframes come through the page's event too.
+    page.on('console', (m) => m.type() === 'error' && page.consoleErrors.push(m.text()));
+    page.on('pageerror', (e) => page.consoleErrors.push(`pageerror: ${e.message}`));
+    page.on('request', (r) => page.requests.push(r.url()));
+    await page.goto(deckOrigin + path.replaceAll('{app}', encodeURIComponent(appOrigin + '/')));
+    return page;
+  };
+  const close = async () => {
+    await context.close().catch(() => {});
+    await deckServer.close();
+    await appServer.close();
+    rmSync(userDataDir, { recursive: true, force: true });
+  };
+  return { deckOrigin, appOrigin, context, newPage, close };
+}
+
 /** The page's `window.hypercam.state()`: the report of the state drawn. */
 export const state = (page) => page.evaluate(() => window.hypercam.state());
 /** The page's `window.hypercam.layout()`: where the views are, CSS px. */
