@@ -1,6 +1,9 @@
 // `npm run build`: the static site in `dist/`, ready for any static host.
 //
 //   dist/index.html, app.js, style.css, favicon.svg   copied from site/
+//   dist/hypercam-reveal.js, dist/deck/index.html       the reveal.js plugin and the example deck
+//   dist/deck/reveal/                                   reveal.js's dist/ files the deck uses,
+//                                                       from node_modules (npm, pinned; no CDN)
 //   dist/pkg/hypercam_web.js, hypercam_web_bg.wasm      wasm-bindgen --target web
 //   dist/fallback.png                                   the default state, by the core's CLI
 //   dist/**/*.{br,gz}                                   brotli q11 / gzip -9 copies
@@ -106,6 +109,31 @@ function listFiles(dir) {
   return out;
 }
 
+/**
+ * The files of reveal.js's `dist/` that the example deck uses, copied to `dist/deck/reveal/`.
+ * Only these: the other themes `@import` fonts from Google (no external fonts), and the
+ * plugins are not used. The white theme carries its fonts inline.
+ */
+export const REVEAL_FILES = ['reveal.js', 'reveal.css', 'reset.css', 'theme/white.css'];
+
+async function copyReveal(dist) {
+  const from = join(ROOT, 'node_modules', 'reveal.js');
+  if (!existsSync(join(from, 'dist', 'reveal.js'))) {
+    // A fresh clone: the npm packages (reveal.js, pinned in package-lock.json) are not there yet.
+    say('== npm ci (reveal.js, for the example deck)');
+    run('npm', ['ci', '--no-audit', '--no-fund']);
+  }
+  const files = [...REVEAL_FILES.map((f) => ['dist/' + f, f]), ['LICENSE', 'LICENSE.txt']];
+  for (const [src, dst] of files) {
+    const input = join(from, src);
+    const out = join(dist, 'deck', 'reveal', dst);
+    await step('copy reveal.js/' + src, { inputs: [input], outputs: [out], key: out }, () => {
+      mkdirSync(dirname(out), { recursive: true });
+      copyFileSync(input, out);
+    });
+  }
+}
+
 const COMPRESSED = /\.(wasm|js|mjs|html|css|svg|json)$/;
 
 /**
@@ -181,6 +209,8 @@ export async function build({ release = false, keepNames = false, dist = DIST } 
       copyFileSync(src, out);
     });
   }
+
+  await copyReveal(dist);
 
   say('== cargo build --release -p hypercam-core --bin hypercam');
   run('cargo', ['build', '--release', '--locked', '-p', 'hypercam-core', '--bin', 'hypercam']);

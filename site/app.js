@@ -5,18 +5,31 @@
 //   hypercam.ready      Promise, resolves after the first frame has been drawn
 //   hypercam.state()    the report (same JSON as `hypercam inspect`) of the state last drawn
 //   hypercam.set(s)     Promise, resolves after the next frame has drawn state string s;
-//                       rejects with the parse error (and leaves the state as it is)
+//                       rejects with the parse error (and leaves the state as it is), and
+//                       while the view is paused (no WebGL context; nothing is queued)
 //   hypercam.layout()   views, arcball and q's point, in CSS px of the page (null until known)
 //   hypercam.notice()   the notice shown to the user ("" when none)
 //   hypercam.numbers()  the numbers panel's rows of the last frame, [[label, text], ...]
-//   hypercam.frames()   frames drawn so far
+//   hypercam.frames()   frames drawn so far (counting on across a restart of the renderer)
 //   hypercam.canonical() the canonical state string of the last frame
+//   hypercam.paused()   why the view is paused: null, 'lost' (the browser took the WebGL
+//                       context) or 'offscreen' (an embed gave it back while out of view)
 //   hypercam.firstFrameMs  ms from navigation start to the first frame (null before)
+//   hypercam.wasmBytes()  the size of the wasm instance's memory (one per page), bytes
 //   hypercam.testPanic() makes the app panic at its next frame (tests the panic display)
+//
+// It also makes the app a good guest in a slide (README, "Hypercam in a slide deck"): it
+// never takes the keyboard focus on its own, hands the deck's keys to the embedding page,
+// answers the page's messages, ends drags whose release it cannot see, mirrors the lesson
+// and the numbers for screen readers, and pauses (instead of going blank) when the browser
+// takes its WebGL context away.
 import init, { WebHandle } from './pkg/hypercam_web.js';
 
 const $ = (id) => document.getElementById(id);
-const canvas = $('hypercam-canvas');
+/** The app's canvas; replaced by a fresh one when the renderer restarts after a lost context. */
+let canvas = $('hypercam-canvas');
+/** In an iframe (a slide): the keys of the deck and the messages go to the parent window. */
+const embedded = window.parent !== window;
 
 /** The state string in the URL hash (percent-decoded when that is valid). */
 function hashState() {
@@ -29,6 +42,7 @@ function hashState() {
 }
 
 let handle = null;
+let wasmMemory = null; // the wasm instance's memory (for wasmBytes())
 let hasOnChange = false; // the app tells us of state changes (else the frame loop polls)
 let stopped = false;
 let resolveReady;
@@ -41,6 +55,13 @@ ready.catch(() => {}); // a page without WebGL2 rejects it; that is shown, not a
 
 /** Promises waiting for a frame count above a number: [{ after, resolve, reject }]. */
 let frameWaiters = [];
+/** Frames drawn by the renderers before the current one (they restart after a lost context). */
+let framesBefore = 0;
+
+/** Why the view is paused (null, 'lost', 'offscreen'), and the state it shows when it resumes. */
+let paused = null;
+let pausedState = '';
+let resuming = false;
 
 const parseJson = (text) => (text ? JSON.parse(text) : null);
 
@@ -64,26 +85,183 @@ const needHandle = () => {
   if (!handle) throw new Error('hypercam has not started');
   return handle;
 };
+const pausedError = () => new Error(paused === 'offscreen'
+  ? 'the view is paused while it is off-screen'
+  : 'the view is paused: the browser took its WebGL context away (click the view to resume)');
 
 const api = {
   ready,
   firstFrameMs: null,
-  frames: () => (handle ? handle.frames() : 0),
+  frames: () => framesBefore + (handle && !paused && !resuming ? handle.frames() : 0),
   state: () => parseJson(needHandle().state()),
   canonical: () => needHandle().canonical(),
   layout: () => toPage(parseJson(needHandle().layout())),
   numbers: () => parseJson(needHandle().numbers()),
+  paused: () => paused,
+  wasmBytes: () => (wasmMemory ? wasmMemory.buffer.byteLength : 0),
   testPanic: () => needHandle().test_panic(),
   notice: () => jsNotice || (handle ? handle.notice() : ''),
   set(s) {
     const h = needHandle();
+    if (paused || resuming) return Promise.reject(pausedError());
     const error = h.set(String(s));
     if (error !== undefined && error !== null) return Promise.reject(new Error(error));
-    const after = h.frames();
+    const after = api.frames();
     return new Promise((resolve, reject) => frameWaiters.push({ after, resolve, reject }));
   },
 };
 window.hypercam = api;
+
+// --- Focus: the app takes the keyboard only when the user gives it ---------------------
+//
+// eframe focuses its hidden text input when it starts (eframe 0.38, web/text_agent.rs,
+// `TextAgent::attach`), and after every frame it paints it focuses the canvas again while
+// the canvas or that input is the document's activeElement (web/app_runner.rs,
+// `handle_platform_output`). In a slide that takes the deck's keys on load, and, since an
+// iframe's activeElement stays the canvas after the user clicked into the deck, it pulls the
+// keyboard back at the next repaint. Both are plain `element.focus()` calls (wasm-bindgen
+// calls the method on the element), so this guard lets a focus() of the canvas or of
+// eframe's input through only during a pointer press on the canvas, or while the app has
+// the focus already (eframe moving it between the canvas and its input for a text field).
+// Tab into the canvas is the browser's own focusing, not a focus() call: keyboard users
+// still get in.
+
+let pressing = false; // a pointer press on the canvas is being handled
+const nativeFocus = HTMLElement.prototype.focus;
+
+/** The canvas or eframe's hidden text input (which it inserts right after the canvas). */
+const isAppElement = (el) => !!el && (el === canvas || (el instanceof HTMLInputElement && el.previousSibling === canvas));
+const appHasFocus = () => document.hasFocus() && isAppElement(document.activeElement);
+
+HTMLElement.prototype.focus = function focus(options) {
+  if (isAppElement(this) && !pressing && !appHasFocus()) return undefined; // not taken, see above
+  return nativeFocus.call(this, options);
+};
+
+// eframe's text input is focusable, and right after the canvas: Tab from the canvas would
+// land on it and eframe would put the focus straight back on the canvas (a Tab trap). It is
+// only ever focused by eframe itself, for a text field, so it leaves the tab order.
+new MutationObserver((records) => {
+  for (const record of records) {
+    for (const node of record.addedNodes) {
+      if (node !== canvas && isAppElement(node)) node.tabIndex = -1;
+    }
+  }
+}).observe(document.body, { childList: true });
+
+/** Esc in a slide: the keyboard goes back to the deck. */
+function giveFocusBack() {
+  pressing = false;
+  const active = document.activeElement;
+  if (active && active !== document.body && typeof active.blur === 'function') active.blur();
+  try {
+    window.parent.focus(); // allowed across origins (a WindowProxy's focus())
+  } catch {
+    // the plugin also moves the focus when it hears the Escape key message
+  }
+}
+
+// --- Keys: the deck's go to the deck ------------------------------------------------------
+//
+// In a slide, the keys a deck navigates with go to the parent as reveal.js's own
+// postMessage call `triggerKey(keyCode)`: reveal then does exactly what it does for that key
+// in the deck (next/prev with its fragments, its navigationMode and rtl, the overview on
+// Esc/O, pause on B and period, fullscreen on F, the deck's own key bindings). Every
+// forwarded key is also posted as {namespace: 'hypercam', eventName: 'key', key, code,
+// keyCode} for other deck tools. Only unmodified keys go: Shift+arrows and the app's own
+// keys stay in the app, and nothing typed into a text field (eframe's input while an egui
+// text field is edited) is forwarded. Tab always goes to the browser (eframe would
+// preventDefault it to move its own focus), so it leaves the canvas.
+
+/** reveal.js's key codes (js/controllers/keyboard.js) of the keys forwarded to the deck. */
+const DECK_KEY_CODES = new Set([
+  37, 38, 39, 40, // ArrowLeft, ArrowUp, ArrowRight, ArrowDown
+  33, 34, // PageUp, PageDown
+  32, 36, 35, // Space, Home, End
+  78, 80, // N, P
+  27, 79, // Esc, O: the overview
+  70, // F: fullscreen
+  66, 190, // B, period: pause (black screen)
+]);
+
+const isTextEntry = (el) => !!el && (el.isContentEditable || el instanceof HTMLTextAreaElement || el instanceof HTMLSelectElement
+  || (el instanceof HTMLInputElement && !['button', 'checkbox', 'radio', 'range', 'submit', 'reset'].includes(el.type)));
+const isDeckKey = (e) => embedded && DECK_KEY_CODES.has(e.keyCode) && !e.shiftKey && !e.ctrlKey && !e.altKey && !e.metaKey
+  && !e.isComposing && !isTextEntry(e.target);
+
+window.addEventListener('keydown', (e) => {
+  if (e.key === 'Tab') {
+    e.stopImmediatePropagation(); // not to eframe: the browser moves the focus on
+    return;
+  }
+  if (!isDeckKey(e)) return;
+  e.preventDefault();
+  e.stopImmediatePropagation();
+  postToParent({ method: 'triggerKey', args: [e.keyCode] });
+  postToParent({ namespace: 'hypercam', eventName: 'key', key: e.key, code: e.code, keyCode: e.keyCode });
+  if (e.keyCode === 27) giveFocusBack();
+}, true);
+window.addEventListener('keyup', (e) => {
+  if (e.key === 'Tab' || isDeckKey(e)) e.stopImmediatePropagation();
+}, true);
+
+// --- Drags end cleanly ---------------------------------------------------------------------
+//
+// eframe ends a drag at a `pointerup` on the document (web/events.rs). In an iframe a release
+// outside the frame may never arrive there, and egui goes on believing the button is down:
+// the camera would turn on mere hovering. So a drag also ends at a mouse move with no button
+// held, a blur of the window, or the page being hidden: a synthetic `pointerup` at the last
+// position goes to eframe's document listener, which releases the button in egui.
+
+const held = new Set(); // buttons pressed on the canvas and not released yet
+let lastPointer = { clientX: 0, clientY: 0, pointerId: 1 };
+
+function endDrag() {
+  if (held.size === 0) return;
+  const buttons = [...held];
+  held.clear();
+  pressing = false; // the release was not on the canvas: it gives no focus
+  for (const button of buttons) {
+    document.dispatchEvent(new PointerEvent('pointerup', {
+      bubbles: true,
+      cancelable: true,
+      clientX: lastPointer.clientX,
+      clientY: lastPointer.clientY,
+      pointerId: lastPointer.pointerId,
+      pointerType: 'mouse',
+      isPrimary: true,
+      button,
+      buttons: 0,
+    }));
+  }
+}
+
+window.addEventListener('pointerdown', (e) => {
+  lastPointer = e;
+  if (e.target !== canvas) return;
+  pressing = true;
+  if (e.pointerType !== 'touch') held.add(e.button);
+}, true);
+window.addEventListener('pointermove', (e) => {
+  lastPointer = e;
+  if (held.size > 0 && e.pointerType !== 'touch' && e.buttons === 0) endDrag();
+}, true);
+for (const type of ['pointerup', 'pointercancel']) {
+  window.addEventListener(type, (e) => {
+    lastPointer = e;
+    held.delete(e.button);
+    // After eframe's own listeners (which focus the canvas for a touch) have run.
+    setTimeout(() => { pressing = false; }, 0);
+  }, true);
+}
+window.addEventListener('blur', () => {
+  endDrag();
+  pressing = false;
+});
+window.addEventListener('pagehide', endDrag);
+document.addEventListener('visibilitychange', () => {
+  if (document.hidden) endDrag();
+});
 
 // --- What the page shows instead of the canvas ----------------------------------------
 
@@ -95,6 +273,7 @@ function showPanic(message) {
   if (stopped) return;
   stopped = true;
   hideLoading();
+  $('paused').hidden = true;
   $('panic-message').textContent = message || 'unknown error';
   $('panic').hidden = false;
   canvas.hidden = true;
@@ -118,8 +297,9 @@ function showNoWebGL(reason) {
 }
 
 /**
- * The page's own notice (a bad hash after start, which the app never saw), shown over the
- * canvas until the state changes; the app shows its own notices in its panel.
+ * The page's own notice (a bad hash after start, which the app never saw, or a bad state
+ * from the embedding page), shown over the canvas until the state changes; the app shows
+ * its own notices in its panel.
  */
 let jsNotice = '';
 let shownNotice = null;
@@ -130,19 +310,114 @@ function updateNotice() {
   $('notice').textContent = text;
   $('notice').hidden = text === '';
 }
+function showNotice(text) {
+  jsNotice = text;
+  updateNotice();
+}
+
+/** Is the canvas's WebGL context lost? (Only asked of a canvas eframe made a context on.) */
+function contextLost(c) {
+  try {
+    const gl = c.getContext('webgl2');
+    return !!gl && gl.isContextLost();
+  } catch {
+    return false;
+  }
+}
 
 /** Turns a panic into the page's message; true when it did. */
 function checkPanic() {
-  if (handle && !stopped && handle.has_panicked()) {
+  if (handle && !stopped && !paused && handle.has_panicked()) {
+    // A renderer that died because its context went away is a paused view, not a crash.
+    if (contextLost(canvas)) {
+      pause('lost', { panicked: true });
+      return true;
+    }
     showPanic(handle.panic_message() || 'the app panicked');
     return true;
   }
   return stopped;
 }
 
+// --- The embedding page: messages -------------------------------------------------------
+//
+// In an iframe the page talks with its parent in JSON strings, like reveal.js does:
+//   to the app:   {namespace: 'hypercam', method: 'set', args: [STATE]}   sets the state
+//                 {namespace: 'hypercam', method: 'state'}                asks for the report
+//                 {namespace: 'hypercam', method: 'pixelRatio', args: [n]} the slide's scale
+//   from the app: {namespace: 'hypercam', eventName: 'ready', state}      after the first frame
+//                 {namespace: 'hypercam', eventName: 'statechanged', state} (throttled, 250 ms)
+//                 {namespace: 'hypercam', eventName: 'callback', method, result | error}
+//                 {namespace: 'hypercam', eventName: 'key', key, code, keyCode}
+//                 {namespace: 'hypercam', eventName: 'paused' | 'resumed', reason}
+// A request's `id`, if any, comes back in its callback. Anything else is ignored. None of
+// the app's messages has a `method` that is a reveal.js API name, so a deck's reveal (which
+// calls any method it is sent) leaves them alone.
+
+function postToParent(message) {
+  if (embedded) window.parent.postMessage(JSON.stringify(message), '*');
+}
+
+/** A hypercam request from a message's data, or null (not JSON, not ours). */
+function parseRequest(data) {
+  if (typeof data !== 'string' || !data.startsWith('{')) return null;
+  let msg;
+  try {
+    msg = JSON.parse(data);
+  } catch {
+    return null;
+  }
+  if (!msg || typeof msg !== 'object' || msg.namespace !== 'hypercam' || typeof msg.method !== 'string') return null;
+  return msg;
+}
+
+function answer(request, body) {
+  const reply = { namespace: 'hypercam', eventName: 'callback', method: request.method, ...body };
+  if (request.id !== undefined) reply.id = request.id;
+  postToParent(reply);
+}
+
+const errorText = (e) => String(e && e.message ? e.message : e);
+
+async function onRequest(request) {
+  const args = Array.isArray(request.args) ? request.args : [];
+  try {
+    if (request.method === 'set') {
+      if (typeof args[0] !== 'string') throw new Error('set takes one state string: {method: "set", args: [STATE]}');
+      await ready;
+      try {
+        await api.set(args[0]);
+      } catch (e) {
+        if (!paused && !resuming) showNotice(`The slide asked for a bad state (${errorText(e)}); showing the previous state instead.`);
+        throw e;
+      }
+      answer(request, { result: api.canonical() });
+    } else if (request.method === 'state') {
+      await ready;
+      answer(request, { result: api.state() });
+    } else if (request.method === 'pixelRatio') {
+      const n = Number(args[0]);
+      if (!(n > 0 && n <= 8)) throw new Error('pixelRatio takes one number in (0, 8]');
+      setSlideScale(n);
+      answer(request, { result: effectivePixelRatio() });
+    } else {
+      throw new Error(`unknown method "${request.method}" (set, state, pixelRatio)`);
+    }
+  } catch (e) {
+    answer(request, { error: errorText(e) });
+  }
+}
+
+window.addEventListener('message', (e) => {
+  if (!embedded || e.source !== window.parent) return;
+  const request = parseRequest(e.data);
+  if (request) onRequest(request);
+});
+
 // --- The URL hash <-> the state ---------------------------------------------------------
 
 let lastCanonical = null; // the canonical state the hash was last brought in step with
+let postedCanonical = null; // the state the parent was last told of
 let hashTimer = null;
 let lastHashWrite = 0;
 const HASH_INTERVAL_MS = 250; // browsers throttle replaceState; a drag writes a few times a second
@@ -153,6 +428,11 @@ function writeHash() {
   const base = location.pathname + location.search;
   const target = lastCanonical === '' ? base : base + '#' + encodeURI(lastCanonical);
   if (target !== base + location.hash) history.replaceState(history.state, '', target);
+  if (lastCanonical !== postedCanonical) {
+    postedCanonical = lastCanonical;
+    postToParent({ namespace: 'hypercam', eventName: 'statechanged', state: lastCanonical });
+  }
+  updateOpenLink();
 }
 
 /** The state changed (by the user, a hash change or set()): mirror it in the hash, throttled. */
@@ -168,26 +448,293 @@ window.addEventListener('hashchange', () => {
   if (!handle || stopped) return;
   const s = hashState();
   if (s === lastCanonical) return;
+  if (paused) {
+    pausedState = s; // the URL is the state: shown when the view resumes
+    return;
+  }
   jsNotice = '';
   api.set(s).catch((e) => {
-    jsNotice = `Bad state in the URL (${e.message}); showing the previous state instead.`;
-    updateNotice();
+    showNotice(`Bad state in the URL (${e.message}); showing the previous state instead.`);
   });
 });
+
+// --- "Open in Hypercam ↗" when the panel is hidden --------------------------------------
+
+/** The app's resolved panel mode (layout().panel), or the state's panel= key without it. */
+function panelMode() {
+  let layout = null;
+  try {
+    layout = parseJson(handle.layout());
+  } catch {
+    layout = null;
+  }
+  if (layout && typeof layout.panel === 'string') return layout.panel;
+  return /(?:^|&)panel=none(?:&|$)/.test(lastCanonical || '') ? 'none' : 'open';
+}
+
+function updateOpenLink() {
+  const link = $('open-full');
+  if (!handle || lastCanonical === null) return;
+  const show = panelMode() === 'none';
+  if (show) {
+    const state = lastCanonical.split('&').filter((kv) => kv !== '' && !kv.startsWith('panel=')).join('&');
+    const url = new URL(location.pathname + location.search, location.href);
+    url.hash = state === '' ? '' : encodeURI(state);
+    if (link.href !== url.href) link.href = url.href;
+  }
+  if (link.hidden === show) link.hidden = !show;
+}
+
+// --- The screen-reader mirror -------------------------------------------------------------
+
+const MIRROR_INTERVAL_MS = 500;
+let lessonTexts = null; // name → {title, text}, from the app's registry
+let lastMirror = 0;
+let mirroredNumbers = null;
+let mirroredLesson;
+
+function loadLessonTexts() {
+  lessonTexts = new Map();
+  try {
+    if (typeof handle.lessons === 'function') {
+      for (const l of JSON.parse(handle.lessons())) lessonTexts.set(l.name, l);
+    }
+  } catch {
+    // no texts: the mirror then has the numbers only
+  }
+}
+
+/** Sets a node's text only when it changed, so a live region announces only what changed. */
+function setText(node, text) {
+  if (node.textContent !== text) node.textContent = text;
+}
+
+function updateMirror(now) {
+  if (now - lastMirror < MIRROR_INTERVAL_MS || !handle || paused || resuming) return;
+  lastMirror = now;
+  if (lessonTexts === null) loadLessonTexts();
+  const canonical = handle.canonical();
+  const lesson = (/(?:^|&)lesson=([a-z]+)/.exec(canonical) || [])[1] || null;
+  if (lesson !== mirroredLesson) {
+    mirroredLesson = lesson;
+    const info = lesson && lessonTexts.get(lesson);
+    setText($('sr-title'), info ? `Hypercam lesson: ${info.title}` : 'Hypercam: the camera and its orientation on the hypersphere');
+    setText($('sr-text'), info ? info.text : '');
+  }
+  const numbers = handle.numbers();
+  if (numbers === mirroredNumbers) return;
+  mirroredNumbers = numbers;
+  let rows;
+  try {
+    rows = JSON.parse(numbers) || [];
+  } catch {
+    return;
+  }
+  const list = $('sr-numbers');
+  while (list.children.length > rows.length * 2) list.lastElementChild.remove();
+  rows.forEach(([label, text], i) => {
+    let dt = list.children[2 * i];
+    let dd = list.children[2 * i + 1];
+    if (!dt) {
+      dt = list.appendChild(document.createElement('dt'));
+      dd = list.appendChild(document.createElement('dd'));
+    }
+    setText(dt, String(label));
+    setText(dd, String(text));
+  });
+}
+
+// --- prefers-reduced-motion ------------------------------------------------------------------
+
+const reducedMotion = typeof window.matchMedia === 'function' ? window.matchMedia('(prefers-reduced-motion: reduce)') : null;
+function applyReducedMotion() {
+  if (handle && typeof handle.set_reduced_motion === 'function') handle.set_reduced_motion(!!(reducedMotion && reducedMotion.matches));
+}
+if (reducedMotion) reducedMotion.addEventListener('change', applyReducedMotion);
+
+// --- Crisp when scaled: the slide's scale --------------------------------------------------
+//
+// reveal.js scales a slide with a CSS transform (`translate(-50%, -50%) scale(s)` on its
+// .slides), which the iframe's document cannot see: eframe sizes the canvas's backing store
+// from the ResizeObserver's device-pixel-content-box (the layout size times devicePixelRatio,
+// before transforms), so at s = 2 the picture is drawn at half the pixels it covers and
+// blurred up. The plugin tells the app s ({method: 'pixelRatio', args: [s]}); the app then
+// lays the canvas out s times larger and scales it back down by the same transform (the
+// backing store gets the on-screen pixel count), and reports devicePixelRatio × s to eframe,
+// so egui's points stay the iframe's CSS pixels (pointer positions come from the canvas's
+// on-screen rectangle, unchanged) while it draws with s times the pixels per point.
+
+const dprDescriptor = Object.getOwnPropertyDescriptor(window, 'devicePixelRatio')
+  || Object.getOwnPropertyDescriptor(Window.prototype, 'devicePixelRatio');
+const nativePixelRatio = () => {
+  const r = dprDescriptor && dprDescriptor.get ? dprDescriptor.get.call(window) : 1;
+  return r > 0 && Number.isFinite(r) ? r : 1;
+};
+let slideScale = 1;
+const MAX_BACKING_SIDE = 8192; // WebGL's usual max texture size: a larger canvas cannot be presented
+const effectivePixelRatio = () => nativePixelRatio() * slideScale;
+if (dprDescriptor && dprDescriptor.get && dprDescriptor.configurable) {
+  Object.defineProperty(window, 'devicePixelRatio', { configurable: true, enumerable: true, get: effectivePixelRatio });
+}
+
+function applySlideScale(c) {
+  const s = slideScale;
+  c.style.width = s === 1 ? '' : `${100 * s}%`;
+  c.style.height = s === 1 ? '' : `${100 * s}%`;
+  c.style.transform = s === 1 ? '' : `scale(${1 / s})`;
+  c.style.transformOrigin = s === 1 ? '' : '0 0';
+}
+
+function setSlideScale(n) {
+  // Not beyond the largest backing store the GPU presents, nor below 1: a slide shown
+  // smaller than its iframe (the overview) is drawn at the iframe's own size.
+  const side = Math.max(window.innerWidth, window.innerHeight, 1) * nativePixelRatio();
+  const s = Math.round(Math.min(Math.max(n, 1), MAX_BACKING_SIDE / side) * 100) / 100;
+  if (s === slideScale) return;
+  slideScale = s;
+  applySlideScale(canvas);
+}
+
+// --- A lost WebGL context: pause, keep the state, resume on a click --------------------------
+//
+// Chromium keeps about 16 WebGL contexts per renderer process and takes the oldest away from
+// the 17th on ("Too many active WebGL contexts"); a GPU reset does the same. eframe has no
+// way back from that, so the page stops its renderer, says so over the canvas, and on a
+// click (or when the browser restores the context) starts a new renderer on a fresh canvas
+// with the last state.
+
+function pause(reason, { panicked = false } = {}) {
+  if (paused || stopped) return;
+  paused = reason;
+  pausedState = lastCanonical !== null ? lastCanonical : hashState();
+  endDrag();
+  const h = handle;
+  if (!panicked) framesBefore += h.frames();
+  try {
+    h.destroy(); // no more frames on a dead context
+  } catch {
+    // a renderer that panicked may not come apart cleanly; it is dropped anyway
+  }
+  if (reason === 'offscreen') {
+    // Give the context back now rather than at garbage collection, so the slot is free.
+    try {
+      const gl = canvas.getContext('webgl2');
+      const ext = gl && gl.getExtension('WEBGL_lose_context');
+      if (ext && !gl.isContextLost()) ext.loseContext();
+    } catch {
+      // nothing to give back
+    }
+  }
+  hideLoading();
+  $('paused-message').textContent = reason === 'offscreen'
+    ? 'Paused while off-screen; click to resume'
+    : 'This view was paused by the browser; click to resume';
+  $('paused').hidden = false;
+  $('open-full').hidden = true;
+  const error = pausedError();
+  for (const w of frameWaiters.splice(0)) w.reject(error);
+  postToParent({ namespace: 'hypercam', eventName: 'paused', reason, state: pausedState });
+}
+
+async function resume() {
+  if (!paused || resuming || stopped) return;
+  resuming = true;
+  $('paused-message').textContent = 'Resuming…';
+  const fresh = canvas.cloneNode(false); // same id, label and attributes, no context
+  fresh.removeAttribute('width');
+  fresh.removeAttribute('height');
+  canvas.replaceWith(fresh);
+  canvas = fresh;
+  applySlideScale(canvas);
+  try {
+    await startRenderer(pausedState);
+  } catch (e) {
+    resuming = false;
+    $('paused-message').textContent = `The view could not resume (${errorText(e)}); click to try again`;
+    return;
+  }
+  // The first frame of the new renderer ends the pause (see the frame loop).
+}
+
+function resumed() {
+  resuming = false;
+  const reason = paused;
+  paused = null;
+  $('paused').hidden = true;
+  postToParent({ namespace: 'hypercam', eventName: 'resumed', reason, state: handle.canonical() });
+}
+
+$('paused').addEventListener('click', () => resume());
+
+function watchContext(c) {
+  c.addEventListener('webglcontextlost', (e) => {
+    e.preventDefault(); // asks the browser for webglcontextrestored when it can
+    if (c === canvas && !resuming) pause('lost');
+  });
+  c.addEventListener('webglcontextrestored', () => {
+    if (c === canvas && paused === 'lost') resume();
+  });
+}
+
+// --- Off-screen embeds give their context back ------------------------------------------------
+//
+// In a slide, a view that has been out of the top-level viewport for a while (reveal hides
+// slides far from the current one with display: none and moves the others off-screen)
+// releases its WebGL context, so a deck with many views stays under the browser's limit;
+// when it is in view again, it resumes by itself (~0.1-0.3 s), as does a view whose context
+// the browser took while it was out of view. ?offscreen-release=MS sets the delay (0 never).
+
+const OFFSCREEN_RELEASE_MS = (() => {
+  const v = Number(new URLSearchParams(location.search).get('offscreen-release'));
+  return new URLSearchParams(location.search).has('offscreen-release') && v >= 0 ? v : 30_000;
+})();
+let onScreen = true;
+let offscreenTimer = null;
+
+function onVisibility(visible) {
+  const was = onScreen;
+  onScreen = visible;
+  clearTimeout(offscreenTimer);
+  offscreenTimer = null;
+  if (visible) {
+    if (!was && paused) resume();
+    return;
+  }
+  if (OFFSCREEN_RELEASE_MS > 0) {
+    offscreenTimer = setTimeout(() => {
+      if (!onScreen && !paused && !resuming && api.firstFrameMs !== null) pause('offscreen');
+    }, OFFSCREEN_RELEASE_MS);
+  }
+}
+
+if (embedded && typeof IntersectionObserver === 'function') {
+  // The root element, not the canvas: the canvas is replaced when the renderer restarts.
+  new IntersectionObserver((entries) => onVisibility(entries[entries.length - 1].isIntersecting))
+    .observe(document.documentElement);
+}
 
 // --- The frame loop: first frame, waiters, state changes, notices ---------------------
 
 let seenFrames = 0;
-function onAnimationFrame() {
-  if (stopped || checkPanic()) return;
-  const frames = handle.frames();
+function onAnimationFrame(now) {
+  if (stopped) return;
+  requestAnimationFrame(onAnimationFrame);
+  if (checkPanic() || paused && !resuming) return;
+  if (resuming) {
+    if (handle.frames() === 0) return;
+    resumed();
+  }
+  const frames = api.frames();
   if (frames !== seenFrames) {
     seenFrames = frames;
     if (frames > 0 && api.firstFrameMs === null) {
       api.firstFrameMs = performance.now();
       if (lastCanonical === null) lastCanonical = handle.canonical();
+      postedCanonical = lastCanonical;
       hideLoading();
       resolveReady();
+      updateOpenLink();
+      postToParent({ namespace: 'hypercam', eventName: 'ready', state: lastCanonical });
     }
     if (frameWaiters.length) {
       const due = frameWaiters.filter((w) => frames > w.after);
@@ -200,17 +747,35 @@ function onAnimationFrame() {
     }
     updateNotice();
   }
-  requestAnimationFrame(onAnimationFrame);
+  updateMirror(now);
 }
 
 // --- Start ------------------------------------------------------------------------------
 
+/** Can this browser make a WebGL2 context? (The test context is given back at once.) */
 function hasWebGL2() {
   try {
-    return !!document.createElement('canvas').getContext('webgl2');
+    const gl = document.createElement('canvas').getContext('webgl2');
+    if (!gl) return false;
+    const ext = gl.getExtension('WEBGL_lose_context');
+    if (ext) ext.loseContext(); // one fewer live context towards the browser's limit
+    return true;
   } catch {
     return false;
   }
+}
+
+/** A new renderer (WebHandle) on the current canvas, from state string `initial`. */
+async function startRenderer(initial) {
+  handle = new WebHandle();
+  hasOnChange = typeof handle.on_change === 'function';
+  if (hasOnChange) {
+    // Called from inside the app's frame: only note the string here, touch no handle method.
+    handle.on_change((canonical) => canonicalChanged(canonical));
+  }
+  applyReducedMotion();
+  watchContext(canvas);
+  await handle.start(canvas, initial);
 }
 
 window.addEventListener('error', () => setTimeout(checkPanic, 0));
@@ -219,26 +784,20 @@ window.addEventListener('unhandledrejection', () => setTimeout(checkPanic, 0));
 async function main() {
   if (!hasWebGL2()) return showNoWebGL("getContext('webgl2') returned null");
   try {
-    await init();
-    handle = new WebHandle();
-    hasOnChange = typeof handle.on_change === 'function';
+    wasmMemory = (await init()).memory;
   } catch (e) {
-    return showPanic(`The app could not be loaded: ${e && e.message ? e.message : e}`);
+    return showPanic(`The app could not be loaded: ${errorText(e)}`);
   }
   try {
-    if (hasOnChange) {
-      // Called from inside the app's frame: only note the string here, touch no handle method.
-      handle.on_change((canonical) => canonicalChanged(canonical));
-    }
-    await handle.start(canvas, hashState());
+    await startRenderer(hashState());
   } catch (e) {
     if (checkPanic()) return;
-    const message = String(e && e.message ? e.message : e);
+    const message = errorText(e);
     if (/webgl|getcontext|adapter|context/i.test(message)) return showNoWebGL(message);
     return showPanic(`The app could not start: ${message}`);
   }
   const poll = setInterval(() => {
-    if (checkPanic()) clearInterval(poll);
+    if (checkPanic() && stopped) clearInterval(poll);
   }, 250);
   requestAnimationFrame(onAnimationFrame);
 }

@@ -1,0 +1,375 @@
+// The example deck (dist/deck/, reveal.js with hypercam-reveal.js) on one site embedding the
+// app from another, as in a lecture: the deck on http://localhost:P1, the app on
+// http://127.0.0.1:P2 (a cross-site iframe in its own process). The deck's keys work on
+// load, after a drag and with the app arriving late; fragments drive the app; a drag
+// released outside the iframe ends; Esc and Tab leave the app; the messages are answered.
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { join } from 'node:path';
+import { after, before, describe, test } from 'node:test';
+import { ROOT, launchTwoSites, settle } from './helpers.mjs';
+
+const LESSONS = JSON.parse(execFileSync(join(ROOT, 'target', 'release', 'hypercam'), ['lessons'], { encoding: 'utf8' }));
+const slideOf = (name) => 1 + LESSONS.findIndex((l) => l.name === name); // slide 0 is the title
+const keyState = (name, key) => LESSONS.find((l) => l.name === name).key_states.find((k) => k.name === key).state;
+
+/** Opens the deck with the app from the other site; waits for reveal. */
+async function openDeck(b, query = '', hash = '') {
+  const page = await b.newPage(`/deck/?app={app}${query}${hash}`);
+  await page.waitForFunction(() => window.Reveal && Reveal.isReady());
+  // Every message the deck's window gets from the apps, as parsed JSON.
+  await page.evaluate(() => {
+    window.received = [];
+    window.addEventListener('message', (e) => {
+      try {
+        const msg = JSON.parse(e.data);
+        if (msg.namespace === 'hypercam') window.received.push(msg);
+      } catch {
+        // not JSON: not ours
+      }
+    });
+  });
+  return page;
+}
+
+/**
+ * The app's frame of a lesson's slide, once its app has drawn its first frame (or, with
+ * `{ drawn: false }`, once eframe has started in it: an iframe out of view draws no frame,
+ * Chromium runs no animation frames in a cross-site iframe that is not shown).
+ */
+async function appFrame(page, b, lesson, { drawn = true, timeout = 60_000 } = {}) {
+  const t0 = Date.now();
+  let frame;
+  while (!(frame = page.frames().find((f) => f.url().startsWith(b.appOrigin) && f.url().includes(`lesson=${lesson}`)))) {
+    if (Date.now() - t0 > timeout) throw new Error(`no iframe of the ${lesson} lesson was loaded`);
+    await new Promise((r) => setTimeout(r, 50));
+  }
+  if (drawn) await frame.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout, polling: 50 });
+  // eframe's start: its text input (which it focuses at once, unguarded) is in the page.
+  else await frame.waitForFunction(() => !!document.querySelector('#hypercam-canvas + input'), null, { timeout, polling: 50 });
+  return frame;
+}
+
+const indices = (page) => page.evaluate(() => {
+  const { h, f } = Reveal.getIndices();
+  return { h, f: f === undefined ? -1 : f };
+});
+const topFocus = (page) => page.evaluate(() => document.activeElement.tagName);
+const frameFocus = (frame) => frame.evaluate(() => ({ focused: document.hasFocus(), active: document.activeElement.tagName }));
+const q = (frame) => frame.evaluate(() => window.hypercam.state().q);
+
+/**
+ * A point of the app's page (its CSS px, e.g. from layout()) in the deck's page coordinates:
+ * reveal scales the slide, and with it the iframe, by a CSS transform.
+ */
+async function toDeck(page, [x, y]) {
+  return page.evaluate(([x, y]) => {
+    const iframe = document.querySelector('section.present iframe');
+    const r = iframe.getBoundingClientRect();
+    const scale = r.width / iframe.offsetWidth;
+    return [r.left + (iframe.clientLeft + x) * scale, r.top + (iframe.clientTop + y) * scale];
+  }, [x, y]);
+}
+
+/** The centre of the app's world view, in the deck's page coordinates. */
+async function worldCentre(page, frame) {
+  const v = (await frame.evaluate(() => window.hypercam.layout())).views.world;
+  return toDeck(page, [v.x + v.w / 2, v.y + v.h / 2]);
+}
+
+/** Posts a message to the present slide's iframe, from the deck's page. */
+const postToApp = (page, data) => page.evaluate((data) => {
+  document.querySelector('section.present iframe').contentWindow.postMessage(data, '*');
+}, data);
+
+/** Waits for a message from an app matching `pred` (a function's source), received after `from`. */
+const waitMessage = (page, from, pred) => page.waitForFunction(([from, pred]) => {
+  const match = (0, eval)(pred);
+  return window.received.slice(from).find(match) || false;
+}, [from, pred.toString()], { polling: 50, timeout: 15_000 }).then((h) => h.jsonValue());
+const receivedCount = (page) => page.evaluate(() => window.received.length);
+
+describe('the example deck, embedding the app from another site', () => {
+  let b;
+  before(async () => {
+    b = await launchTwoSites();
+  });
+  after(async () => {
+    await b?.close();
+  });
+
+  test('a title slide, then one slide per lesson: its title, sentence, opening state and key states as fragments', async () => {
+    const page = await openDeck(b);
+    const slides = await page.evaluate(() => [...document.querySelectorAll('.reveal .slides > section')].map((s) => ({
+      lesson: s.dataset.lesson,
+      title: (s.querySelector('h1, h2') || {}).textContent,
+      sentence: (s.querySelector('.sentence') || {}).textContent,
+      iframe: s.querySelector('iframe') && (s.querySelector('iframe').getAttribute('data-src') || s.querySelector('iframe').src),
+      fragments: [...s.querySelectorAll('.fragment[data-hypercam-state]')].map((f) => [f.dataset.hypercamKey, f.dataset.hypercamState]),
+    })));
+    assert.equal(slides.length, 1 + LESSONS.length);
+    assert.equal(slides[0].iframe, null, 'the title slide has no app');
+    LESSONS.forEach((l, i) => {
+      const s = slides[i + 1];
+      assert.equal(s.lesson, l.name);
+      assert.equal(s.title, l.title);
+      assert.equal(s.sentence, l.summary + '.');
+      assert.equal(s.iframe, `${b.appOrigin}/index.html#${l.state}&panel=none`, `${l.name}: the iframe opens the lesson's state, app from ?app=`);
+      assert.deepEqual(s.fragments, l.key_states.slice(1).map((k) => [k.name, `${k.state}&panel=none`]), `${l.name}: the fragments are the key states`);
+    });
+    // reveal.js is served with the deck: no CDN, no request outside the two sites.
+    for (const url of page.requests) {
+      assert.ok(url.startsWith(b.deckOrigin + '/') || url.startsWith(b.appOrigin + '/') || url.startsWith('data:'), `request elsewhere: ${url}`);
+    }
+    assert.ok(page.requests.some((u) => u === `${b.deckOrigin}/deck/reveal/reveal.js`));
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('no focus taken on load: ArrowRight on the title slide advances, and again once the app has started', async () => {
+    const page = await openDeck(b);
+    assert.equal(await topFocus(page), 'BODY');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => Reveal.getIndices().h === 1);
+    const frame = await appFrame(page, b, 'matrices');
+    await frame.waitForFunction(() => window.hypercam.frames() > 2);
+    assert.equal(await topFocus(page), 'BODY', 'the app did not take the focus');
+    assert.equal((await frameFocus(frame)).focused, false);
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => Reveal.getIndices().f === 0);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('with preloaded iframes, ArrowRight on the title slide advances after the next slide\'s app started', async () => {
+    const page = await openDeck(b, '&preloadIframes=true');
+    const frame = await appFrame(page, b, 'matrices', { drawn: false }); // loaded while the title is shown
+    assert.deepEqual(await indices(page), { h: 0, f: -1 });
+    assert.equal(await topFocus(page), 'BODY');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => Reveal.getIndices().h === 1);
+    // Shown now, it draws, and still leaves the keys to the deck.
+    await frame.waitForFunction(() => window.hypercam.frames() > 2);
+    assert.equal(await topFocus(page), 'BODY');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => Reveal.getIndices().f === 0);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('after a drag in the app, ArrowRight, PageDown and Space advance the deck; Shift+ArrowRight stays in the app', async () => {
+    const page = await openDeck(b, '', `#/${slideOf('matrices')}`);
+    const frame = await appFrame(page, b, 'matrices');
+    const [x, y] = await worldCentre(page, frame);
+    const q0 = await q(frame);
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x + 40, y + 10, { steps: 5 });
+    await page.mouse.up();
+    await frame.waitForFunction((q0) => JSON.stringify(window.hypercam.state().q) !== JSON.stringify(q0), q0);
+    assert.equal((await frameFocus(frame)).active, 'CANVAS', 'the press gave the app the focus');
+
+    const from = await receivedCount(page);
+    await page.keyboard.press('Shift+ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => Reveal.getIndices().f === 0);
+    assert.deepEqual(await indices(page), { h: slideOf('matrices'), f: 0 }, 'Shift+ArrowRight did not move the deck');
+    await page.keyboard.press('PageDown');
+    await page.waitForFunction(() => Reveal.getIndices().f === 1);
+    await page.keyboard.press('Space');
+    await page.waitForFunction((h) => Reveal.getIndices().h === h, slideOf('matrices') + 1);
+    // Each forwarded key is also posted for other deck tools; the app's own key is not.
+    const keys = await page.evaluate((from) => window.received.slice(from).filter((m) => m.eventName === 'key').map((m) => [m.key, m.code]), from);
+    assert.deepEqual(keys, [['ArrowRight', 'ArrowRight'], ['PageDown', 'PageDown'], [' ', 'Space']]);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('fragments set the app\'s state, forwards and back (statechanged and the state message agree)', async () => {
+    const page = await openDeck(b, '', `#/${slideOf('euler')}`);
+    const frame = await appFrame(page, b, 'euler');
+    const expectState = async (key, deg) => {
+      const changed = await waitMessage(page, from, (m) => m.eventName === 'statechanged');
+      assert.match(changed.state, new RegExp(`euler=${deg.join(',')}`), `${key}: statechanged ${changed.state}`);
+      const asked = await receivedCount(page);
+      await postToApp(page, JSON.stringify({ namespace: 'hypercam', method: 'state', id: key }));
+      const reply = await waitMessage(page, asked, (m) => m.eventName === 'callback' && m.method === 'state');
+      assert.equal(reply.id, key);
+      assert.deepEqual(reply.result.euler.deg, deg, `${key}: the report's Euler angles`);
+      assert.equal(reply.result.state, changed.state, 'statechanged names the state the report is of');
+      assert.equal(reply.result.state, await frame.evaluate(() => window.hypercam.canonical()));
+    };
+    assert.match(keyState('euler', 'free'), /euler=30,-45,20/);
+    let from = await receivedCount(page);
+    await page.keyboard.press('ArrowRight');
+    await expectState('free', [30, -45, 20]);
+    from = await receivedCount(page);
+    await page.keyboard.press('ArrowRight');
+    const replay = await waitMessage(page, from, (m) => m.eventName === 'statechanged');
+    assert.match(replay.state, /replay=0\.5/);
+    from = await receivedCount(page);
+    await page.keyboard.press('ArrowLeft'); // hides the replay fragment: back to "free"
+    await expectState('free, again', [30, -45, 20]);
+    from = await receivedCount(page);
+    await page.keyboard.press('ArrowLeft'); // hides the first fragment: the iframe's own state
+    await expectState('lock', [30, -90, 0]);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('a drag released outside the iframe ends: hovering afterwards does not turn the camera', async () => {
+    const page = await openDeck(b, '', `#/${slideOf('matrices')}`);
+    const frame = await appFrame(page, b, 'matrices');
+    const [x, y] = await worldCentre(page, frame);
+    const box = await page.locator('section.present iframe').boundingBox();
+    const q0 = await q(frame);
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x + 30, y + 5, { steps: 4 });
+    await frame.waitForFunction((q0) => JSON.stringify(window.hypercam.state().q) !== JSON.stringify(q0), q0);
+    // Out of the iframe, to the deck's margin below it, and released there.
+    await page.mouse.move(x + 30, box.y + box.height + 20, { steps: 4 });
+    await page.mouse.up(); // the iframe hears of none of this
+    await settle(frame);
+    const released = await q(frame);
+    // Back over the app with no button held: the first move ends the drag.
+    await page.mouse.move(x - 20, y + 5, { steps: 6 });
+    await page.mouse.move(x + 60, y - 5, { steps: 6 });
+    await settle(frame);
+    assert.deepEqual(await q(frame), released, 'q stays put while hovering');
+    // And the next drag works as usual.
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x + 30, y + 5, { steps: 4 });
+    await page.mouse.up();
+    await frame.waitForFunction((q1) => JSON.stringify(window.hypercam.state().q) !== JSON.stringify(q1), released);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('Esc gives the keyboard back to the deck (and toggles its overview); Tab leaves the iframe', async () => {
+    const page = await openDeck(b, '', `#/${slideOf('polar')}`);
+    const frame = await appFrame(page, b, 'polar');
+    const [x, y] = await worldCentre(page, frame);
+    await page.mouse.click(x, y);
+    assert.equal(await topFocus(page), 'IFRAME');
+    assert.deepEqual(await frameFocus(frame), { focused: true, active: 'CANVAS' });
+    await page.keyboard.press('Escape');
+    await page.waitForFunction(() => document.activeElement.tagName !== 'IFRAME');
+    assert.equal((await frameFocus(frame)).focused, false);
+    assert.equal(await page.evaluate(() => Reveal.isOverview()), true, 'Esc is reveal\'s overview key');
+    await page.keyboard.press('Escape'); // now the deck's own key
+    await page.waitForFunction(() => !Reveal.isOverview());
+
+    await page.mouse.click(x, y);
+    assert.equal(await topFocus(page), 'IFRAME');
+    await page.keyboard.press('Tab');
+    await page.waitForFunction(() => document.activeElement.tagName !== 'IFRAME');
+    assert.equal((await frameFocus(frame)).focused, false, 'Tab moved the focus out of the app');
+    // Many frames later the app has not pulled the focus back.
+    const n = await frame.evaluate(() => window.hypercam.frames());
+    await page.mouse.move(x + 10, y + 10, { steps: 5 }); // hovering repaints the app
+    await frame.waitForFunction((n) => window.hypercam.frames() > n, n);
+    assert.notEqual(await topFocus(page), 'IFRAME');
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('messages: non-JSON, bad JSON and other namespaces are ignored; a bad state is answered with an error and a notice', async () => {
+    const page = await openDeck(b, '', `#/${slideOf('doublecover')}`);
+    const frame = await appFrame(page, b, 'doublecover');
+    const before = await frame.evaluate(() => window.hypercam.canonical());
+    for (const junk of ['slide:start', '{not json', '{"method":"next"}', JSON.stringify({ namespace: 'other', method: 'set', args: ['q=0,1,0,0'] }),
+      JSON.stringify({ namespace: 'hypercam' }), JSON.stringify([1, 2]), 'null', '{}']) {
+      await postToApp(page, junk);
+    }
+    await page.evaluate(() => document.querySelector('section.present iframe').contentWindow.postMessage({ namespace: 'hypercam', method: 'set', args: ['q=0,1,0,0'] }, '*'));
+    let from = await receivedCount(page);
+    await postToApp(page, JSON.stringify({ namespace: 'hypercam', method: 'set', args: ['lesson=doublecover&q=0,0,0,0'], id: 7 }));
+    const error = await waitMessage(page, from, (m) => m.eventName === 'callback' && m.method === 'set');
+    assert.equal(error.id, 7);
+    assert.match(error.error, /^q: /, 'the error names the key');
+    const notice = await frame.evaluate(() => ({ api: window.hypercam.notice(), shown: document.getElementById('notice').hidden ? null : document.getElementById('notice').textContent }));
+    assert.match(notice.shown, /bad state .*q: /);
+    assert.equal(notice.api, notice.shown);
+    assert.equal(await frame.evaluate(() => window.hypercam.canonical()), before, 'no message changed the state');
+    // A good one is answered with the canonical state it set, and the notice goes.
+    from = await receivedCount(page);
+    await postToApp(page, JSON.stringify({ namespace: 'hypercam', method: 'set', args: ['lesson=doublecover&q=0,1,0,0'] }));
+    const ok = await waitMessage(page, from, (m) => m.eventName === 'callback' && m.method === 'set');
+    assert.equal(ok.error, undefined);
+    assert.equal(ok.result, await frame.evaluate(() => window.hypercam.canonical()));
+    assert.deepEqual(await q(frame), [0, 1, 0, 0]);
+    await frame.waitForFunction(() => document.getElementById('notice').hidden);
+    // Unknown methods and bad arguments are answered, not thrown.
+    from = await receivedCount(page);
+    await postToApp(page, JSON.stringify({ namespace: 'hypercam', method: 'fly' }));
+    await postToApp(page, JSON.stringify({ namespace: 'hypercam', method: 'set', args: [42] }));
+    const [fly, bad] = [await waitMessage(page, from, (m) => m.method === 'fly'), await waitMessage(page, from, (m) => m.method === 'set')];
+    assert.match(fly.error, /unknown method/);
+    assert.match(bad.error, /state string/);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('crisp when scaled: the canvas has the pixels the slide gives it on screen, the layout stays in the iframe\'s CSS px', async () => {
+    const page = await openDeck(b, '', `#/${slideOf('arcball')}`);
+    const frame = await appFrame(page, b, 'arcball');
+    const scale = await page.evaluate(() => Reveal.getScale());
+    assert.ok(scale > 1.2, `the 1280x720 window scales the 960x540 slide up (${scale})`);
+    await frame.waitForFunction((s) => window.devicePixelRatio === s, scale);
+    await frame.waitForFunction((s) => {
+      const c = document.getElementById('hypercam-canvas');
+      return Math.abs(c.width - 640 * s) <= 1 && Math.abs(c.height - 360 * s) <= 1;
+    }, scale);
+    const shown = await frame.evaluate(() => {
+      const r = document.getElementById('hypercam-canvas').getBoundingClientRect();
+      return [r.width, r.height];
+    });
+    assert.ok(Math.abs(shown[0] - 640) < 0.5 && Math.abs(shown[1] - 360) < 0.5, `the canvas covers the iframe: ${shown}`);
+    const { views } = await frame.evaluate(() => window.hypercam.layout());
+    const right = Math.max(...Object.values(views).map((v) => v.x + v.w));
+    assert.ok(right > 600 && right <= 640.5, `the views span the iframe's 640 CSS px (${right})`);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+});
+
+describe('the example deck with the app\'s wasm arriving 1.5 s late', () => {
+  let b;
+  before(async () => {
+    b = await launchTwoSites({ delayWasmMs: 1500 });
+  });
+  after(async () => {
+    await b?.close();
+  });
+
+  test('with preloaded iframes, no focus is taken when the late app starts: ArrowRight advances', async () => {
+    const page = await openDeck(b, '&preloadIframes=true');
+    const t0 = Date.now();
+    const frame = await appFrame(page, b, 'matrices', { drawn: false });
+    assert.ok(Date.now() - t0 > 1000, 'the app started after the delay');
+    assert.equal(await topFocus(page), 'BODY');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => Reveal.getIndices().h === 1);
+    await frame.waitForFunction(() => window.hypercam.frames() > 2);
+    assert.equal(await topFocus(page), 'BODY');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => Reveal.getIndices().f === 0);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('a fragment shown before the app is ready sets its state when the app starts', async () => {
+    const page = await openDeck(b, '', `#/${slideOf('slerp')}/0/1`); // the second fragment, shown at once
+    assert.deepEqual(await indices(page), { h: slideOf('slerp'), f: 1 });
+    const frame = await appFrame(page, b, 'slerp');
+    await frame.waitForFunction(() => /way=long/.test(window.hypercam.canonical()), null, { timeout: 15_000 });
+    const report = await frame.evaluate(() => window.hypercam.state());
+    assert.equal(report.interp.t, 0.25);
+    assert.equal(report.interp.way, 'long');
+    assert.match(keyState('slerp', 'long-way'), /t=0\.25&way=long/);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+});
