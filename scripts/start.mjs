@@ -1,5 +1,6 @@
 // `npm start`: build the site into dist/ (installing what a fresh clone lacks, skipping what
-// is up to date) and serve it on http://127.0.0.1:8080 (`npm start -- --port N`).
+// is up to date) and serve it on http://127.0.0.1:8080 (`npm start -- --port N`); the example
+// reveal.js deck is at /deck/.
 import { build, DIST } from './build.mjs';
 import { serve } from './serve.mjs';
 
@@ -21,4 +22,4 @@ try {
   process.exit(1);
 }
 const { url } = await serve({ root: DIST, port });
-console.log(`\nHypercam is served on ${url}  (Ctrl+C stops)`);
+console.log(`\nHypercam is served on ${url}  (the example deck: ${url}deck/; Ctrl+C stops)`);

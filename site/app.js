@@ -661,6 +661,7 @@ function resumed() {
   const reason = paused;
   paused = null;
   $('paused').hidden = true;
+  updateOpenLink();
   postToParent({ namespace: 'hypercam', eventName: 'resumed', reason, state: handle.canonical() });
 }
 

@@ -64,7 +64,11 @@
 
   function plugin() {
     let deck = null;
-    /** iframe → its view: { ready, initial, applied, wanted, pending: Map(id → resolve) } */
+    /**
+     * iframe → its view: { ready (its app answers), paused (its app has no WebGL context:
+     * it answers set() with an error), initial, applied (the state last sent), wanted (to
+     * send when ready), pending: Map(id → resolve), sets: Map(id → state) }
+     */
     const views = new Map();
     let nextId = 1;
 
@@ -84,13 +88,14 @@
     function view(iframe) {
       let v = views.get(iframe);
       if (!v) {
-        v = { ready: false, initial: initialState(iframe), applied: null, wanted: null, pending: new Map() };
+        v = { ready: false, paused: false, initial: initialState(iframe), applied: null, wanted: null, pending: new Map(), sets: new Map() };
         v.applied = v.initial;
         views.set(iframe, v);
         // reveal's lazy loading (data-src) loads and unloads iframes: each load is a new app
         // that starts from the URL's state and has not said it is ready.
         iframe.addEventListener('load', () => {
           v.ready = false;
+          v.paused = false;
           v.initial = initialState(iframe);
           v.applied = v.initial;
           syncSlide(slideOf(iframe));
@@ -115,11 +120,13 @@
 
     function flush(iframe) {
       const v = view(iframe);
-      if (!v.ready || v.wanted === null) return;
+      if (!v.ready || v.paused || v.wanted === null) return;
       const state = v.wanted;
+      const id = 'set-' + nextId++;
       v.wanted = null;
       v.applied = state;
-      post(iframe, { method: 'set', args: [state], id: 'set-' + nextId++ });
+      v.sets.set(id, state);
+      post(iframe, { method: 'set', args: [state], id });
     }
 
     /** The state a slide's fragments give `iframe`: the last visible one's, else its own. */
@@ -184,18 +191,29 @@
       }
       if (!iframe) return;
       const v = view(iframe);
+      // A paused app (its WebGL context was taken) answers set() with an error: hold the
+      // states back until it has resumed.
+      if (msg.eventName === 'paused') v.paused = true;
+      if (msg.eventName === 'resumed') v.paused = false;
       // Any message from the app means it is up and listening.
       if (!v.ready) {
         v.ready = true;
         sendScale(iframe);
         if (v.wanted === null) syncSlide(slideOf(iframe));
       }
-      if (msg.eventName === 'callback' && msg.id !== undefined && v.pending.has(msg.id)) {
-        const resolve = v.pending.get(msg.id);
-        v.pending.delete(msg.id);
-        resolve(msg);
+      if (msg.eventName === 'callback' && msg.id !== undefined) {
+        if (v.sets.has(msg.id)) {
+          const state = v.sets.get(msg.id);
+          v.sets.delete(msg.id);
+          // Paused in between: ask again when it is back.
+          if (msg.error && /paused/.test(msg.error) && v.wanted === null) v.wanted = state;
+        }
+        if (v.pending.has(msg.id)) {
+          const resolve = v.pending.get(msg.id);
+          v.pending.delete(msg.id);
+          resolve(msg);
+        }
       }
-      if (msg.eventName === 'resumed') v.ready = true;
       if (msg.eventName === 'key') {
         if (msg.key === 'Escape' && document.activeElement === iframe) iframe.blur();
         if (deck && deck.getConfig().postMessage === false && typeof msg.keyCode === 'number') deck.triggerKey(msg.keyCode);

@@ -164,6 +164,29 @@ describe('on its own page', () => {
     await page.close();
   });
 
+  test('a lost WebGL context pauses the view, which keeps its state; the restored context resumes it', async () => {
+    const page = await browser.newPage('lesson=euler&model=euler&euler=30,-45,0');
+    const before = await page.evaluate(() => window.hypercam.canonical());
+    await page.evaluate(() => {
+      window.loseContext = document.getElementById('hypercam-canvas').getContext('webgl2').getExtension('WEBGL_lose_context');
+      window.loseContext.loseContext();
+    });
+    await page.waitForFunction(() => window.hypercam.paused() === 'lost');
+    const shown = await page.evaluate(() => ({
+      paused: document.getElementById('paused').hidden ? null : document.getElementById('paused').textContent.trim(),
+      panic: document.getElementById('panic').hidden,
+    }));
+    assert.equal(shown.paused, 'This view was paused by the browser; click to resume');
+    assert.equal(shown.panic, true, 'no panic shown');
+    assert.match(await page.evaluate(() => window.hypercam.set('q=0,1,0,0').then(() => 'drawn', (e) => e.message)), /paused/, 'set() does not pretend it drew');
+    await page.evaluate(() => window.loseContext.restoreContext());
+    await page.waitForFunction(() => window.hypercam.paused() === null && document.getElementById('paused').hidden);
+    assert.equal(await page.evaluate(() => window.hypercam.canonical()), before);
+    assert.equal(await page.evaluate(() => window.hypercam.set('lesson=euler&model=euler&euler=30,-90,0').then(() => window.hypercam.state().euler.deg)).then(String), '30,-90,0');
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
   test('the screen-reader mirror says the lesson and the numbers panel, in a polite live region', async () => {
     const page = await browser.newPage('lesson=doublecover&q=0.5,0.5,0.5,0.5');
     const rows = await page.evaluate(() => window.hypercam.numbers());
