@@ -81,12 +81,16 @@ fn main() {
     // Each lesson's opening state against the free camera's default state, in the same run:
     // the lessons' extra views, overlays and report objects, as ratios.
     let free = &states[0];
-    let lists = |s: &State| median_ms(41, || {
-        std::hint::black_box(scene::panels(s, ViewChoice::Both, 1920, 1080, 2.0));
-    });
-    let reports = |s: &State| median_ms(41, || {
-        std::hint::black_box(report(s).to_text());
-    });
+    let lists = |s: &State| {
+        median_ms(41, || {
+            std::hint::black_box(scene::panels(s, ViewChoice::Both, 1920, 1080, 2.0));
+        })
+    };
+    let reports = |s: &State| {
+        median_ms(41, || {
+            std::hint::black_box(report(s).to_text());
+        })
+    };
     let (free_lists, free_report, (free_render, _)) = (lists(free), reports(free), render_ms(free, 960, 540, 9));
     println!("free camera: display lists {free_lists:.3} ms, report {:.1} µs, render 960x540 {free_render:.1} ms", free_report * 1e3);
     for l in &LESSONS {
@@ -108,10 +112,6 @@ fn main() {
     for (w, h) in [(1920, 1080), (3840, 2160)] {
         let (ms, png) = render_ms(state, w, h, 7);
         let pixels = f64::from(w * h) / f64::from(960 * 540);
-        println!(
-            "render {w}x{h}: {ms:.1} ms = {:.2}x the baseline for {pixels:.0}x its pixels; PNG {:.0} KB",
-            ms / base,
-            png as f64 / 1024.0
-        );
+        println!("render {w}x{h}: {ms:.1} ms = {:.2}x the baseline for {pixels:.0}x its pixels; PNG {:.0} KB", ms / base, png as f64 / 1024.0);
     }
 }

@@ -462,8 +462,7 @@ mod tests {
     fn any_finite() -> impl Strategy<Value = f64> {
         prop_oneof![
             -2000.0..2000.0f64,
-            prop::num::f64::POSITIVE | prop::num::f64::NEGATIVE | prop::num::f64::NORMAL
-                | prop::num::f64::SUBNORMAL | prop::num::f64::ZERO,
+            prop::num::f64::POSITIVE | prop::num::f64::NEGATIVE | prop::num::f64::NORMAL | prop::num::f64::SUBNORMAL | prop::num::f64::ZERO,
         ]
     }
 

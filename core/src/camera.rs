@@ -37,12 +37,8 @@ pub fn perspective_gl(fov_y: f64, aspect: f64, near: f64, far: f64) -> DMat4 {
 
 /// Maps OpenGL clip space (z/w in `[-1, 1]`) to WebGPU/Direct3D clip space (z/w in `[0, 1]`):
 /// `z' = (z + w) / 2`, x, y and w unchanged.
-pub const GL_TO_ZERO_ONE: DMat4 = DMat4::from_cols(
-    DVec4::new(1.0, 0.0, 0.0, 0.0),
-    DVec4::new(0.0, 1.0, 0.0, 0.0),
-    DVec4::new(0.0, 0.0, 0.5, 0.0),
-    DVec4::new(0.0, 0.0, 0.5, 1.0),
-);
+pub const GL_TO_ZERO_ONE: DMat4 =
+    DMat4::from_cols(DVec4::new(1.0, 0.0, 0.0, 0.0), DVec4::new(0.0, 1.0, 0.0, 0.0), DVec4::new(0.0, 0.0, 0.5, 0.0), DVec4::new(0.0, 0.0, 0.5, 1.0));
 
 /// The same frustum with depth to `[0, 1]`, as wgpu wants it: `GL_TO_ZERO_ONE * perspective_gl`.
 #[must_use]
@@ -75,12 +71,7 @@ impl Pose {
     #[must_use]
     pub fn world_from_camera(&self) -> DMat4 {
         let r = quat::to_matrix(self.orientation);
-        DMat4::from_cols(
-            r.x_axis.extend(0.0),
-            r.y_axis.extend(0.0),
-            r.z_axis.extend(0.0),
-            self.eye.extend(1.0),
-        )
+        DMat4::from_cols(r.x_axis.extend(0.0), r.y_axis.extend(0.0), r.z_axis.extend(0.0), self.eye.extend(1.0))
     }
 
     /// The view matrix, the inverse of [`Pose::world_from_camera`], written out as

@@ -92,20 +92,12 @@ mod tests {
 
     #[test]
     fn sine_and_cosine_are_exact_at_right_angles() {
-        for (deg, want) in [
-            (0.0, (0.0, 1.0)),
-            (90.0, (1.0, 0.0)),
-            (180.0, (0.0, -1.0)),
-            (270.0, (-1.0, 0.0)),
-            (360.0, (0.0, 1.0)),
-            (-90.0, (-1.0, 0.0)),
-        ] {
+        for (deg, want) in
+            [(0.0, (0.0, 1.0)), (90.0, (1.0, 0.0)), (180.0, (0.0, -1.0)), (270.0, (-1.0, 0.0)), (360.0, (0.0, 1.0)), (-90.0, (-1.0, 0.0))]
+        {
             let got = sin_cos_deg(deg);
             assert_eq!(got, want, "{deg}°");
-            assert!(
-                got.0.is_sign_positive() || got.0 != 0.0,
-                "+0, not -0, at {deg}°"
-            );
+            assert!(got.0.is_sign_positive() || got.0 != 0.0, "+0, not -0, at {deg}°");
         }
         let (s, c) = sin_cos_deg(30.0);
         assert!((s - 0.5).abs() < 1e-15 && (c - 0.75f64.sqrt()).abs() < 1e-15);
@@ -124,17 +116,11 @@ mod tests {
 
     #[test]
     fn the_lost_axis_at_lock_is_out_of_reach_of_the_angles() {
-        let e = Euler {
-            order: EulerOrder::YXZ,
-            angles: [30f64.to_radians(), -90f64.to_radians(), 0.0],
-        };
+        let e = Euler { order: EulerOrder::YXZ, angles: [30f64.to_radians(), -90f64.to_radians(), 0.0] };
         let lost = replay_axis(&e);
         let j = e.jacobian();
         for c in [j.x_axis, j.y_axis, j.z_axis] {
-            assert!(
-                c.dot(lost).abs() < 1e-15,
-                "a column along the lost axis: {c:?}"
-            );
+            assert!(c.dot(lost).abs() < 1e-15, "a column along the lost axis: {c:?}");
         }
         assert!((lost.length() - 1.0).abs() < 1e-15);
         // The replay turns about it, out and back.

@@ -10,7 +10,13 @@ use crate::quat;
 #[must_use]
 pub fn fixed(x: f64, decimals: usize) -> String {
     if !x.is_finite() {
-        return if x.is_nan() { "NaN".to_owned() } else if x > 0.0 { "∞".to_owned() } else { "−∞".to_owned() };
+        return if x.is_nan() {
+            "NaN".to_owned()
+        } else if x > 0.0 {
+            "∞".to_owned()
+        } else {
+            "−∞".to_owned()
+        };
     }
     let mut s = format!("{x:.decimals$}");
     if s.contains('.') {

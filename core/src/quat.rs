@@ -190,17 +190,7 @@ mod tests {
     #[test]
     fn the_nine_products_of_i_j_k() {
         // ERRATA point 1: kj = -i (the slide says -j).
-        let table = [
-            (I, I, -ONE),
-            (J, J, -ONE),
-            (K, K, -ONE),
-            (I, J, K),
-            (J, K, I),
-            (K, I, J),
-            (J, I, -K),
-            (K, J, -I),
-            (I, K, -J),
-        ];
+        let table = [(I, I, -ONE), (J, J, -ONE), (K, K, -ONE), (I, J, K), (J, K, I), (K, I, J), (J, I, -K), (K, J, -I), (I, K, -J)];
         for (a, b, want) in table {
             assert_eq!(hamilton(a, b), want, "{a:?} * {b:?}");
         }

@@ -156,10 +156,7 @@ mod tests {
     #[test]
     fn has_every_field() {
         let j = inspect("a=1,0,0,0&b=0,0,1,0&t=0.5");
-        for key in [
-            "state", "q", "norm", "axis_angle", "euler", "rotation", "view", "projection", "eye", "stereo", "stereo_antipode",
-            "interp",
-        ] {
+        for key in ["state", "q", "norm", "axis_angle", "euler", "rotation", "view", "projection", "eye", "stereo", "stereo_antipode", "interp"] {
             assert!(j.get(key).is_some(), "missing {key}");
         }
         let interp = j.get("interp").unwrap();

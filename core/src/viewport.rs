@@ -81,19 +81,13 @@ impl Viewport {
     /// NDC (x, y in `[-1, 1]`, y up) to pixels in the rectangle (y down).
     #[must_use]
     pub fn ndc_to_px(&self, ndc: DVec2) -> DVec2 {
-        DVec2::new(
-            self.rect.x + (ndc.x + 1.0) * 0.5 * self.rect.w,
-            self.rect.y + (1.0 - ndc.y) * 0.5 * self.rect.h,
-        )
+        DVec2::new(self.rect.x + (ndc.x + 1.0) * 0.5 * self.rect.w, self.rect.y + (1.0 - ndc.y) * 0.5 * self.rect.h)
     }
 
     /// Pixels back to NDC, the inverse of [`Viewport::ndc_to_px`].
     #[must_use]
     pub fn px_to_ndc(&self, px: DVec2) -> DVec2 {
-        DVec2::new(
-            (px.x - self.rect.x) / self.rect.w * 2.0 - 1.0,
-            1.0 - (px.y - self.rect.y) / self.rect.h * 2.0,
-        )
+        DVec2::new((px.x - self.rect.x) / self.rect.w * 2.0 - 1.0, 1.0 - (px.y - self.rect.y) / self.rect.h * 2.0)
     }
 
     /// A clip-space point to pixels, after the perspective divide; `None` behind the near plane.

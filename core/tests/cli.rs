@@ -17,7 +17,18 @@ fn inspect_prints_one_json_object() {
     let text = String::from_utf8(o.stdout).unwrap();
     assert_eq!(text.lines().count(), 1);
     assert!(text.starts_with("{\"state\":\"q=0.7071067811865475,0.7071067811865475,0,0\""), "{text}");
-    for key in ["\"q\":", "\"norm\":", "\"axis_angle\":", "\"euler\":", "\"rotation\":", "\"view\":", "\"projection\":", "\"eye\":", "\"stereo\":", "\"stereo_antipode\":"] {
+    for key in [
+        "\"q\":",
+        "\"norm\":",
+        "\"axis_angle\":",
+        "\"euler\":",
+        "\"rotation\":",
+        "\"view\":",
+        "\"projection\":",
+        "\"eye\":",
+        "\"stereo\":",
+        "\"stereo_antipode\":",
+    ] {
         assert!(text.contains(key), "missing {key}");
     }
     assert!(text.contains("\"angle_deg\":90"), "{text}");
@@ -45,7 +56,15 @@ fn unknown_keys_warn_but_work() {
 
 #[test]
 fn bad_arguments_exit_2() {
-    for args in [&[][..], &["draw"], &["render", ""], &["render", "", "-o"], &["render", "", "-o", "x.png", "--size", "10x10"], &["render", "", "-o", "x.png", "--view", "side"], &["inspect"]] {
+    for args in [
+        &[][..],
+        &["draw"],
+        &["render", ""],
+        &["render", "", "-o"],
+        &["render", "", "-o", "x.png", "--size", "10x10"],
+        &["render", "", "-o", "x.png", "--view", "side"],
+        &["inspect"],
+    ] {
         let o = hypercam(args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         assert!(stderr(&o).starts_with("hypercam: "), "{args:?}");

@@ -63,11 +63,7 @@ pub const NAMED: &[Named] = &[
 pub fn snapshots() -> Vec<Snapshot> {
     let named = NAMED.iter().map(|n| Snapshot { name: n.name.to_owned(), state: n.state, view: n.view });
     let lessons = LESSONS.iter().flat_map(|l| {
-        l.key_states.iter().map(move |(key, state)| Snapshot {
-            name: format!("lesson-{}-{key}", l.lesson.name()),
-            state,
-            view: ViewChoice::Both,
-        })
+        l.key_states.iter().map(move |(key, state)| Snapshot { name: format!("lesson-{}-{key}", l.lesson.name()), state, view: ViewChoice::Both })
     });
     named.chain(lessons).collect()
 }

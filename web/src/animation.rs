@@ -50,11 +50,7 @@ impl Player {
 
     /// A Play / Pause button; returns its response (the page's tests find it by its rect).
     pub fn button(&mut self, ui: &mut egui::Ui, play: &str) -> egui::Response {
-        let label = if self.playing {
-            "⏸ Pause".to_owned()
-        } else {
-            format!("▶ {play}")
-        };
+        let label = if self.playing { "⏸ Pause".to_owned() } else { format!("▶ {play}") };
         let response = ui.button(label);
         if response.clicked() {
             if self.playing {
@@ -69,21 +65,12 @@ impl Player {
     /// While playing: moves `value` on by `per_second` times the real time since the last
     /// frame, within `range` (wrapping or stopping at the end by `end`), and asks for the next
     /// frame. Returns true when it changed `value`.
-    pub fn advance(
-        &mut self,
-        ctx: &egui::Context,
-        value: &mut f64,
-        range: RangeInclusive<f64>,
-        per_second: f64,
-        end: End,
-    ) -> bool {
+    pub fn advance(&mut self, ctx: &egui::Context, value: &mut f64, range: RangeInclusive<f64>, per_second: f64, end: End) -> bool {
         if !self.playing {
             return false;
         }
         let now = ctx.input(|i| i.time);
-        let dt = self
-            .last
-            .map_or(0.0, |last| (now - last).clamp(0.0, MAX_STEP_S));
+        let dt = self.last.map_or(0.0, |last| (now - last).clamp(0.0, MAX_STEP_S));
         self.last = Some(now);
         ctx.request_repaint();
         let (next, keep_playing) = step(*value, dt * per_second, range, end);
@@ -105,11 +92,7 @@ pub fn step(value: f64, delta: f64, range: RangeInclusive<f64>, end: End) -> (f6
     if !len.is_finite() || len <= 0.0 || !value.is_finite() || !delta.is_finite() {
         return (lo, false);
     }
-    let next = if (lo..=hi).contains(&value) {
-        value + delta
-    } else {
-        lo
-    };
+    let next = if (lo..=hi).contains(&value) { value + delta } else { lo };
     match end {
         _ if next < hi => (next.max(lo), true),
         End::Loop => (lo + (next - lo) % len, true),

@@ -89,11 +89,7 @@ impl HypercamApp {
             return;
         }
         let started = ctx.input(|i| {
-            if self.drag.is_none() {
-                drag::begin(i, world, sphere, self.state.orientation(), self.state.sphere, self.state.arcball)
-            } else {
-                None
-            }
+            if self.drag.is_none() { drag::begin(i, world, sphere, self.state.orientation(), self.state.sphere, self.state.arcball) } else { None }
         });
         if started.is_some() {
             self.drag = started;

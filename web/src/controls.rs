@@ -5,12 +5,12 @@
 //! near ≥ far) are refused with a message rather than applied.
 
 use eframe::egui;
-use hypercam_core::json::Json;
 use glam::DQuat;
 use hypercam_core::arcball::Mapping;
 use hypercam_core::axis::Axis;
 use hypercam_core::euler::EulerOrder;
 use hypercam_core::interp::{Method, Way};
+use hypercam_core::json::Json;
 use hypercam_core::lessons::{self, LESSONS};
 use hypercam_core::numbers::fixed;
 use hypercam_core::quat;

@@ -22,10 +22,7 @@ pub fn layout(rects: &[(ViewKind, egui::Rect)], ball: Option<Ball>, q_point: Opt
     };
     Json::obj([
         ("views", Json::obj(rects.iter().map(|(k, r)| (k.name(), rect(r))))),
-        (
-            "arcball",
-            ball.map_or(Json::Null, |b| Json::obj([("center", Json::nums(&b.center.to_array())), ("radius", Json::Num(b.radius))])),
-        ),
+        ("arcball", ball.map_or(Json::Null, |b| Json::obj([("center", Json::nums(&b.center.to_array())), ("radius", Json::Num(b.radius))]))),
         ("q_point", q_point.map_or(Json::Null, |p| Json::nums(&p))),
         ("buttons", Json::obj(buttons.iter().map(|(k, r)| (*k, rect(r))))),
     ])

@@ -35,9 +35,7 @@ fn mono(ui: &mut egui::Ui, s: impl Into<String>) {
 }
 
 fn muted(ui: &mut egui::Ui, s: impl Into<String>) {
-    ui.label(
-        egui::RichText::new(s.into()).color(crate::labels::color(hypercam_core::theme::TEXT_MUTED)),
-    );
+    ui.label(egui::RichText::new(s.into()).color(crate::labels::color(hypercam_core::theme::TEXT_MUTED)));
 }
 
 /// Shows the lesson's panel when the state is in the algebra lesson; edits q1 and q2. The
@@ -49,26 +47,16 @@ pub fn show(ui: &mut egui::Ui, state: &mut State, report: &Json) {
     let Some(a) = report.get("algebra") else {
         return;
     };
-    egui::CollapsingHeader::new("q₁ and q₂")
-        .default_open(true)
-        .show(ui, |ui| {
-            let mut pair = state.algebra;
-            edit(ui, "q₁", a.get("q1"), &mut pair.q1);
-            edit(ui, "q₂", a.get("q2"), &mut pair.q2);
-            state.algebra = pair;
-        });
-    egui::CollapsingHeader::new("Products")
-        .default_open(true)
-        .show(ui, |ui| products(ui, a));
-    egui::CollapsingHeader::new("i, j, k")
-        .default_open(true)
-        .show(ui, |ui| table(ui, a));
-    egui::CollapsingHeader::new("Matrix of q₁ (the lecture's formula)")
-        .default_open(true)
-        .show(ui, |ui| matrix(ui, a));
-    egui::CollapsingHeader::new("q₁ applied to the camera")
-        .default_open(true)
-        .show(ui, |ui| composition(ui, a));
+    egui::CollapsingHeader::new("q₁ and q₂").default_open(true).show(ui, |ui| {
+        let mut pair = state.algebra;
+        edit(ui, "q₁", a.get("q1"), &mut pair.q1);
+        edit(ui, "q₂", a.get("q2"), &mut pair.q2);
+        state.algebra = pair;
+    });
+    egui::CollapsingHeader::new("Products").default_open(true).show(ui, |ui| products(ui, a));
+    egui::CollapsingHeader::new("i, j, k").default_open(true).show(ui, |ui| table(ui, a));
+    egui::CollapsingHeader::new("Matrix of q₁ (the lecture's formula)").default_open(true).show(ui, |ui| matrix(ui, a));
+    egui::CollapsingHeader::new("q₁ applied to the camera").default_open(true).show(ui, |ui| composition(ui, a));
 }
 
 /// One quaternion: its four typed numbers, its axis-angle (of the normalized), Normalize, and
@@ -86,27 +74,12 @@ fn edit(ui: &mut egui::Ui, name: &str, j: Option<&Json>, q: &mut glam::DQuat) {
         let mut changed = false;
         for (v, n) in c.iter_mut().zip(["w", "x", "y", "z"]) {
             ui.label(n);
-            changed |= ui
-                .add(
-                    egui::DragValue::new(v)
-                        .speed(0.01)
-                        .range(-MAX_COMPONENT..=MAX_COMPONENT)
-                        .max_decimals(4),
-                )
-                .changed();
+            changed |= ui.add(egui::DragValue::new(v).speed(0.01).range(-MAX_COMPONENT..=MAX_COMPONENT).max_decimals(4)).changed();
         }
         if changed {
             match algebra::check(c) {
                 Ok(next) => *q = next,
-                Err(e) => {
-                    problem = Some(
-                        hypercam_core::state::StateError::new(
-                            &name.replace('₁', "1").replace('₂', "2"),
-                            e,
-                        )
-                        .to_string(),
-                    )
-                }
+                Err(e) => problem = Some(hypercam_core::state::StateError::new(&name.replace('₁', "1").replace('₂', "2"), e).to_string()),
             }
         }
     });
@@ -118,25 +91,10 @@ fn edit(ui: &mut egui::Ui, name: &str, j: Option<&Json>, q: &mut glam::DQuat) {
         ui.label("axis");
         let mut changed = false;
         for v in &mut axis {
-            changed |= ui
-                .add(
-                    egui::DragValue::new(v)
-                        .speed(0.01)
-                        .range(-1.0..=1.0)
-                        .max_decimals(3),
-                )
-                .changed();
+            changed |= ui.add(egui::DragValue::new(v).speed(0.01).range(-1.0..=1.0).max_decimals(3)).changed();
         }
         ui.label("angle");
-        changed |= ui
-            .add(
-                egui::DragValue::new(&mut angle)
-                    .speed(0.5)
-                    .range(-720.0..=720.0)
-                    .suffix("°")
-                    .max_decimals(2),
-            )
-            .changed();
+        changed |= ui.add(egui::DragValue::new(&mut angle).speed(0.5).range(-720.0..=720.0).suffix("°").max_decimals(2)).changed();
         // The typed length is kept: axis-angle sets the direction of q on its sphere.
         if changed
             && let Some(u) = quat::from_axis_angle(DVec3::from_array(axis), angle.to_radians())
@@ -147,22 +105,11 @@ fn edit(ui: &mut egui::Ui, name: &str, j: Option<&Json>, q: &mut glam::DQuat) {
     });
     ui.horizontal(|ui| {
         muted(ui, format!("|{name}| = {}", fixed(length, 6)));
-        if ui
-            .add_enabled((length - 1.0).abs() > 1e-15, egui::Button::new("Normalize"))
-            .on_hover_text("Divide by the length")
-            .clicked()
-        {
+        if ui.add_enabled((length - 1.0).abs() > 1e-15, egui::Button::new("Normalize")).on_hover_text("Divide by the length").clicked() {
             *q = algebra::unit(*q);
         }
     });
-    muted(
-        ui,
-        format!(
-            "{name}* = {}   normalized {}",
-            list(&nums(j.get("conjugate")), DECIMALS),
-            list(&nums(j.get("normalized")), DECIMALS)
-        ),
-    );
+    muted(ui, format!("{name}* = {}   normalized {}", list(&nums(j.get("conjugate")), DECIMALS), list(&nums(j.get("normalized")), DECIMALS)));
     if let Some(p) = problem {
         ui.colored_label(egui::Color32::from_rgb(0xa0, 0x30, 0x10), p);
     }
@@ -170,21 +117,10 @@ fn edit(ui: &mut egui::Ui, name: &str, j: Option<&Json>, q: &mut glam::DQuat) {
 }
 
 fn products(ui: &mut egui::Ui, a: &Json) {
-    mono(
-        ui,
-        format!(
-            "dot(q₁, q₂) = {}   (normalized: {})",
-            fixed(num(a.get("dot")), DECIMALS),
-            fixed(num(a.get("dot_normalized")), DECIMALS)
-        ),
-    );
+    mono(ui, format!("dot(q₁, q₂) = {}   (normalized: {})", fixed(num(a.get("dot")), DECIMALS), fixed(num(a.get("dot_normalized")), DECIMALS)));
     for key in ["q1q2", "q2q1"] {
         let Some(p) = a.get(key) else { continue };
-        ui.strong(format!(
-            "{} = {}",
-            text(p.get("name")),
-            list(&nums(p.get("value")), DECIMALS)
-        ));
+        ui.strong(format!("{} = {}", text(p.get("name")), list(&nums(p.get("value")), DECIMALS)));
         if let Some(Json::Arr(lines)) = p.get("formulas") {
             for l in lines {
                 mono(ui, text(Some(l)));
@@ -192,34 +128,11 @@ fn products(ui: &mut egui::Ui, a: &Json) {
         }
     }
     if let Some(Json::Arr(lines)) = a.get("vector_form") {
-        muted(
-            ui,
-            lines
-                .iter()
-                .map(|l| text(Some(l)))
-                .collect::<Vec<_>>()
-                .join(",  "),
-        );
+        muted(ui, lines.iter().map(|l| text(Some(l))).collect::<Vec<_>>().join(",  "));
     }
-    mono(
-        ui,
-        format!(
-            "q₁q₂ − q₂q₁  = {}",
-            list(&nums(a.get("difference")), DECIMALS)
-        ),
-    );
-    mono(
-        ui,
-        format!(
-            "2(0, v₁ × v₂) = {}",
-            list(&nums(a.get("twice_cross")), DECIMALS)
-        ),
-    );
-    let says = if flag(a.get("commute")) {
-        "v₁ ∥ v₂: the two products agree"
-    } else {
-        "v₁ ∦ v₂: the products differ (non-commutative)"
-    };
+    mono(ui, format!("q₁q₂ − q₂q₁  = {}", list(&nums(a.get("difference")), DECIMALS)));
+    mono(ui, format!("2(0, v₁ × v₂) = {}", list(&nums(a.get("twice_cross")), DECIMALS)));
+    let says = if flag(a.get("commute")) { "v₁ ∥ v₂: the two products agree" } else { "v₁ ∦ v₂: the products differ (non-commutative)" };
     ui.label(says);
     let anti = if flag(a.get("anticommute")) {
         "here q₁q₂ = −q₂q₁ does hold"
@@ -233,36 +146,28 @@ fn table(ui: &mut egui::Ui, a: &Json) {
     let Some(Json::Arr(cells)) = a.get("table") else {
         return;
     };
-    egui::Grid::new("ijk")
-        .striped(true)
-        .spacing([14.0, 4.0])
-        .show(ui, |ui| {
-            mono(ui, "row·col");
-            for h in ["i", "j", "k"] {
-                mono(ui, h);
+    egui::Grid::new("ijk").striped(true).spacing([14.0, 4.0]).show(ui, |ui| {
+        mono(ui, "row·col");
+        for h in ["i", "j", "k"] {
+            mono(ui, h);
+        }
+        ui.end_row();
+        for (k, c) in cells.iter().enumerate() {
+            if k % 3 == 0 {
+                mono(ui, text(c.get("row")));
             }
-            ui.end_row();
-            for (k, c) in cells.iter().enumerate() {
-                if k % 3 == 0 {
-                    mono(ui, text(c.get("row")));
-                }
-                let value = text(c.get("value"));
-                if flag(c.get("corrected")) {
-                    let s = format!("{value} (the lecture says {})", text(c.get("slide")));
-                    ui.label(
-                        egui::RichText::new(s)
-                            .monospace()
-                            .strong()
-                            .color(egui::Color32::from_rgb(0xa0, 0x30, 0x10)),
-                    );
-                } else {
-                    mono(ui, value);
-                }
-                if k % 3 == 2 {
-                    ui.end_row();
-                }
+            let value = text(c.get("value"));
+            if flag(c.get("corrected")) {
+                let s = format!("{value} (the lecture says {})", text(c.get("slide")));
+                ui.label(egui::RichText::new(s).monospace().strong().color(egui::Color32::from_rgb(0xa0, 0x30, 0x10)));
+            } else {
+                mono(ui, value);
             }
-        });
+            if k % 3 == 2 {
+                ui.end_row();
+            }
+        }
+    });
     muted(ui, "i² = j² = k² = ijk = −1; i, j, k are imaginary units");
 }
 
@@ -273,30 +178,11 @@ fn matrix(ui: &mut egui::Ui, a: &Json) {
         let Some(x) = m.get(key) else { continue };
         ui.strong(format!("{title}: |q| = {}", fixed(num(x.get("length")), 6)));
         if let Some(Json::Arr(rows)) = x.get("matrix") {
-            let t = rows
-                .iter()
-                .map(|r| {
-                    nums(Some(r))
-                        .iter()
-                        .map(|v| format!("{:>9}", fixed(*v, DECIMALS)))
-                        .collect::<String>()
-                })
-                .collect::<Vec<_>>();
+            let t = rows.iter().map(|r| nums(Some(r)).iter().map(|v| format!("{:>9}", fixed(*v, DECIMALS))).collect::<String>()).collect::<Vec<_>>();
             mono(ui, t.join("\n"));
         }
-        let verdict = if flag(x.get("is_rotation")) {
-            "a rotation"
-        } else {
-            "not a rotation"
-        };
-        mono(
-            ui,
-            format!(
-                "det = {}, max |RᵀR − I| = {}: {verdict}",
-                fixed(num(x.get("det")), 6),
-                fixed(num(x.get("orthogonality_error")), 6)
-            ),
-        );
+        let verdict = if flag(x.get("is_rotation")) { "a rotation" } else { "not a rotation" };
+        mono(ui, format!("det = {}, max |RᵀR − I| = {}: {verdict}", fixed(num(x.get("det")), 6), fixed(num(x.get("orthogonality_error")), 6)));
     }
 }
 
@@ -305,18 +191,9 @@ fn composition(ui: &mut egui::Ui, a: &Json) {
         return;
     };
     mono(ui, format!("q     = {}", list(&nums(c.get("q")), DECIMALS)));
-    mono(
-        ui,
-        format!("q₁·q  = {}", list(&nums(c.get("world")), DECIMALS)),
-    );
+    mono(ui, format!("q₁·q  = {}", list(&nums(c.get("world")), DECIMALS)));
     muted(ui, text(c.get("world_formula")));
-    mono(
-        ui,
-        format!("q·q₁  = {}", list(&nums(c.get("local")), DECIMALS)),
-    );
+    mono(ui, format!("q·q₁  = {}", list(&nums(c.get("local")), DECIMALS)));
     muted(ui, text(c.get("local_formula")));
-    muted(
-        ui,
-        format!("the two differ by {}°", fixed(num(c.get("angle_deg")), 2)),
-    );
+    muted(ui, format!("the two differ by {}°", fixed(num(c.get("angle_deg")), 2)));
 }

@@ -24,13 +24,7 @@ impl Panel {
     }
 
     /// Shown in the lesson only; `buttons` gets the Play button's rect (for the page's tests).
-    pub fn show(
-        &mut self,
-        ui: &mut egui::Ui,
-        state: &mut State,
-        report: &Json,
-        buttons: &mut Vec<(&'static str, egui::Rect)>,
-    ) {
+    pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut Vec<(&'static str, egui::Rect)>) {
         if state.lesson != Some(Lesson::DoubleCover) {
             return;
         }
@@ -38,20 +32,10 @@ impl Panel {
             ui.label("The turn turns the quaternion: choose the Quaternion model.");
             return;
         }
-        self.player.advance(
-            ui.ctx(),
-            &mut state.turn,
-            0.0..=MAX_TURN,
-            TURN_PER_S,
-            End::Loop,
-        );
+        self.player.advance(ui.ctx(), &mut state.turn, 0.0..=MAX_TURN, TURN_PER_S, End::Loop);
         ui.horizontal(|ui| {
             buttons.push(("play-turn", self.player.button(ui, "Play the turn").rect));
-            let slider = ui.add(
-                egui::Slider::new(&mut state.turn, 0.0..=MAX_TURN)
-                    .text("turn about Y")
-                    .suffix("°"),
-            );
+            let slider = ui.add(egui::Slider::new(&mut state.turn, 0.0..=MAX_TURN).text("turn about Y").suffix("°"));
             if slider.drag_started() {
                 self.player.stop();
             }
@@ -63,28 +47,22 @@ impl Panel {
         };
         let deg = |k: &str| format!("{}°", fixed(num(d.get(k)), 2));
         let q = |k: &str| list(&nums(d.get(k)), 4);
-        egui::Grid::new("doublecover")
-            .num_columns(2)
-            .striped(true)
-            .show(ui, |ui| {
-                let mut row = |label: &str, value: String| {
-                    ui.label(label);
-                    ui.monospace(value);
-                    ui.end_row();
-                };
-                row("turned the camera", deg("turn_deg"));
-                row("walked on S³ (turn / 2)", deg("s3_travelled_deg"));
-                row("q₀ to q on S³, acos(q₀·q)", deg("s3_arc_deg"));
-                row("rotation q₀ → q, 2 acos|q₀·q|", deg("rotation_deg"));
-                row("q₀ (turn 0)", q("q0"));
-                row("q", q("q"));
-                row("−q", q("minus_q"));
-            });
+        egui::Grid::new("doublecover").num_columns(2).striped(true).show(ui, |ui| {
+            let mut row = |label: &str, value: String| {
+                ui.label(label);
+                ui.monospace(value);
+                ui.end_row();
+            };
+            row("turned the camera", deg("turn_deg"));
+            row("walked on S³ (turn / 2)", deg("s3_travelled_deg"));
+            row("q₀ to q on S³, acos(q₀·q)", deg("s3_arc_deg"));
+            row("rotation q₀ → q, 2 acos|q₀·q|", deg("rotation_deg"));
+            row("q₀ (turn 0)", q("q0"));
+            row("q", q("q"));
+            row("−q", q("minus_q"));
+        });
         if let Json::Num(dot) = d.get("dot_q0_q").cloned().unwrap_or(Json::Null) {
-            ui.label(format!(
-                "q₀·q = {}: at 360° it is −1, q = −q₀, and the camera is where it started.",
-                fixed(dot, 4)
-            ));
+            ui.label(format!("q₀·q = {}: at 360° it is −1, q = −q₀, and the camera is where it started.", fixed(dot, 4)));
         }
     }
 }

@@ -24,21 +24,11 @@ impl Panel {
         self.player.stop();
     }
 
-    pub fn show(
-        &mut self,
-        ui: &mut egui::Ui,
-        state: &mut State,
-        report: &Json,
-        buttons: &mut Vec<(&'static str, egui::Rect)>,
-    ) {
-        if state.lesson != Some(Lesson::Euler)
-            || !matches!(state.rotation, Rotation::Euler { .. })
-            || state.interp.is_some()
-        {
+    pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut Vec<(&'static str, egui::Rect)>) {
+        if state.lesson != Some(Lesson::Euler) || !matches!(state.rotation, Rotation::Euler { .. }) || state.interp.is_some() {
             return;
         }
-        self.player
-            .advance(ui.ctx(), &mut state.replay, 0.0..=1.0, S_PER_S, End::Once);
+        self.player.advance(ui.ctx(), &mut state.replay, 0.0..=1.0, S_PER_S, End::Once);
         let r = report;
         let Some(replay) = r.get("replay") else {
             return;
@@ -47,25 +37,13 @@ impl Panel {
         let lost = replay.get("axis_is_lost") == Some(&Json::Bool(true));
         let axis = nums(replay.get("axis"));
         if !lost {
-            ui.label(format!(
-                "3 degrees of freedom: no axis is lost. The replay turns about {} anyway.",
-                list(&axis, 3)
-            ));
+            ui.label(format!("3 degrees of freedom: no axis is lost. The replay turns about {} anyway.", list(&axis, 3)));
         } else {
-            ui.label(format!(
-                "Lost: no small change of the three angles turns the camera about {} (world).",
-                list(&axis, 3)
-            ));
+            ui.label(format!("Lost: no small change of the three angles turns the camera about {} (world).", list(&axis, 3)));
         }
         ui.horizontal(|ui| {
-            buttons.push((
-                "replay",
-                self.player.button(ui, "Replay with quaternions").rect,
-            ));
-            if ui
-                .add(egui::Slider::new(&mut state.replay, 0.0..=1.0).text("replay s"))
-                .drag_started()
-            {
+            buttons.push(("replay", self.player.button(ui, "Replay with quaternions").rect));
+            if ui.add(egui::Slider::new(&mut state.replay, 0.0..=1.0).text("replay s")).drag_started() {
                 self.player.stop();
             }
         });
@@ -73,11 +51,7 @@ impl Panel {
         ui.label(format!(
             "turned {}° about that axis by q·q₀; the angles it needs: {}",
             fixed(num(replay.get("angle_deg")), 1),
-            needed
-                .iter()
-                .map(|d| format!("{}°", fixed(*d, 1)))
-                .collect::<Vec<_>>()
-                .join(", ")
+            needed.iter().map(|d| format!("{}°", fixed(*d, 1))).collect::<Vec<_>>().join(", ")
         ));
         ui.label("The camera moves smoothly; the first and third angles jump to follow it.");
     }

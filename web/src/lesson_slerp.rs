@@ -33,13 +33,7 @@ impl Panel {
         self.player.stop();
     }
 
-    pub fn show(
-        &mut self,
-        ui: &mut egui::Ui,
-        state: &mut State,
-        report: &Json,
-        buttons: &mut Vec<(&'static str, egui::Rect)>,
-    ) {
+    pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut Vec<(&'static str, egui::Rect)>) {
         if state.lesson != Some(Lesson::Slerp) {
             return;
         }
@@ -47,25 +41,17 @@ impl Panel {
             self.dragged(ui, state, buttons);
             return;
         };
-        self.player
-            .advance(ui.ctx(), &mut i.t, 0.0..=1.0, T_PER_S, End::Loop);
+        self.player.advance(ui.ctx(), &mut i.t, 0.0..=1.0, T_PER_S, End::Loop);
         ui.horizontal(|ui| {
             buttons.push(("play-t", self.player.button(ui, "Play t").rect));
-            if ui
-                .add(egui::Slider::new(&mut i.t, 0.0..=1.0).text("t"))
-                .drag_started()
-            {
+            if ui.add(egui::Slider::new(&mut i.t, 0.0..=1.0).text("t")).drag_started() {
                 self.player.stop();
             }
         });
         ui.horizontal(|ui| {
             ui.label("camera follows");
             for m in Method::ALL {
-                ui.selectable_value(
-                    &mut i.method,
-                    m,
-                    egui::RichText::new(m.name()).color(labels::color(color(m))),
-                );
+                ui.selectable_value(&mut i.method, m, egui::RichText::new(m.name()).color(labels::color(color(m))));
             }
         });
         ui.horizontal(|ui| {
@@ -95,12 +81,7 @@ impl Panel {
     }
 
     /// After a drag the camera is a free quaternion: offer to make it a key again.
-    fn dragged(
-        &mut self,
-        ui: &mut egui::Ui,
-        state: &mut State,
-        buttons: &mut Vec<(&'static str, egui::Rect)>,
-    ) {
+    fn dragged(&mut self, ui: &mut egui::Ui, state: &mut State, buttons: &mut Vec<(&'static str, egui::Rect)>) {
         // The keys last seen, else the lesson's opening ones (the registry's tests check that
         // it interpolates; were it not to, the other key is the camera itself).
         let keys = self.last.or_else(|| State::parse(lessons::info(Lesson::Slerp).state).ok().and_then(|p| p.state.interp));
@@ -113,18 +94,10 @@ impl Panel {
             let set_b = ui.button("Set b from camera");
             buttons.extend([("set-a", set_a.rect), ("set-b", set_b.rect)]);
             if set_a.clicked() {
-                chosen = Some(Interp {
-                    a: camera,
-                    t: 0.0,
-                    ..keys
-                });
+                chosen = Some(Interp { a: camera, t: 0.0, ..keys });
             }
             if set_b.clicked() {
-                chosen = Some(Interp {
-                    b: camera,
-                    t: 1.0,
-                    ..keys
-                });
+                chosen = Some(Interp { b: camera, t: 1.0, ..keys });
             }
         });
         if let Some(i) = chosen {
@@ -145,9 +118,7 @@ fn key(ui: &mut egui::Ui, name: &str, q: &mut DQuat) {
     ui.horizontal(|ui| {
         ui.label(format!("{name} ="));
         for v in &mut c {
-            changed |= ui
-                .add(egui::DragValue::new(v).speed(0.01).max_decimals(4))
-                .changed();
+            changed |= ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(4)).changed();
         }
     });
     if changed && let Some(n) = quat::normalize(quat::from_wxyz(c)) {
@@ -163,25 +134,12 @@ fn plots(ui: &mut egui::Ui, r: &Json) {
     let t_now = num(i.get("t"));
     let curve = |m: Method, k: &str| nums(p.get(m.name()).and_then(|c| c.get(k)));
     let norms: Vec<_> = Method::ALL.iter().map(|&m| (m, curve(m, "norm"))).collect();
-    let speeds: Vec<_> = Method::ALL
-        .iter()
-        .map(|&m| (m, curve(m, "speed_deg")))
-        .collect();
+    let speeds: Vec<_> = Method::ALL.iter().map(|&m| (m, curve(m, "speed_deg"))).collect();
     let lerp_mid = norms[2].1.get(ts.len() / 2).copied().unwrap_or(f64::NAN);
-    ui.label(format!(
-        "|q(t)|: slerp and nlerp stay on S³; lerp dips to {} at t = 0.5",
-        fixed(lerp_mid, 3)
-    ));
+    ui.label(format!("|q(t)|: slerp and nlerp stay on S³; lerp dips to {} at t = 0.5", fixed(lerp_mid, 3)));
     plot(ui, &ts, &norms, 1.05, t_now);
-    let top = speeds
-        .iter()
-        .flat_map(|(_, v)| v.iter().copied())
-        .filter(|v| v.is_finite())
-        .fold(1.0, f64::max);
-    ui.label(format!(
-        "angular speed, degrees per unit t (top {}): slerp's is flat",
-        fixed(top, 1)
-    ));
+    let top = speeds.iter().flat_map(|(_, v)| v.iter().copied()).filter(|v| v.is_finite()).fold(1.0, f64::max);
+    ui.label(format!("angular speed, degrees per unit t (top {}): slerp's is flat", fixed(top, 1)));
     plot(ui, &ts, &speeds, 1.1 * top, t_now);
 }
 
@@ -191,45 +149,24 @@ fn plot(ui: &mut egui::Ui, ts: &[f64], curves: &[(Method, Vec<f64>)], y_max: f64
     let (rect, _) = ui.allocate_exact_size(size, egui::Sense::hover());
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 2.0, labels::color(hypercam_core::theme::BACKGROUND));
-    painter.rect_stroke(
-        rect,
-        2.0,
-        egui::Stroke::new(1.0, labels::color(hypercam_core::theme::PANEL_BORDER)),
-        egui::StrokeKind::Inside,
-    );
+    painter.rect_stroke(rect, 2.0, egui::Stroke::new(1.0, labels::color(hypercam_core::theme::PANEL_BORDER)), egui::StrokeKind::Inside);
     let at = |t: f64, y: f64| {
         let y = (y / y_max).clamp(0.0, 1.0);
-        egui::pos2(
-            rect.left() + (t as f32) * rect.width(),
-            rect.bottom() - (y as f32) * rect.height(),
-        )
+        egui::pos2(rect.left() + (t as f32) * rect.width(), rect.bottom() - (y as f32) * rect.height())
     };
     // The value 1 (|q| = 1, or the first gridline) as a faint line.
     if y_max > 1.0 {
-        painter.line_segment(
-            [at(0.0, 1.0), at(1.0, 1.0)],
-            egui::Stroke::new(1.0, labels::color(hypercam_core::theme::GRID)),
-        );
+        painter.line_segment([at(0.0, 1.0), at(1.0, 1.0)], egui::Stroke::new(1.0, labels::color(hypercam_core::theme::GRID)));
     }
     // Drawn lerp, nlerp, slerp, each thinner than the last, so curves that coincide (nlerp's
     // and lerp's speed are one curve for the short way: q/|q| is the same orientation) show
     // as stripes rather than one hiding the other.
     for (k, (m, ys)) in curves.iter().rev().enumerate() {
-        let points: Vec<egui::Pos2> = ts
-            .iter()
-            .zip(ys)
-            .filter(|(_, y)| y.is_finite())
-            .map(|(t, y)| at(*t, *y))
-            .collect();
+        let points: Vec<egui::Pos2> = ts.iter().zip(ys).filter(|(_, y)| y.is_finite()).map(|(t, y)| at(*t, *y)).collect();
         let width = 4.5 - 1.5 * k as f32;
-        painter.add(egui::Shape::line(
-            points,
-            egui::Stroke::new(width, labels::color(color(*m))),
-        ));
+        painter.add(egui::Shape::line(points, egui::Stroke::new(width, labels::color(color(*m)))));
     }
     let x = at(t_now.clamp(0.0, 1.0), 0.0).x;
-    painter.line_segment(
-        [egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())],
-        egui::Stroke::new(1.0, labels::color(hypercam_core::theme::TEXT)),
-    );
+    painter
+        .line_segment([egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())], egui::Stroke::new(1.0, labels::color(hypercam_core::theme::TEXT)));
 }

@@ -28,9 +28,7 @@ impl WebHandle {
     pub async fn start(&self, canvas: web_sys::HtmlCanvasElement, initial: String) -> Result<(), JsValue> {
         let shared = self.shared.clone();
         let options = eframe::WebOptions::default();
-        self.runner
-            .start(canvas, options, Box::new(move |cc| Ok(Box::new(HypercamApp::new(cc, shared, &initial)))))
-            .await
+        self.runner.start(canvas, options, Box::new(move |cc| Ok(Box::new(HypercamApp::new(cc, shared, &initial))))).await
     }
 
     /// Frames drawn so far.

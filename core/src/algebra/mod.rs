@@ -38,10 +38,7 @@ impl Default for Pair {
     /// parts are orthogonal, so the products differ at once: q1 q2 = [1, 1, 1, 1],
     /// q2 q1 = [1, 1, 1, −1], and the difference is 2 (0, i × j) = [0, 0, 0, 2].
     fn default() -> Pair {
-        Pair {
-            q1: quat::from_wxyz([1.0, 1.0, 0.0, 0.0]),
-            q2: quat::from_wxyz([1.0, 0.0, 1.0, 0.0]),
-        }
+        Pair { q1: quat::from_wxyz([1.0, 1.0, 0.0, 0.0]), q2: quat::from_wxyz([1.0, 0.0, 1.0, 0.0]) }
     }
 }
 
@@ -50,10 +47,7 @@ impl Default for Pair {
 /// numbers are), length at least [`MIN_LENGTH`].
 pub fn check(c: [f64; 4]) -> Result<DQuat, Problem> {
     if let Some(x) = c.iter().find(|x| !x.is_finite() || x.abs() > MAX_COMPONENT) {
-        return Err(Problem::OutOfRange {
-            value: *x,
-            allowed: "each component must be in [-1000, 1000]",
-        });
+        return Err(Problem::OutOfRange { value: *x, allowed: "each component must be in [-1000, 1000]" });
     }
     if c.iter().all(|x| *x == 0.0) {
         return Err(Problem::ZeroQuaternion);
@@ -61,10 +55,7 @@ pub fn check(c: [f64; 4]) -> Result<DQuat, Problem> {
     let q = quat::from_wxyz(c);
     let len = quat::length(q);
     if len < MIN_LENGTH {
-        return Err(Problem::OutOfRange {
-            value: len,
-            allowed: "its length must be at least 1e-6, to normalize it",
-        });
+        return Err(Problem::OutOfRange { value: len, allowed: "its length must be at least 1e-6, to normalize it" });
     }
     Ok(q)
 }
@@ -133,20 +124,13 @@ pub fn product(a: DQuat, b: DQuat, na: &str, nb: &str) -> Product {
         value[k] = acc;
         format!("{} = {symbols} = {numbers} = {}", LETTERS[k], fixed(acc, 4))
     });
-    Product {
-        value: quat::from_wxyz(value),
-        lines,
-    }
+    Product { value: quat::from_wxyz(value), lines }
 }
 
 /// A number as a factor of a product: negative ones in parentheses.
 fn factor(x: f64) -> String {
     let s = fixed(x, 4);
-    if s.starts_with('−') {
-        format!("({s})")
-    } else {
-        s
-    }
+    if s.starts_with('−') { format!("({s})") } else { s }
 }
 
 /// Whether two quaternions commute: exactly when their vector parts are parallel (or one is
@@ -211,11 +195,7 @@ fn unit_name(q: DQuat) -> String {
             return format!("−{name}");
         }
     }
-    quat::to_wxyz(q)
-        .iter()
-        .map(|x| fixed(*x, 4))
-        .collect::<Vec<_>>()
-        .join(",")
+    quat::to_wxyz(q).iter().map(|x| fixed(*x, 4)).collect::<Vec<_>>().join(",")
 }
 
 /// The nine products of i, j, k (rows times columns), computed, each compared with the slide.
@@ -227,13 +207,7 @@ pub fn table() -> [[Cell; 3]; 3] {
             let (b, col) = UNITS[c + 1];
             let value = unit_name(quat::hamilton(a, b));
             let slide = slide(r, c);
-            Cell {
-                row,
-                col,
-                corrected: slide.is_some_and(|s| s != value),
-                value,
-                slide,
-            }
+            Cell { row, col, corrected: slide.is_some_and(|s| s != value), value, slide }
         })
     })
 }
@@ -257,12 +231,7 @@ pub fn matrix_check(q: DQuat) -> MatrixCheck {
     let det = m.determinant();
     let e = m.transpose() * m - DMat3::IDENTITY;
     let orthogonality_error = e.to_cols_array().iter().fold(0.0f64, |a, x| a.max(x.abs()));
-    MatrixCheck {
-        matrix: m,
-        det,
-        orthogonality_error,
-        is_rotation: orthogonality_error < 1e-9 && (det - 1.0).abs() < 1e-9,
-    }
+    MatrixCheck { matrix: m, det, orthogonality_error, is_rotation: orthogonality_error < 1e-9 && (det - 1.0).abs() < 1e-9 }
 }
 
 /// q1 (normalized) applied to the camera's orientation `q`: in the world frame `q1 · q`

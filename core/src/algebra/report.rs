@@ -3,10 +3,7 @@
 
 use glam::DQuat;
 
-use super::{
-    Pair, Product, anticommute, axis_angle, commute, compositions, matrix_check, product, table,
-    unit,
-};
+use super::{Pair, Product, anticommute, axis_angle, commute, compositions, matrix_check, product, table, unit};
 use crate::camera::rows3;
 use crate::json::Json;
 use crate::quat;
@@ -33,10 +30,7 @@ fn product_json(name: &str, p: &Product) -> Json {
         ("name", Json::Str(name.to_owned())),
         ("value", q(p.value)),
         ("length", Json::Num(quat::length(p.value))),
-        (
-            "formulas",
-            Json::Arr(p.lines.iter().map(|l| Json::Str(l.clone())).collect()),
-        ),
+        ("formulas", Json::Arr(p.lines.iter().map(|l| Json::Str(l.clone())).collect())),
     ])
 }
 
@@ -67,10 +61,7 @@ pub fn algebra(pair: &Pair, camera: DQuat) -> Json {
                 ("row", Json::Str(c.row.to_owned())),
                 ("col", Json::Str(c.col.to_owned())),
                 ("value", Json::Str(c.value.clone())),
-                (
-                    "slide",
-                    c.slide.map_or(Json::Null, |s| Json::Str(s.to_owned())),
-                ),
+                ("slide", c.slide.map_or(Json::Null, |s| Json::Str(s.to_owned()))),
                 ("corrected", Json::Bool(c.corrected)),
             ])
         })

@@ -13,11 +13,7 @@ fn the_default_pair_does_not_commute() {
     let b = product(p.q2, p.q1, "2", "1");
     assert_eq!(quat::to_wxyz(a.value), [1.0, 1.0, 1.0, 1.0]);
     assert_eq!(quat::to_wxyz(b.value), [1.0, 1.0, 1.0, -1.0]);
-    assert_eq!(
-        quat::to_wxyz(a.value - b.value),
-        [0.0, 0.0, 0.0, 2.0],
-        "2 (0, i × j)"
-    );
+    assert_eq!(quat::to_wxyz(a.value - b.value), [0.0, 0.0, 0.0, 2.0], "2 (0, i × j)");
     // As typed they are not unit, so the lecture's matrix of q1 is no rotation.
     assert_eq!(quat::length(p.q1), 2f64.sqrt());
     assert!(!matrix_check(p.q1).is_rotation);
@@ -28,39 +24,13 @@ fn the_default_pair_does_not_commute() {
 
 #[test]
 fn formulas_are_filled_in_with_the_numbers() {
-    let a = product(
-        wxyz([1.0, 2.0, 3.0, 4.0]),
-        wxyz([5.0, -6.0, 7.0, 8.0]),
-        "1",
-        "2",
-    );
-    assert_eq!(
-        a.lines[0],
-        "w = w1w2 − x1x2 − y1y2 − z1z2 = 1·5 − 2·(−6) − 3·7 − 4·8 = −36"
-    );
-    assert_eq!(
-        a.lines[1],
-        "x = w1x2 + x1w2 + y1z2 − z1y2 = 1·(−6) + 2·5 + 3·8 − 4·7 = 0"
-    );
-    assert_eq!(
-        a.lines[2],
-        "y = w1y2 − x1z2 + y1w2 + z1x2 = 1·7 − 2·8 + 3·5 + 4·(−6) = −18"
-    );
-    assert_eq!(
-        a.lines[3],
-        "z = w1z2 + x1y2 − y1x2 + z1w2 = 1·8 + 2·7 − 3·(−6) + 4·5 = 60"
-    );
-    let b = product(
-        wxyz([5.0, -6.0, 7.0, 8.0]),
-        wxyz([1.0, 2.0, 3.0, 4.0]),
-        "2",
-        "1",
-    );
-    assert!(
-        b.lines[0].starts_with("w = w2w1 − x2x1 − y2y1 − z2z1 = 5·1"),
-        "{}",
-        b.lines[0]
-    );
+    let a = product(wxyz([1.0, 2.0, 3.0, 4.0]), wxyz([5.0, -6.0, 7.0, 8.0]), "1", "2");
+    assert_eq!(a.lines[0], "w = w1w2 − x1x2 − y1y2 − z1z2 = 1·5 − 2·(−6) − 3·7 − 4·8 = −36");
+    assert_eq!(a.lines[1], "x = w1x2 + x1w2 + y1z2 − z1y2 = 1·(−6) + 2·5 + 3·8 − 4·7 = 0");
+    assert_eq!(a.lines[2], "y = w1y2 − x1z2 + y1w2 + z1x2 = 1·7 − 2·8 + 3·5 + 4·(−6) = −18");
+    assert_eq!(a.lines[3], "z = w1z2 + x1y2 − y1x2 + z1w2 = 1·8 + 2·7 − 3·(−6) + 4·5 = 60");
+    let b = product(wxyz([5.0, -6.0, 7.0, 8.0]), wxyz([1.0, 2.0, 3.0, 4.0]), "2", "1");
+    assert!(b.lines[0].starts_with("w = w2w1 − x2x1 − y2y1 − z2z1 = 5·1"), "{}", b.lines[0]);
 }
 
 #[test]
@@ -70,10 +40,7 @@ fn parallel_vector_parts_commute() {
     assert!(commute(a, b));
     assert_eq!(product(a, b, "1", "2").value, product(b, a, "2", "1").value);
     // A real quaternion commutes with everything.
-    assert!(commute(
-        wxyz([2.0, 0.0, 0.0, 0.0]),
-        wxyz([0.1, 0.2, 0.3, 0.4])
-    ));
+    assert!(commute(wxyz([2.0, 0.0, 0.0, 0.0]), wxyz([0.1, 0.2, 0.3, 0.4])));
     // i and j anti-commute: the one case where the slide's claim holds.
     let (i, j) = (wxyz([0.0, 1.0, 0.0, 0.0]), wxyz([0.0, 0.0, 1.0, 0.0]));
     assert!(anticommute(i, j) && !commute(i, j));
@@ -82,20 +49,9 @@ fn parallel_vector_parts_commute() {
 #[test]
 fn the_table_corrects_kj_and_only_kj() {
     let t = table();
-    let names: Vec<Vec<&str>> = t
-        .iter()
-        .map(|r| r.iter().map(|c| c.value.as_str()).collect())
-        .collect();
-    assert_eq!(
-        names,
-        [["−1", "k", "−j"], ["−k", "−1", "i"], ["j", "−i", "−1"]]
-    );
-    let corrected: Vec<(&str, &str)> = t
-        .iter()
-        .flatten()
-        .filter(|c| c.corrected)
-        .map(|c| (c.row, c.col))
-        .collect();
+    let names: Vec<Vec<&str>> = t.iter().map(|r| r.iter().map(|c| c.value.as_str()).collect()).collect();
+    assert_eq!(names, [["−1", "k", "−j"], ["−k", "−1", "i"], ["j", "−i", "−1"]]);
+    let corrected: Vec<(&str, &str)> = t.iter().flatten().filter(|c| c.corrected).map(|c| (c.row, c.col)).collect();
     assert_eq!(corrected, [("k", "j")]);
     assert_eq!(t[2][1].slide, Some("−j"));
     assert_eq!(t[0][2].slide, None, "the slide does not list ik");
@@ -106,15 +62,8 @@ fn only_a_unit_quaternion_gives_a_rotation() {
     let q = wxyz([1.0, 1.0, 0.0, 0.0]);
     let typed = matrix_check(q);
     assert!(!typed.is_rotation);
-    assert!(
-        (typed.det - 8.0).abs() < 1e-12,
-        "det = |q|⁶ = 8, got {}",
-        typed.det
-    );
-    assert!(
-        (typed.orthogonality_error - 3.0).abs() < 1e-12,
-        "RᵀR = |q|⁴ I = 4 I"
-    );
+    assert!((typed.det - 8.0).abs() < 1e-12, "det = |q|⁶ = 8, got {}", typed.det);
+    assert!((typed.orthogonality_error - 3.0).abs() < 1e-12, "RᵀR = |q|⁴ I = 4 I");
     let n = matrix_check(unit(q));
     assert!(n.is_rotation && (n.det - 1.0).abs() < 1e-14 && n.orthogonality_error < 1e-15);
 }
@@ -122,18 +71,9 @@ fn only_a_unit_quaternion_gives_a_rotation() {
 #[test]
 fn limits_are_checked() {
     assert_eq!(check([0.0; 4]), Err(Problem::ZeroQuaternion));
-    assert!(
-        matches!(check([1001.0, 0.0, 0.0, 0.0]), Err(Problem::OutOfRange { value, .. }) if value == 1001.0)
-    );
-    assert!(matches!(
-        check([1e-7, 0.0, 0.0, 0.0]),
-        Err(Problem::OutOfRange { .. })
-    ));
-    assert_eq!(
-        check([2.0, 0.0, 0.0, 0.0]),
-        Ok(wxyz([2.0, 0.0, 0.0, 0.0])),
-        "kept as typed"
-    );
+    assert!(matches!(check([1001.0, 0.0, 0.0, 0.0]), Err(Problem::OutOfRange { value, .. }) if value == 1001.0));
+    assert!(matches!(check([1e-7, 0.0, 0.0, 0.0]), Err(Problem::OutOfRange { .. })));
+    assert_eq!(check([2.0, 0.0, 0.0, 0.0]), Ok(wxyz([2.0, 0.0, 0.0, 0.0])), "kept as typed");
     assert!(check([1000.0, -1000.0, 1000.0, -1000.0]).is_ok());
 }
 
@@ -146,16 +86,8 @@ fn world_and_local_composition_on_the_camera() {
     let x90 = unit(q1);
     // World frame: q1 turns about the world's X, so the camera's own X axis turns as world
     // vectors do; local frame: about the camera's X, which therefore stays where it was.
-    assert_close(
-        quat::rotate(local, DVec3::X).to_array(),
-        quat::rotate(q, DVec3::X).to_array(),
-        1e-15,
-    );
-    assert_close(
-        quat::rotate(world, DVec3::X).to_array(),
-        quat::rotate(x90, quat::rotate(q, DVec3::X)).to_array(),
-        1e-15,
-    );
+    assert_close(quat::rotate(local, DVec3::X).to_array(), quat::rotate(q, DVec3::X).to_array(), 1e-15);
+    assert_close(quat::rotate(world, DVec3::X).to_array(), quat::rotate(x90, quat::rotate(q, DVec3::X)).to_array(), 1e-15);
     assert!(quat::angle_between(world, local) > 0.1);
 }
 

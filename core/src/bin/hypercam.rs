@@ -100,7 +100,12 @@ fn lessons(args: &[String]) -> Result<(), Failure> {
             ("state", Json::Str(l.state.to_owned())),
             (
                 "key_states",
-                Json::Arr(l.key_states.iter().map(|(k, s)| Json::obj([("name", Json::Str((*k).to_owned())), ("state", Json::Str((*s).to_owned()))])).collect()),
+                Json::Arr(
+                    l.key_states
+                        .iter()
+                        .map(|(k, s)| Json::obj([("name", Json::Str((*k).to_owned())), ("state", Json::Str((*s).to_owned()))]))
+                        .collect(),
+                ),
             ),
         ])
     });
@@ -121,15 +126,17 @@ fn render(args: &[String]) -> Result<(), Failure> {
             "-o" | "--output" => out = Some(value("-o")?),
             "--view" => {
                 let v = value("--view")?;
-                choice = ViewChoice::parse(v)
-                    .ok_or_else(|| Failure::Usage(format!("--view '{v}' is not one of {}", ViewChoice::NAMES.join(", "))))?;
+                choice =
+                    ViewChoice::parse(v).ok_or_else(|| Failure::Usage(format!("--view '{v}' is not one of {}", ViewChoice::NAMES.join(", "))))?;
             }
             "--size" => (width, height) = parse_size(value("--size")?)?,
             "--scale" => {
                 let v = value("--scale")?;
-                let s: f64 = v.parse().ok().filter(|s: &f64| s.is_finite() && *s >= 0.25 && *s <= 16.0).ok_or_else(|| {
-                    Failure::Usage(format!("--scale '{v}' is not a number from 0.25 to 16"))
-                })?;
+                let s: f64 = v
+                    .parse()
+                    .ok()
+                    .filter(|s: &f64| s.is_finite() && *s >= 0.25 && *s <= 16.0)
+                    .ok_or_else(|| Failure::Usage(format!("--scale '{v}' is not a number from 0.25 to 16")))?;
                 scale = Some(s);
             }
             flag if flag.starts_with('-') && flag.len() > 1 => return Err(Failure::Usage(format!("unknown option '{flag}'"))),

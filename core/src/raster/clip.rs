@@ -81,10 +81,7 @@ impl Guard {
     /// The rectangle `[x, x + w] × [y, y + h]` grown by `margin` on every side.
     #[must_use]
     pub(crate) fn around(rect: crate::viewport::Rect, margin: f64) -> Guard {
-        Guard {
-            min: DVec2::new(rect.x - margin, rect.y - margin),
-            max: DVec2::new(rect.x + rect.w + margin, rect.y + rect.h + margin),
-        }
+        Guard { min: DVec2::new(rect.x - margin, rect.y - margin), max: DVec2::new(rect.x + rect.w + margin, rect.y + rect.h + margin) }
     }
 
     #[must_use]

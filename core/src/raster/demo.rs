@@ -144,7 +144,17 @@ fn demo_pictures() {
         }
         if scale > 1.0 {
             // Crops at full resolution, to look at anti-aliasing, seams and text closely.
-            for (i, (x, y, cw, ch)) in [(2300, 350, 1200, 900), (900, 300, 1400, 700), (2600, 1330, 1240, 800), (1200, 700, 1000, 800), (1590, 1330, 200, 120), (1620, 1040, 120, 90)].into_iter().enumerate() {
+            for (i, (x, y, cw, ch)) in [
+                (2300, 350, 1200, 900),
+                (900, 300, 1400, 700),
+                (2600, 1330, 1240, 800),
+                (1200, 700, 1000, 800),
+                (1590, 1330, 200, 120),
+                (1620, 1040, 120, 90),
+            ]
+            .into_iter()
+            .enumerate()
+            {
                 let mut crop = p.clone_rect(tiny_skia::IntRect::from_xywh(x, y, cw, ch).unwrap()).unwrap();
                 if cw < 400 {
                     crop = magnified(&crop, 6);

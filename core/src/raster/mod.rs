@@ -90,12 +90,7 @@ fn border(pixmap: &mut Pixmap, rect: Rect, scale: f32) {
     let Some(pixels) = PixelRect::of(rect, pixmap.width(), pixmap.height()) else { return };
     let w = (BORDER_WIDTH * scale).min(0.5 * (pixels.x1 - pixels.x0).min(pixels.y1 - pixels.y0) as f32);
     let inset = 0.5 * w;
-    let r = tiny_skia::Rect::from_ltrb(
-        pixels.x0 as f32 + inset,
-        pixels.y0 as f32 + inset,
-        pixels.x1 as f32 - inset,
-        pixels.y1 as f32 - inset,
-    );
+    let r = tiny_skia::Rect::from_ltrb(pixels.x0 as f32 + inset, pixels.y0 as f32 + inset, pixels.x1 as f32 - inset, pixels.y1 as f32 - inset);
     if let Some(path) = r.map(tiny_skia::PathBuilder::from_rect) {
         let stroke = Stroke { width: w, ..Stroke::default() };
         pixmap.stroke_path(&path, &paint::solid(theme::PANEL_BORDER), &stroke, Transform::identity(), None);

@@ -43,7 +43,9 @@ pub fn diff_image(golden: &Pixmap, actual: &Pixmap) -> (usize, Pixmap) {
             let i = (y * gw + x) as usize;
             let g = g_pixels[i];
             let same = x < aw && y < ah && actual_pixel(a_pixels, aw, x, y) == g;
-            out[i] = if same { faded(g) } else {
+            out[i] = if same {
+                faded(g)
+            } else {
                 count += 1;
                 diff
             };

@@ -83,10 +83,13 @@ pub(crate) fn sorted_items(list: &DisplayList, vp: &Viewport, scale: f64) -> Vec
     }
 
     // Screen boxes of the fills, to find the segments worth splitting.
-    let boxes: Vec<[DVec2; 2]> = items.iter().filter_map(|item| match &item.shape {
-        Shape::Fill { polygons, .. } => Some(bounds(polygons.iter().flatten().copied())),
-        _ => None,
-    }).collect();
+    let boxes: Vec<[DVec2; 2]> = items
+        .iter()
+        .filter_map(|item| match &item.shape {
+            Shape::Fill { polygons, .. } => Some(bounds(polygons.iter().flatten().copied())),
+            _ => None,
+        })
+        .collect();
 
     for (index, s) in list.segments.iter().enumerate() {
         let width = f64::from(s.width) * scale;
@@ -140,9 +143,7 @@ pub(crate) fn sorted_items(list: &DisplayList, vp: &Viewport, scale: f64) -> Vec
     }
 
     // Far (large depth) first. The key is total, so the order does not depend on the sort.
-    items.sort_by(|x, y| {
-        y.depth.total_cmp(&x.depth).then(x.rank.cmp(&y.rank)).then(x.index.cmp(&y.index)).then(x.piece.cmp(&y.piece))
-    });
+    items.sort_by(|x, y| y.depth.total_cmp(&x.depth).then(x.rank.cmp(&y.rank)).then(x.index.cmp(&y.index)).then(x.piece.cmp(&y.piece)));
     items
 }
 
@@ -238,10 +239,13 @@ mod tests {
         list.segment(DVec3::new(-2.0, 0.0, -2.0), DVec3::new(2.0, 0.0, 2.0), 1.0, BLUE);
         list.segment(DVec3::new(-2.0, 1.5, 0.0), DVec3::new(2.0, 1.5, 0.0), 2.0, BLUE);
         let items = sorted_items(&list, &vp, 1.0);
-        let fills: Vec<_> = items.iter().filter_map(|i| match &i.shape {
-            Shape::Fill { polygons, .. } => Some(polygons.len()),
-            _ => None,
-        }).collect();
+        let fills: Vec<_> = items
+            .iter()
+            .filter_map(|i| match &i.shape {
+                Shape::Fill { polygons, .. } => Some(polygons.len()),
+                _ => None,
+            })
+            .collect();
         assert_eq!(fills, [2], "both halves in one item");
         let lines = items.iter().filter(|i| matches!(i.shape, Shape::Line { .. })).count();
         assert!(lines > 5 && lines <= 3 + MAX_PIECES, "{lines}");

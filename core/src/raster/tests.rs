@@ -86,7 +86,14 @@ fn ring_is_hollow() {
 }
 
 fn ink_columns(p: &Pixmap, y0: u32, y1: u32) -> Vec<u32> {
-    (0..p.width()).filter(|&x| (y0..y1).any(|y| { let c = p.pixel(x, y).unwrap(); c.red() < 128 })).collect()
+    (0..p.width())
+        .filter(|&x| {
+            (y0..y1).any(|y| {
+                let c = p.pixel(x, y).unwrap();
+                c.red() < 128
+            })
+        })
+        .collect()
 }
 
 #[test]
@@ -121,7 +128,10 @@ fn labels_are_on_top_of_geometry() {
     let (p, v) = render(list, 200, 200);
     let at = v.viewport(Rect::new(0.0, 0.0, 200.0, 200.0)).project(DVec3::new(0.0, 0.0, -2.0)).unwrap().px;
     let y = at.y as u32;
-    let dark = (0..200).any(|x| { let c = p.pixel(x, y).unwrap(); c.red() < 60 && c.green() < 60 });
+    let dark = (0..200).any(|x| {
+        let c = p.pixel(x, y).unwrap();
+        c.red() < 60 && c.green() < 60
+    });
     assert!(dark, "the letter shows over the red face");
 }
 

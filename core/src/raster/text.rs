@@ -39,15 +39,7 @@ pub(crate) fn load_font() -> Option<FontRef<'static>> {
 
 /// Draws every label of a view. `scale` is device px per CSS px, `halo` the view's
 /// background, `clip` the panel's pixels.
-pub(crate) fn draw_labels(
-    pixmap: &mut Pixmap,
-    labels: &[Label],
-    vp: &Viewport,
-    scale: f32,
-    font: &FontRef<'_>,
-    halo: Rgba,
-    clip: PixelRect,
-) {
+pub(crate) fn draw_labels(pixmap: &mut Pixmap, labels: &[Label], vp: &Viewport, scale: f32, font: &FontRef<'_>, halo: Rgba, clip: PixelRect) {
     for label in labels {
         let em = label.size * scale;
         let offset = DVec2::new(f64::from(label.offset[0]), f64::from(label.offset[1])) * f64::from(scale);
@@ -84,10 +76,20 @@ pub(crate) fn draw_caption(
     }
 }
 
-
 /// One piece of text centred (vertically) on `centre`, with its halo.
 #[allow(clippy::too_many_arguments)]
-fn draw_text(pixmap: &mut Pixmap, font: &FontRef<'_>, text: &str, em: f32, align: Align, centre: DVec2, color: Rgba, halo: Rgba, scale: f32, clip: PixelRect) {
+fn draw_text(
+    pixmap: &mut Pixmap,
+    font: &FontRef<'_>,
+    text: &str,
+    em: f32,
+    align: Align,
+    centre: DVec2,
+    color: Rgba,
+    halo: Rgba,
+    scale: f32,
+    clip: PixelRect,
+) {
     let glyphs = layout(font, text, em.min(MAX_EM_PX), align, centre);
     if let Some(cov) = Coverage::of(&glyphs, HALO_RADIUS * scale, clip) {
         cov.blend_halo(pixmap, halo, HALO_RADIUS * scale);

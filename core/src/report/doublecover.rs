@@ -71,28 +71,17 @@ mod tests {
     use super::*;
 
     fn at(turn: f64) -> DoubleCover {
-        numbers(
-            &State::parse(&format!("lesson=doublecover&q=0.5,0.5,0.5,0.5&turn={turn}"))
-                .unwrap()
-                .state,
-        )
-        .unwrap()
+        numbers(&State::parse(&format!("lesson=doublecover&q=0.5,0.5,0.5,0.5&turn={turn}")).unwrap().state).unwrap()
     }
 
     #[test]
     fn a_full_turn_is_half_a_great_circle_and_no_rotation() {
         let half = at(360.0);
         assert_eq!(half.q, -half.q0);
-        assert_eq!(
-            (half.s3_travelled_deg, half.s3_arc_deg, half.rotation_deg),
-            (180.0, 180.0, 0.0)
-        );
+        assert_eq!((half.s3_travelled_deg, half.s3_arc_deg, half.rotation_deg), (180.0, 180.0, 0.0));
         let back = at(720.0);
         assert_eq!(back.q, back.q0);
-        assert_eq!(
-            (back.s3_travelled_deg, back.s3_arc_deg, back.rotation_deg),
-            (360.0, 0.0, 0.0)
-        );
+        assert_eq!((back.s3_travelled_deg, back.s3_arc_deg, back.rotation_deg), (360.0, 0.0, 0.0));
         assert!(numbers(&State::default()).is_none());
     }
 
@@ -100,26 +89,10 @@ mod tests {
     fn the_arc_on_s3_is_half_the_turn_and_the_rotation_is_the_turn_folded() {
         for turn in [10.0, 90.0, 200.0, 359.0, 361.0, 500.0, 719.0] {
             let d = at(turn);
-            let arc = if turn <= 360.0 {
-                turn / 2.0
-            } else {
-                360.0 - turn / 2.0
-            };
-            let rotation = if turn <= 360.0 {
-                turn.min(360.0 - turn)
-            } else {
-                (turn - 360.0).min(720.0 - turn)
-            };
-            assert!(
-                (d.s3_arc_deg - arc).abs() < 1e-10,
-                "{turn}: arc {}",
-                d.s3_arc_deg
-            );
-            assert!(
-                (d.rotation_deg - rotation).abs() < 1e-10,
-                "{turn}: rotation {}",
-                d.rotation_deg
-            );
+            let arc = if turn <= 360.0 { turn / 2.0 } else { 360.0 - turn / 2.0 };
+            let rotation = if turn <= 360.0 { turn.min(360.0 - turn) } else { (turn - 360.0).min(720.0 - turn) };
+            assert!((d.s3_arc_deg - arc).abs() < 1e-10, "{turn}: arc {}", d.s3_arc_deg);
+            assert!((d.rotation_deg - rotation).abs() < 1e-10, "{turn}: rotation {}", d.rotation_deg);
         }
     }
 }

@@ -11,15 +11,10 @@ use crate::state::{Lesson, Rotation, State};
 /// The replay's numbers, `None` outside the Euler lesson's Euler model.
 #[must_use]
 pub fn json(state: &State) -> Option<Json> {
-    let (Some(Lesson::Euler), Rotation::Euler { deg }, None) =
-        (state.lesson, state.rotation, &state.interp)
-    else {
+    let (Some(Lesson::Euler), Rotation::Euler { deg }, None) = (state.lesson, state.rotation, &state.interp) else {
         return None;
     };
-    let e = Euler {
-        order: state.order,
-        angles: deg.map(f64::to_radians),
-    };
+    let e = Euler { order: state.order, angles: deg.map(f64::to_radians) };
     let q = state.orientation();
     let read = Euler::from_quat(q, state.order);
     Some(Json::obj([
@@ -29,10 +24,7 @@ pub fn json(state: &State) -> Option<Json> {
         ("axis_is_lost", Json::Bool(e.dof() < 3)),
         ("q0", Json::nums(&quat::to_wxyz(e.to_quat()))),
         ("q", Json::nums(&quat::to_wxyz(q))),
-        (
-            "euler_deg",
-            Json::nums(&read.euler.angles.map(f64::to_degrees)),
-        ),
+        ("euler_deg", Json::nums(&read.euler.angles.map(f64::to_degrees))),
     ]))
 }
 

@@ -24,21 +24,13 @@ pub struct Curve {
 /// The samples of `i`: the values of t, and a curve per method (slerp, nlerp, lerp).
 #[must_use]
 pub fn samples(i: &Interp) -> (Vec<f64>, Vec<Curve>) {
-    let ts: Vec<f64> = (0..SAMPLES)
-        .map(|k| k as f64 / (SAMPLES - 1) as f64)
-        .collect();
+    let ts: Vec<f64> = (0..SAMPLES).map(|k| k as f64 / (SAMPLES - 1) as f64).collect();
     let curves = Method::ALL
         .into_iter()
         .map(|method| Curve {
             method,
-            norm: ts
-                .iter()
-                .map(|&t| quat::length(interp::interpolate(method, i.a, i.b, t, i.way)))
-                .collect(),
-            speed_deg: ts
-                .iter()
-                .map(|&t| interp::angular_speed(method, i.a, i.b, t, i.way, H).to_degrees())
-                .collect(),
+            norm: ts.iter().map(|&t| quat::length(interp::interpolate(method, i.a, i.b, t, i.way))).collect(),
+            speed_deg: ts.iter().map(|&t| interp::angular_speed(method, i.a, i.b, t, i.way, H).to_degrees()).collect(),
         })
         .collect();
     (ts, curves)
@@ -50,13 +42,7 @@ pub fn json(i: &Interp) -> Json {
     let (ts, curves) = samples(i);
     let mut fields = vec![("t".to_owned(), Json::nums(&ts))];
     for c in curves {
-        fields.push((
-            c.method.name().to_owned(),
-            Json::obj([
-                ("norm", Json::nums(&c.norm)),
-                ("speed_deg", Json::nums(&c.speed_deg)),
-            ]),
-        ));
+        fields.push((c.method.name().to_owned(), Json::obj([("norm", Json::nums(&c.norm)), ("speed_deg", Json::nums(&c.speed_deg))])));
     }
     Json::Obj(fields)
 }
@@ -71,13 +57,7 @@ mod tests {
 
     fn keys(a: [f64; 4], b: [f64; 4], way: Way) -> Interp {
         let n = |c| quat::normalize(quat::from_wxyz(c)).unwrap();
-        Interp {
-            a: n(a),
-            b: n(b),
-            t: 0.5,
-            method: Method::Slerp,
-            way,
-        }
+        Interp { a: n(a), b: n(b), t: 0.5, method: Method::Slerp, way }
     }
 
     #[test]
@@ -88,13 +68,7 @@ mod tests {
         assert_eq!((ts[16], ts.len()), (0.5, SAMPLES));
         let [slerp, nlerp, lerp] = [&curves[0], &curves[1], &curves[2]];
         assert!((lerp.norm[16] - 45f64.to_radians().cos()).abs() < 1e-15);
-        assert!(
-            slerp
-                .norm
-                .iter()
-                .chain(&nlerp.norm)
-                .all(|n| (n - 1.0).abs() < 1e-15)
-        );
+        assert!(slerp.norm.iter().chain(&nlerp.norm).all(|n| (n - 1.0).abs() < 1e-15));
         for s in &slerp.speed_deg {
             assert!((s - 180.0).abs() < 1e-6, "slerp turns 180° per unit t: {s}");
         }

@@ -5,13 +5,13 @@ use glam::DVec2;
 
 use super::Corner;
 use crate::euler::Euler;
-use crate::viewport::Rect;
 use crate::hypersphere::{self, Stereo};
-use crate::polar::Polar;
 use crate::numbers::{degrees, fixed, quaternion, vector};
+use crate::polar::Polar;
 use crate::quat;
 use crate::report::euler_angles;
 use crate::state::{Rotation, State};
+use crate::viewport::Rect;
 
 /// The world view: which model drives the camera, with its values.
 #[must_use]
@@ -53,8 +53,7 @@ pub fn world(state: &State) -> Vec<String> {
 }
 
 fn euler_line(e: &Euler, deg: [f64; 3]) -> String {
-    let parts: Vec<String> =
-        e.order.axes().iter().zip(deg).map(|(a, d)| format!("{} {}°", a.letter(), fixed(d, 2))).collect();
+    let parts: Vec<String> = e.order.axes().iter().zip(deg).map(|(a, d)| format!("{} {}°", a.letter(), fixed(d, 2))).collect();
     format!("Euler {} (intrinsic): {}", e.order.name(), parts.join(", "))
 }
 

@@ -27,27 +27,11 @@ pub fn world(state: &State, list: &mut DisplayList, caption: &mut Vec<String>) {
     }
     let (world, local) = compositions(state.orientation(), state.algebra.q1);
     let s = (state.distance() / 5.0).clamp(0.4, 4.0);
-    for (q, color, name) in [
-        (world, theme::GHOST_WORLD, "q₁·q (world frame)"),
-        (local, theme::GHOST_LOCAL, "q·q₁ (local frame)"),
-    ] {
-        ghost(
-            list,
-            &Pose::orbit(state.target, q, state.distance()),
-            state.target,
-            s,
-            color,
-            name,
-        );
+    for (q, color, name) in [(world, theme::GHOST_WORLD, "q₁·q (world frame)"), (local, theme::GHOST_LOCAL, "q·q₁ (local frame)")] {
+        ghost(list, &Pose::orbit(state.target, q, state.distance()), state.target, s, color, name);
     }
-    caption.push(format!(
-        "world frame: q₁·q = {}",
-        numbers::list(&quat::to_wxyz(world), 3)
-    ));
-    caption.push(format!(
-        "local frame: q·q₁ = {}",
-        numbers::list(&quat::to_wxyz(local), 3)
-    ));
+    caption.push(format!("world frame: q₁·q = {}", numbers::list(&quat::to_wxyz(world), 3)));
+    caption.push(format!("local frame: q·q₁ = {}", numbers::list(&quat::to_wxyz(local), 3)));
 }
 
 /// A camera body like [`super::camera_body`]'s, in one colour and without its frustum, with its
@@ -55,10 +39,7 @@ pub fn world(state: &State, list: &mut DisplayList, caption: &mut Vec<String>) {
 fn ghost(list: &mut DisplayList, pose: &Pose, target: DVec3, s: f64, color: Rgba, name: &str) {
     let [right, up, back] = pose.axes();
     let eye = pose.eye;
-    let (light, dark) = (
-        color.mix(theme::BACKGROUND, 0.45),
-        color.mix(theme::BACKGROUND, 0.25),
-    );
+    let (light, dark) = (color.mix(theme::BACKGROUND, 0.45), color.mix(theme::BACKGROUND, 0.25));
     boxed(
         list,
         eye + back * (0.2 * s),
@@ -71,22 +52,10 @@ fn ghost(list: &mut DisplayList, pose: &Pose, target: DVec3, s: f64, color: Rgba
         let dir = pose.axes()[axis.index()];
         let tip = eye + dir * (0.7 * s);
         arrow(list, eye, tip, 0.13 * s, 2.0, theme::axis(axis));
-        tip_label(
-            list,
-            tip + dir * (0.16 * s),
-            &axis.letter().to_ascii_lowercase().to_string(),
-            theme::axis(axis),
-        );
+        tip_label(list, tip + dir * (0.16 * s), &axis.letter().to_ascii_lowercase().to_string(), theme::axis(axis));
     }
     list.dashed(eye, target, 14, 1.25, color.with_alpha(170));
-    list.label(
-        eye - up * (0.3 * s),
-        name,
-        13.0,
-        color.mix(theme::TEXT, 0.3),
-        [0.0, 14.0],
-        Align::Center,
-    );
+    list.label(eye - up * (0.3 * s), name, 13.0, color.mix(theme::TEXT, 0.3), [0.0, 14.0], Align::Center);
 }
 
 /// The hypersphere caption's lines for the lesson (before the view is framed: the caption's
@@ -123,10 +92,7 @@ pub fn sphere(state: &State, list: &mut DisplayList, axes: [DVec3; 3]) {
         points.push((p12, "q₁q₂", theme::Q1Q2));
         points.push((p21, "q₂q₁", theme::Q2Q1));
     }
-    let images: Vec<Stereo> = points
-        .iter()
-        .map(|(q, _, _)| hypersphere::stereographic(*q))
-        .collect();
+    let images: Vec<Stereo> = points.iter().map(|(q, _, _)| hypersphere::stereographic(*q)).collect();
     let near: Vec<DVec3> = images
         .iter()
         .filter_map(|s| match s {
@@ -143,18 +109,10 @@ pub fn sphere(state: &State, list: &mut DisplayList, axes: [DVec3; 3]) {
     for (k, ((_, name, color), s)) in points.iter().zip(images).enumerate() {
         match (s, super::sphere::marker_position(s)) {
             (Stereo::Finite(p), Some(at)) if at == p => {
-                let away = if commuting {
-                    across * if k % 2 == 0 { 1.0 } else { -1.0 }
-                } else {
-                    p - middle
-                };
+                let away = if commuting { across * if k % 2 == 0 { 1.0 } else { -1.0 } } else { p - middle };
                 let (dx, dy) = (away.dot(axes[0]), away.dot(axes[1]));
                 let len = dx.hypot(dy);
-                let (dx, dy) = if len < 1e-9 {
-                    (0.7, 0.7)
-                } else {
-                    (dx / len, dy / len)
-                };
+                let (dx, dy) = if len < 1e-9 { (0.7, 0.7) } else { (dx / len, dy / len) };
                 list.point(p, 7.0, *color, Marker::Disc);
                 let offset = [(14.0 * dx) as f32, (-14.0 * dy - 2.0) as f32];
                 let align = if dx.abs() < 0.5 {
@@ -174,31 +132,17 @@ pub fn sphere(state: &State, list: &mut DisplayList, axes: [DVec3; 3]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::state;
     use crate::scene::{hypersphere_view, world_view};
+    use crate::test_util::state;
     use glam::DVec2;
-
 
     #[test]
     fn the_ghosts_are_only_in_the_algebra_lesson() {
         let size = DVec2::new(800.0, 450.0);
-        let with = world_view(
-            &state("lesson=algebra&q=0.9537169507482269,0,0.3007057995042731,0"),
-            size,
-        );
+        let with = world_view(&state("lesson=algebra&q=0.9537169507482269,0,0.3007057995042731,0"), size);
         let without = world_view(&state("q=0.9537169507482269,0,0.3007057995042731,0"), size);
-        assert!(
-            with.list
-                .labels
-                .iter()
-                .any(|l| l.text.contains("world frame"))
-        );
-        assert!(
-            with.list
-                .labels
-                .iter()
-                .any(|l| l.text.contains("local frame"))
-        );
+        assert!(with.list.labels.iter().any(|l| l.text.contains("world frame")));
+        assert!(with.list.labels.iter().any(|l| l.text.contains("local frame")));
         assert!(!without.list.labels.iter().any(|l| l.text.contains("frame")));
     }
 
@@ -211,17 +155,9 @@ mod tests {
         let dashes: Vec<DVec3> = list.segments.iter().map(|g| g.a).collect();
         for q in [world, local] {
             let eye = crate::camera::orbit_eye(s.target, q, s.distance());
-            assert!(
-                dashes.iter().any(|a| (*a - eye).length() < 1e-12),
-                "no line of sight from {eye:?}"
-            );
+            assert!(dashes.iter().any(|a| (*a - eye).length() < 1e-12), "no line of sight from {eye:?}");
         }
-        assert!(
-            (crate::camera::orbit_eye(s.target, world, 5.0)
-                - crate::camera::orbit_eye(s.target, local, 5.0))
-            .length()
-                > 1.0
-        );
+        assert!((crate::camera::orbit_eye(s.target, world, 5.0) - crate::camera::orbit_eye(s.target, local, 5.0)).length() > 1.0);
     }
 
     fn world_view_extras(s: &State, list: &mut DisplayList) {
@@ -231,26 +167,12 @@ mod tests {
     #[test]
     fn the_products_are_two_points_unless_they_commute() {
         let size = DVec2::new(800.0, 450.0);
-        let count = |s: &str, name: &str| {
-            hypersphere_view(&state(s), size)
-                .list
-                .labels
-                .iter()
-                .filter(|l| l.text == name)
-                .count()
-        };
+        let count = |s: &str, name: &str| hypersphere_view(&state(s), size).list.labels.iter().filter(|l| l.text == name).count();
         assert_eq!(count("lesson=algebra", "q₁q₂"), 1);
         assert_eq!(count("lesson=algebra", "q₂q₁"), 1);
         assert_eq!(count("q=1,0,0,0", "q₁q₂"), 0);
         let v = hypersphere_view(&state("lesson=algebra"), size);
-        let at = |name: &str| {
-            v.list
-                .labels
-                .iter()
-                .find(|l| l.text == name)
-                .unwrap()
-                .anchor
-        };
+        let at = |name: &str| v.list.labels.iter().find(|l| l.text == name).unwrap().anchor;
         assert!((at("q₁q₂") - at("q₂q₁")).length() > 0.1);
         // Parallel vector parts: one point, labelled as both.
         let v = hypersphere_view(&state("lesson=algebra&q2=0.5,2,0,0"), size);

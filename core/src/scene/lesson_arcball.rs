@@ -216,10 +216,9 @@ pub fn caption_lines(state: &State) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::state;
     use crate::arcball::Ball;
+    use crate::test_util::state;
     use crate::viewport::Rect;
-
 
     #[test]
     fn the_ball_is_drawn_where_the_drag_lifts() {
@@ -268,7 +267,13 @@ mod tests {
 
     #[test]
     fn every_mapping_and_constraint_draws_finitely() {
-        for s in ["lesson=arcball", "lesson=arcball&arcball=screen", "lesson=arcball&arcball=screen&p0=0,0&p1=0.5,0.5", "lesson=arcball&axis=body-y&p0=0,0&p1=0.5,0.5", "lesson=arcball&p0=1,1&p1=1,1"] {
+        for s in [
+            "lesson=arcball",
+            "lesson=arcball&arcball=screen",
+            "lesson=arcball&arcball=screen&p0=0,0&p1=0.5,0.5",
+            "lesson=arcball&axis=body-y&p0=0,0&p1=0.5,0.5",
+            "lesson=arcball&p0=1,1&p1=1,1",
+        ] {
             let v = ball_view(&state(s), DVec2::new(300.0, 200.0));
             assert!(v.list.is_finite() && !v.list.is_empty(), "{s}");
         }

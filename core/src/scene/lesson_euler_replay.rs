@@ -14,10 +14,7 @@ use crate::theme;
 /// The lesson's Euler angles (as typed), when the state is the Euler lesson's Euler model.
 fn typed(state: &State) -> Option<Euler> {
     match (state.lesson, state.rotation, &state.interp) {
-        (Some(Lesson::Euler), Rotation::Euler { deg }, None) => Some(Euler {
-            order: state.order,
-            angles: deg.map(f64::to_radians),
-        }),
+        (Some(Lesson::Euler), Rotation::Euler { deg }, None) => Some(Euler { order: state.order, angles: deg.map(f64::to_radians) }),
         _ => None,
     }
 }
@@ -35,11 +32,7 @@ pub fn world_extras(list: &mut DisplayList, state: &State) {
     let color = theme::ANTIPODE;
     list.segment(eye - axis * size, eye, 2.0, color.with_alpha(160));
     arrow(list, eye, eye + axis * size, 0.12 * size, 2.5, color);
-    let name = if e.dof() < 3 {
-        "lost axis"
-    } else {
-        "replay axis"
-    };
+    let name = if e.dof() < 3 { "lost axis" } else { "replay axis" };
     tip_label(list, eye + axis * (1.15 * size), name, color);
 }
 
@@ -52,24 +45,15 @@ pub fn caption(state: &State) -> Vec<String> {
     if state.replay == 0.0 {
         return Vec::new();
     }
-    let name = if e.dof() < 3 {
-        "the lost axis"
-    } else {
-        "the replay axis"
-    };
-    vec![format!(
-        "replay s = {}: q₀ turned {}° about {name}",
-        fixed(state.replay, 3),
-        fixed(motion::replay_angle(state.replay), 1),
-    )]
+    let name = if e.dof() < 3 { "the lost axis" } else { "the replay axis" };
+    vec![format!("replay s = {}: q₀ turned {}° about {name}", fixed(state.replay, 3), fixed(motion::replay_angle(state.replay), 1),)]
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::state;
     use crate::report::euler_angles;
-
+    use crate::test_util::state;
 
     #[test]
     fn the_replay_moves_the_camera_a_little_and_the_angles_a_lot() {
@@ -91,14 +75,8 @@ mod tests {
         world_extras(&mut lock, &state("lesson=euler&model=euler&euler=30,-90,0"));
         assert!(lock.labels.iter().any(|l| l.text == "lost axis"));
         let mut free = DisplayList::new();
-        world_extras(
-            &mut free,
-            &state("lesson=euler&model=euler&euler=30,-45,20"),
-        );
+        world_extras(&mut free, &state("lesson=euler&model=euler&euler=30,-45,20"));
         assert!(free.is_empty());
-        assert_eq!(
-            caption(&state("lesson=euler&model=euler&euler=30,-90,0&replay=0.5")).len(),
-            1
-        );
+        assert_eq!(caption(&state("lesson=euler&model=euler&euler=30,-90,0&replay=0.5")).len(), 1);
     }
 }

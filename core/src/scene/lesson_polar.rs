@@ -102,7 +102,6 @@ mod tests {
     use super::*;
     use crate::test_util::state;
 
-
     /// The up ticks of the trail: segments of theme::Y of width 2.
     fn ticks(list: &DisplayList) -> Vec<(DVec3, DVec3)> {
         list.segments.iter().filter(|s| s.color.r == theme::Y.r && s.color.g == theme::Y.g && s.width == 2.0).map(|s| (s.a, s.b)).collect()

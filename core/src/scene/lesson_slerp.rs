@@ -25,19 +25,13 @@ use crate::theme;
 
 /// The interpolation of `state` when it is in this lesson.
 fn lesson_interp(state: &State) -> Option<&Interp> {
-    state
-        .interp
-        .as_ref()
-        .filter(|_| state.lesson == Some(Lesson::Slerp))
+    state.interp.as_ref().filter(|_| state.lesson == Some(Lesson::Slerp))
 }
 
 /// Where a quaternion (unit or not) is drawn: the projection of the 4D point itself.
 fn image(q: DQuat) -> Option<DVec3> {
-    let s = if (quat::length(q) - 1.0).abs() < 1e-12 {
-        hypersphere::stereographic(q)
-    } else {
-        hypersphere::project_r4(DVec4::new(q.x, q.y, q.z, q.w))
-    };
+    let s =
+        if (quat::length(q) - 1.0).abs() < 1e-12 { hypersphere::stereographic(q) } else { hypersphere::project_r4(DVec4::new(q.x, q.y, q.z, q.w)) };
     finite_within(s, 6.0)
 }
 
@@ -73,14 +67,7 @@ pub fn world_extras(list: &mut DisplayList, state: &State) {
             p.color = faded(p.color);
         }
         list.extend(ghost);
-        list.label(
-            pose.eye,
-            name,
-            15.0,
-            key.mix(theme::TEXT, 0.3),
-            [0.0, -18.0],
-            Align::Center,
-        );
+        list.label(pose.eye, name, 15.0, key.mix(theme::TEXT, 0.3), [0.0, -18.0], Align::Center);
     }
 }
 
@@ -91,9 +78,7 @@ pub fn sphere_extras(list: &mut DisplayList, state: &State) {
     };
     // nlerp's path is slerp's arc: drawn over it, thinner, so both colours show.
     let n = 64;
-    let path: Vec<_> = (0..=n)
-        .map(|k| image(crate::interp::nlerp(i.a, i.b, k as f64 / n as f64, i.way)))
-        .collect();
+    let path: Vec<_> = (0..=n).map(|k| image(crate::interp::nlerp(i.a, i.b, k as f64 / n as f64, i.way))).collect();
     for_each_step(&path, |_, a, b| list.segment(a, b, 1.0, theme::NLERP));
     for m in Method::ALL {
         for k in 0..=8 {
@@ -112,24 +97,13 @@ pub fn sphere_extras(list: &mut DisplayList, state: &State) {
     let text = |m: Method| color(m).mix(theme::TEXT, 0.3);
     if let Some(p) = lerp {
         let norm = norm_text(quat::length(i.value(Method::Lerp)));
-        list.label(
-            p,
-            format!("lerp, |q| = {norm}"),
-            12.5,
-            text(Method::Lerp),
-            [10.0, 14.0],
-            Align::Left,
-        );
+        list.label(p, format!("lerp, |q| = {norm}"), 12.5, text(Method::Lerp), [10.0, 14.0], Align::Left);
     }
 }
 
 /// A norm with 3 decimals, or in full when below them, so "0" never hides a tiny one.
 fn norm_text(norm: f64) -> String {
-    if norm >= 1e-3 {
-        fixed(norm, 3)
-    } else {
-        format!("{norm:.1e}")
-    }
+    if norm >= 1e-3 { fixed(norm, 3) } else { format!("{norm:.1e}") }
 }
 
 /// The hypersphere caption's lines for the lesson.
@@ -146,10 +120,7 @@ pub fn caption(state: &State) -> Vec<String> {
     vec![
         "blue slerp, green nlerp (one arc), red lerp (the chord)".to_owned(),
         "dots at t = 0, 1/8, …, 1: their spacing is the speed".to_owned(),
-        format!(
-            "lerp: its 4D point projected{off}, |q(t)| = {}",
-            norm_text(quat::length(lerp))
-        ),
+        format!("lerp: its 4D point projected{off}, |q(t)| = {}", norm_text(quat::length(lerp))),
     ]
 }
 
@@ -166,27 +137,13 @@ mod tests {
     fn each_method_has_its_ticks_and_the_lerp_point_is_inside_the_chord() {
         let v = view("lesson=slerp&a=1,0,0,0&b=0,0.6,0.8,0&t=0.5");
         for m in Method::ALL {
-            let ticks = v
-                .list
-                .points
-                .iter()
-                .filter(|p| p.color == color(m) && p.marker == Marker::Disc)
-                .count();
+            let ticks = v.list.points.iter().filter(|p| p.color == color(m) && p.marker == Marker::Disc).count();
             assert_eq!(ticks, 9, "{m:?}");
         }
         // The lerp point at t = 1/2 is (1/2, 0.3i + 0.4j): it projects to 1/3 of b's direction,
         // nearer than slerp's tan(22.5°).
-        let lerp = v
-            .list
-            .points
-            .iter()
-            .find(|p| p.color == theme::LERP && p.marker == Marker::Ring)
-            .unwrap();
-        assert!(
-            (lerp.p - DVec3::new(0.6, 0.8, 0.0) / 3.0).length() < 1e-12,
-            "{:?}",
-            lerp.p
-        );
+        let lerp = v.list.points.iter().find(|p| p.color == theme::LERP && p.marker == Marker::Ring).unwrap();
+        assert!((lerp.p - DVec3::new(0.6, 0.8, 0.0) / 3.0).length() < 1e-12, "{:?}", lerp.p);
         assert!(v.list.labels.iter().any(|l| l.text == "lerp, |q| = 0.707"));
         // Not drawn outside the lesson.
         let plain = view("a=1,0,0,0&b=0,0.6,0.8,0&t=0.5");

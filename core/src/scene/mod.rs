@@ -8,14 +8,14 @@ use crate::viewport::{Rect, Viewport};
 mod camera_body;
 pub mod caption;
 mod gimbal;
+pub mod layout;
 mod lesson_algebra;
 pub mod lesson_arcball;
-pub mod lesson_polar;
 mod lesson_doublecover;
 mod lesson_euler_replay;
-pub mod lesson_slerp;
-pub mod layout;
 pub mod lesson_matrices;
+pub mod lesson_polar;
+pub mod lesson_slerp;
 pub mod ndc;
 mod observer;
 mod shapes;
@@ -100,12 +100,11 @@ pub struct Panel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::state;
     use crate::display::Marker;
     use crate::hypersphere::{self, Stereo};
     use crate::state::tests::arb_state;
+    use crate::test_util::state;
     use proptest::prelude::*;
-
 
     #[test]
     fn the_q_point_is_drawn_at_its_stereographic_image() {

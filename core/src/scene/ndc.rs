@@ -50,15 +50,7 @@ pub fn ndc_view(state: &State, size: DVec2) -> View {
     let clip_from_world = state.lens.projection() * state.pose().view();
     list.extend(transformed(&subject(), clip_from_world));
     probe_in_ndc(&mut list, &t);
-    View {
-        kind: ViewKind::Ndc,
-        list,
-        view: observer.view(),
-        projection,
-        background: theme::BACKGROUND,
-        caption,
-        caption_corner: Corner::TopLeft,
-    }
+    View { kind: ViewKind::Ndc, list, view: observer.view(), projection, background: theme::BACKGROUND, caption, caption_corner: Corner::TopLeft }
 }
 
 /// The cube's twelve edges, its near and far faces named with both depths, and x, y, z along
@@ -160,10 +152,9 @@ fn caption(state: &State, t: &Trace) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::state;
     use crate::state::tests::arb_state;
+    use crate::test_util::state;
     use proptest::prelude::*;
-
 
     #[test]
     fn the_probe_is_drawn_at_its_ndc() {

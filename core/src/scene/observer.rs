@@ -30,10 +30,5 @@ pub fn observer(q: DQuat, center: DVec3, radius: f64, fill: f64, aspect: f64, ba
 /// band of `|f|` of the height free: in clip space `x' = (1-|f|) x`, `y' = (1-|f|) y - f w`.
 fn band_matrix(f: f64) -> DMat4 {
     let k = 1.0 - f.abs();
-    DMat4::from_cols(
-        DVec4::new(k, 0.0, 0.0, 0.0),
-        DVec4::new(0.0, k, 0.0, 0.0),
-        DVec4::new(0.0, 0.0, 1.0, 0.0),
-        DVec4::new(0.0, -f, 0.0, 1.0),
-    )
+    DMat4::from_cols(DVec4::new(k, 0.0, 0.0, 0.0), DVec4::new(0.0, k, 0.0, 0.0), DVec4::new(0.0, 0.0, 1.0, 0.0), DVec4::new(0.0, -f, 0.0, 1.0))
 }

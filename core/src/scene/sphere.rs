@@ -71,11 +71,7 @@ fn shells(list: &mut DisplayList, eye: DVec3) {
     for (axis_u, axis_v) in [(DVec3::X, DVec3::Y), (DVec3::Y, DVec3::Z), (DVec3::Z, DVec3::X)] {
         circle(list, DVec3::ZERO, (axis_u, axis_v), unit, 96, 1.0, theme::SHELL_180.with_alpha(110));
     }
-    let shells = [
-        (90.0, theme::SHELL_90, 1.75, false),
-        (180.0, theme::SHELL_180, 2.25, false),
-        (270.0, theme::SHELL_270, 1.75, true),
-    ];
+    let shells = [(90.0, theme::SHELL_90, 1.75, false), (180.0, theme::SHELL_180, 2.25, false), (270.0, theme::SHELL_270, 1.75, true)];
     let d = eye.length();
     let (u, v) = plane_basis(eye);
     for (deg, color, width, dashed) in shells {
@@ -134,9 +130,8 @@ pub(super) fn for_each_step(points: &[Option<DVec3>], mut f: impl FnMut(usize, D
 fn interpolation(list: &mut DisplayList, i: &crate::state::Interp, right: DVec3) {
     let b_end = interp::slerp(i.a, i.b, 1.0, i.way);
     let n = 64;
-    let path: Vec<Option<DVec3>> = (0..=n)
-        .map(|k| finite_within(hypersphere::stereographic(interp::slerp(i.a, i.b, k as f64 / n as f64, i.way)), 6.0))
-        .collect();
+    let path: Vec<Option<DVec3>> =
+        (0..=n).map(|k| finite_within(hypersphere::stereographic(interp::slerp(i.a, i.b, k as f64 / n as f64, i.way)), 6.0)).collect();
     for_each_step(&path, |_, a, b| list.segment(a, b, 2.5, theme::SLERP));
     let chord: Vec<Option<DVec3>> = (0..=16)
         .map(|k| {
@@ -196,7 +191,14 @@ pub(super) fn marker(list: &mut DisplayList, s: Stereo, name: &str, color: crate
         }
         _ => {
             // The pole -1 itself: no direction to pin it in, so say it in words at the bottom.
-            list.label(DVec3::new(0.0, -PIN, 0.0), format!("{name} = −1 is at infinity (a 360° turn)"), 13.0, color.mix(theme::TEXT, 0.3), [0.0, 0.0], Align::Center);
+            list.label(
+                DVec3::new(0.0, -PIN, 0.0),
+                format!("{name} = −1 is at infinity (a 360° turn)"),
+                13.0,
+                color.mix(theme::TEXT, 0.3),
+                [0.0, 0.0],
+                Align::Center,
+            );
         }
     }
 }

@@ -4,12 +4,12 @@ use glam::DVec2;
 
 use super::camera_body::camera_body;
 use super::gimbal::gimbal_rings;
-use crate::report::euler_angles;
-use crate::state::Rotation;
 use super::observer::observer;
 use super::subject::subject;
 use super::{View, ViewKind};
 use crate::polar::Polar;
+use crate::report::euler_angles;
+use crate::state::Rotation;
 use crate::state::State;
 use crate::theme;
 

@@ -31,8 +31,8 @@ use crate::axis::Axis;
 
 /// Every key, in the order the canonical string writes them.
 pub const ALL: &[&str] = &[
-    "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov",
-    "aspect", "near", "far", "probe", "sphere", "trail", "arcball", "axis", "q1", "q2", "p0", "p1", "turn", "replay",
+    "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov", "aspect", "near", "far", "probe",
+    "sphere", "trail", "arcball", "axis", "q1", "q2", "p0", "p1", "turn", "replay",
 ];
 
 pub const MODELS: &[&str] = &["quat", "euler", "polar"];

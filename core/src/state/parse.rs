@@ -103,8 +103,7 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
             ignored(warnings, "q", "model=polar takes its orientation from polar=");
             ignored(warnings, "euler", "model=polar does not use euler=");
             ignored(warnings, "dist", "model=polar takes its distance from the radius in polar=");
-            let [azimuth, elevation, radius] =
-                p.get("polar").map(|v| numbers::<3>("polar", v)).transpose()?.unwrap_or([0.0, 0.0, 5.0]);
+            let [azimuth, elevation, radius] = p.get("polar").map(|v| numbers::<3>("polar", v)).transpose()?.unwrap_or([0.0, 0.0, 5.0]);
             if !(-90.0..=90.0).contains(&elevation) {
                 return Err(out_of_range("polar", elevation, "elevation must be in [-90, 90] degrees"));
             }
@@ -242,7 +241,13 @@ fn interp(p: &Pairs) -> Result<Option<Interp>> {
         (None, None, None) => return Ok(None),
         (Some(a), Some(b), Some(t)) => (a, b, t),
         _ => {
-            let key = if a.is_none() { "a" } else if b.is_none() { "b" } else { "t" };
+            let key = if a.is_none() {
+                "a"
+            } else if b.is_none() {
+                "b"
+            } else {
+                "t"
+            };
             return Err(StateError::new(key, Problem::Missing { needs: "a, b and t (they come together)" }));
         }
     };

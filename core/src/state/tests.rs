@@ -223,28 +223,25 @@ fn the_word_lists_agree_with_the_types() {
     assert_eq!(keys::ORDERS, EulerOrder::ALL.map(EulerOrder::name));
     assert_eq!(keys::METHODS, Method::ALL.map(Method::name));
     assert_eq!(keys::WAYS, Way::ALL.map(Way::name));
-    assert_eq!(keys::MODELS, [Rotation::Quat(DQuat::IDENTITY), Rotation::Euler { deg: [0.0; 3] }, Rotation::Polar { azimuth: 0.0, elevation: 0.0, radius: 1.0 }].map(|r| r.model()));
+    assert_eq!(
+        keys::MODELS,
+        [Rotation::Quat(DQuat::IDENTITY), Rotation::Euler { deg: [0.0; 3] }, Rotation::Polar { azimuth: 0.0, elevation: 0.0, radius: 1.0 }]
+            .map(|r| r.model())
+    );
 }
 
 fn arb_rotation() -> impl Strategy<Value = Rotation> {
     prop_oneof![
         arb_unit_quat().prop_map(Rotation::Quat),
         [-720.0..720.0f64, -720.0..720.0f64, -720.0..720.0f64].prop_map(|deg| Rotation::Euler { deg }),
-        (-360.0..360.0f64, -90.0..=90.0f64, 0.01..100.0f64)
-            .prop_map(|(azimuth, elevation, radius)| Rotation::Polar { azimuth, elevation, radius }),
+        (-360.0..360.0f64, -90.0..=90.0f64, 0.01..100.0f64).prop_map(|(azimuth, elevation, radius)| Rotation::Polar { azimuth, elevation, radius }),
     ]
 }
 
 pub(crate) fn arb_state() -> impl Strategy<Value = State> {
-    let interp = proptest::option::of((arb_unit_quat(), arb_unit_quat(), 0.0..=1.0f64, 0..3usize, any::<bool>()).prop_map(
-        |(a, b, t, m, long)| Interp {
-            a,
-            b,
-            t,
-            method: [Method::Slerp, Method::Nlerp, Method::Lerp][m],
-            way: if long { Way::Long } else { Way::Short },
-        },
-    ));
+    let interp = proptest::option::of((arb_unit_quat(), arb_unit_quat(), 0.0..=1.0f64, 0..3usize, any::<bool>()).prop_map(|(a, b, t, m, long)| {
+        Interp { a, b, t, method: [Method::Slerp, Method::Nlerp, Method::Lerp][m], way: if long { Way::Long } else { Way::Short } }
+    }));
     (
         arb_rotation(),
         0..6usize,
@@ -264,46 +261,55 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
         ),
     )
         .prop_map(
-            |(rotation, order, target, dist, interp, (fov, aspect, near, extra), (sphere, trail, c, screen, lesson), (probe, q1, q2, drag, turn, replay))| {
-            let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
-            let polar = matches!(rotation, Rotation::Polar { .. });
-            let lesson = lesson.map(|i| Lesson::ALL[i]);
-            // q1 and q2 belong to the algebra lesson (elsewhere they are ignored).
-            let algebra = if lesson == Some(Lesson::Algebra) { crate::algebra::Pair { q1, q2 } } else { Default::default() };
-            // The motions exist only in their lesson and model (else parse ignores them).
-            let turn = match (lesson, rotation, &interp) {
-                (Some(Lesson::DoubleCover), Rotation::Quat(_), None) => turn.unwrap_or(0.0),
-                _ => 0.0,
-            };
-            let replay = match (lesson, rotation) {
-                (Some(Lesson::Euler), Rotation::Euler { .. }) => replay.unwrap_or(0.0),
-                _ => 0.0,
-            };
-            State {
-                lesson,
-                algebra,
-                turn,
-                replay,
+            |(
                 rotation,
-                order: EulerOrder::ALL[order],
-                target: DVec3::from_array(target),
-                dist: if polar { 5.0 } else { dist },
+                order,
+                target,
+                dist,
                 interp,
-                lens: Lens { fov, aspect, near, far: near + extra },
-                sphere,
-                trail,
-                arcball: ArcballSettings {
-                    mapping: if screen { crate::arcball::Mapping::Screen } else { Default::default() },
-                    constraint: keys::parse_constraint(keys::CONSTRAINTS[c]).unwrap(),
-                },
-                // Only the matrices lesson keeps a probe (elsewhere it is ignored, so default).
-                probe: if lesson == Some(Lesson::Matrices) { DVec3::from_array(probe) } else { crate::matrices::DEFAULT_PROBE },
-                // A drag turns the quaternion model's q only.
-                ball_drag: drag.filter(|_| matches!(rotation, Rotation::Quat(_)) && interp.is_none()).map(|[a, b, c, d]| {
-                    crate::ball_drag::BallDrag { p0: glam::DVec2::new(a, b), p1: glam::DVec2::new(c, d) }
-                }),
-            }
-        },
+                (fov, aspect, near, extra),
+                (sphere, trail, c, screen, lesson),
+                (probe, q1, q2, drag, turn, replay),
+            )| {
+                let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
+                let polar = matches!(rotation, Rotation::Polar { .. });
+                let lesson = lesson.map(|i| Lesson::ALL[i]);
+                // q1 and q2 belong to the algebra lesson (elsewhere they are ignored).
+                let algebra = if lesson == Some(Lesson::Algebra) { crate::algebra::Pair { q1, q2 } } else { Default::default() };
+                // The motions exist only in their lesson and model (else parse ignores them).
+                let turn = match (lesson, rotation, &interp) {
+                    (Some(Lesson::DoubleCover), Rotation::Quat(_), None) => turn.unwrap_or(0.0),
+                    _ => 0.0,
+                };
+                let replay = match (lesson, rotation) {
+                    (Some(Lesson::Euler), Rotation::Euler { .. }) => replay.unwrap_or(0.0),
+                    _ => 0.0,
+                };
+                State {
+                    lesson,
+                    algebra,
+                    turn,
+                    replay,
+                    rotation,
+                    order: EulerOrder::ALL[order],
+                    target: DVec3::from_array(target),
+                    dist: if polar { 5.0 } else { dist },
+                    interp,
+                    lens: Lens { fov, aspect, near, far: near + extra },
+                    sphere,
+                    trail,
+                    arcball: ArcballSettings {
+                        mapping: if screen { crate::arcball::Mapping::Screen } else { Default::default() },
+                        constraint: keys::parse_constraint(keys::CONSTRAINTS[c]).unwrap(),
+                    },
+                    // Only the matrices lesson keeps a probe (elsewhere it is ignored, so default).
+                    probe: if lesson == Some(Lesson::Matrices) { DVec3::from_array(probe) } else { crate::matrices::DEFAULT_PROBE },
+                    // A drag turns the quaternion model's q only.
+                    ball_drag: drag
+                        .filter(|_| matches!(rotation, Rotation::Quat(_)) && interp.is_none())
+                        .map(|[a, b, c, d]| crate::ball_drag::BallDrag { p0: glam::DVec2::new(a, b), p1: glam::DVec2::new(c, d) }),
+                }
+            },
         )
 }
 

@@ -122,7 +122,12 @@ mod tests {
         let m = DMat4::IDENTITY;
         assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(0.0, 10.0)), 1.0, [100, 100], m, DVec3::ZERO).is_none());
         assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(200.0, 0.0), egui::vec2(10.0, 10.0)), 1.0, [100, 100], m, DVec3::ZERO).is_none());
-        assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(10.0, 10.0)), f32::NAN, [100, 100], m, DVec3::ZERO).is_none());
-        assert!(Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(10.0, 10.0)), 1.0, [100, 100], DMat4::NAN, DVec3::ZERO).is_none());
+        assert!(
+            Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(10.0, 10.0)), f32::NAN, [100, 100], m, DVec3::ZERO).is_none()
+        );
+        assert!(
+            Placement::new(egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(10.0, 10.0)), 1.0, [100, 100], DMat4::NAN, DVec3::ZERO)
+                .is_none()
+        );
     }
 }

@@ -140,10 +140,8 @@ impl Mesh {
                 Marker::Disc => (p.color, p.color.mix(Rgba::rgb(0, 0, 0).with_alpha(p.color.a), DISC_OUTLINE_DARKEN), DISC_OUTLINE_WIDTH),
                 Marker::Ring => (RING_FILL.fade(f64::from(p.color.a) / 255.0), p.color, RING_WIDTH),
             };
-            let item = Keyed {
-                depth: depth(&[p.p]),
-                item: PointInstance { p: pos, radius: p.radius, edge_width, fill: rgba(fill), edge: rgba(edge) },
-            };
+            let item =
+                Keyed { depth: depth(&[p.p]), item: PointInstance { p: pos, radius: p.radius, edge_width, fill: rgba(fill), edge: rgba(edge) } };
             if fill.a == 255 && edge.a == 255 { opaque_points.push(item) } else { translucent_points.push(item) }
         }
 
@@ -184,8 +182,8 @@ fn rgba(c: Rgba) -> [u8; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use hypercam_core::camera::{Pose, perspective_gl};
     use glam::DQuat;
+    use hypercam_core::camera::{Pose, perspective_gl};
 
     fn clip_from_world() -> DMat4 {
         perspective_gl(1.0, 1.0, 0.5, 50.0) * Pose::orbit(DVec3::ZERO, DQuat::IDENTITY, 5.0).view()

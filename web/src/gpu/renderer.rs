@@ -167,7 +167,11 @@ fn record(
                 pass.draw(range, 0..1);
             }
         };
-        let instanced = |pass: &mut wgpu::RenderPass<'_>, pipeline: &wgpu::RenderPipeline, buffer: Option<&wgpu::Buffer>, stride: u64, range: std::ops::Range<u32>| {
+        let instanced = |pass: &mut wgpu::RenderPass<'_>,
+                         pipeline: &wgpu::RenderPipeline,
+                         buffer: Option<&wgpu::Buffer>,
+                         stride: u64,
+                         range: std::ops::Range<u32>| {
             if let Some(buffer) = buffer.filter(|_| !range.is_empty()) {
                 pass.set_pipeline(pipeline);
                 pass.set_vertex_buffer(0, buffer.slice(u64::from(range.start) * stride..u64::from(range.end) * stride));

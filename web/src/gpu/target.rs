@@ -40,14 +40,8 @@ impl Target {
                 })
                 .create_view(&wgpu::TextureViewDescriptor::default())
         };
-        let picture = texture(
-            "hypercam_picture",
-            COLOR_FORMAT,
-            1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-        );
-        let msaa = (setup.samples > 1)
-            .then(|| texture("hypercam_msaa", COLOR_FORMAT, setup.samples, wgpu::TextureUsages::RENDER_ATTACHMENT));
+        let picture = texture("hypercam_picture", COLOR_FORMAT, 1, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING);
+        let msaa = (setup.samples > 1).then(|| texture("hypercam_msaa", COLOR_FORMAT, setup.samples, wgpu::TextureUsages::RENDER_ATTACHMENT));
         let depth = texture("hypercam_depth", setup.depth_format, setup.samples, wgpu::TextureUsages::RENDER_ATTACHMENT);
         let blit_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("hypercam_blit_group"),
