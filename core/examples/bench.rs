@@ -9,7 +9,7 @@ use std::time::Instant;
 use hypercam_core::lessons::LESSONS;
 use hypercam_core::raster;
 use hypercam_core::report::report;
-use hypercam_core::scene::{self, ViewChoice};
+use hypercam_core::scene;
 use hypercam_core::state::State;
 
 const STATES: &[&str] = &[
@@ -38,11 +38,11 @@ fn render_ms(state: &State, w: u32, h: u32, runs: usize) -> (f64, usize) {
     let scale = scene::default_scale(w, h);
     let mut png_len = 0;
     let ms = median_ms(runs, || {
-        let panels = scene::panels(state, ViewChoice::Both, w, h, scale);
+        let panels = scene::panels(state, w, h, scale);
         let pixmap = raster::render_panels(&panels, w, h, scale as f32).expect("render");
         std::hint::black_box(&pixmap);
     });
-    let panels = scene::panels(state, ViewChoice::Both, w, h, scale);
+    let panels = scene::panels(state, w, h, scale);
     if let Ok(p) = raster::render_panels(&panels, w, h, scale as f32) {
         png_len = raster::encode_png(&p).map(|b| b.len()).unwrap_or(0);
     }
@@ -72,10 +72,10 @@ fn main() {
 
     let ms = median_ms(21, || {
         for s in &states {
-            std::hint::black_box(scene::panels(s, ViewChoice::Both, 1920, 1080, 2.0));
+            std::hint::black_box(scene::panels(s, 1920, 1080, 2.0));
         }
     });
-    let prims: usize = scene::panels(&states[0], ViewChoice::Both, 1920, 1080, 2.0).iter().map(|p| p.view.list.len()).sum();
+    let prims: usize = scene::panels(&states[0], 1920, 1080, 2.0).iter().map(|p| p.view.list.len()).sum();
     println!("display lists (3 views): {:.3} ms per state, {prims} primitives for the default state", ms / states.len() as f64);
 
     // Each lesson's opening state against the free camera's default state, in the same run:
@@ -83,7 +83,7 @@ fn main() {
     let free = &states[0];
     let lists = |s: &State| {
         median_ms(41, || {
-            std::hint::black_box(scene::panels(s, ViewChoice::Both, 1920, 1080, 2.0));
+            std::hint::black_box(scene::panels(s, 1920, 1080, 2.0));
         })
     };
     let reports = |s: &State| {

@@ -10,3 +10,104 @@ pub const SANS: &[u8] = include_bytes!("../assets/fonts/HypercamSans.ttf");
 
 /// The family name, for egui's font definitions.
 pub const SANS_NAME: &str = "HypercamSans";
+
+/// The pixel width of `text` set in [`SANS`] at `size` px: the sum of the glyphs' advance
+/// widths (no kerning: the tiny-skia renderer sets text that way too; egui may kern a little
+/// tighter). Both renderers shorten captions to the same widths with it (`scene::caption`), so
+/// the core must measure text without either renderer's font machinery.
+#[must_use]
+pub fn text_width(text: &str, size: f64) -> f64 {
+    let m = metrics();
+    let units: u32 = text.chars().map(|c| u32::from(m.advance(c))).sum();
+    f64::from(units) * size / f64::from(m.units_per_em)
+}
+
+/// The horizontal metrics of [`SANS`], read once from its `head`, `hhea`, `hmtx` and `cmap`
+/// tables (the few dozen lines of TrueType this needs are cheaper than a font crate in the wasm).
+struct Metrics {
+    units_per_em: u16,
+    /// Advance width of each glyph id.
+    advances: Vec<u16>,
+    /// Glyph id of each Basic Multilingual Plane character (0, `.notdef`, when it has none).
+    glyphs: Vec<u16>,
+}
+
+impl Metrics {
+    fn advance(&self, c: char) -> u16 {
+        let g = self.glyphs.get(c as usize).copied().unwrap_or(0);
+        self.advances.get(usize::from(g)).or(self.advances.last()).copied().unwrap_or(0)
+    }
+}
+
+fn metrics() -> &'static Metrics {
+    static METRICS: std::sync::OnceLock<Metrics> = std::sync::OnceLock::new();
+    METRICS.get_or_init(|| read_metrics(SANS).expect("the bundled font has head, hhea, hmtx and a format 4 cmap"))
+}
+
+fn read_metrics(font: &[u8]) -> Option<Metrics> {
+    let u16_at = |at: usize| font.get(at..at + 2).map(|b| u16::from_be_bytes([b[0], b[1]]));
+    let u32_at = |at: usize| font.get(at..at + 4).map(|b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]));
+    let table = |tag: &[u8; 4]| -> Option<usize> {
+        (0..usize::from(u16_at(4)?)).find_map(|i| {
+            let record = 12 + 16 * i;
+            (font.get(record..record + 4)? == tag).then(|| u32_at(record + 8).map(|o| o as usize)).flatten()
+        })
+    };
+    let units_per_em = u16_at(table(b"head")? + 18)?;
+    let metrics_count = usize::from(u16_at(table(b"hhea")? + 34)?);
+    let hmtx = table(b"hmtx")?;
+    let advances = (0..metrics_count).map(|g| u16_at(hmtx + 4 * g)).collect::<Option<Vec<u16>>>()?;
+
+    // cmap: the Windows Unicode BMP subtable (3, 1) or a Unicode one (0, 3), in format 4:
+    // segments of consecutive characters, each mapped by a delta or through an array.
+    let cmap = table(b"cmap")?;
+    let sub = (0..usize::from(u16_at(cmap + 2)?)).find_map(|i| {
+        let r = cmap + 4 + 8 * i;
+        let (platform, encoding) = (u16_at(r)?, u16_at(r + 2)?);
+        let at = cmap + u32_at(r + 4)? as usize;
+        (matches!((platform, encoding), (3, 1) | (0, 3)) && u16_at(at)? == 4).then_some(at)
+    })?;
+    let segments = usize::from(u16_at(sub + 6)? / 2);
+    let (ends, starts) = (sub + 14, sub + 16 + 2 * segments);
+    let (deltas, range_offsets) = (starts + 2 * segments, starts + 4 * segments);
+    let mut glyphs = vec![0u16; 0x1_0000];
+    for s in 0..segments {
+        let (start, end) = (u16_at(starts + 2 * s)?, u16_at(ends + 2 * s)?);
+        let delta = u16_at(deltas + 2 * s)?;
+        let range_offset = usize::from(u16_at(range_offsets + 2 * s)?);
+        for c in start..=end.min(0xfffe) {
+            let g = if range_offset == 0 {
+                c.wrapping_add(delta)
+            } else {
+                // idRangeOffset counts bytes from its own position to the glyph id array entry.
+                match u16_at(range_offsets + 2 * s + range_offset + 2 * usize::from(c - start))? {
+                    0 => 0,
+                    g => g.wrapping_add(delta),
+                }
+            };
+            glyphs[usize::from(c)] = g;
+        }
+    }
+    Some(Metrics { units_per_em, advances, glyphs })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn widths_add_up_and_scale_with_the_size() {
+        let (a, b) = (text_width("q = ", 13.5), text_width("0.5, −0.6", 13.5));
+        assert!((text_width("q = 0.5, −0.6", 13.5) - (a + b)).abs() < 1e-9);
+        assert!((text_width("Hypersphere S³", 27.0) - 2.0 * text_width("Hypersphere S³", 13.5)).abs() < 1e-9);
+        assert_eq!(text_width("", 13.5), 0.0);
+        // DejaVu Sans: the em is 2048 units, a space 651 of them, "m" wider than "i".
+        assert_eq!(metrics().units_per_em, 2048);
+        assert!((text_width(" ", 2048.0) - 651.0).abs() < 1e-9);
+        assert!(text_width("m", 10.0) > 2.0 * text_width("i", 10.0));
+        // Every character the captions use has a glyph of its own (not .notdef).
+        for c in "abcxyzABCXYZ0123456789 .,:;·−±×°θαβπ³₀₁²…()[]=/".chars() {
+            assert_ne!(metrics().glyphs[c as usize], 0, "{c:?} has no glyph");
+        }
+    }
+}

@@ -28,6 +28,7 @@ pub mod matrices;
 pub mod motion;
 pub mod numbers;
 pub mod polar;
+pub mod presentation;
 pub mod quat;
 pub mod report;
 pub mod scene;

@@ -43,6 +43,16 @@ fn stereo_json(s: Stereo) -> Json {
     }
 }
 
+/// How the state is shown; `panel` is null when it depends on the page's size.
+fn presentation(p: &crate::presentation::Presentation) -> Json {
+    Json::obj([
+        ("views", Json::Arr(p.views.names().into_iter().map(|n| Json::Str(n.to_owned())).collect())),
+        ("panel", p.panel.map_or(Json::Null, |m| Json::Str(m.name().to_owned()))),
+        ("scale", Json::Num(p.scale)),
+        ("theme", Json::Str(p.theme.name().to_owned())),
+    ])
+}
+
 /// The report as a JSON value (see the README for the fields).
 #[must_use]
 pub fn report(state: &State) -> Json {
@@ -100,6 +110,7 @@ pub fn report(state: &State) -> Json {
         ),
         ("stereo", stereo_json(stereo)),
         ("stereo_antipode", stereo_json(hypersphere::antipode(stereo))),
+        ("presentation", presentation(&state.presentation)),
     ];
     if state.lesson == Some(crate::state::Lesson::Matrices) {
         fields.push(("matrices", crate::matrices::report(state)));

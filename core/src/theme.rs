@@ -5,6 +5,33 @@
 use crate::axis::Axis;
 use crate::display::Rgba;
 
+/// The palette a state is drawn in (`theme=`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Theme {
+    /// A warm light background, for a lit room.
+    #[default]
+    Light,
+    /// A dark background, for a dark hall or a screen at night.
+    Dark,
+    /// Thick lines and a colour-blind-safe palette, for a washed-out projector.
+    Contrast,
+}
+
+impl Theme {
+    pub const ALL: [Theme; 3] = [Theme::Light, Theme::Dark, Theme::Contrast];
+    pub const NAMES: &'static [&'static str] = &["light", "dark", "contrast"];
+
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        Theme::NAMES[self as usize]
+    }
+
+    #[must_use]
+    pub fn parse(s: &str) -> Option<Theme> {
+        Theme::NAMES.iter().position(|n| *n == s).map(|i| Theme::ALL[i])
+    }
+}
+
 pub const BACKGROUND: Rgba = Rgba::rgb(0xfa, 0xf8, 0xf3);
 /// The camera's own view (the inset): a slightly cooler background so it reads as a picture.
 pub const CAMERA_BACKGROUND: Rgba = Rgba::rgb(0xee, 0xf1, 0xf5);

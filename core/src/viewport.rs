@@ -36,6 +36,18 @@ impl Rect {
         p.x >= self.x && p.x <= self.x + self.w && p.y >= self.y && p.y <= self.y + self.h
     }
 
+    /// Whether the two rectangles share some area (touching edges do not count).
+    #[must_use]
+    pub fn intersects(&self, other: &Rect) -> bool {
+        self.x < other.x + other.w && other.x < self.x + self.w && self.y < other.y + other.h && other.y < self.y + self.h
+    }
+
+    /// The area, w × h.
+    #[must_use]
+    pub fn area(&self) -> f64 {
+        self.w * self.h
+    }
+
     /// The largest rectangle of the given aspect ratio (w / h) centred inside this one.
     #[must_use]
     pub fn fit_aspect(&self, aspect: f64) -> Rect {

@@ -7,7 +7,6 @@
 use std::path::PathBuf;
 
 use hypercam_core::raster;
-use hypercam_core::scene;
 use hypercam_core::state::State;
 use hypercam_tests::{MAX_GOLDEN_BYTES, SIZE, Snapshot, snapshots};
 
@@ -19,9 +18,7 @@ fn render(s: &Snapshot) -> tiny_skia::Pixmap {
     let parsed = State::parse(s.state).unwrap_or_else(|e| panic!("{}: {e}", s.name));
     assert!(parsed.warnings.is_empty(), "{}: {:?}", s.name, parsed.warnings);
     let (w, h) = SIZE;
-    let scale = scene::default_scale(w, h);
-    let panels = scene::panels(&parsed.state, s.view, w, h, scale);
-    raster::render_panels(&panels, w, h, scale as f32).expect("render")
+    raster::render_state(&parsed.state, w, h, None).expect("render")
 }
 
 #[test]

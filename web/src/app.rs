@@ -10,7 +10,7 @@
 use eframe::egui;
 use glam::DQuat;
 use hypercam_core::report::report;
-use hypercam_core::scene::{self, ViewChoice, ViewKind};
+use hypercam_core::scene::{self, ViewKind};
 use hypercam_core::state::{Rotation, State};
 use hypercam_core::{hypersphere, quat};
 
@@ -203,9 +203,9 @@ impl eframe::App for HypercamApp {
             let painter = ui.painter();
             self.rects.clear();
             let mut sphere_view = None;
-            for (kind, r) in scene::layout(ViewChoice::Both, f64::from(area.width()), f64::from(area.height()), &state) {
+            for scene::Panel { view, rect: r } in scene::frame(&state, f64::from(area.width()), f64::from(area.height()), &[]) {
+                let kind = view.kind;
                 let rect = egui::Rect::from_min_size(area.min + egui::vec2(r.x as f32, r.y as f32), egui::vec2(r.w as f32, r.h as f32));
-                let view = scene::build(&state, kind, glam::DVec2::new(r.w, r.h));
                 crate::gpu::paint_view(painter, rect, &view, kind);
                 labels::draw(painter, rect, &view);
                 painter.rect_stroke(rect, 0.0, egui::Stroke::new(1.0, labels::color(hypercam_core::theme::PANEL_BORDER)), egui::StrokeKind::Inside);

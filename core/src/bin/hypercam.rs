@@ -1,7 +1,7 @@
 //! `hypercam`: a state string to a PNG, or to the JSON of its numbers.
 //!
 //! ```text
-//! hypercam render STATE -o out.png [--view camera|world|hypersphere|both] [--size WxH] [--scale S]
+//! hypercam render STATE -o out.png [--view VIEWS] [--size WxH] [--scale S]
 //! hypercam inspect STATE
 //! hypercam lessons
 //! ```
@@ -12,17 +12,19 @@ use std::process::ExitCode;
 
 use hypercam_core::json::Json;
 use hypercam_core::lessons::LESSONS;
+use hypercam_core::presentation::Views;
 use hypercam_core::raster;
 use hypercam_core::report::report;
-use hypercam_core::scene::{self, ViewChoice};
 use hypercam_core::state::State;
 
 const USAGE: &str = "usage:
-  hypercam render STATE -o out.png [--view camera|world|hypersphere|both] [--size WxH] [--scale S]
+  hypercam render STATE -o out.png [--view VIEWS] [--size WxH] [--scale S]
   hypercam inspect STATE
   hypercam lessons
 STATE is the demo's state string (the page's URL hash), e.g. 'model=euler&euler=30,90,0'.
-Quote it: '&' means something to the shell. The empty string '' is the default state.";
+Quote it: '&' means something to the shell. The empty string '' is the default state.
+--view VIEWS overrides the state's views=: a comma list of world, camera, hypersphere (or both).
+--scale S is device px per CSS px (default: 1 per 540 px of the shorter side), times scale=.";
 
 /// The largest picture side accepted (tiny-skia allocates width x height x 4 bytes).
 const MAX_SIDE: u32 = 8192;
@@ -116,7 +118,7 @@ fn lessons(args: &[String]) -> Result<(), Failure> {
 fn render(args: &[String]) -> Result<(), Failure> {
     let mut state_text: Option<&str> = None;
     let mut out: Option<&str> = None;
-    let mut choice = ViewChoice::default();
+    let mut views: Option<Views> = None;
     let (mut width, mut height) = (1920u32, 1080u32);
     let mut scale: Option<f64> = None;
     let mut it = args.iter();
@@ -126,8 +128,10 @@ fn render(args: &[String]) -> Result<(), Failure> {
             "-o" | "--output" => out = Some(value("-o")?),
             "--view" => {
                 let v = value("--view")?;
-                choice =
-                    ViewChoice::parse(v).ok_or_else(|| Failure::Usage(format!("--view '{v}' is not one of {}", ViewChoice::NAMES.join(", "))))?;
+                views = Some(
+                    Views::parse(v)
+                        .map_err(|_| Failure::Usage(format!("--view '{v}' is not a comma list of {} (or both)", Views::NAMES.join(", "))))?,
+                );
             }
             "--size" => (width, height) = parse_size(value("--size")?)?,
             "--scale" => {
@@ -139,7 +143,9 @@ fn render(args: &[String]) -> Result<(), Failure> {
                     .ok_or_else(|| Failure::Usage(format!("--scale '{v}' is not a number from 0.25 to 16")))?;
                 scale = Some(s);
             }
-            flag if flag.starts_with('-') && flag.len() > 1 => return Err(Failure::Usage(format!("unknown option '{flag}'"))),
+            flag if flag.starts_with('-') && flag.len() > 1 => {
+                return Err(Failure::Usage(format!("unknown option '{flag}'")));
+            }
             positional => {
                 if state_text.replace(positional).is_some() {
                     return Err(Failure::Usage("render takes one STATE (quote it)".to_owned()));
@@ -149,10 +155,11 @@ fn render(args: &[String]) -> Result<(), Failure> {
     }
     let state_text = state_text.ok_or_else(|| Failure::Usage("render needs a STATE ('' for the default)".to_owned()))?;
     let out = out.ok_or_else(|| Failure::Usage("render needs -o out.png".to_owned()))?;
-    let state = parse_state(state_text)?;
-    let scale = scale.unwrap_or_else(|| scene::default_scale(width, height));
-    let panels = scene::panels(&state, choice, width, height, scale);
-    let pixmap = raster::render_panels(&panels, width, height, scale as f32).map_err(|e| Failure::Output(e.to_string()))?;
+    let mut state = parse_state(state_text)?;
+    if let Some(views) = views {
+        state.presentation.views = views;
+    }
+    let pixmap = raster::render_state(&state, width, height, scale).map_err(|e| Failure::Output(e.to_string()))?;
     let png = raster::encode_png(&pixmap).map_err(|e| Failure::Output(e.to_string()))?;
     std::fs::write(out, png).map_err(|e| Failure::Output(format!("cannot write {out}: {e}")))?;
     Ok(())

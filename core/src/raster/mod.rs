@@ -58,6 +58,18 @@ pub fn render_panels(panels: &[Panel], width: u32, height: u32, scale: f32) -> R
     Ok(pixmap)
 }
 
+/// The picture of `state` at `width` x `height` device px, drawn at `base_scale` device px per
+/// CSS px (the size's [`scene::default_scale`] when `None`) times the state's `scale=`: what
+/// `hypercam render` writes and the snapshots compare.
+///
+/// [`scene::default_scale`]: crate::scene::default_scale
+pub fn render_state(state: &crate::state::State, width: u32, height: u32, base_scale: Option<f64>) -> Result<Pixmap, RenderError> {
+    let base = base_scale.unwrap_or_else(|| crate::scene::default_scale(width, height));
+    let scale = crate::scene::pixel_scale(state, base);
+    let panels = crate::scene::panels(state, width, height, scale);
+    render_panels(&panels, width, height, scale as f32)
+}
+
 /// Draws `view` into `rect` (device px) of `pixmap`: its background, then its display list
 /// clipped to the rectangle. Nothing is drawn for an empty or non-finite rectangle or an
 /// invalid `scale`.
@@ -69,7 +81,9 @@ fn draw_view(pixmap: &mut Pixmap, view: &View, rect: Rect, scale: f32, font: Opt
     if !(scale.is_finite() && scale > 0.0) {
         return;
     }
-    let Some(pixels) = PixelRect::of(rect, pixmap.width(), pixmap.height()) else { return };
+    let Some(pixels) = PixelRect::of(rect, pixmap.width(), pixmap.height()) else {
+        return;
+    };
     let mask = pixels.mask(pixmap.width(), pixmap.height());
     if let Some(r) = pixels.to_skia() {
         let mut background = paint::solid(view.background);
@@ -87,7 +101,9 @@ fn draw_view(pixmap: &mut Pixmap, view: &View, rect: Rect, scale: f32, font: Opt
 
 /// A 1 CSS px frame just inside the panel's pixels.
 fn border(pixmap: &mut Pixmap, rect: Rect, scale: f32) {
-    let Some(pixels) = PixelRect::of(rect, pixmap.width(), pixmap.height()) else { return };
+    let Some(pixels) = PixelRect::of(rect, pixmap.width(), pixmap.height()) else {
+        return;
+    };
     let w = (BORDER_WIDTH * scale).min(0.5 * (pixels.x1 - pixels.x0).min(pixels.y1 - pixels.y0) as f32);
     let inset = 0.5 * w;
     let r = tiny_skia::Rect::from_ltrb(pixels.x0 as f32 + inset, pixels.y0 as f32 + inset, pixels.x1 as f32 - inset, pixels.y1 as f32 - inset);

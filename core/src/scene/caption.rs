@@ -102,6 +102,81 @@ pub fn line_anchor(corner: Corner, rect: Rect, n: usize, i: usize, scale: f64) -
     DVec2::new(rect.x + pad, top + (i as f64 + 0.5) * line)
 }
 
+/// The gap kept between a caption and what is drawn over its view, CSS px.
+const GAP: f64 = 6.0;
+/// A line with less room than this is not shown at all (it would be a lone "…").
+const MIN_ROOM: f64 = 40.0;
+
+/// `lines`, a caption for `corner` of `rect` (CSS px), fitted to the room left by `over` (the
+/// rectangles drawn over the view: the camera inset, the page's buttons): lines are dropped
+/// from the end (the title is first, the numbers follow in order of importance) until every
+/// line shown clears everything over it, and a line too wide for its room is shortened at a
+/// word boundary, ending in "…", never cut mid-word. Both renderers draw the result, so a
+/// caption reads the same on the page and in a picture.
+#[must_use]
+pub fn fit(lines: &[String], corner: Corner, rect: Rect, over: &[Rect]) -> Vec<String> {
+    let (pad, line) = (f64::from(PAD), f64::from(LINE));
+    let fits_in_height = ((rect.h - 2.0 * pad) / line).floor().max(0.0) as usize;
+    for n in (1..=lines.len().min(fits_in_height)).rev() {
+        let rooms: Option<Vec<f64>> = (0..n).map(|i| room(corner, rect, n, i, over)).collect();
+        if let Some(rooms) = rooms {
+            return lines[..n].iter().zip(rooms).map(|(text, room)| shorten(text, room)).collect();
+        }
+    }
+    Vec::new()
+}
+
+/// The width line `i` of an `n`-line caption may take, or `None` when something drawn over
+/// the view covers its start.
+fn room(corner: Corner, rect: Rect, n: usize, i: usize, over: &[Rect]) -> Option<f64> {
+    let at = line_anchor(corner, rect, n, i, 1.0);
+    let half = 0.5 * f64::from(LINE);
+    let mut right = rect.x + rect.w - f64::from(PAD);
+    for o in over {
+        let beside = o.y < at.y + half + GAP && at.y - half - GAP < o.y + o.h && o.x + o.w > at.x;
+        if beside {
+            right = right.min(o.x - GAP);
+        }
+    }
+    let room = right - at.x;
+    (room >= MIN_ROOM).then_some(room)
+}
+
+/// `text` if it fits in `room` px at the caption's size, else its longest run of whole words
+/// that fits with "…" after it (a first word too long for the room is cut to what fits).
+#[must_use]
+pub fn shorten(text: &str, room: f64) -> String {
+    let width = |s: &str| crate::font::text_width(s, f64::from(EM));
+    if width(text) <= room {
+        return text.to_owned();
+    }
+    let ends = text.char_indices().filter(|&(_, c)| c == ' ').map(|(i, _)| i);
+    let mut best = None;
+    for end in ends {
+        let head = text[..end].trim_end_matches([' ', ',', ';', ':', '·']);
+        if !head.is_empty() && width(head) + width("…") <= room {
+            best = Some(head);
+        } else {
+            break;
+        }
+    }
+    match best {
+        Some(head) => format!("{head}…"),
+        None => {
+            // One long word (a number list): as many characters as fit.
+            let mut head = String::new();
+            for c in text.chars() {
+                head.push(c);
+                if width(&head) + width("…") > room {
+                    head.pop();
+                    break;
+                }
+            }
+            format!("{}…", head.trim_end())
+        }
+    }
+}
+
 /// The share of a view's height that an `n`-line caption takes, with its padding: the observer
 /// keeps that band free (at most 45%, for tiny pictures).
 #[must_use]
@@ -110,4 +185,61 @@ pub fn band(n: usize, height: f64) -> f64 {
         return 0.0;
     }
     ((n as f64 * f64::from(LINE) + 2.0 * f64::from(PAD)) / height).clamp(0.0, 0.45)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lines(texts: &[&str]) -> Vec<String> {
+        texts.iter().map(|s| (*s).to_owned()).collect()
+    }
+
+    #[test]
+    fn a_caption_with_room_is_left_alone() {
+        let c = lines(&["World · camera at distance 5", "q = [1, 0, 0, 0]"]);
+        assert_eq!(fit(&c, Corner::TopLeft, Rect::new(0.0, 0.0, 480.0, 540.0), &[]), c);
+    }
+
+    #[test]
+    fn a_wide_line_is_shortened_at_a_word_never_mid_word() {
+        let text = "Euler angles and gimbal lock · world view";
+        let room = text_width_em(text) * 0.6;
+        let short = shorten(text, room);
+        assert!(short.ends_with('…'), "{short}");
+        assert!(text_width_em(&short) <= room);
+        let head = short.trim_end_matches('…');
+        assert!(text.starts_with(head) && text[head.len()..].starts_with(' '), "cut mid-word: {short}");
+        // A list of numbers without spaces is cut where it must.
+        let one = shorten("[0.7071067811865476,0.7071067811865476]", 60.0);
+        assert!(one.ends_with('…') && text_width_em(&one) <= 60.0, "{one}");
+    }
+
+    fn text_width_em(s: &str) -> f64 {
+        crate::font::text_width(s, f64::from(EM))
+    }
+
+    #[test]
+    fn lines_stop_above_the_inset_and_clear_a_button() {
+        let c = lines(&["Title of the view", "line two", "line three", "line four", "line five"]);
+        let view = Rect::new(0.0, 0.0, 320.0, 150.0);
+        // An inset from y = 70 down: lines whose band reaches it are dropped.
+        let inset = Rect::new(10.0, 70.0, 115.0, 70.0);
+        let fitted = fit(&c, Corner::TopLeft, view, &[inset]);
+        assert!(fitted.len() < c.len() && !fitted.is_empty());
+        let n = fitted.len();
+        let bottom = line_anchor(Corner::TopLeft, view, n, n - 1, 1.0).y + 0.5 * f64::from(LINE);
+        assert!(bottom <= inset.y, "{bottom}");
+        // A button at the top right shortens the first line instead of covering it.
+        let button = Rect::new(150.0, 0.0, 170.0, 30.0);
+        let long = lines(&["A title long enough to run under the button at the top right"]);
+        let first = &fit(&long, Corner::TopLeft, view, &[button])[0];
+        assert!(f64::from(PAD) + text_width_em(first) <= button.x, "{first}");
+    }
+
+    #[test]
+    fn a_view_too_small_for_any_line_has_no_caption() {
+        assert!(fit(&lines(&["Title"]), Corner::TopLeft, Rect::new(0.0, 0.0, 300.0, 20.0), &[]).is_empty());
+        assert!(fit(&lines(&["Title"]), Corner::TopLeft, Rect::new(0.0, 0.0, 30.0, 200.0), &[]).is_empty());
+    }
 }

@@ -201,7 +201,9 @@ fn screen_picture(list: &mut DisplayList, state: &State) {
 /// The caption lines the lesson adds to the world view: the drag and its rotation.
 #[must_use]
 pub fn caption_lines(state: &State) -> Vec<String> {
-    let Some(d) = &state.ball_drag else { return Vec::new() };
+    let Some(d) = &state.ball_drag else {
+        return Vec::new();
+    };
     let q0 = state.rotation.orientation(state.order);
     let (v0, v1) = d.arc_points(q0, state.arcball);
     let (axis, angle) = quat::to_axis_angle(d.scene_rotation(q0, state.arcball));
@@ -244,14 +246,14 @@ mod tests {
 
     #[test]
     fn the_overlay_lies_on_the_world_view_in_the_arcball_lesson_only() {
-        use crate::scene::{ViewChoice, layout};
-        for choice in [ViewChoice::Both, ViewChoice::World] {
-            let l = layout(choice, 960.0, 540.0, &state("lesson=arcball"));
+        use crate::scene::layout;
+        for views in ["", "&views=world", "&views=world,hypersphere"] {
+            let l = layout(960.0, 540.0, &state(&format!("lesson=arcball{views}")));
             let world = l.iter().find(|(k, _)| *k == ViewKind::World).unwrap().1;
             assert_eq!(l.last(), Some(&(ViewKind::Ball, world)), "drawn last, over the world view");
-            assert!(layout(choice, 960.0, 540.0, &state("lesson=polar")).iter().all(|(k, _)| *k != ViewKind::Ball));
+            assert!(layout(960.0, 540.0, &state(&format!("lesson=polar{views}"))).iter().all(|(k, _)| *k != ViewKind::Ball));
         }
-        assert!(layout(ViewChoice::Camera, 960.0, 540.0, &state("lesson=arcball")).iter().all(|(k, _)| *k != ViewKind::Ball));
+        assert!(layout(960.0, 540.0, &state("lesson=arcball&views=camera")).iter().all(|(k, _)| *k != ViewKind::Ball));
     }
 
     #[test]

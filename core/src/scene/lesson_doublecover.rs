@@ -99,7 +99,7 @@ pub fn caption(state: &State) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::{ViewChoice, layout};
+    use crate::scene::layout;
     use crate::test_util::state;
     use glam::DVec2;
 
@@ -120,14 +120,14 @@ mod tests {
     #[test]
     fn the_lesson_has_two_insets_side_by_side_inside_the_world() {
         let s = state("lesson=doublecover&q=0.5,0.5,0.5,0.5");
-        let l = layout(ViewChoice::Both, 800.0, 450.0, &s);
+        let l = layout(800.0, 450.0, &s);
         let kinds: Vec<_> = l.iter().map(|(k, _)| *k).collect();
         assert_eq!(kinds, [ViewKind::World, ViewKind::Hypersphere, ViewKind::Camera, ViewKind::CameraMinus]);
         let (world, a, b) = (l[0].1, l[2].1, l[3].1);
         assert!(a.x + a.w < b.x && b.x + b.w <= world.x + world.w && a.y == b.y && a.w == b.w);
         assert!((a.aspect() - s.lens.aspect).abs() < 1e-12);
         // Elsewhere there is one inset.
-        assert_eq!(layout(ViewChoice::Both, 800.0, 450.0, &State::default()).len(), 3);
+        assert_eq!(layout(800.0, 450.0, &State::default()).len(), 3);
     }
 
     #[test]

@@ -25,7 +25,7 @@ mod world;
 
 pub use camera_body::camera_body;
 pub use gimbal::gimbal_rings;
-pub use layout::{ViewChoice, build, default_scale, layout, panels};
+pub use layout::{build, default_scale, frame, layout, panels, pixel_scale};
 pub use sphere::hypersphere_view;
 pub use world::{camera_view, world_view};
 
@@ -136,8 +136,10 @@ mod tests {
     proptest! {
         #[test]
         fn every_view_of_every_state_is_finite(s in arb_state(), w in 64u32..2000, h in 64u32..2000) {
-            for choice in [ViewChoice::Both, ViewChoice::Camera] {
-                let panels = panels(&s, choice, w, h, 1.0);
+            for views in ["", "views=camera", "views=world,camera", "views=camera,hypersphere"] {
+                let mut s = s.clone();
+                s.presentation.views = crate::state::State::parse(views).unwrap().state.presentation.views;
+                let panels = panels(&s, w, h, 1.0);
                 for p in &panels {
                     prop_assert!(p.view.list.is_finite(), "{} {:?}", s, p.view.kind);
                     prop_assert!(p.view.view.is_finite() && p.view.projection.is_finite());

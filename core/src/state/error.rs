@@ -18,6 +18,8 @@ pub enum Problem {
     NoValue,
     /// The same key twice.
     Duplicate,
+    /// The same word twice in a list (`views=camera,camera`).
+    ListedTwice(String),
     /// A number that does not parse, or is NaN or infinite.
     NotANumber(String),
     /// The wrong count of comma-separated numbers.
@@ -49,11 +51,14 @@ impl fmt::Display for StateError {
         match &self.problem {
             Problem::NoValue => write!(f, "has no value (write {}=...)", self.key),
             Problem::Duplicate => write!(f, "is given twice"),
+            Problem::ListedTwice(word) => write!(f, "'{}' is listed twice", truncate(word)),
             Problem::NotANumber(s) => write!(f, "'{}' is not a finite number", truncate(s)),
             Problem::WrongCount { expected, got } => {
                 write!(f, "needs {expected} comma-separated numbers, got {got}")
             }
-            Problem::OutOfRange { value, allowed } => write!(f, "{value} is out of range ({allowed})"),
+            Problem::OutOfRange { value, allowed } => {
+                write!(f, "{value} is out of range ({allowed})")
+            }
             Problem::ZeroQuaternion => write!(f, "a zero quaternion has no orientation"),
             Problem::UnknownValue { value, allowed } => {
                 write!(f, "'{}' is not one of {}", truncate(value), allowed.join(", "))

@@ -25,6 +25,10 @@
 //! | `p0`, `p1` | `x,y` each, an arcball drag's press and current point in ball coordinates (centre 0, radius 1, y up; each in [-100, 100]); together, model=quat only: the camera is `q` followed by the drag | none |
 //! | `turn`   | degrees in [0, 720] the camera is turned about world Y (`lesson=doublecover`, `model=quat`, no a, b, t) | `0` |
 //! | `replay` | s in [0, 1] of the turn about the lost axis (`lesson=euler`, `model=euler`) | `0` |
+//! | `views`  | a comma list of `world`, `camera`, `hypersphere`: the views drawn | all three |
+//! | `panel`  | `open`, `closed`, `none`: the controls beside the views, behind a button, or none | by the page's size |
+//! | `scale`  | in [0.5, 4]: text, line widths and markers of the views and the UI | `1` |
+//! | `theme`  | `light`, `dark`, `contrast` | `light` |
 
 use crate::arcball::Constraint;
 use crate::axis::Axis;
@@ -33,6 +37,8 @@ use crate::axis::Axis;
 pub const ALL: &[&str] = &[
     "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov", "aspect", "near", "far", "probe",
     "sphere", "trail", "arcball", "axis", "q1", "q2", "p0", "p1", "turn", "replay",
+    // How the state is shown (see `crate::presentation`), last: a lesson's URL reads first what it shows.
+    "views", "panel", "scale", "theme",
 ];
 
 pub const MODELS: &[&str] = &["quat", "euler", "polar"];

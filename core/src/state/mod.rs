@@ -143,6 +143,8 @@ pub struct State {
     pub turn: f64,
     /// Lesson `euler`: s in [0, 1] of the replay about the lost axis (see [`crate::motion`]).
     pub replay: f64,
+    /// How it is shown: views, panel, scale, theme (no number of the report depends on it).
+    pub presentation: crate::presentation::Presentation,
 }
 
 /// The default orientation of the hypersphere view's observer: a little from the right and
@@ -170,6 +172,7 @@ impl Default for State {
             ball_drag: None,
             turn: 0.0,
             replay: 0.0,
+            presentation: crate::presentation::Presentation::default(),
         }
     }
 }

@@ -9,7 +9,9 @@ use super::{ArcballSettings, Interp, Lens, Parsed, Rotation, State};
 use crate::arcball::Mapping;
 use crate::euler::EulerOrder;
 use crate::interp::{Method, Way};
+use crate::presentation::{PanelMode, Presentation, SCALE_RANGE, Views, ViewsError};
 use crate::quat;
+use crate::theme::Theme;
 
 type Result<T> = std::result::Result<T, StateError>;
 
@@ -183,7 +185,36 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
     }
     s.ball_drag = ball_drag(p, &s)?;
     motion(p, &mut s, warnings)?;
+    s.presentation = presentation(p)?;
     Ok(s)
+}
+
+/// `views`, `panel`, `scale`, `theme`: how the state is shown.
+fn presentation(p: &Pairs) -> Result<Presentation> {
+    let mut out = Presentation::default();
+    if let Some(v) = p.get("views") {
+        out.views = Views::parse(v).map_err(|e| {
+            let problem = match e {
+                ViewsError::Empty => Problem::Conflict("needs at least one of world, camera, hypersphere, comma-separated"),
+                ViewsError::Twice(word) => Problem::ListedTwice(word),
+                ViewsError::Unknown(word) => Problem::UnknownValue { value: word, allowed: Views::NAMES },
+            };
+            StateError::new("views", problem)
+        })?;
+    }
+    if let Some(v) = p.get("panel") {
+        out.panel = Some(PanelMode::parse(v).ok_or_else(|| unknown("panel", v, PanelMode::NAMES))?);
+    }
+    if let Some(v) = p.get("scale") {
+        out.scale = single("scale", v)?;
+        if !SCALE_RANGE.contains(&out.scale) {
+            return Err(out_of_range("scale", out.scale, "must be in [0.5, 4]"));
+        }
+    }
+    if let Some(v) = p.get("theme") {
+        out.theme = Theme::parse(v).ok_or_else(|| unknown("theme", v, Theme::NAMES))?;
+    }
+    Ok(out)
 }
 
 /// `p0` and `p1`: both or neither, finite, within [`crate::ball_drag::LIMIT`], and only where
@@ -192,8 +223,12 @@ fn ball_drag(p: &Pairs, s: &State) -> Result<Option<crate::ball_drag::BallDrag>>
     let (p0, p1) = match (p.get("p0"), p.get("p1")) {
         (None, None) => return Ok(None),
         (Some(a), Some(b)) => (a, b),
-        (None, Some(_)) => return Err(StateError::new("p0", Problem::Missing { needs: "p0 and p1 (they come together)" })),
-        (Some(_), None) => return Err(StateError::new("p1", Problem::Missing { needs: "p0 and p1 (they come together)" })),
+        (None, Some(_)) => {
+            return Err(StateError::new("p0", Problem::Missing { needs: "p0 and p1 (they come together)" }));
+        }
+        (Some(_), None) => {
+            return Err(StateError::new("p1", Problem::Missing { needs: "p0 and p1 (they come together)" }));
+        }
     };
     if !matches!(s.rotation, Rotation::Quat(_)) || s.interp.is_some() {
         return Err(StateError::new("p0", Problem::Conflict("p0 and p1 drag the quaternion model's q: they need model=quat without a, b, t")));

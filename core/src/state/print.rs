@@ -101,6 +101,19 @@ pub(super) fn print(s: &State) -> String {
             out.push((key, format(value)));
         }
     }
+    let shown = &s.presentation;
+    if shown.views != defaults.presentation.views {
+        out.push(("views", shown.views.name()));
+    }
+    if let Some(panel) = shown.panel {
+        out.push(("panel", panel.name().to_owned()));
+    }
+    if shown.scale != defaults.presentation.scale {
+        out.push(("scale", format(shown.scale)));
+    }
+    if shown.theme != defaults.presentation.theme {
+        out.push(("theme", shown.theme.name().to_owned()));
+    }
     out.sort_by_key(|(k, _)| key_index(k));
     out.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join("&")
 }

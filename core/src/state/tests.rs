@@ -46,6 +46,12 @@ fn canonical_strings_round_trip() {
         "arcball=screen&axis=camera-y&p0=0,0&p1=-100,100",
         "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=360",
         "lesson=euler&model=euler&euler=30,-90,0&replay=0.5",
+        "views=world",
+        "views=camera,hypersphere",
+        "lesson=slerp&a=1,0,0,0&b=0,1,0,0&t=0.5&views=hypersphere&panel=none&scale=2.5&theme=contrast",
+        "panel=open",
+        "panel=closed&theme=dark",
+        "scale=0.5",
     ] {
         assert_eq!(parse(c).to_string(), c, "canonical string changed");
     }
@@ -80,6 +86,9 @@ fn non_canonical_input_is_accepted() {
     assert_eq!(parse("euler=0,90,0").to_string(), "model=euler&euler=0,90,0", "model inferred");
     assert_eq!(parse("model=quat&q=1,0,0,0&order=YXZ").to_string(), "");
     assert_eq!(parse("fov=60.000").to_string(), "");
+    assert_eq!(parse("views=hypersphere,world").to_string(), "views=world,hypersphere", "views in canonical order");
+    assert_eq!(parse("views=camera,world,hypersphere&scale=1&theme=light").to_string(), "", "the defaults are left out");
+    assert_eq!(parse("views=both").to_string(), "", "the CLI's old --view both is all three");
 }
 
 #[test]
@@ -133,6 +142,15 @@ fn errors_name_the_key() {
         ("lesson=doublecover&turn=721", "turn", "turn: 721 is out of range (must be in [0, 720] degrees)"),
         ("lesson=doublecover&turn=-1", "turn", "turn: -1 is out of range (must be in [0, 720] degrees)"),
         ("lesson=euler&model=euler&replay=1.5", "replay", "replay: 1.5 is out of range (must be in [0, 1])"),
+        ("views=", "views", "views: needs at least one of world, camera, hypersphere, comma-separated"),
+        ("views=world,,camera", "views", "views: needs at least one of world, camera, hypersphere, comma-separated"),
+        ("views=ndc", "views", "views: 'ndc' is not one of world, camera, hypersphere"),
+        ("views=camera,camera", "views", "views: 'camera' is listed twice"),
+        ("panel=hidden", "panel", "panel: 'hidden' is not one of open, closed, none"),
+        ("scale=0.25", "scale", "scale: 0.25 is out of range (must be in [0.5, 4])"),
+        ("scale=5", "scale", "scale: 5 is out of range (must be in [0.5, 4])"),
+        ("scale=big", "scale", "scale: 'big' is not a finite number"),
+        ("theme=blue", "theme", "theme: 'blue' is not one of light, dark, contrast"),
     ];
     for (input, key, message) in cases {
         let e = error(input);
@@ -238,6 +256,19 @@ fn arb_rotation() -> impl Strategy<Value = Rotation> {
     ]
 }
 
+/// Any presentation: every non-empty set of views, each panel mode or none, a scale in range
+/// (the ends included), each theme.
+pub(crate) fn arb_presentation() -> impl Strategy<Value = crate::presentation::Presentation> {
+    use crate::presentation::{PanelMode, Presentation, Views};
+    let scale = prop_oneof![Just(0.5), Just(4.0), Just(1.0), 0.5..=4.0f64];
+    (1..8u8, proptest::option::of(0..3usize), scale, 0..3usize).prop_map(|(bits, panel, scale, theme)| Presentation {
+        views: Views { world: bits & 1 != 0, camera: bits & 2 != 0, hypersphere: bits & 4 != 0 },
+        panel: panel.map(|i| [PanelMode::Open, PanelMode::Closed, PanelMode::None][i]),
+        scale,
+        theme: crate::theme::Theme::ALL[theme],
+    })
+}
+
 pub(crate) fn arb_state() -> impl Strategy<Value = State> {
     let interp = proptest::option::of((arb_unit_quat(), arb_unit_quat(), 0.0..=1.0f64, 0..3usize, any::<bool>()).prop_map(|(a, b, t, m, long)| {
         Interp { a, b, t, method: [Method::Slerp, Method::Nlerp, Method::Lerp][m], way: if long { Way::Long } else { Way::Short } }
@@ -259,6 +290,7 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
             proptest::option::of(0.0..=720.0f64),
             proptest::option::of(0.0..=1.0f64),
         ),
+        arb_presentation(),
     )
         .prop_map(
             |(
@@ -270,6 +302,7 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
                 (fov, aspect, near, extra),
                 (sphere, trail, c, screen, lesson),
                 (probe, q1, q2, drag, turn, replay),
+                presentation,
             )| {
                 let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
                 let polar = matches!(rotation, Rotation::Polar { .. });
@@ -308,6 +341,7 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
                     ball_drag: drag
                         .filter(|_| matches!(rotation, Rotation::Quat(_)) && interp.is_none())
                         .map(|[a, b, c, d]| crate::ball_drag::BallDrag { p0: glam::DVec2::new(a, b), p1: glam::DVec2::new(c, d) }),
+                    presentation,
                 }
             },
         )

@@ -1,0 +1,174 @@
+//! How a state is shown, as opposed to what it is: which views are drawn, whether the controls
+//! are shown, how large text and lines are, and the palette. These are state keys like any
+//! other (`views=`, `panel=`, `scale=`, `theme=`), so a slide's iframe, a golden and a CLI
+//! picture say how they look in the same string that says what they show.
+
+use crate::theme::Theme;
+
+/// The views a picture shows (at least one). A lesson's own view counts as the view whose
+/// place it takes: the matrices lesson's NDC cube is its `hypersphere`, the q and −q pair of
+/// insets is its `camera`, the arcball lesson's ball lies on its `world`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Views {
+    pub world: bool,
+    pub camera: bool,
+    pub hypersphere: bool,
+}
+
+impl Default for Views {
+    /// All three: the world with the camera's picture inset, beside the hypersphere.
+    fn default() -> Views {
+        Views::ALL
+    }
+}
+
+impl Views {
+    pub const ALL: Views = Views { world: true, camera: true, hypersphere: true };
+    /// The words of `views=`, in canonical order.
+    pub const NAMES: &'static [&'static str] = &["world", "camera", "hypersphere"];
+
+    /// A comma list of [`Views::NAMES`] in any order, each at most once, at least one. The
+    /// CLI's `--view both` (before `views=` existed) is all three.
+    pub fn parse(s: &str) -> Result<Views, ViewsError> {
+        if s.trim() == "both" {
+            return Ok(Views::ALL);
+        }
+        let mut v = Views { world: false, camera: false, hypersphere: false };
+        for word in s.split(',').map(str::trim) {
+            let flag = match word {
+                "world" => &mut v.world,
+                "camera" => &mut v.camera,
+                "hypersphere" => &mut v.hypersphere,
+                "" => return Err(ViewsError::Empty),
+                other => return Err(ViewsError::Unknown(other.to_owned())),
+            };
+            if *flag {
+                return Err(ViewsError::Twice(word.to_owned()));
+            }
+            *flag = true;
+        }
+        Ok(v)
+    }
+
+    /// The canonical comma list.
+    #[must_use]
+    pub fn name(&self) -> String {
+        self.names().join(",")
+    }
+
+    /// The views shown, in canonical order.
+    #[must_use]
+    pub fn names(&self) -> Vec<&'static str> {
+        [self.world, self.camera, self.hypersphere].iter().zip(Views::NAMES).filter(|(on, _)| **on).map(|(_, n)| *n).collect()
+    }
+
+    /// How many views are shown.
+    #[must_use]
+    pub fn count(&self) -> usize {
+        usize::from(self.world) + usize::from(self.camera) + usize::from(self.hypersphere)
+    }
+}
+
+/// Why a `views=` list was refused.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ViewsError {
+    Empty,
+    Unknown(String),
+    Twice(String),
+}
+
+/// How the controls are shown beside the views.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PanelMode {
+    /// The controls and numbers in a side (or bottom) panel.
+    Open,
+    /// The views full-frame, with a small button that opens the controls as a drawer over them.
+    Closed,
+    /// Chrome-less, for an embed: the views only (and a link to open the state in a tab).
+    None,
+}
+
+impl PanelMode {
+    pub const NAMES: &'static [&'static str] = &["open", "closed", "none"];
+    /// Below this size (CSS px) the default is [`PanelMode::Closed`]: a slide's iframe
+    /// (800×450, 640×360) is too small to share with the controls.
+    pub const OPEN_MIN: (f64, f64) = (960.0, 600.0);
+
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        PanelMode::NAMES[self as usize]
+    }
+
+    #[must_use]
+    pub fn parse(s: &str) -> Option<PanelMode> {
+        PanelMode::NAMES.iter().position(|n| *n == s).map(|i| [PanelMode::Open, PanelMode::Closed, PanelMode::None][i])
+    }
+
+    /// The mode of a `width` × `height` CSS px page: the state's own, else open when the
+    /// page is at least [`PanelMode::OPEN_MIN`], else closed. (A default that depends on the
+    /// size is not printed: the same URL opens well in a tab and on a slide.)
+    #[must_use]
+    pub fn resolve(panel: Option<PanelMode>, width: f64, height: f64) -> PanelMode {
+        panel.unwrap_or(if width >= PanelMode::OPEN_MIN.0 && height >= PanelMode::OPEN_MIN.1 { PanelMode::Open } else { PanelMode::Closed })
+    }
+}
+
+/// The range of `scale=`: half size for a crowded laptop screen, four times for the back row.
+pub const SCALE_RANGE: std::ops::RangeInclusive<f64> = 0.5..=4.0;
+
+/// Everything about how the state is shown.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Presentation {
+    pub views: Views,
+    /// `None`: it depends on the page's size ([`PanelMode::resolve`]).
+    pub panel: Option<PanelMode>,
+    /// Text, line widths and markers of the views and the UI, times this (in [`SCALE_RANGE`]).
+    pub scale: f64,
+    pub theme: Theme,
+}
+
+impl Default for Presentation {
+    fn default() -> Presentation {
+        Presentation { views: Views::ALL, panel: None, scale: 1.0, theme: Theme::default() }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn views_parse_in_any_order_and_print_canonically() {
+        let v = Views::parse("hypersphere,world").unwrap();
+        assert_eq!(v, Views { world: true, camera: false, hypersphere: true });
+        assert_eq!(v.name(), "world,hypersphere");
+        assert_eq!(Views::parse(&Views::ALL.name()).unwrap(), Views::ALL);
+        assert_eq!(Views::parse("both").unwrap(), Views::ALL);
+        assert_eq!(Views::parse("camera,camera"), Err(ViewsError::Twice("camera".into())));
+        assert_eq!(Views::parse(""), Err(ViewsError::Empty));
+        assert_eq!(Views::parse("world,"), Err(ViewsError::Empty));
+        assert_eq!(Views::parse("ndc"), Err(ViewsError::Unknown("ndc".into())));
+    }
+
+    #[test]
+    fn every_nonempty_set_of_views_round_trips() {
+        for bits in 1..8u8 {
+            let v = Views { world: bits & 1 != 0, camera: bits & 2 != 0, hypersphere: bits & 4 != 0 };
+            assert_eq!(Views::parse(&v.name()).unwrap(), v);
+            assert_eq!(v.count(), bits.count_ones() as usize);
+        }
+    }
+
+    #[test]
+    fn the_panel_opens_by_default_on_a_page_and_closes_on_a_slide() {
+        assert_eq!(PanelMode::resolve(None, 1280.0, 720.0), PanelMode::Open);
+        assert_eq!(PanelMode::resolve(None, 960.0, 600.0), PanelMode::Open);
+        assert_eq!(PanelMode::resolve(None, 959.0, 720.0), PanelMode::Closed);
+        assert_eq!(PanelMode::resolve(None, 800.0, 450.0), PanelMode::Closed);
+        assert_eq!(PanelMode::resolve(Some(PanelMode::None), 1920.0, 1080.0), PanelMode::None);
+        assert_eq!(PanelMode::resolve(Some(PanelMode::Open), 640.0, 360.0), PanelMode::Open);
+        for m in [PanelMode::Open, PanelMode::Closed, PanelMode::None] {
+            assert_eq!(PanelMode::parse(m.name()), Some(m));
+        }
+    }
+}
