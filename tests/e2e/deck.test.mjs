@@ -263,7 +263,12 @@ describe('the example deck, embedding the app from another site', () => {
 
     await page.mouse.click(x, y);
     assert.equal(await topFocus(page), 'IFRAME');
+    // Tab moves on: to the corner link when the app shows it, then out of the iframe.
     await page.keyboard.press('Tab');
+    if (await frame.evaluate(() => !document.getElementById('open-full').hidden)) {
+      assert.deepEqual(await frameFocus(frame), { focused: true, active: 'A' });
+      await page.keyboard.press('Tab');
+    }
     await page.waitForFunction(() => document.activeElement.tagName !== 'IFRAME');
     assert.equal((await frameFocus(frame)).focused, false, 'Tab moved the focus out of the app');
     // Many frames later the app has not pulled the focus back.

@@ -216,27 +216,26 @@ describe('on its own page', () => {
   test('with the panel hidden (panel=none), a corner link opens the full app in this state', async () => {
     const page = await browser.newPage('lesson=euler&model=euler&euler=30,-45,0&panel=none');
     await settle(page);
-    const layoutPanel = await page.evaluate(() => window.hypercam.layout().panel);
+    const { panel, canonical } = await page.evaluate(() => ({ panel: window.hypercam.layout().panel, canonical: window.hypercam.canonical() }));
     const link = await page.evaluate(() => {
       const a = document.getElementById('open-full');
       return { hidden: a.hidden, href: a.href, target: a.target, rel: a.rel, text: a.textContent, rect: a.getBoundingClientRect().toJSON() };
     });
-    if (layoutPanel === undefined) {
-      // This app does not know panel= yet (it says "ignored"): its panel shows, no link.
-      assert.equal(link.hidden, true);
-    } else {
-      assert.equal(layoutPanel, 'none');
-      assert.equal(link.hidden, false);
-      assert.equal(link.text, 'Open in Hypercam ↗');
-      assert.equal(link.target, '_blank');
-      assert.match(link.rel, /noopener/);
-      const url = new URL(link.href);
-      assert.equal(url.origin + url.pathname, browser.origin + '/');
-      const state = decodeURI(url.hash.slice(1));
-      assert.doesNotMatch(state, /panel=/);
-      assert.equal(state, (await page.evaluate(() => window.hypercam.canonical())).split('&').filter((kv) => !kv.startsWith('panel=')).join('&'));
-      assert.ok(link.rect.width < 200 && link.rect.height < 30, `small: ${JSON.stringify(link.rect)}`);
-    }
+    // The app's resolved panel mode (layout().panel); an app without it: the state's panel= key.
+    assert.equal(panel === undefined ? /(^|&)panel=none(&|$)/.test(canonical) : panel === 'none', true, `panel ${panel}, state ${canonical}`);
+    assert.equal(link.hidden, false);
+    assert.equal(link.text, 'Open in Hypercam ↗');
+    assert.equal(link.target, '_blank');
+    assert.match(link.rel, /noopener/);
+    const url = new URL(link.href);
+    assert.equal(url.origin + url.pathname, browser.origin + '/');
+    const state = decodeURI(url.hash.slice(1));
+    assert.equal(state, canonical.split('&').filter((kv) => !kv.startsWith('panel=')).join('&'), 'the current state, without panel=');
+    assert.match(state, /euler=30,-45,0/);
+    assert.ok(link.rect.width < 200 && link.rect.height < 30, `small: ${JSON.stringify(link.rect)}`);
+    // With the panel back, the link goes.
+    await page.evaluate(() => window.hypercam.set('lesson=euler&model=euler&euler=30,-45,0'));
+    await page.waitForFunction(() => document.getElementById('open-full').hidden);
     assert.deepEqual(page.consoleErrors, []);
     await page.close();
   });
