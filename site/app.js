@@ -646,6 +646,12 @@ async function resume() {
   canvas.replaceWith(fresh);
   canvas = fresh;
   applySlideScale(canvas);
+  const old = handle;
+  try {
+    old.free(); // the stopped renderer's memory (wasm-bindgen's destructor)
+  } catch {
+    // freed already, or a renderer that panicked: left to the garbage collector
+  }
   try {
     await startRenderer(pausedState);
   } catch (e) {
