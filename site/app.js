@@ -428,7 +428,8 @@ function writeHash() {
   const base = location.pathname + location.search;
   const target = lastCanonical === '' ? base : base + '#' + encodeURI(lastCanonical);
   if (target !== base + location.hash) history.replaceState(history.state, '', target);
-  if (lastCanonical !== postedCanonical) {
+  // Not before 'ready' (which carries the state): the deck hears of a change only after it.
+  if (api.firstFrameMs !== null && lastCanonical !== postedCanonical) {
     postedCanonical = lastCanonical;
     postToParent({ namespace: 'hypercam', eventName: 'statechanged', state: lastCanonical });
   }

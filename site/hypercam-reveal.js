@@ -1,6 +1,6 @@
 /*
  * hypercam-reveal.js: a reveal.js plugin for slides that embed Hypercam in an iframe.
- * Plain JavaScript, no build step, no dependencies; reveal.js 4 to 6.
+ * Plain JavaScript, no build step, no dependencies; reveal.js 4 or later (tested with 6.0.2).
  *
  *   <script src="reveal/reveal.js"></script>
  *   <script src="hypercam-reveal.js"></script>

@@ -44,7 +44,10 @@ async function appFrame(page, b, lesson, { drawn = true, timeout = 60_000 } = {}
     if (Date.now() - t0 > timeout) throw new Error(`no iframe of the ${lesson} lesson was loaded`);
     await new Promise((r) => setTimeout(r, 50));
   }
-  if (drawn) await frame.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout, polling: 50 });
+  if (drawn) {
+    await frame.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout, polling: 50 });
+    await frame.evaluate(() => window.hypercam.ready); // the page has seen that first frame too
+  }
   // eframe's start: its text input (which it focuses at once, unguarded) is in the page.
   else await frame.waitForFunction(() => !!document.querySelector('#hypercam-canvas + input'), null, { timeout, polling: 50 });
   return frame;
@@ -82,11 +85,14 @@ const postToApp = (page, data) => page.evaluate((data) => {
   document.querySelector('section.present iframe').contentWindow.postMessage(data, '*');
 }, data);
 
-/** Waits for a message from an app matching `pred` (a function's source), received after `from`. */
-const waitMessage = (page, from, pred) => page.waitForFunction(([from, pred]) => {
+/**
+ * Waits for a message from an app, received after the first `from`, for which `pred(message,
+ * arg)` holds (`pred` runs in the page: it sees only its arguments).
+ */
+const waitMessage = (page, from, pred, arg = null) => page.waitForFunction(([from, pred, arg]) => {
   const match = (0, eval)(pred);
-  return window.received.slice(from).find(match) || false;
-}, [from, pred.toString()], { polling: 50, timeout: 15_000 }).then((h) => h.jsonValue());
+  return window.received.slice(from).find((m) => match(m, arg)) || false;
+}, [from, pred.toString(), arg], { polling: 50, timeout: 15_000 }).then((h) => h.jsonValue());
 const receivedCount = (page) => page.evaluate(() => window.received.length);
 
 describe('the example deck, embedding the app from another site', () => {
@@ -189,8 +195,7 @@ describe('the example deck, embedding the app from another site', () => {
     const page = await openDeck(b, '', `#/${slideOf('euler')}`);
     const frame = await appFrame(page, b, 'euler');
     const expectState = async (key, deg) => {
-      const changed = await waitMessage(page, from, (m) => m.eventName === 'statechanged');
-      assert.match(changed.state, new RegExp(`euler=${deg.join(',')}`), `${key}: statechanged ${changed.state}`);
+      const changed = await waitMessage(page, from, (m, euler) => m.eventName === 'statechanged' && m.state.includes(euler), `euler=${deg.join(',')}`);
       const asked = await receivedCount(page);
       await postToApp(page, JSON.stringify({ namespace: 'hypercam', method: 'state', id: key }));
       const reply = await waitMessage(page, asked, (m) => m.eventName === 'callback' && m.method === 'state');
@@ -205,8 +210,7 @@ describe('the example deck, embedding the app from another site', () => {
     await expectState('free', [30, -45, 20]);
     from = await receivedCount(page);
     await page.keyboard.press('ArrowRight');
-    const replay = await waitMessage(page, from, (m) => m.eventName === 'statechanged');
-    assert.match(replay.state, /replay=0\.5/);
+    await waitMessage(page, from, (m) => m.eventName === 'statechanged' && /replay=0\.5/.test(m.state));
     from = await receivedCount(page);
     await page.keyboard.press('ArrowLeft'); // hides the replay fragment: back to "free"
     await expectState('free, again', [30, -45, 20]);
@@ -264,8 +268,9 @@ describe('the example deck, embedding the app from another site', () => {
     await page.mouse.click(x, y);
     assert.equal(await topFocus(page), 'IFRAME');
     // Tab moves on: to the corner link when the app shows it, then out of the iframe.
+    const linkShown = await frame.evaluate(() => !document.getElementById('open-full').hidden);
     await page.keyboard.press('Tab');
-    if (await frame.evaluate(() => !document.getElementById('open-full').hidden)) {
+    if (linkShown) {
       assert.deepEqual(await frameFocus(frame), { focused: true, active: 'A' });
       await page.keyboard.press('Tab');
     }
