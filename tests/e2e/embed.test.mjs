@@ -84,7 +84,9 @@ describe('embedded from another site', () => {
     const status = () => Promise.all(frames.map((f) => f.evaluate(() => window.hypercam && (window.hypercam.paused() || (window.hypercam.frames() > 0 ? 'drawn' : null)))));
     const t0 = Date.now();
     let seen;
-    while ((seen = await status()).some((s) => s === null)) {
+    // The 17th context takes one away from an older view, whose 'webglcontextlost' may come a
+    // little after the 17th drew: wait for every view to draw or say it is paused, and a loss.
+    while ((seen = await status()).some((s) => s === null) || !seen.includes('lost')) {
       if (Date.now() - t0 > 120_000) throw new Error(`not all views settled: ${seen}`);
       await new Promise((r) => setTimeout(r, 200));
     }
