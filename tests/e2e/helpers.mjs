@@ -29,11 +29,12 @@ export const NO_WEBGL_FLAGS = ['--disable-gpu', '--disable-software-rasterizer']
 export const VIEWPORT = { width: 1280, height: 720 };
 
 /**
- * Starts the server on dist/ and Chromium with a fresh profile. Returns
+ * Starts the server on dist/ and Chromium with a fresh profile (`hasTouch` for touch-event
+ * tests). Returns
  * `{ origin, context, newPage, close }`; `newPage(hash)` opens the site with that hash and
  * records console errors, page errors and every request URL on the page object.
  */
-export async function launch({ flags = [] } = {}) {
+export async function launch({ flags = [], hasTouch = false } = {}) {
   const server = await serve({ root: DIST, port: 0 });
   const origin = server.url.replace(/\/$/, '');
   const userDataDir = mkdtempSync(join(tmpdir(), 'hypercam-chromium-'));
@@ -45,6 +46,7 @@ export async function launch({ flags = [] } = {}) {
       args: [...CHROMIUM_FLAGS, ...flags],
       viewport: VIEWPORT,
       deviceScaleFactor: 1,
+      hasTouch,
     });
   } catch (e) {
     await server.close();

@@ -1,29 +1,40 @@
 //! The eframe app: the views of the current state, drawn from the core's display lists by
 //! the wgpu renderer (labels by egui), the controls and the live numbers.
 //!
-//! One frame, in order: apply a state queued by the page; continue or start a drag (from the
-//! view rectangles of the previous frame, so nothing drawn this frame can disagree with the
-//! state); the side panel's controls may change the state; then the report of the final
-//! state is computed once, and the numbers panel, the views, `state()` and `layout()` all
-//! come from that same state.
+//! One frame, in order: apply a state queued by the page; the keyboard, a two-finger gesture,
+//! or a drag (from the view rectangles of the previous frame, so nothing drawn this frame can
+//! disagree with the state); the controls (beside the views, in a drawer over them, or not at
+//! all: `panel=`) may change the state; then the report of the final state is computed once,
+//! and the numbers panel, the views, `state()`, `numbers()` and `layout()` all come from that
+//! same state.
 
 use eframe::egui;
 use glam::DQuat;
+use hypercam_core::json::Json;
+use hypercam_core::presentation::PanelMode;
 use hypercam_core::report::report;
 use hypercam_core::scene::{self, ViewKind};
 use hypercam_core::state::{Rotation, State};
+use hypercam_core::viewport::Rect;
 use hypercam_core::{hypersphere, quat};
 
 use crate::drag::{self, Target};
 use crate::shared::SharedRef;
-use crate::{controls, labels, layout_json, numbers};
+use crate::{controls, keys, labels, layout_json, numbers, touch};
 
 /// The most orientations the live trail keeps.
 const TRAIL_LEN: usize = 48;
 /// A new trail point is recorded when q has turned this far (radians) from the last one.
 const TRAIL_STEP: f64 = 0.02;
-/// Below this width (CSS px) the controls go under the views instead of beside them.
+/// Below this width (CSS px) an open panel goes under the views instead of beside them.
 const NARROW: f32 = 760.0;
+/// The corner the page keeps for its own link with `panel=none` ("Open in Hypercam ↗", at the
+/// top right, site/app.js), CSS px: captions are shortened to clear it.
+const LINK_CORNER: (f32, f32) = (170.0, 34.0);
+/// The corner the controls button takes with `panel=closed`, points.
+const BUTTON_CORNER: (f32, f32) = (120.0, 40.0);
+/// The widest the controls drawer gets, points (at most 90% of the page).
+const DRAWER_WIDTH: f32 = 340.0;
 
 pub struct HypercamApp {
     shared: SharedRef,
@@ -36,6 +47,13 @@ pub struct HypercamApp {
     /// The view rectangles of the last frame (points), for starting drags.
     rects: Vec<(ViewKind, egui::Rect)>,
     controls: controls::Controls,
+    /// Two fingers on the views (pinch and twist).
+    touches: touch::Touches,
+    /// With `panel=closed`: whether the controls drawer is open (not part of the URL: a slide
+    /// opens with its views).
+    drawer_open: bool,
+    /// Whether the list of keys (`?`) is shown.
+    help_open: bool,
 }
 
 impl HypercamApp {
@@ -45,6 +63,8 @@ impl HypercamApp {
     pub fn new(cc: &eframe::CreationContext<'_>, shared: SharedRef, initial: &str) -> HypercamApp {
         cc.egui_ctx.set_fonts(crate::fonts::definitions());
         cc.egui_ctx.set_visuals(egui::Visuals::light());
+        // `scale=` is the zoom (set each frame from the state); Ctrl +/- stay the browser's.
+        cc.egui_ctx.options_mut(|o| o.zoom_with_keyboard = false);
         if let Some(rs) = &cc.wgpu_render_state {
             crate::gpu::install(rs);
         }
@@ -57,6 +77,9 @@ impl HypercamApp {
             lesson_drag: None,
             rects: Vec::new(),
             controls: controls::Controls::default(),
+            touches: touch::Touches::default(),
+            drawer_open: false,
+            help_open: false,
         };
         app.apply(initial, "URL");
         app
@@ -80,16 +103,28 @@ impl HypercamApp {
     /// Continues the drag in progress or starts one.
     fn handle_drag(&mut self, ctx: &egui::Context) {
         let rect_of = |k: ViewKind| self.rects.iter().find(|(kind, _)| *kind == k).map(|(_, r)| *r);
-        let Some(world) = rect_of(ViewKind::World) else { return };
+        // The camera turns in the world view, or in its own picture when the world is not shown.
+        let world = rect_of(ViewKind::World);
+        let Some(camera) = world.or_else(|| rect_of(ViewKind::Camera)) else { return };
         // A lesson may show another view in the hypersphere's place: then there is no sphere to turn.
         let sphere = rect_of(ViewKind::Hypersphere).unwrap_or(egui::Rect::NOTHING);
-        // A lesson's own mouse comes first; the live trail follows it.
-        if self.drag.is_none() && ctx.input(|i| crate::lesson_drag::handle(i, &mut self.lesson_drag, world, &mut self.state)) {
+        // A press on something over the views (the drawer, the controls button, the keys) is
+        // theirs, not a drag's.
+        let press = ctx.input(|i| i.pointer.press_origin());
+        let over_views = press.and_then(|p| ctx.layer_id_at(p)).is_some_and(|l| l.order != egui::Order::Background);
+        if over_views && self.drag.is_none() && self.lesson_drag.is_none() {
+            return;
+        }
+        // A lesson's own mouse comes first (in its world view); the live trail follows it.
+        if self.drag.is_none()
+            && let Some(world) = world
+            && ctx.input(|i| crate::lesson_drag::handle(i, &mut self.lesson_drag, world, &mut self.state))
+        {
             self.record_trail();
             return;
         }
         let started = ctx.input(|i| {
-            if self.drag.is_none() { drag::begin(i, world, sphere, self.state.orientation(), self.state.sphere, self.state.arcball) } else { None }
+            if self.drag.is_none() { drag::begin(i, camera, sphere, self.state.orientation(), self.state.sphere, self.state.arcball) } else { None }
         });
         if started.is_some() {
             self.drag = started;
@@ -97,10 +132,46 @@ impl HypercamApp {
         let Some(mut active) = self.drag else { return };
         let (q, going_on) = ctx.input(|i| active.update(i));
         match active.target {
+            // A press that has not moved changes nothing (not even the last digit of a polar angle).
+            Target::Camera if q == self.state.orientation() => {}
             Target::Camera => self.set_orientation(q),
             Target::Sphere => self.state.sphere = q,
         }
         self.drag = going_on.then_some(active);
+    }
+
+    /// The keys of this frame (with the canvas focused and no text field editing).
+    fn handle_keys(&mut self, ctx: &egui::Context) {
+        for command in keys::commands(ctx) {
+            match command {
+                keys::Command::Turn { axis, deg } => self.set_orientation(keys::turned(self.state.orientation(), axis, deg)),
+                keys::Command::Nearer(nearer) => {
+                    let d = keys::stepped(self.state.distance(), nearer);
+                    keys::set_distance(&mut self.state, d);
+                }
+                keys::Command::Reset => {
+                    self.set_orientation(DQuat::IDENTITY);
+                    keys::set_distance(&mut self.state, State::default().dist);
+                }
+                keys::Command::Help => self.help_open = !self.help_open,
+            }
+        }
+    }
+
+    /// Two fingers on the views: pinch and twist, from the gesture's start. True while a
+    /// gesture goes on (one finger's arcball drag must not run then).
+    fn handle_touch(&mut self, ctx: &egui::Context) -> bool {
+        let area = self.rects.iter().map(|(_, r)| *r).reduce(|a, b| a.union(b)).unwrap_or(egui::Rect::NOTHING);
+        let (q, d) = (self.state.orientation(), self.state.distance());
+        let pose = ctx.input(|i| self.touches.update(&i.events, area, || (q, d)));
+        let Some(pose) = pose else { return self.touches.gesture() };
+        // The second finger ends the first one's drag where it got to.
+        (self.drag, self.lesson_drag) = (None, None);
+        if quat::angle_between(pose.q, q) > 0.0 {
+            self.set_orientation(pose.q);
+        }
+        keys::set_distance(&mut self.state, pose.distance);
+        true
     }
 
     /// Sets the camera's orientation in the current model (an interpolation becomes a free
@@ -120,6 +191,9 @@ impl HypercamApp {
             _ => {
                 let model = self.state.rotation.model();
                 let mut s = self.state.clone();
+                // Through the quaternion model, at the same distance (the polar radius is the
+                // distance: without this a drag would put the camera back at `dist`).
+                s.dist = self.state.distance();
                 s.rotation = Rotation::Quat(q);
                 s.with_model(model).0.rotation
             }
@@ -145,6 +219,80 @@ impl HypercamApp {
     }
 }
 
+impl HypercamApp {
+    /// The controls and the numbers (the side panel, the bottom panel or the drawer). The
+    /// controls may change the state; the numbers are of the state after them.
+    fn panel(&mut self, ui: &mut egui::Ui, start: &Json, notice: &str, made: &mut Option<Json>) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            if !notice.is_empty() {
+                ui.colored_label(egui::Color32::from_rgb(0xa0, 0x30, 0x10), notice);
+                ui.separator();
+            }
+            let before = self.state.clone();
+            if self.controls.show(ui, &mut self.state, start) {
+                self.trail.clear();
+            }
+            if self.state != before {
+                // The lesson panels showed the numbers of the state the frame began with: they
+                // catch up at the next frame.
+                ui.ctx().request_repaint();
+                *made = Some(report(&self.state));
+            }
+            numbers::show(ui, &numbers::rows(made.as_ref().unwrap_or(start)));
+        });
+    }
+
+    /// `panel=closed`: the button that opens and closes the drawer, at the top right, and the
+    /// drawer of controls over the left of the views.
+    fn drawer(&mut self, ctx: &egui::Context, screen: egui::Rect, start: &Json, notice: &str, made: &mut Option<Json>) {
+        let label = if self.drawer_open { "× Close" } else { "▤ Controls" };
+        let button = egui::Area::new(egui::Id::unique("controls-button"))
+            .anchor(egui::Align2::RIGHT_TOP, egui::vec2(-8.0, 8.0))
+            .order(egui::Order::Foreground)
+            .show(ctx, |ui| ui.button(label).on_hover_text("The controls and the numbers"))
+            .inner;
+        if button.clicked() {
+            self.drawer_open = !self.drawer_open;
+        }
+        if self.drawer_open {
+            let width = DRAWER_WIDTH.min(0.9 * screen.width());
+            egui::Area::new(egui::Id::unique("controls-drawer")).fixed_pos(screen.min).order(egui::Order::Middle).show(ctx, |ui| {
+                let frame = egui::Frame::side_top_panel(ui.style());
+                let margin = frame.total_margin().sum();
+                frame.show(ui, |ui| {
+                    ui.set_width(width - margin.x);
+                    ui.set_height(screen.height() - margin.y);
+                    self.panel(ui, start, notice, made);
+                });
+            });
+        }
+        // After the panel, which lists its own buttons afresh.
+        self.controls.buttons.push(("controls", button.rect));
+    }
+
+    /// The list of keys (`?`).
+    fn help(&mut self, ctx: &egui::Context) {
+        let shown = egui::Window::new("Keys")
+            .open(&mut self.help_open)
+            .collapsible(false)
+            .resizable(false)
+            .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+            .show(ctx, |ui| {
+                ui.label("With the picture focused (click it):");
+                egui::Grid::new("keys").num_columns(2).spacing([16.0, 6.0]).show(ui, |ui| {
+                    for (keys, what) in keys::HELP {
+                        ui.strong(*keys);
+                        ui.label(*what);
+                        ui.end_row();
+                    }
+                });
+            });
+        if let Some(window) = shown {
+            self.controls.buttons.push(("keys", window.response.rect));
+        }
+    }
+}
+
 impl eframe::App for HypercamApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
@@ -154,56 +302,61 @@ impl eframe::App for HypercamApp {
         if let Some(text) = pending {
             self.apply(&text, "state given");
         }
-        self.handle_drag(&ctx);
+        // `scale=`: egui's zoom makes the UI and the views' text, lines and markers larger
+        // together (the views are laid out in points, as the core lays them out in CSS px).
+        let zoom = self.state.presentation.scale as f32;
+        if ctx.zoom_factor() != zoom {
+            ctx.set_zoom_factor(zoom);
+            ctx.request_repaint();
+        }
+        self.handle_keys(&ctx);
+        if !self.handle_touch(&ctx) {
+            self.handle_drag(&ctx);
+        }
 
-        let narrow = ctx.content_rect().width() < NARROW;
+        let screen = ctx.content_rect();
+        let css = screen.size() * ctx.zoom_factor();
+        let mode = PanelMode::resolve(self.state.presentation.panel, f64::from(css.x), f64::from(css.y));
         let before = self.state.clone();
         let notice = self.shared.borrow().notice.clone();
         // The lesson panels among the controls show the numbers of the state the frame began
-        // with (after the drag). The controls may change the state: then the report is made
-        // again, from the final state, for the numbers panel, `state()` and the views, and the
-        // next frame is asked for, so the lesson panels catch up at once.
-        let start_report = report(&self.state);
-        let panel = |ui: &mut egui::Ui, app: &mut HypercamApp| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                if !notice.is_empty() {
-                    ui.colored_label(egui::Color32::from_rgb(0xa0, 0x30, 0x10), &notice);
-                    ui.separator();
-                }
-                if app.controls.show(ui, &mut app.state, &start_report) {
-                    app.trail.clear();
-                }
-                // The live trail changes no number (and is not part of the URL): report the state.
-                let remade;
-                let report = if app.state == before {
-                    &start_report
-                } else {
-                    ui.ctx().request_repaint();
-                    remade = report(&app.state);
-                    &remade
-                };
-                let shown = numbers::show(ui, report);
-                let mut shared = app.shared.borrow_mut();
-                shared.report = report.to_text();
-                shared.numbers = shown;
-            });
-        };
-        if narrow {
-            egui::Panel::bottom("controls").resizable(true).default_size(280.0).show(ui, |ui| panel(ui, self));
-        } else {
-            egui::Panel::left("controls").resizable(true).default_size(310.0).show(ui, |ui| panel(ui, self));
+        // with (after the drag); if the controls change it, the report is made again (`made`)
+        // from the final state for the numbers, `state()` and the views.
+        let start = report(&self.state);
+        let mut made = None;
+        self.controls.buttons.clear();
+        match mode {
+            PanelMode::Open if css.x < NARROW => {
+                egui::Panel::bottom("controls-bottom").resizable(true).default_size(280.0).show(ui, |ui| self.panel(ui, &start, &notice, &mut made));
+            }
+            PanelMode::Open => {
+                egui::Panel::left("controls-side").resizable(true).default_size(310.0).show(ui, |ui| self.panel(ui, &start, &notice, &mut made));
+            }
+            PanelMode::Closed => self.drawer(&ctx, screen, &start, &notice, &mut made),
+            PanelMode::None => {}
         }
+        self.help(&ctx);
         if self.state != before && self.drag.map(|d| d.target) != Some(Target::Camera) {
             self.record_trail();
         }
+        let report = made.unwrap_or(start);
 
+        // What the page and the controls button cover at the top right: captions clear it.
+        let zoom = ctx.zoom_factor();
+        let corner = match mode {
+            PanelMode::Open => None,
+            PanelMode::Closed => Some(BUTTON_CORNER),
+            PanelMode::None => Some((LINK_CORNER.0 / zoom, LINK_CORNER.1 / zoom)),
+        };
         let state = self.drawn_state();
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
             let area = ui.max_rect();
+            let reserved: Vec<Rect> =
+                corner.map(|(w, h)| Rect::new(f64::from(area.width() - w), 0.0, f64::from(w), f64::from(h))).into_iter().collect();
             let painter = ui.painter();
             self.rects.clear();
             let mut sphere_view = None;
-            for scene::Panel { view, rect: r } in scene::frame(&state, f64::from(area.width()), f64::from(area.height()), &[]) {
+            for scene::Panel { view, rect: r } in scene::frame(&state, f64::from(area.width()), f64::from(area.height()), &reserved) {
                 let kind = view.kind;
                 let rect = egui::Rect::from_min_size(area.min + egui::vec2(r.x as f32, r.y as f32), egui::vec2(r.w as f32, r.h as f32));
                 crate::gpu::paint_view(painter, rect, &view, kind);
@@ -220,13 +373,17 @@ impl eframe::App for HypercamApp {
                 view.viewport(labels::rect(rect)).project(at).map(|p| [p.px.x, p.px.y])
             });
             let world = self.rects.iter().find(|(k, _)| *k == ViewKind::World).map(|(_, r)| *r);
-            self.shared.borrow_mut().layout = layout_json::layout(&self.rects, world.map(drag::ball), q_point, &self.controls.buttons).to_text();
+            let layout =
+                layout_json::Frame { zoom, panel: mode, views: &self.rects, ball: world.map(drag::ball), q_point, buttons: &self.controls.buttons };
+            self.shared.borrow_mut().layout = layout.to_json().to_text();
         });
 
         let canonical = self.state.to_string();
         let on_change = {
             let mut shared = self.shared.borrow_mut();
             shared.frames += 1;
+            shared.report = report.to_text();
+            shared.numbers = numbers::to_json(&numbers::rows(&report));
             let changed = canonical != shared.canonical;
             if changed {
                 shared.canonical.clone_from(&canonical);

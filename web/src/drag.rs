@@ -49,6 +49,10 @@ pub fn begin(
         return None;
     }
     let press = input.pointer.press_origin()?;
+    // Presses at two places in one frame are two fingers landing together: a pinch, not a drag.
+    if press_away_from(input, press) {
+        return None;
+    }
     // A right-drag anywhere turns the hypersphere view; a left-drag turns what is under it.
     // (Only when the hypersphere is shown: `sphere_rect` is empty when it is not.)
     let on_sphere = sphere_rect.is_positive() && (input.pointer.secondary_pressed() || sphere_rect.contains(press));
@@ -70,10 +74,23 @@ pub fn begin(
     Some(Active { target, drag, last: p })
 }
 
+/// Whether this frame has a press more than 2 points away from `at`. A touch screen's second
+/// finger is such a press: the browser sends a pointerdown for it, and eframe moves egui's
+/// pointer there. (eframe reports one finger's press twice, from its pointerdown and its
+/// touchstart, at the same place: that is not another press.)
+fn press_away_from(input: &egui::InputState, at: egui::Pos2) -> bool {
+    input.events.iter().any(|e| matches!(e, egui::Event::PointerButton { pressed: true, pos, .. } if pos.distance(at) > 2.0))
+}
+
 impl Active {
     /// The orientation for the pointer now, and whether the drag goes on (false once the
-    /// buttons are up: the orientation of the release is the last one).
+    /// buttons are up: the orientation of the release is the last one). A press during the
+    /// drag (a second finger landing: a pinch begins) ends it where it was, before the pointer
+    /// jumped to the new finger.
     pub fn update(&mut self, input: &egui::InputState) -> (DQuat, bool) {
+        if press_away_from(input, egui::pos2(self.last.x as f32, self.last.y as f32)) {
+            return (self.drag.orientation_at(self.last), false);
+        }
         if let Some(p) = input.pointer.latest_pos() {
             self.last = DVec2::new(f64::from(p.x), f64::from(p.y));
         }

@@ -3,27 +3,51 @@
 
 use hypercam_core::arcball::Ball;
 use hypercam_core::json::Json;
+use hypercam_core::presentation::PanelMode;
 use hypercam_core::scene::ViewKind;
 
 use eframe::egui;
 
-/// `{ views: { name: {x, y, w, h} }, arcball: { center: [x, y], radius }, q_point: [x, y],
-/// buttons: { name: {x, y, w, h} } }`; `arcball` is the camera panel's ball, `q_point` where q
-/// is drawn (null at infinity) and `buttons` the lesson buttons of the frame (Play...).
-#[must_use]
-pub fn layout(rects: &[(ViewKind, egui::Rect)], ball: Option<Ball>, q_point: Option<[f64; 2]>, buttons: &[(&str, egui::Rect)]) -> Json {
-    let rect = |r: &egui::Rect| {
+/// One frame's layout, in egui points (CSS px / `zoom`, the state's `scale=`).
+pub struct Frame<'a> {
+    /// CSS px per point.
+    pub zoom: f32,
+    /// How the controls are shown (the state's `panel=`, or the default for the page's size).
+    pub panel: PanelMode,
+    pub views: &'a [(ViewKind, egui::Rect)],
+    /// The camera panel's ball.
+    pub ball: Option<Ball>,
+    /// Where q is drawn (None at infinity or without a hypersphere).
+    pub q_point: Option<[f64; 2]>,
+    /// The buttons of the frame by name (Play..., the controls button), for tests to click.
+    pub buttons: &'a [(&'a str, egui::Rect)],
+}
+
+impl Frame<'_> {
+    /// `{ panel, zoom, views: { name: {x, y, w, h} }, arcball: { center: [x, y], radius },
+    /// q_point: [x, y], buttons: { name: {x, y, w, h} } }`, all in CSS px.
+    #[must_use]
+    pub fn to_json(&self) -> Json {
+        let z = f64::from(self.zoom);
+        let rect = |r: &egui::Rect| {
+            Json::obj([
+                ("x", Json::Num(f64::from(r.min.x) * z)),
+                ("y", Json::Num(f64::from(r.min.y) * z)),
+                ("w", Json::Num(f64::from(r.width()) * z)),
+                ("h", Json::Num(f64::from(r.height()) * z)),
+            ])
+        };
         Json::obj([
-            ("x", Json::Num(f64::from(r.min.x))),
-            ("y", Json::Num(f64::from(r.min.y))),
-            ("w", Json::Num(f64::from(r.width()))),
-            ("h", Json::Num(f64::from(r.height()))),
+            ("panel", Json::Str(self.panel.name().to_owned())),
+            ("zoom", Json::Num(z)),
+            ("views", Json::obj(self.views.iter().map(|(k, r)| (k.name(), rect(r))))),
+            (
+                "arcball",
+                self.ball
+                    .map_or(Json::Null, |b| Json::obj([("center", Json::nums(&(b.center * z).to_array())), ("radius", Json::Num(b.radius * z))])),
+            ),
+            ("q_point", self.q_point.map_or(Json::Null, |p| Json::nums(&[p[0] * z, p[1] * z]))),
+            ("buttons", Json::obj(self.buttons.iter().map(|(k, r)| (*k, rect(r))))),
         ])
-    };
-    Json::obj([
-        ("views", Json::obj(rects.iter().map(|(k, r)| (k.name(), rect(r))))),
-        ("arcball", ball.map_or(Json::Null, |b| Json::obj([("center", Json::nums(&b.center.to_array())), ("radius", Json::Num(b.radius))]))),
-        ("q_point", q_point.map_or(Json::Null, |p| Json::nums(&p))),
-        ("buttons", Json::obj(buttons.iter().map(|(k, r)| (*k, rect(r))))),
-    ])
+    }
 }

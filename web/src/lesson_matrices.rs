@@ -32,7 +32,7 @@ pub fn controls(ui: &mut egui::Ui, state: &mut State) {
 }
 
 /// The rows of the report's `matrices` object (absent outside the lesson).
-pub(crate) fn rows(rows: &mut Rows<'_>, report: &Json) {
+pub(crate) fn rows(rows: &mut Rows, report: &Json) {
     let Some(m) = report.get("matrices") else { return };
     let Some(p) = m.get("probe") else { return };
     let vector = |key: &str| list(&nums(p.get(key)), DECIMALS);

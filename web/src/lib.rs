@@ -10,6 +10,7 @@ pub mod controls;
 pub mod drag;
 pub mod fonts;
 pub mod gpu;
+pub mod keys;
 pub mod labels;
 pub mod layout_json;
 pub mod lesson_algebra;
@@ -22,6 +23,7 @@ pub mod lesson_polar;
 pub mod lesson_slerp;
 pub mod numbers;
 pub mod shared;
+pub mod touch;
 
 #[cfg(target_arch = "wasm32")]
 mod web_entry;
