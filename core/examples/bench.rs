@@ -39,11 +39,11 @@ fn render_ms(state: &State, w: u32, h: u32, runs: usize) -> (f64, usize) {
     let mut png_len = 0;
     let ms = median_ms(runs, || {
         let panels = scene::panels(state, w, h, scale);
-        let pixmap = raster::render_panels(&panels, w, h, scale as f32).expect("render");
+        let pixmap = raster::render_panels(&panels, state.presentation.theme.palette(), w, h, scale as f32).expect("render");
         std::hint::black_box(&pixmap);
     });
     let panels = scene::panels(state, w, h, scale);
-    if let Ok(p) = raster::render_panels(&panels, w, h, scale as f32) {
+    if let Ok(p) = raster::render_panels(&panels, state.presentation.theme.palette(), w, h, scale as f32) {
         png_len = raster::encode_png(&p).map(|b| b.len()).unwrap_or(0);
     }
     (ms, png_len)

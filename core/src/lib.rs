@@ -17,6 +17,7 @@ pub mod arcball;
 pub mod axis;
 pub mod ball_drag;
 pub mod camera;
+pub mod contrast;
 pub mod display;
 pub mod euler;
 pub mod font;

@@ -4,7 +4,6 @@
 use eframe::egui;
 use hypercam_core::display::{Align, Rgba};
 use hypercam_core::scene::{View, caption};
-use hypercam_core::theme;
 use hypercam_core::viewport::Rect;
 
 /// An egui colour from the core's (sRGB, straight alpha).
@@ -19,7 +18,8 @@ pub fn rect(r: egui::Rect) -> Rect {
     Rect::new(f64::from(r.min.x), f64::from(r.min.y), f64::from(r.width()), f64::from(r.height()))
 }
 
-/// Draws the labels and the caption of `view` shown in `area`.
+/// Draws the labels and the caption of `view` shown in `area` (the caption in the view's
+/// palette's text colours, as the tiny-skia renderer draws it).
 pub fn draw(painter: &egui::Painter, area: egui::Rect, view: &View) {
     let vp = view.viewport(rect(area));
     let painter = painter.with_clip_rect(area);
@@ -35,7 +35,7 @@ pub fn draw(painter: &egui::Painter, area: egui::Rect, view: &View) {
     }
     let n = view.caption.len();
     for (i, text) in view.caption.iter().enumerate() {
-        let c = if i == 0 { theme::TEXT } else { theme::TEXT_MUTED };
+        let c = if i == 0 { view.palette.text } else { view.palette.text_muted };
         let at = caption::line_anchor(view.caption_corner, rect(area), n, i, 1.0);
         let pos = egui::pos2(at.x as f32, at.y as f32);
         halo_text(&painter, pos, egui::Align2::LEFT_CENTER, text, caption::EM, color(c), color(view.background));

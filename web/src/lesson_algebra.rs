@@ -14,6 +14,7 @@ use hypercam_core::json::Json;
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::quat;
 use hypercam_core::state::{Lesson, State};
+use hypercam_core::theme::Palette;
 
 use crate::numbers::{num, nums};
 
@@ -34,8 +35,9 @@ fn mono(ui: &mut egui::Ui, s: impl Into<String>) {
     ui.label(egui::RichText::new(s.into()).monospace());
 }
 
-fn muted(ui: &mut egui::Ui, s: impl Into<String>) {
-    ui.label(egui::RichText::new(s.into()).color(crate::labels::color(hypercam_core::theme::TEXT_MUTED)));
+/// Secondary text, in the muted text colour of the state's palette.
+fn muted(ui: &mut egui::Ui, palette: &Palette, s: impl Into<String>) {
+    ui.label(egui::RichText::new(s.into()).color(crate::labels::color(palette.text_muted)));
 }
 
 /// Shows the lesson's panel when the state is in the algebra lesson; edits q1 and q2. The
@@ -47,21 +49,22 @@ pub fn show(ui: &mut egui::Ui, state: &mut State, report: &Json) {
     let Some(a) = report.get("algebra") else {
         return;
     };
+    let pal = state.presentation.theme.palette();
     egui::CollapsingHeader::new("q₁ and q₂").default_open(true).show(ui, |ui| {
         let mut pair = state.algebra;
-        edit(ui, "q₁", a.get("q1"), &mut pair.q1);
-        edit(ui, "q₂", a.get("q2"), &mut pair.q2);
+        edit(ui, pal, "q₁", a.get("q1"), &mut pair.q1);
+        edit(ui, pal, "q₂", a.get("q2"), &mut pair.q2);
         state.algebra = pair;
     });
-    egui::CollapsingHeader::new("Products").default_open(true).show(ui, |ui| products(ui, a));
-    egui::CollapsingHeader::new("i, j, k").default_open(true).show(ui, |ui| table(ui, a));
-    egui::CollapsingHeader::new("Matrix of q₁ (the lecture's formula)").default_open(true).show(ui, |ui| matrix(ui, a));
-    egui::CollapsingHeader::new("q₁ applied to the camera").default_open(true).show(ui, |ui| composition(ui, a));
+    egui::CollapsingHeader::new("Products").default_open(true).show(ui, |ui| products(ui, pal, a));
+    egui::CollapsingHeader::new("i, j, k").default_open(true).show(ui, |ui| table(ui, pal, a));
+    egui::CollapsingHeader::new("Matrix of q₁ (the lecture's formula)").default_open(true).show(ui, |ui| matrix(ui, pal, a));
+    egui::CollapsingHeader::new("q₁ applied to the camera").default_open(true).show(ui, |ui| composition(ui, pal, a));
 }
 
 /// One quaternion: its four typed numbers, its axis-angle (of the normalized), Normalize, and
 /// its length and conjugate. `j` is its object in the report.
-fn edit(ui: &mut egui::Ui, name: &str, j: Option<&Json>, q: &mut glam::DQuat) {
+fn edit(ui: &mut egui::Ui, pal: &Palette, name: &str, j: Option<&Json>, q: &mut glam::DQuat) {
     let Some(j) = j else { return };
     let typed = nums(j.get("typed"));
     let Ok(mut c) = <[f64; 4]>::try_from(typed) else {
@@ -104,19 +107,19 @@ fn edit(ui: &mut egui::Ui, name: &str, j: Option<&Json>, q: &mut glam::DQuat) {
         }
     });
     ui.horizontal(|ui| {
-        muted(ui, format!("|{name}| = {}", fixed(length, 6)));
+        muted(ui, pal, format!("|{name}| = {}", fixed(length, 6)));
         if ui.add_enabled((length - 1.0).abs() > 1e-15, egui::Button::new("Normalize")).on_hover_text("Divide by the length").clicked() {
             *q = algebra::unit(*q);
         }
     });
-    muted(ui, format!("{name}* = {}   normalized {}", list(&nums(j.get("conjugate")), DECIMALS), list(&nums(j.get("normalized")), DECIMALS)));
+    muted(ui, pal, format!("{name}* = {}   normalized {}", list(&nums(j.get("conjugate")), DECIMALS), list(&nums(j.get("normalized")), DECIMALS)));
     if let Some(p) = problem {
-        ui.colored_label(egui::Color32::from_rgb(0xa0, 0x30, 0x10), p);
+        ui.colored_label(crate::labels::color(pal.alert), p);
     }
     ui.add_space(4.0);
 }
 
-fn products(ui: &mut egui::Ui, a: &Json) {
+fn products(ui: &mut egui::Ui, pal: &Palette, a: &Json) {
     mono(ui, format!("dot(q₁, q₂) = {}   (normalized: {})", fixed(num(a.get("dot")), DECIMALS), fixed(num(a.get("dot_normalized")), DECIMALS)));
     for key in ["q1q2", "q2q1"] {
         let Some(p) = a.get(key) else { continue };
@@ -128,7 +131,7 @@ fn products(ui: &mut egui::Ui, a: &Json) {
         }
     }
     if let Some(Json::Arr(lines)) = a.get("vector_form") {
-        muted(ui, lines.iter().map(|l| text(Some(l))).collect::<Vec<_>>().join(",  "));
+        muted(ui, pal, lines.iter().map(|l| text(Some(l))).collect::<Vec<_>>().join(",  "));
     }
     mono(ui, format!("q₁q₂ − q₂q₁  = {}", list(&nums(a.get("difference")), DECIMALS)));
     mono(ui, format!("2(0, v₁ × v₂) = {}", list(&nums(a.get("twice_cross")), DECIMALS)));
@@ -139,10 +142,10 @@ fn products(ui: &mut egui::Ui, a: &Json) {
     } else {
         "and q₁q₂ ≠ −q₂q₁: the slide's \"anti-commutative\" is wrong"
     };
-    muted(ui, anti);
+    muted(ui, pal, anti);
 }
 
-fn table(ui: &mut egui::Ui, a: &Json) {
+fn table(ui: &mut egui::Ui, pal: &Palette, a: &Json) {
     let Some(Json::Arr(cells)) = a.get("table") else {
         return;
     };
@@ -159,7 +162,7 @@ fn table(ui: &mut egui::Ui, a: &Json) {
             let value = text(c.get("value"));
             if flag(c.get("corrected")) {
                 let s = format!("{value} (the lecture says {})", text(c.get("slide")));
-                ui.label(egui::RichText::new(s).monospace().strong().color(egui::Color32::from_rgb(0xa0, 0x30, 0x10)));
+                ui.label(egui::RichText::new(s).monospace().strong().color(crate::labels::color(pal.alert)));
             } else {
                 mono(ui, value);
             }
@@ -168,12 +171,12 @@ fn table(ui: &mut egui::Ui, a: &Json) {
             }
         }
     });
-    muted(ui, "i² = j² = k² = ijk = −1; i, j, k are imaginary units");
+    muted(ui, pal, "i² = j² = k² = ijk = −1; i, j, k are imaginary units");
 }
 
-fn matrix(ui: &mut egui::Ui, a: &Json) {
+fn matrix(ui: &mut egui::Ui, pal: &Palette, a: &Json) {
     let Some(m) = a.get("matrix") else { return };
-    muted(ui, text(m.get("formula")));
+    muted(ui, pal, text(m.get("formula")));
     for (key, title) in [("typed", "q₁ as typed"), ("normalized", "q₁ normalized")] {
         let Some(x) = m.get(key) else { continue };
         ui.strong(format!("{title}: |q| = {}", fixed(num(x.get("length")), 6)));
@@ -186,14 +189,14 @@ fn matrix(ui: &mut egui::Ui, a: &Json) {
     }
 }
 
-fn composition(ui: &mut egui::Ui, a: &Json) {
+fn composition(ui: &mut egui::Ui, pal: &Palette, a: &Json) {
     let Some(c) = a.get("composition") else {
         return;
     };
     mono(ui, format!("q     = {}", list(&nums(c.get("q")), DECIMALS)));
     mono(ui, format!("q₁·q  = {}", list(&nums(c.get("world")), DECIMALS)));
-    muted(ui, text(c.get("world_formula")));
+    muted(ui, pal, text(c.get("world_formula")));
     mono(ui, format!("q·q₁  = {}", list(&nums(c.get("local")), DECIMALS)));
-    muted(ui, text(c.get("local_formula")));
-    muted(ui, format!("the two differ by {}°", fixed(num(c.get("angle_deg")), 2)));
+    muted(ui, pal, text(c.get("local_formula")));
+    muted(ui, pal, format!("the two differ by {}°", fixed(num(c.get("angle_deg")), 2)));
 }

@@ -12,6 +12,7 @@ use hypercam_core::numbers::fixed;
 use hypercam_core::quat;
 use hypercam_core::scene::lesson_slerp::color;
 use hypercam_core::state::{Interp, Lesson, Rotation, State};
+use hypercam_core::theme::Palette;
 
 use crate::animation::{End, Player};
 use crate::labels;
@@ -41,6 +42,7 @@ impl Panel {
             self.dragged(ui, state, buttons);
             return;
         };
+        let pal = state.presentation.theme.palette();
         self.player.advance(ui.ctx(), &mut i.t, 0.0..=1.0, T_PER_S, End::Loop);
         ui.horizontal(|ui| {
             buttons.push(("play-t", self.player.button(ui, "Play t").rect));
@@ -51,7 +53,9 @@ impl Panel {
         ui.horizontal(|ui| {
             ui.label("camera follows");
             for m in Method::ALL {
-                ui.selectable_value(&mut i.method, m, egui::RichText::new(m.name()).color(labels::color(color(m))));
+                // As text on the panel's background: legible there (the contrast palette darkens it).
+                let text = pal.legible(color(pal, m), pal.background);
+                ui.selectable_value(&mut i.method, m, egui::RichText::new(m.name()).color(labels::color(text)));
             }
         });
         ui.horizontal(|ui| {
@@ -77,7 +81,7 @@ impl Panel {
         });
         state.interp = Some(i);
         self.last = Some(i);
-        plots(ui, report);
+        plots(ui, pal, report);
     }
 
     /// After a drag the camera is a free quaternion: offer to make it a key again.
@@ -126,8 +130,8 @@ fn key(ui: &mut egui::Ui, name: &str, q: &mut DQuat) {
     }
 }
 
-/// The two plots of the report's samples, with the current t marked.
-fn plots(ui: &mut egui::Ui, r: &Json) {
+/// The two plots of the report's samples, with the current t marked, in the state's palette.
+fn plots(ui: &mut egui::Ui, pal: &Palette, r: &Json) {
     let Some(i) = r.get("interp") else { return };
     let Some(p) = i.get("plot") else { return };
     let ts = nums(p.get("t"));
@@ -137,36 +141,35 @@ fn plots(ui: &mut egui::Ui, r: &Json) {
     let speeds: Vec<_> = Method::ALL.iter().map(|&m| (m, curve(m, "speed_deg"))).collect();
     let lerp_mid = norms[2].1.get(ts.len() / 2).copied().unwrap_or(f64::NAN);
     ui.label(format!("|q(t)|: slerp and nlerp stay on S³; lerp dips to {} at t = 0.5", fixed(lerp_mid, 3)));
-    plot(ui, &ts, &norms, 1.05, t_now);
+    plot(ui, pal, &ts, &norms, 1.05, t_now);
     let top = speeds.iter().flat_map(|(_, v)| v.iter().copied()).filter(|v| v.is_finite()).fold(1.0, f64::max);
     ui.label(format!("angular speed, degrees per unit t (top {}): slerp's is flat", fixed(top, 1)));
-    plot(ui, &ts, &speeds, 1.1 * top, t_now);
+    plot(ui, pal, &ts, &speeds, 1.1 * top, t_now);
 }
 
 /// One plot: each method's samples over t in [0, 1] from 0 to `y_max`, a line at t now.
-fn plot(ui: &mut egui::Ui, ts: &[f64], curves: &[(Method, Vec<f64>)], y_max: f64, t_now: f64) {
+fn plot(ui: &mut egui::Ui, pal: &Palette, ts: &[f64], curves: &[(Method, Vec<f64>)], y_max: f64, t_now: f64) {
     let size = egui::vec2(ui.available_width().min(300.0), 80.0);
     let (rect, _) = ui.allocate_exact_size(size, egui::Sense::hover());
     let painter = ui.painter_at(rect);
-    painter.rect_filled(rect, 2.0, labels::color(hypercam_core::theme::BACKGROUND));
-    painter.rect_stroke(rect, 2.0, egui::Stroke::new(1.0, labels::color(hypercam_core::theme::PANEL_BORDER)), egui::StrokeKind::Inside);
+    painter.rect_filled(rect, 2.0, labels::color(pal.background));
+    painter.rect_stroke(rect, 2.0, egui::Stroke::new(pal.line_scale, labels::color(pal.panel_border)), egui::StrokeKind::Inside);
     let at = |t: f64, y: f64| {
         let y = (y / y_max).clamp(0.0, 1.0);
         egui::pos2(rect.left() + (t as f32) * rect.width(), rect.bottom() - (y as f32) * rect.height())
     };
     // The value 1 (|q| = 1, or the first gridline) as a faint line.
     if y_max > 1.0 {
-        painter.line_segment([at(0.0, 1.0), at(1.0, 1.0)], egui::Stroke::new(1.0, labels::color(hypercam_core::theme::GRID)));
+        painter.line_segment([at(0.0, 1.0), at(1.0, 1.0)], egui::Stroke::new(pal.line_scale, labels::color(pal.grid)));
     }
     // Drawn lerp, nlerp, slerp, each thinner than the last, so curves that coincide (nlerp's
     // and lerp's speed are one curve for the short way: q/|q| is the same orientation) show
     // as stripes rather than one hiding the other.
     for (k, (m, ys)) in curves.iter().rev().enumerate() {
         let points: Vec<egui::Pos2> = ts.iter().zip(ys).filter(|(_, y)| y.is_finite()).map(|(t, y)| at(*t, *y)).collect();
-        let width = 4.5 - 1.5 * k as f32;
-        painter.add(egui::Shape::line(points, egui::Stroke::new(width, labels::color(color(*m)))));
+        let width = (4.5 - 1.5 * k as f32) * pal.line_scale;
+        painter.add(egui::Shape::line(points, egui::Stroke::new(width, labels::color(color(pal, *m)))));
     }
     let x = at(t_now.clamp(0.0, 1.0), 0.0).x;
-    painter
-        .line_segment([egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())], egui::Stroke::new(1.0, labels::color(hypercam_core::theme::TEXT)));
+    painter.line_segment([egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())], egui::Stroke::new(pal.line_scale, labels::color(pal.text)));
 }

@@ -5,6 +5,7 @@
 use eframe::egui;
 use hypercam_core::json::Json;
 use hypercam_core::numbers::{fixed, list};
+use hypercam_core::theme::{Palette, Theme};
 
 /// Decimals shown for every number.
 const DECIMALS: usize = 4;
@@ -25,6 +26,12 @@ pub(crate) fn num(j: Option<&Json>) -> f64 {
     }
 }
 
+/// The theme of the state a report is of (`presentation.theme`; light if it were missing).
+#[must_use]
+pub fn theme(report: &Json) -> Theme {
+    Theme::parse(&text(report.get("presentation").and_then(|p| p.get("theme")))).unwrap_or_default()
+}
+
 fn text(j: Option<&Json>) -> String {
     match j {
         Some(Json::Str(s)) => s.clone(),
@@ -36,12 +43,14 @@ fn text(j: Option<&Json>) -> String {
 /// Collects the rows shown, so the page can check them.
 pub(crate) struct Rows<'a> {
     ui: &'a mut egui::Ui,
+    /// The palette of the state reported (its labels' colour).
+    palette: &'static Palette,
     shown: Vec<(String, String)>,
 }
 
 impl Rows<'_> {
     pub(crate) fn row(&mut self, label: &str, value: String) {
-        self.ui.label(egui::RichText::new(label).color(crate::labels::color(hypercam_core::theme::TEXT_MUTED)));
+        self.ui.label(egui::RichText::new(label).color(crate::labels::color(self.palette.text_muted)));
         // The value column is at least as wide as four negative numbers, so that values
         // changing sign while dragging do not widen the panel and move the views under the
         // pointer (the drag's ball would move mid-drag).
@@ -70,10 +79,11 @@ impl Rows<'_> {
 /// Shows the numbers of `report`; returns the JSON of what was shown.
 pub fn show(ui: &mut egui::Ui, report: &Json) -> String {
     let get = |k: &str| report.get(k);
+    let palette = theme(report).palette();
     let mut shown = Vec::new();
     egui::CollapsingHeader::new("Numbers").default_open(true).show(ui, |ui| {
         egui::Grid::new("numbers").num_columns(2).striped(true).spacing([12.0, 4.0]).show(ui, |ui| {
-            let mut rows = Rows { ui, shown: Vec::new() };
+            let mut rows = Rows { ui, palette, shown: Vec::new() };
             rows.row("q [w x y z]", list(&nums(get("q")), DECIMALS));
             rows.row("|q|", fixed(num(get("norm")), 6));
             let aa = get("axis_angle");

@@ -32,7 +32,7 @@ pub(super) fn list() -> DisplayList {
     let (n, step, y) = (16, 0.25, -0.5);
     for i in -n..=n {
         let v = f64::from(i) * step;
-        let (w, c) = if i % 4 == 0 { (1.2, theme::GRID_MAJOR) } else { (0.8, theme::GRID) };
+        let (w, c) = if i % 4 == 0 { (1.2, theme::LIGHT.grid_major) } else { (0.8, theme::LIGHT.grid) };
         let e = f64::from(n) * step;
         l.segment(DVec3::new(v, y, -e), DVec3::new(v, y, e), w, c);
         l.segment(DVec3::new(-e, y, v), DVec3::new(e, y, v), w, c);
@@ -52,7 +52,7 @@ pub(super) fn list() -> DisplayList {
         l.quad(quad, c);
     }
     // Axes from the cube's centre: inside the cube they are hidden, outside they show.
-    for (dir, c, name) in [(DVec3::X, theme::X, "X"), (DVec3::Y, theme::Y, "Y"), (DVec3::Z, theme::Z, "Z")] {
+    for (dir, c, name) in [(DVec3::X, theme::LIGHT.x, "X"), (DVec3::Y, theme::LIGHT.y, "Y"), (DVec3::Z, theme::LIGHT.z, "Z")] {
         l.segment(DVec3::ZERO, dir * 2.0, 3.0, c);
         l.label(dir * 2.0, name, 18.0, c, [8.0, -8.0], Align::Left);
     }
@@ -65,23 +65,23 @@ pub(super) fn list() -> DisplayList {
     };
     for i in 0..rings {
         for j in 0..sectors {
-            l.quad([at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)], theme::SHELL_90.with_alpha(70));
-            l.segment(at(i, j), at(i + 1, j), 0.6, theme::SHELL_180.with_alpha(90));
-            l.segment(at(i, j), at(i, j + 1), 0.6, theme::SHELL_180.with_alpha(90));
+            l.quad([at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)], theme::LIGHT.shell_90.with_alpha(70));
+            l.segment(at(i, j), at(i + 1, j), 0.6, theme::LIGHT.shell_180.with_alpha(90));
+            l.segment(at(i, j), at(i, j + 1), 0.6, theme::LIGHT.shell_180.with_alpha(90));
         }
     }
     // q on the sphere and its antipode.
-    l.point(centre + 0.9 * DVec3::new(0.5, 0.6, 0.62).normalize(), 7.0, theme::Q, Marker::Disc);
-    l.point(centre - 0.9 * DVec3::new(0.5, 0.6, 0.62).normalize(), 7.0, theme::ANTIPODE, Marker::Ring);
-    l.point(DVec3::new(-1.5, 1.2, 1.0), 6.0, theme::KEY_A, Marker::Disc);
-    l.point(DVec3::new(-1.0, 1.2, 1.0), 6.0, theme::KEY_B, Marker::Ring);
+    l.point(centre + 0.9 * DVec3::new(0.5, 0.6, 0.62).normalize(), 7.0, theme::LIGHT.q, Marker::Disc);
+    l.point(centre - 0.9 * DVec3::new(0.5, 0.6, 0.62).normalize(), 7.0, theme::LIGHT.antipode, Marker::Ring);
+    l.point(DVec3::new(-1.5, 1.2, 1.0), 6.0, theme::LIGHT.key_a, Marker::Disc);
+    l.point(DVec3::new(-1.0, 1.2, 1.0), 6.0, theme::LIGHT.key_b, Marker::Ring);
     // A line from the scene to behind the camera: clipped at the near plane.
     let p = pose();
-    l.segment(DVec3::new(-1.0, -0.5, 1.0), p.eye + p.axes()[2] * 2.0 + p.axes()[0] * 0.5, 2.0, theme::CAMERA);
+    l.segment(DVec3::new(-1.0, -0.5, 1.0), p.eye + p.axes()[2] * 2.0 + p.axes()[0] * 0.5, 2.0, theme::LIGHT.camera);
     // The lecture's labels.
-    l.label(DVec3::new(0.0, 1.6, 0.0), "q = [0.7071, 0, 0.7071, 0]  θ = 90°", 16.0, theme::TEXT, [0.0, 0.0], Align::Center);
-    l.label(centre + DVec3::new(0.0, -1.0, 0.0), "|s| = tan(θ/4)\nshell of 90°", 13.0, theme::TEXT_MUTED, [0.0, 12.0], Align::Center);
-    l.label(DVec3::new(-1.5, 1.2, 1.0), "A ● / B ○", 13.0, theme::TEXT, [-14.0, 0.0], Align::Right);
+    l.label(DVec3::new(0.0, 1.6, 0.0), "q = [0.7071, 0, 0.7071, 0]  θ = 90°", 16.0, theme::LIGHT.text, [0.0, 0.0], Align::Center);
+    l.label(centre + DVec3::new(0.0, -1.0, 0.0), "|s| = tan(θ/4)\nshell of 90°", 13.0, theme::LIGHT.text_muted, [0.0, 12.0], Align::Center);
+    l.label(DVec3::new(-1.5, 1.2, 1.0), "A ● / B ○", 13.0, theme::LIGHT.text, [-14.0, 0.0], Align::Right);
     l
 }
 
@@ -94,7 +94,8 @@ pub(super) fn render(width: u32, height: u32, scale: f32) -> Pixmap {
         list: list(),
         view: pose().view(),
         projection: perspective_gl(45f64.to_radians(), aspect, 0.1, 100.0),
-        background: theme::BACKGROUND,
+        background: theme::LIGHT.background,
+        palette: &theme::LIGHT,
         caption: Vec::new(),
         caption_corner: crate::scene::Corner::TopLeft,
     };
@@ -105,12 +106,13 @@ pub(super) fn render(width: u32, height: u32, scale: f32) -> Pixmap {
         list: list(),
         view: inset_pose.view(),
         projection: perspective_gl(60f64.to_radians(), inset_rect.aspect(), 0.1, 100.0),
-        background: theme::CAMERA_BACKGROUND,
+        background: theme::LIGHT.camera_background,
+        palette: &theme::LIGHT,
         caption: Vec::new(),
         caption_corner: crate::scene::Corner::TopLeft,
     };
     let panels = [Panel { view: main, rect: Rect::new(0.0, 0.0, w, h) }, Panel { view: inset, rect: inset_rect }];
-    render_panels(&panels, width, height, scale).expect("a valid size")
+    render_panels(&panels, &theme::LIGHT, width, height, scale).expect("a valid size")
 }
 
 /// `p` scaled up `k` times with nearest-neighbour sampling, to look at single pixels.

@@ -18,7 +18,7 @@
 use tiny_skia::{Mask, Pixmap, Stroke, Transform};
 
 use crate::scene::{Panel, View};
-use crate::theme;
+use crate::theme::Palette;
 use crate::viewport::Rect;
 
 mod clip;
@@ -36,24 +36,24 @@ mod tests;
 pub use error::RenderError;
 pub use png::{decode_png, diff_image, encode_png};
 
-/// The panel border's width, CSS px.
+/// The panel border's width, CSS px (times the palette's line scale).
 const BORDER_WIDTH: f32 = 1.0;
 
-/// A `width` x `height` picture of `panels`: the picture is first filled with
-/// [`theme::BACKGROUND`] (for any area no panel covers), then each panel in order gets its
-/// view (background, geometry, labels) clipped to its rectangle and a 1 CSS px border in
-/// [`theme::PANEL_BORDER`]. The border is drawn after the view so that nothing covers the
-/// frame. `scale` is device px per CSS px; rectangles are device px.
-pub fn render_panels(panels: &[Panel], width: u32, height: u32, scale: f32) -> Result<Pixmap, RenderError> {
+/// A `width` x `height` picture of `panels` in `palette` (the state's): the picture is first
+/// filled with the palette's background (for any area no panel covers), then each panel in
+/// order gets its view (background, geometry, labels) clipped to its rectangle and a 1 CSS px
+/// border in the palette's panel border colour. The border is drawn after the view so that
+/// nothing covers the frame. `scale` is device px per CSS px; rectangles are device px.
+pub fn render_panels(panels: &[Panel], palette: &Palette, width: u32, height: u32, scale: f32) -> Result<Pixmap, RenderError> {
     if !(scale.is_finite() && scale > 0.0) {
         return Err(RenderError::InvalidScale(scale));
     }
     let mut pixmap = Pixmap::new(width, height).ok_or(RenderError::InvalidSize { width, height })?;
-    pixmap.fill(paint::color(theme::BACKGROUND));
+    pixmap.fill(paint::color(palette.background));
     let font = text::load_font();
     for panel in panels {
         draw_view(&mut pixmap, &panel.view, panel.rect, scale, font.as_ref());
-        border(&mut pixmap, panel.rect, scale);
+        border(&mut pixmap, palette, panel.rect, scale);
     }
     Ok(pixmap)
 }
@@ -67,7 +67,7 @@ pub fn render_state(state: &crate::state::State, width: u32, height: u32, base_s
     let base = base_scale.unwrap_or_else(|| crate::scene::default_scale(width, height));
     let scale = crate::scene::pixel_scale(state, base);
     let panels = crate::scene::panels(state, width, height, scale);
-    render_panels(&panels, width, height, scale as f32)
+    render_panels(&panels, state.presentation.theme.palette(), width, height, scale as f32)
 }
 
 /// Draws `view` into `rect` (device px) of `pixmap`: its background, then its display list
@@ -92,24 +92,24 @@ fn draw_view(pixmap: &mut Pixmap, view: &View, rect: Rect, scale: f32, font: Opt
     }
     let vp = view.viewport(rect);
     let items = primitives::sorted_items(&view.list, &vp, f64::from(scale));
-    paint::paint_items(pixmap, &items, scale, mask.as_ref());
+    paint::paint_items(pixmap, &items, view.palette, scale, mask.as_ref());
     if let Some(font) = font {
         text::draw_labels(pixmap, &view.list.labels, &vp, scale, font, view.background, pixels);
-        text::draw_caption(pixmap, &view.caption, view.caption_corner, rect, scale, font, view.background, pixels);
+        text::draw_caption(pixmap, &view.caption, view.caption_corner, rect, scale, font, view.palette, view.background, pixels);
     }
 }
 
-/// A 1 CSS px frame just inside the panel's pixels.
-fn border(pixmap: &mut Pixmap, rect: Rect, scale: f32) {
+/// A 1 CSS px frame (times the palette's line scale) just inside the panel's pixels.
+fn border(pixmap: &mut Pixmap, palette: &Palette, rect: Rect, scale: f32) {
     let Some(pixels) = PixelRect::of(rect, pixmap.width(), pixmap.height()) else {
         return;
     };
-    let w = (BORDER_WIDTH * scale).min(0.5 * (pixels.x1 - pixels.x0).min(pixels.y1 - pixels.y0) as f32);
+    let w = (BORDER_WIDTH * palette.line_scale * scale).min(0.5 * (pixels.x1 - pixels.x0).min(pixels.y1 - pixels.y0) as f32);
     let inset = 0.5 * w;
     let r = tiny_skia::Rect::from_ltrb(pixels.x0 as f32 + inset, pixels.y0 as f32 + inset, pixels.x1 as f32 - inset, pixels.y1 as f32 - inset);
     if let Some(path) = r.map(tiny_skia::PathBuilder::from_rect) {
         let stroke = Stroke { width: w, ..Stroke::default() };
-        pixmap.stroke_path(&path, &paint::solid(theme::PANEL_BORDER), &stroke, Transform::identity(), None);
+        pixmap.stroke_path(&path, &paint::solid(palette.panel_border), &stroke, Transform::identity(), None);
     }
 }
 

@@ -8,15 +8,15 @@ use tiny_skia::{Color, FillRule, LineCap, Mask, Paint, PathBuilder, Pixmap, Stro
 
 use super::primitives::{Item, Shape};
 use crate::display::{Marker, Rgba};
+use crate::theme::Palette;
 
 /// A disc's outline: its colour mixed this far towards black.
 const DISC_OUTLINE_DARKEN: f64 = 0.35;
 /// A disc's outline width, CSS px.
 const DISC_OUTLINE_WIDTH: f32 = 1.0;
-/// A ring's stroke width, CSS px.
+/// A ring's stroke width, CSS px (times the palette's line scale). Its inner fill is the
+/// palette's `ring_fill`.
 const RING_WIDTH: f32 = 2.5;
-/// A ring's inner fill: white at low alpha, so it reads as hollow on lines and on faces.
-const RING_FILL: Rgba = Rgba { r: 255, g: 255, b: 255, a: 110 };
 
 /// The tiny-skia colour of an sRGB straight-alpha colour.
 #[must_use]
@@ -32,9 +32,9 @@ pub(crate) fn solid(c: Rgba) -> Paint<'static> {
     paint
 }
 
-/// Paints `items` in order; `scale` is device px per CSS px (for marker outlines), `mask`
-/// the panel's clip.
-pub(crate) fn paint_items(pixmap: &mut Pixmap, items: &[Item], scale: f32, mask: Option<&Mask>) {
+/// Paints `items` in order, rings as `palette` has them; `scale` is device px per CSS px (for
+/// marker outlines), `mask` the panel's clip.
+pub(crate) fn paint_items(pixmap: &mut Pixmap, items: &[Item], palette: &Palette, scale: f32, mask: Option<&Mask>) {
     for item in items {
         match &item.shape {
             Shape::Line { a, b, width, color } => line(pixmap, *a, *b, *width, *color, mask),
@@ -43,7 +43,7 @@ pub(crate) fn paint_items(pixmap: &mut Pixmap, items: &[Item], scale: f32, mask:
                 let (x, y) = (center.x as f32, center.y as f32);
                 match marker {
                     Marker::Disc => disc(pixmap, x, y, *radius, *color, scale, mask),
-                    Marker::Ring => ring(pixmap, x, y, *radius, *color, scale, mask),
+                    Marker::Ring => ring(pixmap, x, y, *radius, *color, palette, scale, mask),
                 }
             }
         }
@@ -102,9 +102,10 @@ fn disc(pixmap: &mut Pixmap, x: f32, y: f32, r: f32, c: Rgba, scale: f32, mask: 
     circle_stroke(pixmap, x, y, r - 0.5 * w, w, outline, mask);
 }
 
-/// A hollow circle of outer radius `r`: a faint white inside, a thick stroke in the colour.
-fn ring(pixmap: &mut Pixmap, x: f32, y: f32, r: f32, c: Rgba, scale: f32, mask: Option<&Mask>) {
-    let w = (RING_WIDTH * scale).min(r);
-    circle_fill(pixmap, x, y, r - 0.5 * w, RING_FILL.fade(f64::from(c.a) / 255.0), mask);
+/// A hollow circle of outer radius `r`: a faint veil inside, a thick stroke in the colour.
+#[allow(clippy::too_many_arguments)]
+fn ring(pixmap: &mut Pixmap, x: f32, y: f32, r: f32, c: Rgba, palette: &Palette, scale: f32, mask: Option<&Mask>) {
+    let w = (RING_WIDTH * palette.line_scale * scale).min(r);
+    circle_fill(pixmap, x, y, r - 0.5 * w, palette.ring_fill.fade(f64::from(c.a) / 255.0), mask);
     circle_stroke(pixmap, x, y, r - 0.5 * w, w, c, mask);
 }

@@ -7,6 +7,7 @@ use super::*;
 use crate::camera::{Pose, perspective_gl};
 use crate::display::{Align, DisplayList, Marker, Rgba};
 use crate::scene::{Panel, View, ViewKind};
+use crate::theme;
 
 const RED: Rgba = Rgba::rgb(220, 30, 30);
 const BLUE: Rgba = Rgba::rgb(30, 60, 220);
@@ -20,6 +21,7 @@ fn view(list: DisplayList, aspect: f64) -> View {
         view: pose.view(),
         projection: perspective_gl(60f64.to_radians(), aspect, 0.1, 100.0),
         background: BG,
+        palette: &theme::LIGHT,
         caption: Vec::new(),
         caption_corner: crate::scene::Corner::TopLeft,
     }
@@ -28,7 +30,7 @@ fn view(list: DisplayList, aspect: f64) -> View {
 fn render(list: DisplayList, w: u32, h: u32) -> (Pixmap, View) {
     let v = view(list, f64::from(w) / f64::from(h));
     let panel = Panel { view: v.clone(), rect: Rect::new(0.0, 0.0, f64::from(w), f64::from(h)) };
-    (render_panels(&[panel], w, h, 1.0).unwrap(), v)
+    (render_panels(&[panel], &theme::LIGHT, w, h, 1.0).unwrap(), v)
 }
 
 fn px(p: &Pixmap, x: f64, y: f64) -> PremultipliedColorU8 {
@@ -156,16 +158,16 @@ fn geometry_and_labels_stay_inside_their_panel() {
     list.label(DVec3::ZERO, "a long label that overflows the panel", 20.0, Rgba::rgb(0, 0, 0), [0.0, 0.0], Align::Center);
     let v = view(list, 1.0);
     let rect = Rect::new(50.0, 50.0, 100.0, 100.0);
-    let p = render_panels(&[Panel { view: v, rect }], 300, 200, 1.0).unwrap();
+    let p = render_panels(&[Panel { view: v, rect }], &theme::LIGHT, 300, 200, 1.0).unwrap();
     for y in 0..200 {
         for x in 0..300 {
             if !(50..150).contains(&x) || !(50..150).contains(&y) {
-                assert!(is(p.pixel(x, y).unwrap(), theme::BACKGROUND), "({x}, {y}) outside the panel");
+                assert!(is(p.pixel(x, y).unwrap(), theme::LIGHT.background), "({x}, {y}) outside the panel");
             }
         }
     }
     // The border is drawn.
-    assert!(is(p.pixel(50, 100).unwrap(), theme::PANEL_BORDER));
+    assert!(is(p.pixel(50, 100).unwrap(), theme::LIGHT.panel_border));
 }
 
 #[test]
@@ -201,10 +203,10 @@ fn non_finite_primitives_do_not_panic() {
 
 #[test]
 fn invalid_sizes_and_scales_are_errors() {
-    assert_eq!(render_panels(&[], 0, 0, 1.0).unwrap_err(), RenderError::InvalidSize { width: 0, height: 0 });
-    assert!(matches!(render_panels(&[], 10, 0, 1.0), Err(RenderError::InvalidSize { .. })));
-    assert!(matches!(render_panels(&[], u32::MAX, u32::MAX, 1.0), Err(RenderError::InvalidSize { .. })));
-    assert_eq!(render_panels(&[], 4, 4, 0.0).unwrap_err(), RenderError::InvalidScale(0.0));
+    assert_eq!(render_panels(&[], &theme::LIGHT, 0, 0, 1.0).unwrap_err(), RenderError::InvalidSize { width: 0, height: 0 });
+    assert!(matches!(render_panels(&[], &theme::LIGHT, 10, 0, 1.0), Err(RenderError::InvalidSize { .. })));
+    assert!(matches!(render_panels(&[], &theme::LIGHT, u32::MAX, u32::MAX, 1.0), Err(RenderError::InvalidSize { .. })));
+    assert_eq!(render_panels(&[], &theme::LIGHT, 4, 4, 0.0).unwrap_err(), RenderError::InvalidScale(0.0));
     assert!(!RenderError::InvalidSize { width: 0, height: 0 }.to_string().is_empty());
 }
 

@@ -56,7 +56,8 @@ pub(crate) fn draw_labels(pixmap: &mut Pixmap, labels: &[Label], vp: &Viewport, 
 }
 
 /// The caption of a view: lines of text at one of its corners, in screen space (they say
-/// what the view is and the numbers it shows, for a slide). The first line is the title.
+/// what the view is and the numbers it shows, for a slide). The first line is the title, in
+/// the palette's text colour, the others in its muted text colour.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn draw_caption(
     pixmap: &mut Pixmap,
@@ -65,12 +66,13 @@ pub(crate) fn draw_caption(
     rect: crate::viewport::Rect,
     scale: f32,
     font: &FontRef<'_>,
+    palette: &crate::theme::Palette,
     halo: Rgba,
     clip: PixelRect,
 ) {
     let em = caption::EM * scale;
     for (i, text) in lines.iter().enumerate() {
-        let color = if i == 0 { crate::theme::TEXT } else { crate::theme::TEXT_MUTED };
+        let color = if i == 0 { palette.text } else { palette.text_muted };
         let centre = caption::line_anchor(corner, rect, lines.len(), i, f64::from(scale));
         draw_text(pixmap, font, text, em, Align::Left, centre, color, halo, scale, clip);
     }

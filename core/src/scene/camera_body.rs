@@ -8,28 +8,28 @@ use crate::axis::Axis;
 use crate::camera::Pose;
 use crate::display::{Align, DisplayList, Marker};
 use crate::state::Lens;
-use crate::theme;
+use crate::theme::Palette;
 
-/// The camera of `pose` with `lens`, its frustum drawn out to the plane through the target
-/// at `dist` (the picture it takes is what lies inside).
+/// The camera of `pose` with `lens` in palette `pal`, its frustum drawn out to the plane through
+/// the target at `dist` (the picture it takes is what lies inside).
 #[must_use]
-pub fn camera_body(pose: &Pose, lens: &Lens, dist: f64, target: DVec3) -> DisplayList {
+pub fn camera_body(pal: &Palette, pose: &Pose, lens: &Lens, dist: f64, target: DVec3) -> DisplayList {
     let mut list = DisplayList::new();
     let [right, up, back] = pose.axes();
     let eye = pose.eye;
     // Sizes scale gently with the distance so that a far camera stays visible.
     let s = (dist / 5.0).clamp(0.4, 4.0);
 
-    let body = theme::CAMERA;
-    let light = body.mix(theme::BACKGROUND, 0.25);
-    let dark = body.mix(theme::BACKGROUND, 0.08);
+    let body = pal.camera;
+    let light = body.mix(pal.background, 0.25);
+    let dark = body.mix(pal.background, 0.08);
     boxed(
         &mut list,
         eye + back * (0.2 * s),
         [right, up, back],
         DVec3::new(0.22, 0.15, 0.16) * s,
         [dark, dark, light, dark, dark, light],
-        Some((1.0, theme::TEXT)),
+        Some((1.0, pal.text)),
     );
 
     // The frustum: its edges run from the eye through the corners of the picture out to the
@@ -41,30 +41,30 @@ pub fn camera_body(pose: &Pose, lens: &Lens, dist: f64, target: DVec3) -> Displa
     let corner = |d: f64, sx: f64, sy: f64| eye + d * (forward + sx * half_w * right + sy * half_h * up);
     let plane = [corner(dist, -1., -1.), corner(dist, 1., -1.), corner(dist, 1., 1.), corner(dist, -1., 1.)];
     for i in 0..4 {
-        list.segment(eye, plane[i], 1.0, theme::FRUSTUM.with_alpha(150));
-        list.segment(plane[i], plane[(i + 1) % 4], 1.5, theme::FRUSTUM.with_alpha(190));
+        list.segment(eye, plane[i], 1.0, pal.frustum.with_alpha(150));
+        list.segment(plane[i], plane[(i + 1) % 4], 1.5, pal.frustum.with_alpha(190));
     }
-    list.quad(plane, theme::FRUSTUM.with_alpha(14));
+    list.quad(plane, pal.frustum.with_alpha(14));
     // The near plane, when it is far enough from the eye to be seen.
     if lens.near < dist && lens.near > 0.02 * dist {
         let near = [corner(lens.near, -1., -1.), corner(lens.near, 1., -1.), corner(lens.near, 1., 1.), corner(lens.near, -1., 1.)];
-        list.polyline(&[near[0], near[1], near[2], near[3], near[0]], 1.25, theme::FRUSTUM);
+        list.polyline(&[near[0], near[1], near[2], near[3], near[0]], 1.25, pal.frustum);
     }
     // A small "up" tab on top of the picture's rectangle: the camera's roll at a glance.
     let top_mid = corner(dist, 0.0, 1.0);
     let tab = 0.12 * half_w.min(half_h) * dist;
-    list.triangle([top_mid - right * tab, top_mid + right * tab, top_mid + up * (tab * 1.3)], theme::Y.with_alpha(200));
+    list.triangle([top_mid - right * tab, top_mid + right * tab, top_mid + up * (tab * 1.3)], pal.y.with_alpha(200));
 
     // The camera's local axes (lower case: x, y, z of the camera; the world's are upper case).
     for axis in Axis::ALL {
         let dir = pose.axes()[axis.index()];
         let tip = eye + dir * (0.9 * s);
-        arrow(&mut list, eye, tip, 0.16 * s, 2.5, theme::axis(axis));
-        tip_label(&mut list, tip + dir * (0.18 * s), &axis.letter().to_ascii_lowercase().to_string(), theme::axis(axis));
+        arrow(&mut list, eye, tip, 0.16 * s, 2.5, pal.axis(axis));
+        tip_label(&mut list, tip + dir * (0.18 * s), &axis.letter().to_ascii_lowercase().to_string(), pal.axis(axis));
     }
     // Line of sight to the target.
-    list.dashed(eye, target, 14, 1.25, theme::TEXT_MUTED);
-    list.point(target, 3.5, theme::TEXT_MUTED, Marker::Disc);
-    list.label(eye - up * (0.3 * s), "camera", 13.0, theme::TEXT, [0.0, 14.0], Align::Center);
+    list.dashed(eye, target, 14, 1.25, pal.text_muted);
+    list.point(target, 3.5, pal.text_muted, Marker::Disc);
+    list.label(eye - up * (0.3 * s), "camera", 13.0, pal.text, [0.0, 14.0], Align::Center);
     list
 }

@@ -13,11 +13,11 @@ use super::shapes::{circle, plane_basis};
 use crate::display::{DisplayList, Marker};
 use crate::euler::Euler;
 use crate::quat;
-use crate::theme;
+use crate::theme::Palette;
 
-/// The rings of `euler` centred at `center`, the outer one of radius `radius`.
+/// The rings of `euler` in palette `pal`, centred at `center`, the outer one of radius `radius`.
 #[must_use]
-pub fn gimbal_rings(euler: &Euler, center: DVec3, radius: f64) -> DisplayList {
+pub fn gimbal_rings(pal: &Palette, euler: &Euler, center: DVec3, radius: f64) -> DisplayList {
     let mut list = DisplayList::new();
     let axes = euler.order.axes();
     let mut frame = DQuat::IDENTITY;
@@ -27,7 +27,7 @@ pub fn gimbal_rings(euler: &Euler, center: DVec3, radius: f64) -> DisplayList {
         let (u, v) = plane_basis(axis.unit());
         let (u, v) = (quat::rotate(frame, u), quat::rotate(frame, v));
         let r = radius * [1.0, 0.84, 0.68][i];
-        let color = theme::axis(*axis);
+        let color = pal.axis(*axis);
         circle(&mut list, center, (u, v), r, 72, 3.0, color);
         // A knob on the ring shows it turning about its own axis.
         list.point(center + u * r, 4.0, color, Marker::Disc);
@@ -50,10 +50,10 @@ mod tests {
     fn at_lock_the_inner_and_outer_rings_lie_in_one_plane() {
         for order in EulerOrder::ALL {
             let lock = Euler { order, angles: [0.5, std::f64::consts::FRAC_PI_2, 0.3] };
-            let n = ring_normals(&gimbal_rings(&lock, DVec3::ZERO, 1.0));
+            let n = ring_normals(&gimbal_rings(&crate::theme::LIGHT, &lock, DVec3::ZERO, 1.0));
             assert!(n[0].cross(n[2]).length() < 1e-9, "{order:?}: {n:?}");
             let free = Euler { order, angles: [0.5, 1.0, 0.3] };
-            let n = ring_normals(&gimbal_rings(&free, DVec3::ZERO, 1.0));
+            let n = ring_normals(&gimbal_rings(&crate::theme::LIGHT, &free, DVec3::ZERO, 1.0));
             assert!(n[0].cross(n[2]).length() > 0.4, "{order:?}: {n:?}");
         }
     }

@@ -14,7 +14,7 @@ use crate::hypersphere::{self, Stereo};
 use crate::numbers;
 use crate::quat;
 use crate::state::{Lesson, State};
-use crate::theme;
+use crate::theme::Palette;
 
 fn active(state: &State) -> bool {
     state.lesson == Some(Lesson::Algebra)
@@ -25,10 +25,11 @@ pub fn world(state: &State, list: &mut DisplayList, caption: &mut Vec<String>) {
     if !active(state) {
         return;
     }
+    let pal = state.presentation.theme.palette();
     let (world, local) = compositions(state.orientation(), state.algebra.q1);
     let s = (state.distance() / 5.0).clamp(0.4, 4.0);
-    for (q, color, name) in [(world, theme::GHOST_WORLD, "q₁·q (world frame)"), (local, theme::GHOST_LOCAL, "q·q₁ (local frame)")] {
-        ghost(list, &Pose::orbit(state.target, q, state.distance()), state.target, s, color, name);
+    for (q, color, name) in [(world, pal.ghost_world, "q₁·q (world frame)"), (local, pal.ghost_local, "q·q₁ (local frame)")] {
+        ghost(list, pal, &Pose::orbit(state.target, q, state.distance()), state.target, s, color, name);
     }
     caption.push(format!("world frame: q₁·q = {}", numbers::list(&quat::to_wxyz(world), 3)));
     caption.push(format!("local frame: q·q₁ = {}", numbers::list(&quat::to_wxyz(local), 3)));
@@ -36,10 +37,10 @@ pub fn world(state: &State, list: &mut DisplayList, caption: &mut Vec<String>) {
 
 /// A camera body like [`super::camera_body`]'s, in one colour and without its frustum, with its
 /// local axes, its line of sight and a name: a pose to compare with the real camera.
-fn ghost(list: &mut DisplayList, pose: &Pose, target: DVec3, s: f64, color: Rgba, name: &str) {
+fn ghost(list: &mut DisplayList, pal: &Palette, pose: &Pose, target: DVec3, s: f64, color: Rgba, name: &str) {
     let [right, up, back] = pose.axes();
     let eye = pose.eye;
-    let (light, dark) = (color.mix(theme::BACKGROUND, 0.45), color.mix(theme::BACKGROUND, 0.25));
+    let (light, dark) = (color.mix(pal.background, 0.45), color.mix(pal.background, 0.25));
     boxed(
         list,
         eye + back * (0.2 * s),
@@ -51,11 +52,11 @@ fn ghost(list: &mut DisplayList, pose: &Pose, target: DVec3, s: f64, color: Rgba
     for axis in Axis::ALL {
         let dir = pose.axes()[axis.index()];
         let tip = eye + dir * (0.7 * s);
-        arrow(list, eye, tip, 0.13 * s, 2.0, theme::axis(axis));
-        tip_label(list, tip + dir * (0.16 * s), &axis.letter().to_ascii_lowercase().to_string(), theme::axis(axis));
+        arrow(list, eye, tip, 0.13 * s, 2.0, pal.axis(axis));
+        tip_label(list, tip + dir * (0.16 * s), &axis.letter().to_ascii_lowercase().to_string(), pal.axis(axis));
     }
     list.dashed(eye, target, 14, 1.25, color.with_alpha(170));
-    list.label(eye - up * (0.3 * s), name, 13.0, color.mix(theme::TEXT, 0.3), [0.0, 14.0], Align::Center);
+    list.label(eye - up * (0.3 * s), name, 13.0, color.mix(pal.text, 0.3), [0.0, 14.0], Align::Center);
 }
 
 /// The hypersphere caption's lines for the lesson (before the view is framed: the caption's
@@ -81,16 +82,17 @@ pub fn sphere(state: &State, list: &mut DisplayList, axes: [DVec3; 3]) {
     if !active(state) {
         return;
     }
+    let pal = state.presentation.theme.palette();
     let (q1, q2) = (state.algebra.q1, state.algebra.q2);
     let p12 = unit(quat::hamilton(q1, q2));
     let p21 = unit(quat::hamilton(q2, q1));
-    let mut points = vec![(unit(q1), "q₁", theme::Q1), (unit(q2), "q₂", theme::Q2)];
+    let mut points = vec![(unit(q1), "q₁", pal.q1), (unit(q2), "q₂", pal.q2)];
     if algebra::commute(q1, q2) {
         // One point: say so in its label rather than print two labels on top of each other.
-        points.push((p12, "q₁q₂ = q₂q₁", theme::Q1Q2));
+        points.push((p12, "q₁q₂ = q₂q₁", pal.q1q2));
     } else {
-        points.push((p12, "q₁q₂", theme::Q1Q2));
-        points.push((p21, "q₂q₁", theme::Q2Q1));
+        points.push((p12, "q₁q₂", pal.q1q2));
+        points.push((p21, "q₂q₁", pal.q2q1));
     }
     let images: Vec<Stereo> = points.iter().map(|(q, _, _)| hypersphere::stereographic(*q)).collect();
     let near: Vec<DVec3> = images
@@ -122,9 +124,9 @@ pub fn sphere(state: &State, list: &mut DisplayList, axes: [DVec3; 3]) {
                 } else {
                     Align::Right
                 };
-                list.label(p, *name, 15.0, color.mix(theme::TEXT, 0.3), offset, align);
+                list.label(p, *name, 15.0, color.mix(pal.text, 0.3), offset, align);
             }
-            _ => super::sphere::marker(list, s, name, *color, Marker::Disc, axes[0]),
+            _ => super::sphere::marker(list, pal, s, name, *color, Marker::Disc, axes[0]),
         }
     }
 }

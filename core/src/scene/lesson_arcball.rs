@@ -26,17 +26,13 @@ use crate::display::{Align, DisplayList, Marker, Rgba};
 use crate::numbers::fixed;
 use crate::quat;
 use crate::state::{State, keys};
-use crate::theme;
+use crate::theme::Palette;
 
 /// The overlay's background: fully transparent, the world view shows through.
 pub const TRANSPARENT: Rgba = Rgba { r: 0, g: 0, b: 0, a: 0 };
-/// The rim and the ball's faint veil.
-const RIM: Rgba = theme::TEXT_MUTED;
-/// The drag arc (α) and the rotation arc (2α).
-const DRAG_ARC: Rgba = theme::TEXT;
-const ROTATION_ARC: Rgba = theme::Q;
-/// The rotation axis p₀ × p₁.
-const AXIS: Rgba = theme::ANTIPODE;
+// The palette's roles here: the rim and the ball's faint veil are `text_muted`, the drag arc
+// (α) is `text`, the rotation arc (2α) `q`, the rotation axis p₀ × p₁ `antipode`, and p₀, p₁
+// are the keys `key_a`, `key_b`.
 /// Segments per full turn of an arc.
 const SEGMENTS: usize = 144;
 
@@ -60,25 +56,29 @@ pub fn projection(size: DVec2) -> DMat4 {
 /// The overlay view for a world view of `size` CSS px.
 #[must_use]
 pub fn ball_view(state: &State, size: DVec2) -> View {
+    let pal = state.presentation.theme.palette();
     let mut list = DisplayList::new();
     match (&state.ball_drag, state.arcball.mapping) {
         (_, Mapping::Screen) => screen_picture(&mut list, state),
         (Some(d), Mapping::Shoemake) => shoemake_picture(&mut list, state, d),
         (None, Mapping::Shoemake) => {
-            rim(&mut list);
+            rim(&mut list, pal);
             // Bottom right: the camera inset is bottom left.
-            list.label(DVec3::new(0.95, -0.95, 0.0), "drag: p₀ at the press, p₁ now", 13.0, RIM, [0.0, 0.0], Align::Right);
+            list.label(DVec3::new(0.95, -0.95, 0.0), "drag: p₀ at the press, p₁ now", 13.0, pal.text_muted, [0.0, 0.0], Align::Right);
         }
     }
     if let Some(a) = constraint_axis(state) {
-        constraint_picture(&mut list, state.arcball.constraint, a);
+        constraint_picture(&mut list, pal, state.arcball.constraint, a);
     }
+    // Its labels lie on the world view's background.
+    pal.adapt(&mut list, pal.background);
     View {
         kind: ViewKind::Ball,
         list,
         view: DMat4::from_translation(DVec3::new(0.0, 0.0, -3.0)),
         projection: projection(size),
         background: TRANSPARENT,
+        palette: pal,
         caption: Vec::new(),
         caption_corner: Corner::TopLeft,
     }
@@ -91,7 +91,7 @@ fn constraint_axis(state: &State) -> Option<DVec3> {
     d.drag(q0, state.arcball).constraint_axis()
 }
 
-fn rim(list: &mut DisplayList) {
+fn rim(list: &mut DisplayList, pal: &Palette) {
     // A faint veil marks the ball's disc; the rim is the circle the lift sends outside points to.
     let n = 72;
     for i in 0..n {
@@ -99,9 +99,9 @@ fn rim(list: &mut DisplayList) {
             let a = TAU * k as f64 / n as f64;
             DVec3::new(a.cos(), a.sin(), 0.0)
         };
-        list.triangle([DVec3::ZERO, at(i), at(i + 1)], theme::BACKGROUND.with_alpha(50));
+        list.triangle([DVec3::ZERO, at(i), at(i + 1)], pal.background.with_alpha(50));
     }
-    circle(list, DVec3::ZERO, (DVec3::X, DVec3::Y), 1.0, n, 1.5, RIM);
+    circle(list, DVec3::ZERO, (DVec3::X, DVec3::Y), 1.0, n, 1.5, pal.text_muted);
 }
 
 /// An arc from `from` about the unit `axis` by `angle`, as segments; the part behind the ball
@@ -120,7 +120,8 @@ fn arc(list: &mut DisplayList, from: DVec3, axis: DVec3, angle: f64, width: f32,
 }
 
 fn shoemake_picture(list: &mut DisplayList, state: &State, d: &BallDrag) {
-    rim(list);
+    let pal = state.presentation.theme.palette();
+    rim(list, pal);
     let q0 = state.rotation.orientation(state.order);
     let (v0, v1) = d.arc_points(q0, state.arcball);
     // The raw lifts, when a constraint moved the points onto its circle.
@@ -128,39 +129,39 @@ fn shoemake_picture(list: &mut DisplayList, state: &State, d: &BallDrag) {
     for (raw, used) in [(d.p0, v0), (d.p1, v1)] {
         let lifted = ball.lift(DVec2::new(raw.x, -raw.y));
         if (lifted - used).length() > 1e-9 {
-            list.point(lifted, 3.5, RIM, Marker::Ring);
-            list.dashed(lifted, used, 6, 1.0, RIM);
+            list.point(lifted, 3.5, pal.text_muted, Marker::Ring);
+            list.dashed(lifted, used, 6, 1.0, pal.text_muted);
         }
     }
     let alpha = arc_angle(v0, v1);
     let n = v0.cross(v1);
     if let Some(axis) = n.try_normalize().filter(|_| alpha > 1e-9) {
         // The rotation arc first, so the drag arc (its first half) reads on top of it.
-        arc(list, v0, axis, 2.0 * alpha, 3.0, ROTATION_ARC);
-        arc(list, v0, axis, alpha, 4.0, DRAG_ARC);
+        arc(list, v0, axis, 2.0 * alpha, 3.0, pal.q);
+        arc(list, v0, axis, alpha, 4.0, pal.text);
         let end = quat::rotate(quat::from_axis_angle(axis, 2.0 * alpha).unwrap_or(glam::DQuat::IDENTITY), v0);
-        list.point(end, 4.0, ROTATION_ARC, Marker::Ring);
-        list.label(end, format!("2α = {}°", fixed((2.0 * alpha).to_degrees(), 1)), 13.0, ROTATION_ARC, [0.0, -16.0], Align::Center);
+        list.point(end, 4.0, pal.q, Marker::Ring);
+        list.label(end, format!("2α = {}°", fixed((2.0 * alpha).to_degrees(), 1)), 13.0, pal.q, [0.0, -16.0], Align::Center);
         let mid = quat::rotate(quat::from_axis_angle(axis, 0.5 * alpha).unwrap_or(glam::DQuat::IDENTITY), v0);
-        list.label(mid, format!("α = {}°", fixed(alpha.to_degrees(), 1)), 13.0, DRAG_ARC, [0.0, 16.0], Align::Center);
+        list.label(mid, format!("α = {}°", fixed(alpha.to_degrees(), 1)), 13.0, pal.text, [0.0, 16.0], Align::Center);
         // The axis p₀ × p₁, through the ball's centre.
         let tip = axis * 1.05;
-        list.dashed(-tip, DVec3::ZERO, 8, 1.25, AXIS.fade(0.6));
-        arrow(list, DVec3::ZERO, tip, 0.1, 2.0, AXIS);
-        list.label(tip, "p₀ × p₁", 13.0, AXIS, [0.0, -14.0], Align::Center);
+        list.dashed(-tip, DVec3::ZERO, 8, 1.25, pal.antipode.fade(0.6));
+        arrow(list, DVec3::ZERO, tip, 0.1, 2.0, pal.antipode);
+        list.label(tip, "p₀ × p₁", 13.0, pal.antipode, [0.0, -14.0], Align::Center);
     }
-    list.point(v0, 5.0, theme::KEY_A, Marker::Disc);
-    list.label(v0, "p₀", 15.0, theme::KEY_A, [-14.0, 0.0], Align::Center);
-    list.point(v1, 5.0, theme::KEY_B, Marker::Disc);
-    list.label(v1, "p₁", 15.0, theme::KEY_B, [14.0, 0.0], Align::Center);
+    list.point(v0, 5.0, pal.key_a, Marker::Disc);
+    list.label(v0, "p₀", 15.0, pal.key_a, [-14.0, 0.0], Align::Center);
+    list.point(v1, 5.0, pal.key_b, Marker::Disc);
+    list.label(v1, "p₁", 15.0, pal.key_b, [14.0, 0.0], Align::Center);
 }
 
 /// The constraint: its axis through the ball and the great circle around it, on which the
 /// constrained points move.
-fn constraint_picture(list: &mut DisplayList, c: Constraint, a: DVec3) {
+fn constraint_picture(list: &mut DisplayList, pal: &Palette, c: Constraint, a: DVec3) {
     let color = match c {
-        Constraint::Free => RIM,
-        Constraint::Camera(axis) | Constraint::Body(axis) => theme::axis(axis),
+        Constraint::Free => pal.text_muted,
+        Constraint::Camera(axis) | Constraint::Body(axis) => pal.axis(axis),
     };
     list.dashed(-1.35 * a, 1.35 * a, 14, 1.5, color);
     list.label(1.35 * a, keys::constraint_name(c), 13.0, color, [0.0, -12.0], Align::Center);
@@ -171,31 +172,32 @@ fn constraint_picture(list: &mut DisplayList, c: Constraint, a: DVec3) {
 /// The lecture's mapping: the square around the ball is the screen, each side a full turn;
 /// a drag's horizontal offset is a yaw about view Y, its vertical one a pitch about view X.
 fn screen_picture(list: &mut DisplayList, state: &State) {
+    let pal = state.presentation.theme.palette();
     let corners = [DVec3::new(-1.0, -1.0, 0.0), DVec3::new(1.0, -1.0, 0.0), DVec3::new(1.0, 1.0, 0.0), DVec3::new(-1.0, 1.0, 0.0)];
-    list.polyline(&[corners[0], corners[1], corners[2], corners[3], corners[0]], 1.5, RIM);
+    list.polyline(&[corners[0], corners[1], corners[2], corners[3], corners[0]], 1.5, pal.text_muted);
     // Quarter turns along the bottom and the left edge.
     for i in 0..=4 {
         let t = -1.0 + 0.5 * f64::from(i);
-        list.segment(DVec3::new(t, -1.0, 0.0), DVec3::new(t, -0.94, 0.0), 1.25, RIM);
-        list.segment(DVec3::new(-1.0, t, 0.0), DVec3::new(-0.94, t, 0.0), 1.25, RIM);
+        list.segment(DVec3::new(t, -1.0, 0.0), DVec3::new(t, -0.94, 0.0), 1.25, pal.text_muted);
+        list.segment(DVec3::new(-1.0, t, 0.0), DVec3::new(-0.94, t, 0.0), 1.25, pal.text_muted);
     }
-    list.label(DVec3::new(0.0, -1.0, 0.0), "screen: each side a full turn (360°)", 13.0, RIM, [0.0, 14.0], Align::Center);
+    list.label(DVec3::new(0.0, -1.0, 0.0), "screen: each side a full turn (360°)", 13.0, pal.text_muted, [0.0, 14.0], Align::Center);
     let Some(d) = &state.ball_drag else { return };
     let (p0, p1) = (d.p0.extend(0.0), d.p1.extend(0.0));
     let corner = DVec3::new(p1.x, p0.y, 0.0);
     // Offsets in screen units (2 = the side), as the mapping reads them (y up here).
     let (dx, dy) = (d.p1.x - d.p0.x, d.p1.y - d.p0.y);
-    list.dashed(p0, corner, 10, 1.5, theme::Y);
-    list.dashed(corner, p1, 10, 1.5, theme::X);
-    list.label(0.5 * (p0 + corner), format!("yaw {}°", fixed(180.0 * dx, 1)), 13.0, theme::Y, [0.0, 14.0], Align::Center);
-    list.label(0.5 * (corner + p1), format!("pitch {}°", fixed(-180.0 * dy, 1)), 13.0, theme::X, [10.0, 0.0], Align::Left);
+    list.dashed(p0, corner, 10, 1.5, pal.y);
+    list.dashed(corner, p1, 10, 1.5, pal.x);
+    list.label(0.5 * (p0 + corner), format!("yaw {}°", fixed(180.0 * dx, 1)), 13.0, pal.y, [0.0, 14.0], Align::Center);
+    list.label(0.5 * (corner + p1), format!("pitch {}°", fixed(-180.0 * dy, 1)), 13.0, pal.x, [10.0, 0.0], Align::Left);
     if (p1 - p0).length() > 1e-9 {
-        arrow(list, p0, p1, 0.08, 2.5, DRAG_ARC);
+        arrow(list, p0, p1, 0.08, 2.5, pal.text);
     }
-    list.point(p0, 5.0, theme::KEY_A, Marker::Disc);
-    list.label(p0, "p₀", 15.0, theme::KEY_A, [-14.0, 0.0], Align::Center);
-    list.point(p1, 5.0, theme::KEY_B, Marker::Disc);
-    list.label(p1, "p₁", 15.0, theme::KEY_B, [14.0, 0.0], Align::Center);
+    list.point(p0, 5.0, pal.key_a, Marker::Disc);
+    list.label(p0, "p₀", 15.0, pal.key_a, [-14.0, 0.0], Align::Center);
+    list.point(p1, 5.0, pal.key_b, Marker::Disc);
+    list.label(p1, "p₁", 15.0, pal.key_b, [14.0, 0.0], Align::Center);
 }
 
 /// The caption lines the lesson adds to the world view: the drag and its rotation.
@@ -230,7 +232,7 @@ mod tests {
         let v = ball_view(&s, size);
         let vp = v.viewport(Rect::new(0.0, 0.0, size.x, size.y));
         let ball = Ball::fit(size);
-        for (p, color) in [(DVec2::new(0.2, 0.1), theme::KEY_A), (DVec2::new(-0.4, 0.5), theme::KEY_B)] {
+        for (p, color) in [(DVec2::new(0.2, 0.1), crate::theme::LIGHT.key_a), (DVec2::new(-0.4, 0.5), crate::theme::LIGHT.key_b)] {
             let drawn = v.list.points.iter().find(|x| x.color == color).unwrap();
             let px = vp.project(drawn.p).unwrap().px;
             let want = ball.center + ball.radius * DVec2::new(p.x, -p.y);
@@ -261,7 +263,7 @@ mod tests {
         let s = state("lesson=arcball&p0=-0.3,0.2&p1=0.4,-0.1");
         let v = ball_view(&s, DVec2::new(400.0, 400.0));
         let length = |c: Rgba, w: f32| v.list.segments.iter().filter(|x| x.color == c && x.width == w).map(|x| (x.b - x.a).length()).sum::<f64>();
-        let (drag, rotation) = (length(DRAG_ARC, 4.0), length(ROTATION_ARC, 3.0));
+        let (drag, rotation) = (length(crate::theme::LIGHT.text, 4.0), length(crate::theme::LIGHT.q, 3.0));
         assert!(drag > 0.1);
         // Chords of a fine polygon: equal to the arcs to a small fraction (both in front here).
         assert!((rotation / drag - 2.0).abs() < 1e-3, "{rotation} / {drag}");

@@ -15,7 +15,6 @@ use crate::motion::{self, MAX_TURN};
 use crate::numbers::fixed;
 use crate::report::doublecover::numbers;
 use crate::state::{Rotation, State};
-use crate::theme;
 use crate::viewport::Rect;
 
 /// The gap between the insets and the world panel's edges, CSS px.
@@ -54,12 +53,13 @@ pub fn camera_minus_view(state: &State) -> View {
 /// The world view's extra: the horizontal circle the eye travels on during the turn (about the
 /// vertical through the target).
 pub fn world_extras(list: &mut DisplayList, state: &State) {
+    let pal = state.presentation.theme.palette();
     let q0 = state.rotation.orientation(state.order);
     let eye0 = crate::camera::orbit_eye(state.target, q0, state.distance());
     let center = DVec3::new(state.target.x, eye0.y, state.target.z);
     let radius = (eye0 - center).length();
     if radius > 1e-9 {
-        circle(list, center, (DVec3::X, DVec3::Z), radius, 96, 1.25, theme::Q.with_alpha(150));
+        circle(list, center, (DVec3::X, DVec3::Z), radius, 96, 1.25, pal.q.with_alpha(150));
     }
 }
 
@@ -67,18 +67,19 @@ pub fn world_extras(list: &mut DisplayList, state: &State) {
 /// the arc walked so far (bold) and q₀ marked; the angles are in the caption.
 pub fn sphere_extras(list: &mut DisplayList, state: &State) {
     let Some(d) = numbers(state) else { return };
+    let pal = state.presentation.theme.palette();
     let n = 240;
     let point = |phi: f64| finite_within(hypersphere::stereographic(motion::turned(d.q0, phi)), 6.0);
     let circle: Vec<_> = (0..=n).map(|k| point(MAX_TURN * k as f64 / n as f64)).collect();
-    for_each_step(&circle, |_, a, b| list.segment(a, b, 1.25, theme::Q.with_alpha(90)));
+    for_each_step(&circle, |_, a, b| list.segment(a, b, 1.25, pal.q.with_alpha(90)));
     let steps = ((d.turn_deg / MAX_TURN * n as f64).ceil() as usize).max(1);
     let walked: Vec<_> = (0..=steps).map(|k| point(d.turn_deg * k as f64 / steps as f64)).collect();
-    for_each_step(&walked, |_, a, b| list.segment(a, b, 3.5, theme::Q.mix(theme::BACKGROUND, 0.25)));
+    for_each_step(&walked, |_, a, b| list.segment(a, b, 3.5, pal.q.mix(pal.background, 0.25)));
     // q₀, labelled below its point: at a full turn −q is there too, labelled above it.
     if d.turn_deg != 0.0
         && let Some(at) = finite_within(hypersphere::stereographic(d.q0), 6.0)
     {
-        let color = theme::Q.mix(theme::TEXT, 0.4);
+        let color = pal.q.mix(pal.text, 0.4);
         list.point(at, 5.0, color, Marker::Ring);
         list.label(at, "q₀ (turn 0)", 13.0, color, [12.0, 12.0], Align::Left);
     }

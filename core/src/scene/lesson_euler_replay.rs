@@ -9,7 +9,6 @@ use crate::euler::Euler;
 use crate::motion;
 use crate::numbers::fixed;
 use crate::state::{Lesson, Rotation, State};
-use crate::theme;
 
 /// The lesson's Euler angles (as typed), when the state is the Euler lesson's Euler model.
 fn typed(state: &State) -> Option<Euler> {
@@ -29,7 +28,7 @@ pub fn world_extras(list: &mut DisplayList, state: &State) {
     let eye = state.pose().eye;
     // Longer than the outer gimbal ring (radius 1.3 at the default distance), so its name is clear of them.
     let size = 2.4 * (state.distance() / 5.0).clamp(0.4, 4.0);
-    let color = theme::ANTIPODE;
+    let color = state.presentation.theme.palette().antipode;
     list.segment(eye - axis * size, eye, 2.0, color.with_alpha(160));
     arrow(list, eye, eye + axis * size, 0.12 * size, 2.5, color);
     let name = if e.dof() < 3 { "lost axis" } else { "replay axis" };

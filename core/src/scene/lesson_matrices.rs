@@ -4,13 +4,10 @@
 
 use glam::DVec3;
 
-use crate::display::{Align, DisplayList, Marker, Rgba};
+use crate::display::{Align, DisplayList, Marker};
 use crate::matrices::trace;
 use crate::state::State;
-use crate::theme;
-
-/// The probe's colour in every view (a magenta that no axis, face or path uses).
-pub const PROBE: Rgba = Rgba::rgb(0xc2, 0x18, 0x7a);
+use crate::theme::Palette;
 
 /// The corners of the frustum's rectangle at distance `d` in front of the eye, counter-clockwise
 /// from bottom left.
@@ -26,21 +23,22 @@ fn rectangle(state: &State, d: f64) -> [DVec3; 4] {
 /// The frustum between the near and far planes, the two planes named, the probe and its ray.
 #[must_use]
 pub fn world_extras(state: &State) -> DisplayList {
+    let pal = state.presentation.theme.palette();
     let mut list = DisplayList::new();
     let (near, far) = (rectangle(state, state.lens.near), rectangle(state, state.lens.far));
     for (plane, name, alpha) in [(near, "near", 40), (far, "far", 18)] {
-        list.polyline(&[plane[0], plane[1], plane[2], plane[3], plane[0]], 2.0, theme::FRUSTUM);
-        list.quad(plane, theme::FRUSTUM.with_alpha(alpha));
-        list.label(plane[3].lerp(plane[2], 0.5), name, 13.0, theme::TEXT_MUTED, [0.0, -10.0], Align::Center);
+        list.polyline(&[plane[0], plane[1], plane[2], plane[3], plane[0]], 2.0, pal.frustum);
+        list.quad(plane, pal.frustum.with_alpha(alpha));
+        list.label(plane[3].lerp(plane[2], 0.5), name, 13.0, pal.text_muted, [0.0, -10.0], Align::Center);
     }
     for i in 0..4 {
-        list.segment(near[i], far[i], 1.25, theme::FRUSTUM.with_alpha(200));
+        list.segment(near[i], far[i], 1.25, pal.frustum.with_alpha(200));
     }
     let t = trace(state, state.probe);
     let eye = state.pose().eye;
     // The ray from the eye through the probe: every point on it lands on the same pixel.
-    list.segment(eye, state.probe, 2.0, PROBE.with_alpha(220));
-    probe(&mut list, state.probe, if t.inside { "p" } else { "p (outside)" });
+    list.segment(eye, state.probe, 2.0, pal.probe.with_alpha(220));
+    probe(&mut list, pal, state.probe, if t.inside { "p" } else { "p (outside)" });
     list
 }
 
@@ -48,12 +46,13 @@ pub fn world_extras(state: &State) -> DisplayList {
 #[must_use]
 pub fn camera_extras(state: &State) -> DisplayList {
     let mut list = DisplayList::new();
-    probe(&mut list, state.probe, "p");
+    probe(&mut list, state.presentation.theme.palette(), state.probe, "p");
     list
 }
 
-/// The probe's marker and label at `at` (world or NDC display coordinates).
-pub fn probe(list: &mut DisplayList, at: DVec3, name: &str) {
-    list.point(at, 6.5, PROBE, Marker::Disc);
-    list.label(at, name, 15.0, PROBE.mix(theme::TEXT, 0.3), [12.0, -12.0], Align::Left);
+/// The probe's marker and label at `at` (world or NDC display coordinates), in the palette's
+/// probe colour (a magenta that no axis, face or path uses in the light palette).
+pub fn probe(list: &mut DisplayList, pal: &Palette, at: DVec3, name: &str) {
+    list.point(at, 6.5, pal.probe, Marker::Disc);
+    list.label(at, name, 15.0, pal.probe.mix(pal.text, 0.3), [12.0, -12.0], Align::Left);
 }

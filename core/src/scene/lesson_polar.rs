@@ -16,7 +16,6 @@ use crate::numbers::fixed;
 use crate::polar::Polar;
 use crate::quat;
 use crate::state::State;
-use crate::theme;
 
 /// The latitudes drawn faintly on the eye's sphere, degrees (the equator is drawn apart).
 const LATITUDES: [f64; 4] = [-60.0, -30.0, 30.0, 60.0];
@@ -32,30 +31,31 @@ const SEGMENTS: usize = 96;
 /// eyes are placed with the current target and distance.
 #[must_use]
 pub fn polar_extras(state: &State) -> DisplayList {
+    let pal = state.presentation.theme.palette();
     let mut list = DisplayList::new();
     let (c, r) = (state.target, state.distance());
     // Sizes as the camera body's, so the ticks read at any zoom.
     let s = (r / 5.0).clamp(0.4, 4.0);
     let (x, y, z) = (DVec3::X, DVec3::Y, DVec3::Z);
 
-    circle(&mut list, c, (x, -z), r, SEGMENTS, 1.25, theme::GRID_MAJOR);
+    circle(&mut list, c, (x, -z), r, SEGMENTS, 1.25, pal.grid_major);
     for lat in LATITUDES {
         let lat = lat.to_radians();
-        dashed_circle(&mut list, c + y * (r * lat.sin()), (x, -z), r * lat.cos(), SEGMENTS, 1.0, theme::GRID.with_alpha(200));
+        dashed_circle(&mut list, c + y * (r * lat.sin()), (x, -z), r * lat.cos(), SEGMENTS, 1.0, pal.grid.with_alpha(200));
     }
     // The meridian the eye moves on when the elevation changes, at the camera's azimuth (as
     // the report gives it: at a pole that is the azimuth of the state).
     let q = state.orientation();
     let (polar, _) = Polar::from_quat(q, r);
     let toward = DVec3::new(polar.azimuth.sin(), 0.0, polar.azimuth.cos());
-    circle(&mut list, c, (toward, y), r, SEGMENTS, 1.5, theme::Q.with_alpha(110));
+    circle(&mut list, c, (toward, y), r, SEGMENTS, 1.5, pal.q.with_alpha(110));
     for (sign, name) in [(1.0, "pole el +90°"), (-1.0, "pole el −90°")] {
         let pole = c + y * (sign * r);
-        list.point(pole, 4.5, theme::TEXT_MUTED, Marker::Ring);
+        list.point(pole, 4.5, pal.text_muted, Marker::Ring);
         // North to the left (the camera's labels are right of it there), south to the right
         // (clear of the camera inset in the bottom-left corner).
         let (offset, align) = if sign > 0.0 { ([-14.0, 0.0], Align::Right) } else { ([14.0, 0.0], Align::Left) };
-        list.label(pole, name, 12.0, theme::TEXT_MUTED, offset, align);
+        list.label(pole, name, 12.0, pal.text_muted, offset, align);
     }
 
     // The trail: eyes joined by a line, an up tick at each (long enough to reach out of the
@@ -67,19 +67,19 @@ pub fn polar_extras(state: &State) -> DisplayList {
         let age = if n > 1 { i as f64 / (n - 1) as f64 } else { 1.0 };
         let fade = 0.3 + 0.7 * age;
         if i > 0 {
-            list.segment(eyes[i - 1], eyes[i], 2.0, theme::Q.fade(fade));
-            list.segment(tips[i - 1], tips[i], 1.0, theme::Y.fade(0.6 * fade));
+            list.segment(eyes[i - 1], eyes[i], 2.0, pal.q.fade(fade));
+            list.segment(tips[i - 1], tips[i], 1.0, pal.y.fade(0.6 * fade));
         }
-        list.segment(eyes[i], tips[i], 2.0, theme::Y.fade(fade));
-        list.point(eyes[i], 2.5, theme::Q.fade(fade), Marker::Disc);
+        list.segment(eyes[i], tips[i], 2.0, pal.y.fade(fade));
+        list.point(eyes[i], 2.5, pal.q.fade(fade), Marker::Disc);
     }
 
     // The camera's up vector at the eye, longer than its y axis so it reads as its own arrow.
     let eye = orbit_eye(c, q, r);
     let up = quat::rotate(q, y);
     let tip = eye + up * (1.25 * TICK * s);
-    arrow(&mut list, eye, tip, 0.2 * s, 3.0, theme::Y);
-    list.label(tip, "up", 14.0, theme::Y, [8.0, -10.0], Align::Left);
+    arrow(&mut list, eye, tip, 0.2 * s, 3.0, pal.y);
+    list.label(tip, "up", 14.0, pal.y, [8.0, -10.0], Align::Left);
     list
 }
 
@@ -102,9 +102,13 @@ mod tests {
     use super::*;
     use crate::test_util::state;
 
-    /// The up ticks of the trail: segments of theme::Y of width 2.
+    /// The up ticks of the trail: segments of the light palette's y of width 2.
     fn ticks(list: &DisplayList) -> Vec<(DVec3, DVec3)> {
-        list.segments.iter().filter(|s| s.color.r == theme::Y.r && s.color.g == theme::Y.g && s.width == 2.0).map(|s| (s.a, s.b)).collect()
+        list.segments
+            .iter()
+            .filter(|s| s.color.r == crate::theme::LIGHT.y.r && s.color.g == crate::theme::LIGHT.y.g && s.width == 2.0)
+            .map(|s| (s.a, s.b))
+            .collect()
     }
 
     fn trail_at(el: f64, azimuths: &[f64]) -> String {

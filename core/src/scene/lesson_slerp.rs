@@ -21,7 +21,7 @@ use crate::interp::Method;
 use crate::numbers::fixed;
 use crate::quat;
 use crate::state::{Interp, Lesson, State};
-use crate::theme;
+use crate::theme::Palette;
 
 /// The interpolation of `state` when it is in this lesson.
 fn lesson_interp(state: &State) -> Option<&Interp> {
@@ -35,13 +35,13 @@ fn image(q: DQuat) -> Option<DVec3> {
     finite_within(s, 6.0)
 }
 
-/// The colour of a method's path.
+/// The colour of a method's path in palette `pal`.
 #[must_use]
-pub fn color(m: Method) -> Rgba {
+pub fn color(pal: &Palette, m: Method) -> Rgba {
     match m {
-        Method::Slerp => theme::SLERP,
-        Method::Nlerp => theme::NLERP,
-        Method::Lerp => theme::LERP,
+        Method::Slerp => pal.slerp,
+        Method::Nlerp => pal.nlerp,
+        Method::Lerp => pal.lerp,
     }
 }
 
@@ -51,12 +51,13 @@ pub fn world_extras(list: &mut DisplayList, state: &State) {
     let Some(i) = lesson_interp(state) else {
         return;
     };
-    for (q, name, key) in [(i.a, "a", theme::KEY_A), (i.b, "b", theme::KEY_B)] {
+    let pal = state.presentation.theme.palette();
+    for (q, name, key) in [(i.a, "a", pal.key_a), (i.b, "b", pal.key_b)] {
         let pose = Pose::orbit(state.target, q, state.distance());
-        let mut ghost = camera_body(&pose, &state.lens, state.distance(), state.target);
+        let mut ghost = camera_body(pal, &pose, &state.lens, state.distance(), state.target);
         // Faded towards the background, without the body's own labels.
         ghost.labels.clear();
-        let faded = |c: Rgba| c.mix(theme::BACKGROUND.with_alpha(c.a), 0.7);
+        let faded = |c: Rgba| c.mix(pal.background.with_alpha(c.a), 0.7);
         for s in &mut ghost.segments {
             s.color = faded(s.color);
         }
@@ -67,7 +68,7 @@ pub fn world_extras(list: &mut DisplayList, state: &State) {
             p.color = faded(p.color);
         }
         list.extend(ghost);
-        list.label(pose.eye, name, 15.0, key.mix(theme::TEXT, 0.3), [0.0, -18.0], Align::Center);
+        list.label(pose.eye, name, 15.0, key.mix(pal.text, 0.3), [0.0, -18.0], Align::Center);
     }
 }
 
@@ -76,25 +77,26 @@ pub fn sphere_extras(list: &mut DisplayList, state: &State) {
     let Some(i) = lesson_interp(state) else {
         return;
     };
+    let pal = state.presentation.theme.palette();
     // nlerp's path is slerp's arc: drawn over it, thinner, so both colours show.
     let n = 64;
     let path: Vec<_> = (0..=n).map(|k| image(crate::interp::nlerp(i.a, i.b, k as f64 / n as f64, i.way))).collect();
-    for_each_step(&path, |_, a, b| list.segment(a, b, 1.0, theme::NLERP));
+    for_each_step(&path, |_, a, b| list.segment(a, b, 1.0, pal.nlerp));
     for m in Method::ALL {
         for k in 0..=8 {
             let t = f64::from(k) / 8.0;
             if let Some(p) = image(crate::interp::interpolate(m, i.a, i.b, t, i.way)) {
-                list.point(p, 2.5, color(m), Marker::Disc);
+                list.point(p, 2.5, color(pal, m), Marker::Disc);
             }
         }
         let q = crate::interp::interpolate(m, i.a, i.b, i.t, i.way);
         if let Some(p) = image(q) {
-            list.point(p, 5.0, color(m), Marker::Ring);
+            list.point(p, 5.0, color(pal, m), Marker::Ring);
         }
     }
     // Only the lerp point is labelled (its norm is the point); the caption names the colours.
     let lerp = image(i.value(Method::Lerp));
-    let text = |m: Method| color(m).mix(theme::TEXT, 0.3);
+    let text = |m: Method| color(pal, m).mix(pal.text, 0.3);
     if let Some(p) = lerp {
         let norm = norm_text(quat::length(i.value(Method::Lerp)));
         list.label(p, format!("lerp, |q| = {norm}"), 12.5, text(Method::Lerp), [10.0, 14.0], Align::Left);
@@ -137,12 +139,12 @@ mod tests {
     fn each_method_has_its_ticks_and_the_lerp_point_is_inside_the_chord() {
         let v = view("lesson=slerp&a=1,0,0,0&b=0,0.6,0.8,0&t=0.5");
         for m in Method::ALL {
-            let ticks = v.list.points.iter().filter(|p| p.color == color(m) && p.marker == Marker::Disc).count();
+            let ticks = v.list.points.iter().filter(|p| p.color == color(&crate::theme::LIGHT, m) && p.marker == Marker::Disc).count();
             assert_eq!(ticks, 9, "{m:?}");
         }
         // The lerp point at t = 1/2 is (1/2, 0.3i + 0.4j): it projects to 1/3 of b's direction,
         // nearer than slerp's tan(22.5°).
-        let lerp = v.list.points.iter().find(|p| p.color == theme::LERP && p.marker == Marker::Ring).unwrap();
+        let lerp = v.list.points.iter().find(|p| p.color == crate::theme::LIGHT.lerp && p.marker == Marker::Ring).unwrap();
         assert!((lerp.p - DVec3::new(0.6, 0.8, 0.0) / 3.0).length() < 1e-12, "{:?}", lerp.p);
         assert!(v.list.labels.iter().any(|l| l.text == "lerp, |q| = 0.707"));
         // Not drawn outside the lesson.

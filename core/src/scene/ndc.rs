@@ -11,7 +11,7 @@
 
 use glam::{DMat4, DVec2, DVec3, DVec4};
 
-use super::lesson_matrices::{PROBE, probe};
+use super::lesson_matrices::probe;
 use super::observer::observer;
 use super::shapes::{arrow, tip_label};
 use super::subject::subject;
@@ -22,7 +22,7 @@ use crate::matrices::{Trace, clip, image_size, trace};
 use crate::numbers::{fixed, vector};
 use crate::polar::Polar;
 use crate::state::State;
-use crate::theme;
+use crate::theme::Palette;
 
 /// Where an NDC point is drawn (see the module's comment).
 #[must_use]
@@ -45,31 +45,42 @@ pub fn ndc_view(state: &State, size: DVec2) -> View {
     let band = super::caption::band(caption.len(), size.y);
     let look = Polar { azimuth: 26f64.to_radians(), elevation: 18f64.to_radians(), radius: 1.0 }.orientation();
     let (observer, projection) = observer(look, DVec3::ZERO, 2.0, 0.92, size.x / size.y, band);
+    let pal = state.presentation.theme.palette();
     let mut list = DisplayList::new();
-    cube(&mut list);
+    cube(&mut list, pal);
     let clip_from_world = state.lens.projection() * state.pose().view();
-    list.extend(transformed(&subject(), clip_from_world));
-    probe_in_ndc(&mut list, &t);
-    View { kind: ViewKind::Ndc, list, view: observer.view(), projection, background: theme::BACKGROUND, caption, caption_corner: Corner::TopLeft }
+    list.extend(transformed(&subject(pal), clip_from_world));
+    probe_in_ndc(&mut list, pal, &t);
+    pal.adapt(&mut list, pal.background);
+    View {
+        kind: ViewKind::Ndc,
+        list,
+        view: observer.view(),
+        projection,
+        background: pal.background,
+        palette: pal,
+        caption,
+        caption_corner: Corner::TopLeft,
+    }
 }
 
 /// The cube's twelve edges, its near and far faces named with both depths, and x, y, z along
 /// its edges from the corner (−1, −1, −1).
-fn cube(list: &mut DisplayList) {
+fn cube(list: &mut DisplayList, pal: &Palette) {
     let at = |x: f64, y: f64, z: f64| place(DVec3::new(x, y, z));
     for (s1, s2) in [(-1., -1.), (-1., 1.), (1., -1.), (1., 1.)] {
-        list.segment(at(-1., s1, s2), at(1., s1, s2), 1.5, theme::FRUSTUM);
-        list.segment(at(s1, -1., s2), at(s1, 1., s2), 1.5, theme::FRUSTUM);
-        list.segment(at(s1, s2, -1.), at(s1, s2, 1.), 1.5, theme::FRUSTUM);
+        list.segment(at(-1., s1, s2), at(1., s1, s2), 1.5, pal.frustum);
+        list.segment(at(s1, -1., s2), at(s1, 1., s2), 1.5, pal.frustum);
+        list.segment(at(s1, s2, -1.), at(s1, s2, 1.), 1.5, pal.frustum);
     }
-    list.quad([at(-1., -1., -1.), at(1., -1., -1.), at(1., 1., -1.), at(-1., 1., -1.)], theme::FRUSTUM.with_alpha(12));
-    list.label(at(0., -1., -1.), "near: z = −1, depth 0", 12.5, theme::TEXT_MUTED, [0.0, 24.0], Align::Center);
-    list.label(at(0., 1., 1.), "far: z = +1, depth 1", 12.5, theme::TEXT_MUTED, [0.0, -12.0], Align::Center);
+    list.quad([at(-1., -1., -1.), at(1., -1., -1.), at(1., 1., -1.), at(-1., 1., -1.)], pal.frustum.with_alpha(12));
+    list.label(at(0., -1., -1.), "near: z = −1, depth 0", 12.5, pal.text_muted, [0.0, 24.0], Align::Center);
+    list.label(at(0., 1., 1.), "far: z = +1, depth 1", 12.5, pal.text_muted, [0.0, -12.0], Align::Center);
     let origin = at(-1., -1., -1.);
     for axis in Axis::ALL {
         let tip = origin + place(axis.unit()) * 2.45;
-        arrow(list, origin, tip, 0.12, 2.0, theme::axis(axis));
-        tip_label(list, tip + place(axis.unit()) * 0.14, &axis.letter().to_ascii_lowercase().to_string(), theme::axis(axis));
+        arrow(list, origin, tip, 0.12, 2.0, pal.axis(axis));
+        tip_label(list, tip + place(axis.unit()) * 0.14, &axis.letter().to_ascii_lowercase().to_string(), pal.axis(axis));
     }
 }
 
@@ -116,16 +127,16 @@ const PROBE_EXTENT: f64 = 2.5;
 
 /// The probe in NDC, with its ray: a line parallel to z (all of the ray from the eye lands on
 /// one x, y), and the ring where it meets the near face, the probe's spot on the picture.
-fn probe_in_ndc(list: &mut DisplayList, t: &Trace) {
+fn probe_in_ndc(list: &mut DisplayList, pal: &Palette, t: &Trace) {
     let Some(n) = t.ndc.filter(|n| n.abs().max_element() <= PROBE_EXTENT) else {
         return;
     };
     if n.x.abs() <= 1.0 && n.y.abs() <= 1.0 {
         let front = place(DVec3::new(n.x, n.y, -1.0));
-        list.dashed(front, place(DVec3::new(n.x, n.y, 1.0)), 10, 1.5, PROBE.with_alpha(200));
-        list.point(front, 5.0, PROBE, Marker::Ring);
+        list.dashed(front, place(DVec3::new(n.x, n.y, 1.0)), 10, 1.5, pal.probe.with_alpha(200));
+        list.point(front, 5.0, pal.probe, Marker::Ring);
     }
-    probe(list, place(n), if t.inside { "p" } else { "p (outside)" });
+    probe(list, pal, place(n), if t.inside { "p" } else { "p (outside)" });
 }
 
 /// The probe's numbers at each step, and the two depths side by side.
@@ -161,7 +172,7 @@ mod tests {
         let s = state("lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8");
         let v = ndc_view(&s, DVec2::new(480.0, 540.0));
         let n = trace(&s, s.probe).ndc.unwrap();
-        let p = v.list.points.iter().find(|p| p.color == PROBE && p.marker == Marker::Disc).unwrap();
+        let p = v.list.points.iter().find(|p| p.color == crate::theme::LIGHT.probe && p.marker == Marker::Disc).unwrap();
         assert_eq!(p.p, place(n));
         assert!(v.caption.iter().any(|l| l.contains("WebGPU")));
     }
@@ -170,7 +181,7 @@ mod tests {
     fn behind_the_eye_the_probe_is_not_drawn_and_the_caption_says_why() {
         let s = state("lesson=matrices&probe=0,0,7");
         let v = ndc_view(&s, DVec2::new(480.0, 540.0));
-        assert!(!v.list.points.iter().any(|p| p.color == PROBE));
+        assert!(!v.list.points.iter().any(|p| p.color == crate::theme::LIGHT.probe));
         assert_eq!(v.caption.last().unwrap(), "no NDC: behind the eye (w ≤ 0)");
     }
 
@@ -179,7 +190,7 @@ mod tests {
         // The target is on the line of sight: x = y = 0 in NDC, at the depth of distance 5.
         let s = state("lesson=matrices&fov=50&near=1&far=8");
         let mut one = DisplayList::new();
-        one.point(s.target, 3.0, theme::TEXT, Marker::Disc);
+        one.point(s.target, 3.0, crate::theme::LIGHT.text, Marker::Disc);
         let out = transformed(&one, s.lens.projection() * s.pose().view());
         let z = 9.0 / 7.0 - 16.0 / 35.0;
         assert!((out.points[0].p - place(DVec3::new(0.0, 0.0, z))).length() < 1e-12);
@@ -188,7 +199,7 @@ mod tests {
     proptest! {
         #[test]
         fn everything_drawn_from_the_scene_is_inside_the_cube(s in arb_state()) {
-            let out = transformed(&subject(), s.lens.projection() * s.pose().view());
+            let out = transformed(&subject(&crate::theme::LIGHT), s.lens.projection() * s.pose().view());
             prop_assert!(out.is_finite());
             let ok = |p: DVec3| p.abs().max_element() <= 1.0 + 1e-9;
             prop_assert!(out.segments.iter().all(|g| ok(g.a) && ok(g.b)));

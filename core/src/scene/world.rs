@@ -11,7 +11,6 @@ use crate::polar::Polar;
 use crate::report::euler_angles;
 use crate::state::Rotation;
 use crate::state::State;
-use crate::theme;
 
 /// The outer gimbal ring's radius, world units at the default distance of 5.
 const RING_RADIUS: f64 = 1.9;
@@ -21,9 +20,10 @@ const RING_RADIUS: f64 = 1.9;
 /// `size` is the view's size in CSS px (for its aspect, and the band its caption takes).
 #[must_use]
 pub fn world_view(state: &State, size: DVec2) -> View {
+    let pal = state.presentation.theme.palette();
     let pose = state.pose();
-    let mut list = subject();
-    list.extend(camera_body(&pose, &state.lens, state.distance(), state.target));
+    let mut list = subject(pal);
+    list.extend(camera_body(pal, &pose, &state.lens, state.distance(), state.target));
     // The scale of what is drawn around the camera, and the margin the framing leaves for it
     // beyond the orbit: the camera's body, or in the Euler model its three gimbal rings (large
     // enough to read on a projector: they are the lesson), driven by the angles.
@@ -32,7 +32,7 @@ pub fn world_view(state: &State, size: DVec2) -> View {
     let margin = if rings { RING_RADIUS } else { 1.2 } * scale;
     if rings {
         let (euler, _, _) = euler_angles(state);
-        list.extend(gimbal_rings(&euler, pose.eye, RING_RADIUS * scale));
+        list.extend(gimbal_rings(pal, &euler, pose.eye, RING_RADIUS * scale));
     }
     if state.lesson == Some(crate::state::Lesson::Matrices) {
         list.extend(super::lesson_matrices::world_extras(state));
@@ -51,12 +51,14 @@ pub fn world_view(state: &State, size: DVec2) -> View {
     super::lesson_algebra::world(state, &mut list, &mut caption);
     let band = super::caption::band(caption.len(), size.y);
     let (observer, projection) = observer(look, state.target, radius, 0.95, size.x / size.y, band);
+    pal.adapt(&mut list, pal.background);
     View {
         kind: ViewKind::World,
         list,
         view: observer.view(),
         projection,
-        background: theme::BACKGROUND,
+        background: pal.background,
+        palette: pal,
         caption,
         caption_corner: super::Corner::TopLeft,
     }
@@ -66,17 +68,20 @@ pub fn world_view(state: &State, size: DVec2) -> View {
 /// state's, not the picture's: the renderer letterboxes it).
 #[must_use]
 pub fn camera_view(state: &State) -> View {
+    let pal = state.presentation.theme.palette();
     let pose = state.pose();
-    let mut list = subject();
+    let mut list = subject(pal);
     if state.lesson == Some(crate::state::Lesson::Matrices) {
         list.extend(super::lesson_matrices::camera_extras(state));
     }
+    pal.adapt(&mut list, pal.camera_background);
     View {
         kind: ViewKind::Camera,
         list,
         view: pose.view(),
         projection: state.lens.projection(),
-        background: theme::CAMERA_BACKGROUND,
+        background: pal.camera_background,
+        palette: pal,
         caption: super::caption::camera(),
         caption_corner: super::Corner::TopLeft,
     }

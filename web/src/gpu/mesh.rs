@@ -19,15 +19,15 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec3, DVec4};
 use hypercam_core::display::{DisplayList, Marker, Rgba};
+use hypercam_core::theme::Palette;
 
 /// A disc's outline: its colour mixed this far towards black (as `core::raster::paint`).
 const DISC_OUTLINE_DARKEN: f64 = 0.35;
 /// A disc's outline width, CSS px.
 const DISC_OUTLINE_WIDTH: f32 = 1.0;
-/// A ring's stroke width, CSS px.
+/// A ring's stroke width, CSS px (times the palette's line scale, as `core::raster::paint`).
+/// Its inner fill is the palette's `ring_fill`.
 const RING_WIDTH: f32 = 2.5;
-/// A ring's inner fill: white at low alpha, so it reads as hollow on lines and on faces.
-const RING_FILL: Rgba = Rgba { r: 255, g: 255, b: 255, a: 110 };
 
 /// One triangle corner: a world position and an sRGB straight-alpha colour.
 #[repr(C)]
@@ -52,7 +52,8 @@ pub struct LineInstance {
 
 /// One point marker: its world centre, outer radius and edge width (CSS px), the colour
 /// inside the edge and the colour of the edge. A disc is `fill = colour`, `edge = colour
-/// darkened`, 1 px; a ring is `fill = faint white`, `edge = colour`, 2.5 px.
+/// darkened`, 1 px; a ring is `fill = the palette's faint ring fill`, `edge = colour`, 2.5 px
+/// (times the palette's line scale).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct PointInstance {
@@ -83,9 +84,9 @@ struct Keyed<T> {
 
 impl Mesh {
     /// The mesh of `list` seen through `clip_from_world` (any projection whose NDC depth
-    /// grows away from the viewer; only used to sort).
+    /// grows away from the viewer; only used to sort), its rings as `palette` has them.
     #[must_use]
-    pub fn build(list: &DisplayList, clip_from_world: DMat4) -> Mesh {
+    pub fn build(list: &DisplayList, palette: &Palette, clip_from_world: DMat4) -> Mesh {
         let depth = |points: &[DVec3]| -> f64 {
             let c = points.iter().map(|&p| clip_from_world * p.extend(1.0)).sum::<DVec4>() / points.len() as f64;
             let z = c.z / c.w;
@@ -138,7 +139,7 @@ impl Mesh {
             }
             let (fill, edge, edge_width) = match p.marker {
                 Marker::Disc => (p.color, p.color.mix(Rgba::rgb(0, 0, 0).with_alpha(p.color.a), DISC_OUTLINE_DARKEN), DISC_OUTLINE_WIDTH),
-                Marker::Ring => (RING_FILL.fade(f64::from(p.color.a) / 255.0), p.color, RING_WIDTH),
+                Marker::Ring => (palette.ring_fill.fade(f64::from(p.color.a) / 255.0), p.color, RING_WIDTH * palette.line_scale),
             };
             let item =
                 Keyed { depth: depth(&[p.p]), item: PointInstance { p: pos, radius: p.radius, edge_width, fill: rgba(fill), edge: rgba(edge) } };
@@ -184,6 +185,7 @@ mod tests {
     use super::*;
     use glam::DQuat;
     use hypercam_core::camera::{Pose, perspective_gl};
+    use hypercam_core::theme::LIGHT;
 
     fn clip_from_world() -> DMat4 {
         perspective_gl(1.0, 1.0, 0.5, 50.0) * Pose::orbit(DVec3::ZERO, DQuat::IDENTITY, 5.0).view()
@@ -204,7 +206,7 @@ mod tests {
         list.segment(far[0], far[1], 2.0, RED.with_alpha(10));
         list.point(DVec3::ZERO, 4.0, RED, Marker::Ring);
         list.point(DVec3::ZERO, 4.0, RED, Marker::Disc);
-        let m = Mesh::build(&list, clip_from_world());
+        let m = Mesh::build(&list, &LIGHT, clip_from_world());
         assert_eq!((m.triangles.len(), m.opaque_triangles), (9, 3));
         assert_eq!(m.triangles[3].pos[2], -2.0, "the far translucent triangle first");
         assert_eq!((m.lines.len(), m.opaque_lines), (3, 2));
@@ -213,6 +215,11 @@ mod tests {
         assert_eq!((m.points.len(), m.opaque_points), (2, 1));
         assert_eq!(m.points[0].edge_width, DISC_OUTLINE_WIDTH);
         assert_eq!(m.points[1].fill, [255, 255, 255, 110]);
+        // The dark palette's rings are veiled in its background; the contrast palette's are thicker.
+        let dark = Mesh::build(&list, &hypercam_core::theme::DARK, clip_from_world());
+        assert_eq!(dark.points[1].fill, rgba(hypercam_core::theme::DARK.ring_fill));
+        let heavy = Mesh::build(&list, &hypercam_core::theme::CONTRAST, clip_from_world());
+        assert_eq!(heavy.points[1].edge_width, RING_WIDTH * hypercam_core::theme::CONTRAST.line_scale);
     }
 
     #[test]
@@ -221,7 +228,7 @@ mod tests {
         let p = [DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y];
         list.polyline(&p, 1.0, RED);
         list.segment(p[3], p[0], 2.0, RED);
-        let caps: Vec<_> = Mesh::build(&list, clip_from_world()).lines.iter().map(|l| [l.caps[0], l.caps[1]]).collect();
+        let caps: Vec<_> = Mesh::build(&list, &LIGHT, clip_from_world()).lines.iter().map(|l| [l.caps[0], l.caps[1]]).collect();
         // Sorted by depth, so compare as a set.
         for want in [[255, 0], [0, 0], [0, 255], [255, 255]] {
             assert!(caps.contains(&want), "{caps:?}");
@@ -238,7 +245,7 @@ mod tests {
         list.triangle([DVec3::ZERO, DVec3::X, DVec3::new(0.0, f64::INFINITY, 0.0)], RED);
         list.triangle([DVec3::ZERO, DVec3::X, DVec3::Y], RED.with_alpha(0));
         list.point(DVec3::ZERO, f32::NAN, RED, Marker::Disc);
-        assert!(Mesh::build(&list, clip_from_world()).is_empty());
-        assert!(Mesh::build(&DisplayList::new(), clip_from_world()).is_empty());
+        assert!(Mesh::build(&list, &LIGHT, clip_from_world()).is_empty());
+        assert!(Mesh::build(&DisplayList::new(), &LIGHT, clip_from_world()).is_empty());
     }
 }

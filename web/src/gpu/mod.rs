@@ -62,7 +62,7 @@ pub fn paint_view(painter: &egui::Painter, rect: egui::Rect, view: &View, key: V
     let callback = ViewCallback {
         key,
         rect,
-        mesh: Mesh::build(&view.list, clip_from_world),
+        mesh: Mesh::build(&view.list, view.palette, clip_from_world),
         clip_from_world: GL_TO_ZERO_ONE * clip_from_world,
         eye: view.view.inverse().w_axis.truncate(),
         background: view.background,
