@@ -22,6 +22,7 @@ pub mod lesson_polar;
 pub mod lesson_slerp;
 pub mod numbers;
 pub mod shared;
+pub mod visuals;
 
 #[cfg(target_arch = "wasm32")]
 mod web_entry;
