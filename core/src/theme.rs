@@ -95,12 +95,18 @@ pub struct Palette {
     pub probe: Rgba,
     /// The web panel's warnings and corrections (a bad value, the lecture's wrong kj).
     pub alert: Rgba,
+    /// The faint veil over the arcball lesson's ball, which marks its disc on the world view.
+    pub veil: Rgba,
     /// Inside a ring marker (renderers): faint, so the ring reads as hollow on lines and faces.
     pub ring_fill: Rgba,
     /// Every line width of a view, and the renderers' own strokes (panel border, rings), times this.
     pub line_scale: f32,
     /// Every marker radius of a view times this.
     pub marker_scale: f32,
+    /// The share of their transparency that translucent lines and markers lose (0: as built;
+    /// faint lines, such as the negative half-axes or the meridian, vanish on a washed-out
+    /// projector).
+    pub line_opacity: f64,
     /// The least WCAG contrast ratio a label keeps against its view's background: a coloured
     /// label that has less is mixed towards [`Palette::text`] until it has it (0: labels are
     /// drawn in their colours as they are).
@@ -142,9 +148,11 @@ pub const LIGHT: Palette = Palette {
     ghost_local: Rgba::rgb(0xc0, 0x39, 0x2b),
     probe: Rgba::rgb(0xc2, 0x18, 0x7a),
     alert: Rgba::rgb(0xa0, 0x30, 0x10),
+    veil: Rgba { r: 0xfa, g: 0xf8, b: 0xf3, a: 50 },
     ring_fill: Rgba { r: 255, g: 255, b: 255, a: 110 },
     line_scale: 1.0,
     marker_scale: 1.0,
+    line_opacity: 0.0,
     label_contrast: 0.0,
 };
 
@@ -184,10 +192,12 @@ pub const DARK: Palette = Palette {
     ghost_local: Rgba::rgb(0xff, 0x7a, 0x6a),
     probe: Rgba::rgb(0xff, 0x5c, 0xad),
     alert: Rgba::rgb(0xff, 0x8a, 0x70),
+    veil: Rgba { r: 0x1b, g: 0x1e, b: 0x24, a: 50 },
     // The background, not white: a white veil would make a ring a grey disc on the dark.
     ring_fill: Rgba { r: 0x1b, g: 0x1e, b: 0x24, a: 110 },
     line_scale: 1.0,
     marker_scale: 1.0,
+    line_opacity: 0.0,
     label_contrast: 4.5,
 };
 
@@ -242,9 +252,13 @@ pub const CONTRAST: Palette = {
         ghost_local: VERMILLION,
         probe: REDDISH_PURPLE,
         alert: Rgba::rgb(0xa0, 0x30, 0x00),
+        // None: the ball covers most of the world view, caption included, and a veil takes
+        // contrast from all of it; the thick rim marks the ball.
+        veil: Rgba { r: 0xff, g: 0xff, b: 0xff, a: 0 },
         ring_fill: Rgba { r: 255, g: 255, b: 255, a: 110 },
         line_scale: 1.75,
         marker_scale: 1.5,
+        line_opacity: 0.5,
         label_contrast: 7.0,
     }
 };
@@ -252,7 +266,7 @@ pub const CONTRAST: Palette = {
 // The contrast theme's weights, checked by the compiler: lines 1.6 to 2 times as thick,
 // markers larger, every label at 7:1; the light theme's are the identity (its goldens).
 const _: () = assert!(CONTRAST.line_scale >= 1.6 && CONTRAST.line_scale <= 2.0 && CONTRAST.marker_scale > 1.0 && CONTRAST.label_contrast >= 7.0);
-const _: () = assert!(LIGHT.line_scale == 1.0 && LIGHT.marker_scale == 1.0 && LIGHT.label_contrast == 0.0);
+const _: () = assert!(LIGHT.line_scale == 1.0 && LIGHT.marker_scale == 1.0 && LIGHT.line_opacity == 0.0 && LIGHT.label_contrast == 0.0);
 
 /// The light palette's panel border, for the web app's frame until it takes the state's
 /// palette's (`state.presentation.theme.palette().panel_border`).
@@ -278,16 +292,25 @@ impl Palette {
         (0..=20).map(|k| c.mix(self.text.with_alpha(c.a), f64::from(k) / 20.0)).find(|c| enough(*c)).unwrap_or(self.text)
     }
 
+    /// `c` with [`Palette::line_opacity`] of its transparency taken away.
+    #[must_use]
+    pub fn opaque(&self, c: Rgba) -> Rgba {
+        c.mix(c.with_alpha(255), self.line_opacity)
+    }
+
     /// Adapts a built view's display list to the palette: every width times
-    /// [`Palette::line_scale`], every radius times [`Palette::marker_scale`], every label made
-    /// [`Palette::legible`] on `background` (the view's, or the picture's under an overlay).
-    /// Each view builder calls it once, at the end, so the list is what the renderers draw.
+    /// [`Palette::line_scale`], every radius times [`Palette::marker_scale`], translucent lines
+    /// and markers made [`Palette::opaque`]r, every label made [`Palette::legible`] on
+    /// `background` (the view's, or the picture's under an overlay). Each view builder calls it
+    /// once, at the end, so the list is what the renderers draw.
     pub fn adapt(&self, list: &mut DisplayList, background: Rgba) {
         for s in &mut list.segments {
             s.width *= self.line_scale;
+            s.color = self.opaque(s.color);
         }
         for p in &mut list.points {
             p.radius *= self.marker_scale;
+            p.color = self.opaque(p.color);
         }
         for l in &mut list.labels {
             l.color = self.legible(l.color, background);
@@ -472,6 +495,10 @@ mod tests {
         assert_eq!(list.points[0].radius, 6.0);
         assert_eq!((list.segments[0].a, list.points[0].p, list.labels[0].size), (before.segments[0].a, before.points[0].p, 15.0));
         assert!(contrast::ratio(list.labels[0].color, CONTRAST.background) >= 7.0);
+        // Half of a faint line's transparency goes; an opaque one stays as it is.
+        assert_eq!(CONTRAST.opaque(CONTRAST.q.with_alpha(55)), CONTRAST.q.with_alpha(155));
+        assert_eq!(CONTRAST.opaque(CONTRAST.q), CONTRAST.q);
+        assert_eq!(LIGHT.opaque(LIGHT.q.with_alpha(55)), LIGHT.q.with_alpha(55));
         let mut light = before.clone();
         LIGHT.adapt(&mut light, LIGHT.background);
         assert_eq!(light, before);

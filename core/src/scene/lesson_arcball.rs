@@ -99,7 +99,7 @@ fn rim(list: &mut DisplayList, pal: &Palette) {
             let a = TAU * k as f64 / n as f64;
             DVec3::new(a.cos(), a.sin(), 0.0)
         };
-        list.triangle([DVec3::ZERO, at(i), at(i + 1)], pal.background.with_alpha(50));
+        list.triangle([DVec3::ZERO, at(i), at(i + 1)], pal.veil);
     }
     circle(list, DVec3::ZERO, (DVec3::X, DVec3::Y), 1.0, n, 1.5, pal.text_muted);
 }
