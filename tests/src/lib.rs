@@ -58,6 +58,16 @@ pub const NAMED: &[Named] = &[
     named("views-world-camera", "q=0.9,0.2,0.35,0.1&views=world,camera"),
     named("views-camera-hypersphere", "lesson=doublecover&q=0.5,0.5,0.5,0.5&views=camera,hypersphere"),
     named("scale-2", "lesson=euler&model=euler&euler=30,-90,0&scale=2"),
+    // The three themes on one picture with most of the colour roles (axes, shells, q and −q, the
+    // keys a and b, slerp, nlerp and lerp), then the Euler lock on a washed-out projector
+    // (rings, the lost axis), the algebra lesson in a dark hall (q1, q2, the products, the two
+    // ghosts) and the arcball lesson's overlay in contrast (no veil, thick arcs).
+    named("theme-light", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.7&theme=light"),
+    named("theme-dark", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.7&theme=dark"),
+    named("theme-contrast", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.7&theme=contrast"),
+    named("theme-contrast-euler-lock", "lesson=euler&model=euler&euler=30,-90,0&theme=contrast"),
+    named("theme-dark-algebra", "lesson=algebra&q=0.5,-0.6123724356957945,-0.6123724356957945,0&theme=dark"),
+    named("theme-contrast-arcball", "lesson=arcball&q=0.9,0.1,0.3,0.1&p0=-0.45,0.25&p1=0.25,0.4&theme=contrast"),
 ];
 
 /// Every snapshot: the named states, then each lesson's key states (`lesson-NAME-KEY`), walked
