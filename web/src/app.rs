@@ -62,7 +62,6 @@ impl HypercamApp {
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>, shared: SharedRef, initial: &str) -> HypercamApp {
         cc.egui_ctx.set_fonts(crate::fonts::definitions());
-        cc.egui_ctx.set_visuals(egui::Visuals::light());
         // `scale=` is the zoom (set each frame from the state); Ctrl +/- stay the browser's.
         cc.egui_ctx.options_mut(|o| o.zoom_with_keyboard = false);
         if let Some(rs) = &cc.wgpu_render_state {
@@ -82,6 +81,7 @@ impl HypercamApp {
             help_open: false,
         };
         app.apply(initial, "URL");
+        crate::visuals::apply(&cc.egui_ctx, app.state.presentation.theme);
         app
     }
 
@@ -225,7 +225,7 @@ impl HypercamApp {
     fn panel(&mut self, ui: &mut egui::Ui, start: &Json, notice: &str, made: &mut Option<Json>) {
         egui::ScrollArea::vertical().show(ui, |ui| {
             if !notice.is_empty() {
-                ui.colored_label(egui::Color32::from_rgb(0xa0, 0x30, 0x10), notice);
+                ui.colored_label(labels::color(self.state.presentation.theme.palette().alert), notice);
                 ui.separator();
             }
             let before = self.state.clone();
@@ -238,7 +238,7 @@ impl HypercamApp {
                 ui.ctx().request_repaint();
                 *made = Some(report(&self.state));
             }
-            numbers::show(ui, &numbers::rows(made.as_ref().unwrap_or(start)));
+            numbers::show(ui, &numbers::rows(made.as_ref().unwrap_or(start)), self.state.presentation.theme.palette());
         });
     }
 
@@ -302,6 +302,7 @@ impl eframe::App for HypercamApp {
         if let Some(text) = pending {
             self.apply(&text, "state given");
         }
+        crate::visuals::apply(&ctx, self.state.presentation.theme);
         // `scale=`: egui's zoom makes the UI and the views' text, lines and markers larger
         // together (the views are laid out in points, as the core lays them out in CSS px).
         let zoom = self.state.presentation.scale as f32;
@@ -361,7 +362,8 @@ impl eframe::App for HypercamApp {
                 let rect = egui::Rect::from_min_size(area.min + egui::vec2(r.x as f32, r.y as f32), egui::vec2(r.w as f32, r.h as f32));
                 crate::gpu::paint_view(painter, rect, &view, kind);
                 labels::draw(painter, rect, &view);
-                painter.rect_stroke(rect, 0.0, egui::Stroke::new(1.0, labels::color(hypercam_core::theme::PANEL_BORDER)), egui::StrokeKind::Inside);
+                let border = egui::Stroke::new(view.palette.line_scale, labels::color(view.palette.panel_border));
+                painter.rect_stroke(rect, 0.0, border, egui::StrokeKind::Inside);
                 self.rects.push((kind, rect));
                 if kind == ViewKind::Hypersphere {
                     sphere_view = Some((view, rect));

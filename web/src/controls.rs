@@ -139,7 +139,7 @@ impl Controls {
             self.editing = Some(state.to_string());
         }
         if !self.error.is_empty() {
-            ui.colored_label(egui::Color32::from_rgb(0xa0, 0x30, 0x10), &self.error);
+            ui.colored_label(crate::labels::color(state.presentation.theme.palette().alert), &self.error);
         }
         replaced
     }

@@ -24,6 +24,7 @@ pub mod lesson_slerp;
 pub mod numbers;
 pub mod shared;
 pub mod touch;
+pub mod visuals;
 
 #[cfg(target_arch = "wasm32")]
 mod web_entry;

@@ -5,6 +5,7 @@
 use eframe::egui;
 use hypercam_core::json::Json;
 use hypercam_core::numbers::{fixed, list};
+use hypercam_core::theme::Palette;
 
 /// Decimals shown for every number.
 const DECIMALS: usize = 4;
@@ -61,8 +62,8 @@ pub fn to_json(rows: &[(String, String)]) -> String {
     Json::Arr(rows.iter().map(|(l, v)| Json::Arr(vec![Json::Str(l.clone()), Json::Str(v.clone())])).collect()).to_text()
 }
 
-/// Shows `rows` (from [`rows`]) as the panel's grid of numbers.
-pub fn show(ui: &mut egui::Ui, rows: &[(String, String)]) {
+/// Shows `rows` (from [`rows`]) as the panel's grid of numbers, labels in `palette`'s muted text.
+pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
     egui::CollapsingHeader::new("Numbers").default_open(true).show(ui, |ui| {
         egui::Grid::new("numbers").num_columns(2).striped(true).spacing([12.0, 4.0]).show(ui, |ui| {
             // The value column is at least as wide as four negative numbers, so that values
@@ -73,7 +74,7 @@ pub fn show(ui: &mut egui::Ui, rows: &[(String, String)]) {
                 .size()
                 .x;
             for (label, value) in rows {
-                ui.label(egui::RichText::new(label).color(crate::labels::color(hypercam_core::theme::TEXT_MUTED)));
+                ui.label(egui::RichText::new(label).color(crate::labels::color(palette.text_muted)));
                 ui.scope(|ui| {
                     ui.set_min_width(min);
                     ui.label(egui::RichText::new(value).monospace());
