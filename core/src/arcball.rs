@@ -160,10 +160,14 @@ impl Drag {
     /// both points then lie on the great circle around the axis, so `v0 × v1` is along it).
     ///
     /// A point (nearly) on the axis has no projection; Shoemake's choice is used for it, a fixed
-    /// perpendicular `(-a.y, a.x, 0)` normalized (or `+X` when the axis is ±Z). Unlike Shoemake's
-    /// code, a projected point behind the ball (`z < 0`) is not flipped to the front: flipping
-    /// one point negates `q` (the same rotation, by ERRATA point 10), but would make the
-    /// quaternion shown jump to its antipode in the middle of a drag.
+    /// perpendicular `(-a.y, a.x, 0)` normalized (or `+X` when the axis is ±Z). As in Shoemake's
+    /// `ConstrainToAxis` (Graphics Gems IV, `BallMath.c`), a projected point behind the ball
+    /// (`z < 0`) is flipped to the front: the point on the constraint's great circle is then
+    /// the one the user sees under the pointer, the arc drawn runs over the front of the ball
+    /// and α is the arc the pointer made (at most 90° from the press across the rim, not 130°).
+    /// When the current point crosses to the back, the flip negates `q = v1 v0*`: the same
+    /// rotation (ERRATA point 10), and the quaternion shown moves to its antipode on S³, which
+    /// is what Shoemake's arcball does.
     ///
     /// For [`Mapping::Screen`] these points are only informative (that mapping does not use the
     /// ball).
@@ -266,7 +270,9 @@ fn constrain(v: DVec3, axis: DVec3) -> DVec3 {
     let on_plane = v - axis * v.dot(axis);
     let len = on_plane.length();
     if len > 1e-9 && len.is_finite() {
-        return on_plane / len;
+        // Shoemake's flip: the front of the two points of the great circle under the pointer.
+        let front = if on_plane.z < 0.0 { -on_plane } else { on_plane };
+        return front / len;
     }
     DVec3::new(-axis.y, axis.x, 0.0).try_normalize().unwrap_or(DVec3::X)
 }
@@ -426,6 +432,25 @@ mod tests {
     }
 
     #[test]
+    fn a_constrained_point_behind_the_ball_is_flipped_to_the_front() {
+        // Issue 9's example: the camera turned 60° about Y, constrained to the body's X axis,
+        // pressed at (0.9, 0) on the unit ball and dragged to (0, 0.5). The press lifts to
+        // (0.9, 0, 0.436), whose projection on the great circle about the body X axis
+        // (0.5, 0, 0.866 in view space) lies behind the ball: Shoemake flips it to the front.
+        let q0 = quat::normalize(quat::from_wxyz([0.8660254037844387, 0.0, 0.5, 0.0])).unwrap();
+        let unit = Ball { center: DVec2::ZERO, radius: 1.0 };
+        let at = |x: f64, y: f64| DVec2::new(x, -y); // ball y up, pixels y down
+        let d = Drag::new(unit, Mapping::Shoemake, Constraint::Body(Axis::X), q0, at(0.9, 0.0), DVec2::new(2.0, 2.0));
+        let (v0, v1) = d.arc_points(at(0.0, 0.5));
+        assert_close(v0.to_array(), [-0.8660254037844386, 0.0, 0.5], 1e-12);
+        assert!(v0.z >= 0.0 && v1.z >= 0.0, "{v0} {v1}");
+        let arc = v0.dot(v1).clamp(-1.0, 1.0).acos().to_degrees();
+        let (_, angle) = quat::to_axis_angle(d.scene_rotation(at(0.0, 0.5)));
+        assert!((arc - 49.1).abs() < 0.05, "arc {arc}");
+        assert!((angle.to_degrees() - 98.2).abs() < 0.1, "rotation {}", angle.to_degrees());
+    }
+
+    #[test]
     fn constraint_with_the_press_on_the_axis() {
         // Camera(Z) constrains to the screen plane; the ball centre lies on Z: fixed perpendicular.
         let d = drag(Mapping::Shoemake, Constraint::Camera(Axis::Z), DQuat::IDENTITY, ball().center);
@@ -517,6 +542,16 @@ mod tests {
             let moved = quat::rotate(q, v0);
             prop_assert!((moved.dot(v1) - v0.dot(v1)).abs() < 1e-12);
             prop_assert!((moved.dot(v0) - (2.0 * arc).cos()).abs() < 1e-12);
+        }
+
+        #[test]
+        fn constrained_points_stay_on_the_front_hemisphere(
+            start in arb_unit_quat(), press in arb_point(), p in arb_point(), constraint in arb_constraint(),
+        ) {
+            let d = drag(Mapping::Shoemake, constraint, start, press);
+            let (v0, v1) = d.arc_points(p);
+            prop_assert!(v0.z >= 0.0 && v1.z >= 0.0, "{:?}: {} {}", constraint, v0, v1);
+            prop_assert!((v0.length() - 1.0).abs() < 1e-12 && (v1.length() - 1.0).abs() < 1e-12);
         }
 
         #[test]
