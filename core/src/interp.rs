@@ -121,6 +121,77 @@ fn hypersphere_angle(a: DQuat, b: DQuat) -> f64 {
     2.0 * quat::length(a - b).atan2(quat::length(a + b))
 }
 
+/// Below this length the direction from `a` towards `b'` on S³ (the part of `b'`
+/// perpendicular to `a`) is rounding noise: the keys are opposite to the last digits, every
+/// great circle through `a` passes through `b' = -a`, and [`slerp`] takes its fixed one.
+///
+/// Why `1e-14`: the keys' components are rounded to about `1.1e-16`, so the perpendicular part
+/// is known to about `2e-16` absolutely; at `1e-14` its direction is still right to 2%, above
+/// it to better than that (1e-10 at a length of 1e-6, where an earlier threshold gave up).
+pub const UNDEFINED_CIRCLE: f64 = 1e-14;
+
+/// Which great circle of S³ [`slerp`] follows from `a` to `b'`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Circle {
+    /// The one great circle through `a` and `b'` (they are neither equal nor opposite).
+    Through,
+    /// `b'` is `a` to the last digits: the point does not move (it is [`nlerp`] there).
+    Still,
+    /// `b'` is `-a` to the last digits (only the long way from an orientation to itself): every
+    /// great circle through `a` passes through `-a`, and the fixed one, the 360° turn about
+    /// world Y, is taken.
+    Fixed,
+}
+
+impl Circle {
+    /// What the report says of it.
+    #[must_use]
+    pub const fn describe(self) -> &'static str {
+        match self {
+            Circle::Through => "the great circle through a and b'",
+            Circle::Still => "none: a and b' are the same point",
+            Circle::Fixed => "the turn about world Y: a and b' are opposite, so every great circle through a passes through b'",
+        }
+    }
+}
+
+/// The unit direction of `b1` seen from `a` on S³ (the part of `b1` perpendicular to `a`), or
+/// `None` when it is shorter than [`UNDEFINED_CIRCLE`]. On the far side of S³ it is computed
+/// from `d = a + b1`, small and exact there, as `d - (a·d) a` (equal to `b1 - (a·b1) a` for a
+/// unit `a`), so no two numbers near 1 are subtracted.
+fn towards(a: DQuat, b1: DQuat) -> Option<DQuat> {
+    let dot = quat::dot(a, b1);
+    let p = if dot < 0.0 {
+        let d = b1 + a;
+        d - a * quat::dot(a, d)
+    } else {
+        b1 - a * dot
+    };
+    let len = quat::length(p);
+    (len > UNDEFINED_CIRCLE && len.is_finite()).then(|| p * (1.0 / len))
+}
+
+/// The circle [`slerp`] follows between `a` and `b` the `way` asked.
+#[must_use]
+pub fn circle(a: DQuat, b: DQuat, way: Way) -> Circle {
+    let b1 = end_point(a, b, way);
+    let a = unit(a);
+    if hypersphere_angle(a, b1) < SMALL_ANGLE {
+        Circle::Still
+    } else if towards(a, b1).is_none() {
+        Circle::Fixed
+    } else {
+        Circle::Through
+    }
+}
+
+/// The hypersphere angle `θ` from `a` to the end `b'` the `way` asks for, in `[0, π]`: slerp
+/// turns the camera by `2θ` (the long way, more than 180°).
+#[must_use]
+pub fn arc(a: DQuat, b: DQuat, way: Way) -> f64 {
+    hypersphere_angle(unit(a), end_point(a, b, way))
+}
+
 /// Spherical linear interpolation, the lecture's formula
 ///
 /// ```text
@@ -134,15 +205,16 @@ fn hypersphere_angle(a: DQuat, b: DQuat) -> f64 {
 /// `[0, 1]` continue along the same circle.
 ///
 /// The inputs are normalized first (a zero or non-finite key counts as the identity), and so is
-/// the result (a no-op within rounding; it removes the rounding that `1 / sin θ` amplifies for
-/// `θ` near `π`). Two cases would divide by `sin θ ≈ 0` and are handled apart (threshold
-/// [`SMALL_ANGLE`]):
-/// - `θ ≈ 0` (the keys are nearly the same point): [`nlerp`], indistinguishable there;
-/// - `θ ≈ π` (only the long way from an orientation to itself, `b' ≈ -a`): every great circle
-///   through `a` passes through `-a`, so the arc is not unique. This one takes a fixed one, the
-///   full 360° turn about the world Y axis (the turntable): `cos(πt) a + sin(πt) (j a)`, where
-///   `j a` is perpendicular to `a` on S³ (plus `(1 - cos πt)/2 · (a + b')`, a correction below
-///   `SMALL_ANGLE` that makes it end exactly at `b'`).
+/// the result. On the far side (`θ > 90°`, the long way) the same point is computed as
+/// `cos(tθ) a + sin(tθ) v`, with `v` the unit direction of `b'` seen from `a` ([`towards`]):
+/// the lecture's weights grow like `1 / sin θ` there and would cancel each other's rounding
+/// into the result. Two cases are handled apart ([`circle`]):
+/// - `θ < SMALL_ANGLE` (the keys are nearly the same point): [`nlerp`], indistinguishable there;
+/// - `b'` is `-a` to the last digits ([`UNDEFINED_CIRCLE`]; only the long way from an
+///   orientation to itself): every great circle through `a` passes through `-a`, so the arc is
+///   not unique. This one takes a fixed one, the full 360° turn about the world Y axis (the
+///   turntable): `cos(πt) a + sin(πt) (j a)`, where `j a` is perpendicular to `a` on S³ (plus
+///   `(1 - cos πt)/2 · (a + b')`, a correction that makes it end exactly at `b'`).
 #[must_use]
 pub fn slerp(a: DQuat, b: DQuat, t: f64, way: Way) -> DQuat {
     let b1 = end_point(a, b, way);
@@ -151,8 +223,12 @@ pub fn slerp(a: DQuat, b: DQuat, t: f64, way: Way) -> DQuat {
     if theta < SMALL_ANGLE {
         return chord_point(a, b1, t).unwrap_or(a);
     }
-    if PI - theta < SMALL_ANGLE {
-        return full_turn(a, b1, t);
+    if theta > 0.5 * PI {
+        let Some(v) = towards(a, b1) else { return full_turn(a, b1, t) };
+        if t == 1.0 {
+            return b1;
+        }
+        return unit(a * (t * theta).cos() + v * (t * theta).sin());
     }
     let s = theta.sin();
     // The weights first: at t = 0 and t = 1 they are exactly 1 and 0, so the ends are exact.
@@ -191,17 +267,15 @@ fn chord_point(a: DQuat, b1: DQuat, t: f64) -> Option<DQuat> {
 /// The speed is constant only in the limit `θ → 0`, which is why nlerp is a good small-angle
 /// fallback for slerp.
 ///
-/// The chord passes through the origin only on the long way between equal keys (`b' = -a`) at
-/// `t = 1/2`; there (and near it, where the direction is pure rounding) the fixed great circle
-/// of [`slerp`] is used instead.
+/// For opposite keys (`b' = -a`, the long way from an orientation to itself) the chord runs
+/// through the origin: nlerp stays at `a` until `t = 1/2` and is `-a` after it, the same
+/// orientation, and it is what the formula says. Only at the origin itself (`t = 1/2` exactly)
+/// has the chord no direction; there the fixed great circle of [`slerp`] gives the point.
 #[must_use]
 pub fn nlerp(a: DQuat, b: DQuat, t: f64, way: Way) -> DQuat {
     let b1 = end_point(a, b, way);
     let a = unit(a);
-    if PI - hypersphere_angle(a, b1) < SMALL_ANGLE {
-        return full_turn(a, b1, t);
-    }
-    chord_point(a, b1, t).unwrap_or(a)
+    chord_point(a, b1, t).unwrap_or_else(|| full_turn(a, b1, t))
 }
 
 /// The lecture's naive `(1 - t) a + t b`, exactly: no choice of `±b`, no normalization of the
@@ -226,24 +300,43 @@ pub fn interpolate(method: Method, a: DQuat, b: DQuat, t: f64, way: Way) -> DQua
 }
 
 /// The angular speed of the interpolated orientation at `t`, in radians of 3D rotation per
-/// unit of `t`: the central difference `angle(q(t - h/2), q(t + h/2)) / h`, with
-/// [`quat::angle_between`] (`2 acos |dot|` on normalized quaternions, so a non-unit lerp point
-/// counts as the orientation it represents). For slerp it is the constant `2θ` (θ the
-/// hypersphere angle of the keys); for nlerp and lerp it varies with `t`.
+/// unit of `t`, from the derivative (not a difference: a difference quotient steps over the
+/// instant where lerp spins through a full turn and reports a fraction of its speed):
+/// - slerp: the constant `2θ` (θ the hypersphere angle from `a` to `b'`), `2π` on the fixed
+///   circle of opposite keys;
+/// - nlerp and lerp follow `q = p / |p|` for the chord `p(t) = (1 - t) a + t b'` (lerp: `b`,
+///   unnormalized and unflipped); a unit quaternion moving at `q̇` turns at `2 |q̇|`, and
+///   `q̇ = (ṗ - q (q·ṗ)) / |p|`, so the speed is `2 |ṗ⊥| / |p|`, with `ṗ = b' - a` and `ṗ⊥` its
+///   part perpendicular to `p`. Near the origin it grows like `1 / |p|`: for keys `ε` from
+///   opposite, lerp spins at about `8 / ε` there.
 ///
-/// `h` is the step (e.g. `1e-4`; its absolute value is used); `h = 0` or a non-finite `h`
-/// gives 0. Where the speed is not defined (lerp through the origin) the value is just
-/// whatever the two neighbours give, never NaN for finite input.
+/// `None` where it is not defined: the chord through the origin (nlerp between opposite keys at
+/// `t = 1/2`, lerp between `a` and `-a` at `t = 1/2`). Never NaN for finite input.
 #[must_use]
-pub fn angular_speed(method: Method, a: DQuat, b: DQuat, t: f64, way: Way, h: f64) -> f64 {
-    let h = h.abs();
-    if h == 0.0 || !h.is_finite() {
-        return 0.0;
+pub fn angular_speed(method: Method, a: DQuat, b: DQuat, t: f64, way: Way) -> Option<f64> {
+    let speed = match method {
+        Method::Slerp => match circle(a, b, way) {
+            Circle::Fixed => Some(2.0 * PI),
+            Circle::Still => chord_speed(unit(a), end_point(a, b, way), t),
+            Circle::Through => Some(2.0 * arc(a, b, way)),
+        },
+        Method::Nlerp => chord_speed(unit(a), end_point(a, b, way), t),
+        Method::Lerp => chord_speed(a, b, t),
+    };
+    speed.filter(|s| s.is_finite())
+}
+
+/// `2 |ṗ⊥| / |p|` for the chord `p(t) = (1 - t) a + t b` (see [`angular_speed`]).
+fn chord_speed(a: DQuat, b: DQuat, t: f64) -> Option<f64> {
+    let p = a * (1.0 - t) + b * t;
+    let n = quat::length(p);
+    if !(n > 0.0 && n.is_finite()) {
+        return None;
     }
-    let q0 = interpolate(method, a, b, t - 0.5 * h, way);
-    let q1 = interpolate(method, a, b, t + 0.5 * h, way);
-    let speed = quat::angle_between(q0, q1) / h;
-    if speed.is_finite() { speed } else { 0.0 }
+    let q = p * (1.0 / n);
+    let dp = b - a;
+    let perp = dp - q * quat::dot(q, dp);
+    Some(2.0 * quat::length(perp) / n)
 }
 
 #[cfg(test)]
@@ -308,7 +401,7 @@ mod tests {
         assert_close(wxyz(mid_long), wxyz(rot(-DVec3::Z, 3.0 * PI / 4.0)), 1e-15);
         assert!((quat::angle_between(mid_long, a) - 3.0 * PI / 4.0).abs() < 1e-14);
         // Constant speed 3π/2 per unit t (270° in all).
-        let speed = angular_speed(Method::Slerp, a, b, 0.3, Way::Long, 1e-4);
+        let speed = angular_speed(Method::Slerp, a, b, 0.3, Way::Long).unwrap();
         assert!((speed - 1.5 * PI).abs() < 1e-9, "{speed}");
     }
 
@@ -332,14 +425,14 @@ mod tests {
     fn nlerp_speed_is_not_constant() {
         let a = DQuat::IDENTITY;
         let b = rot(DVec3::Y, 120f64.to_radians());
-        let at = |t| angular_speed(Method::Nlerp, a, b, t, Way::Short, 1e-5);
+        let at = |t| angular_speed(Method::Nlerp, a, b, t, Way::Short).unwrap();
         let (s0, s_mid) = (at(0.0), at(0.5));
         assert!((s_mid / s0 - 4.0 / 3.0).abs() < 1e-6, "{s0} {s_mid}");
         assert!((s0 - 2.0 * 60f64.to_radians().sin()).abs() < 1e-6);
         // Both nlerp and lerp have that same speed profile (the same chord), but slerp not.
-        let lerp_mid = angular_speed(Method::Lerp, a, b, 0.5, Way::Short, 1e-5);
+        let lerp_mid = angular_speed(Method::Lerp, a, b, 0.5, Way::Short).unwrap();
         assert!((lerp_mid - s_mid).abs() < 1e-6);
-        let sl = |t| angular_speed(Method::Slerp, a, b, t, Way::Short, 1e-5);
+        let sl = |t| angular_speed(Method::Slerp, a, b, t, Way::Short).unwrap();
         assert!((sl(0.0) - sl(0.5)).abs() < 1e-8);
         assert!((sl(0.5) - 120f64.to_radians()).abs() < 1e-8);
     }
@@ -377,6 +470,51 @@ mod tests {
         assert!(quat::length(nlerp(a, a, 0.5, Way::Long)) > 0.999);
     }
 
+    #[test]
+    fn the_long_way_between_nearly_opposite_keys_takes_their_great_circle() {
+        // Issue 9: a = 1, b = -1 + 1e-6 i (normalized), t = 0.3, the long way: the one great
+        // circle through them is the turn about X, not the fixed turn about Y.
+        let a = DQuat::IDENTITY;
+        for eps in [1e-6, 1e-7, 1e-9, 1e-12] {
+            let b = quat::normalize(quat::from_wxyz([-1.0, eps, 0.0, 0.0])).unwrap();
+            assert_eq!(circle(a, b, Way::Long), Circle::Through, "{eps}");
+            let theta = PI - eps.atan();
+            let want = [(0.3 * theta).cos(), (0.3 * theta).sin(), 0.0, 0.0];
+            assert_close(wxyz(slerp(a, b, 0.3, Way::Long)), want, 1e-9f64.max(1e-15 / eps));
+            assert!((angular_speed(Method::Slerp, a, b, 0.3, Way::Long).unwrap() - 2.0 * theta).abs() < 1e-12);
+        }
+        // Exactly opposite: the fixed circle, and the report says why.
+        assert_eq!(circle(a, -a, Way::Long), Circle::Fixed);
+        assert_eq!(circle(a, a, Way::Long), Circle::Fixed);
+        assert_eq!(circle(a, -a, Way::Short), Circle::Still);
+        assert_eq!(angular_speed(Method::Slerp, a, a, 0.3, Way::Long), Some(2.0 * PI));
+    }
+
+    #[test]
+    fn nlerp_between_opposite_keys_is_the_formula_not_a_great_circle() {
+        // normalize((1 - t) a + t b') with b' = -a: a until t = 1/2, -a after it; it does not move.
+        let (a, minus) = (DQuat::IDENTITY, -DQuat::IDENTITY);
+        assert_eq!(nlerp(a, minus, 0.3, Way::Long), a);
+        assert_eq!(nlerp(a, a, 0.7, Way::Long), minus);
+        assert!(angular_speed(Method::Nlerp, a, minus, 0.3, Way::Long).unwrap() < 1e-12);
+        assert_eq!(angular_speed(Method::Nlerp, a, minus, 0.5, Way::Long), None, "undefined at the origin only");
+        assert!(quat::is_finite(nlerp(a, minus, 0.5, Way::Long)));
+    }
+
+    #[test]
+    fn lerp_spins_at_8_over_epsilon_through_nearly_the_origin() {
+        // The registry's nearly opposite key state: the chord passes 5e-7 from the origin.
+        let n = |c| quat::normalize(quat::from_wxyz(c)).unwrap();
+        let (a, b) = (n([-0.6, 0.0, 0.8, 0.0]), n([0.6, 1e-6, -0.8, 0.0]));
+        let speed = angular_speed(Method::Lerp, a, b, 0.5, Way::Short).unwrap();
+        assert!((speed / (8.0 / 1e-6) - 1.0).abs() < 1e-6, "{speed}");
+        assert!((speed.to_degrees() - 4.58e8).abs() < 0.01e8);
+        // The derivative agrees with a fine difference where the speed is smooth.
+        let (s0, s1) = (lerp(a, b, 0.2 - 1e-7), lerp(a, b, 0.2 + 1e-7));
+        let diff = quat::angle_between(unit(s0), unit(s1)) / 2e-7;
+        assert!((angular_speed(Method::Lerp, a, b, 0.2, Way::Short).unwrap() / diff - 1.0).abs() < 1e-5);
+    }
+
     /// Finite, unit, exact ends, and the hypersphere angle from `a` grows monotonically.
     fn check_path(a: DQuat, b: DQuat, way: Way) {
         let a = unit(a);
@@ -412,7 +550,7 @@ mod tests {
         // Non-unit keys are normalized: scaling changes nothing.
         let a = rot(DVec3::Y, 0.3);
         assert_close(wxyz(slerp(a * 3.0, b * 0.01, 0.3, Way::Short)), wxyz(slerp(a, b, 0.3, Way::Short)), 1e-15);
-        assert_eq!(angular_speed(Method::Slerp, a, b, 0.5, Way::Short, 0.0), 0.0);
+        assert_eq!(angular_speed(Method::Lerp, a, -a, 0.5, Way::Short), None, "lerp through the origin");
     }
 
     proptest! {
@@ -447,6 +585,31 @@ mod tests {
                 assert_close(wxyz(slerp(a, b, t, way)), wxyz(slerp(ua, ub, t, way)), 1e-14);
                 assert_close(wxyz(nlerp(a, b, t, way)), wxyz(nlerp(ua, ub, t, way)), 1e-14);
             }
+        }
+
+        #[test]
+        fn slerp_and_nlerp_follow_the_great_circle_of_nearly_opposite_or_equal_keys(
+            a in arb_unit_quat(), c in arb_unit_quat(), log_delta in -12.0..-3.0f64, opposite in any::<bool>(), t in 0.0..=1.0f64,
+        ) {
+            // An exact unit v perpendicular to a, and b' = cos θ a + sin θ v at θ = δ or π − δ.
+            let v = unit(c - a * quat::dot(a, c));
+            prop_assume!((quat::length(c - a * quat::dot(a, c))) > 0.1);
+            let delta = 10f64.powf(log_delta);
+            let theta = if opposite { PI - delta } else { delta };
+            let b = unit(a * theta.cos() + v * theta.sin());
+            let way = if opposite { Way::Long } else { Way::Short };
+            let tol = 1e-9f64.max(1e-15 / delta);
+            let on_circle = |q: DQuat| {
+                // The distance of q from the plane of a and v, and q stays unit.
+                let inplane = a * quat::dot(a, q) + v * quat::dot(v, q);
+                quat::length(q - inplane)
+            };
+            let s = slerp(a, b, t, way);
+            prop_assert!(on_circle(s) < tol, "slerp off the circle by {}", on_circle(s));
+            let want = unit(a * (t * theta).cos() + v * (t * theta).sin());
+            prop_assert!(quat::length(s - want) < tol, "slerp {:?} vs {:?}", s, want);
+            let n = nlerp(a, b, t, way);
+            prop_assert!(on_circle(n) < tol, "nlerp off the circle by {}", on_circle(n));
         }
 
         #[test]

@@ -129,7 +129,11 @@ pub fn report(state: &State) -> Json {
                 ("nlerp", Json::nums(&quat::to_wxyz(i.value(Method::Nlerp)))),
                 ("lerp", Json::nums(&quat::to_wxyz(lerp))),
                 ("lerp_norm", Json::Num(quat::length(lerp))),
-                ("angle_deg", Json::Num(quat::angle_between(i.a, i.b).to_degrees())),
+                // What slerp turns from a to b' the way asked (more than 180° the long way), and
+                // the smallest rotation between the two orientations.
+                ("angle_deg", Json::Num(2.0 * crate::interp::arc(i.a, i.b, i.way).to_degrees())),
+                ("short_angle_deg", Json::Num(quat::angle_between(i.a, i.b).to_degrees())),
+                ("circle", Json::Str(crate::interp::circle(i.a, i.b, i.way).describe().to_owned())),
                 ("plot", slerp::json(i)),
             ]),
         ));

@@ -136,18 +136,60 @@ fn plots(ui: &mut egui::Ui, pal: &Palette, r: &Json) {
     let Some(p) = i.get("plot") else { return };
     let ts = nums(p.get("t"));
     let t_now = num(i.get("t"));
-    let curve = |m: Method, k: &str| nums(p.get(m.name()).and_then(|c| c.get(k)));
+    let curve = |m: Method, k: &str| samples(p.get(m.name()).and_then(|c| c.get(k)));
     let norms: Vec<_> = Method::ALL.iter().map(|&m| (m, curve(m, "norm"))).collect();
     let speeds: Vec<_> = Method::ALL.iter().map(|&m| (m, curve(m, "speed_deg"))).collect();
     let lerp_mid = norms[2].1.get(ts.len() / 2).copied().unwrap_or(f64::NAN);
     ui.label(format!("|q(t)|: slerp and nlerp stay on S³; lerp dips to {} at t = 0.5", fixed(lerp_mid, 3)));
     plot(ui, pal, &ts, &norms, 1.05, t_now);
-    let top = speeds.iter().flat_map(|(_, v)| v.iter().copied()).filter(|v| v.is_finite()).fold(1.0, f64::max);
+    let top = speed_top(&speeds);
     ui.label(format!("angular speed, degrees per unit t (top {}): slerp's is flat", fixed(top, 1)));
     plot(ui, pal, &ts, &speeds, 1.1 * top, t_now);
+    // What leaves the plot is said with its true value, and where the speed has no value.
+    for (m, ys) in &speeds {
+        if let Some((t, peak)) = ts.iter().zip(ys).filter(|(_, y)| y.is_finite()).map(|(t, y)| (*t, *y)).max_by(|a, b| a.1.total_cmp(&b.1))
+            && peak > 1.1 * top
+        {
+            ui.colored_label(
+                labels::color(color(pal, *m)),
+                format!("↑ {} peaks off the plot: {}°/unit t at t = {}", m.name(), sci(peak), fixed(t, 3)),
+            );
+        }
+        let undefined: Vec<String> = ts.iter().zip(ys).filter(|(_, y)| y.is_nan()).map(|(t, _)| fixed(*t, 3)).collect();
+        if !undefined.is_empty() {
+            ui.colored_label(
+                labels::color(color(pal, *m)),
+                format!("{}: no speed at t = {} (the chord passes through 0: no orientation there)", m.name(), undefined.join(", ")),
+            );
+        }
+    }
 }
 
-/// One plot: each method's samples over t in [0, 1] from 0 to `y_max`, a line at t now.
+/// A report's number list with its `null`s as NaN, so the samples stay aligned with t.
+fn samples(j: Option<&Json>) -> Vec<f64> {
+    match j {
+        Some(Json::Arr(items)) => items.iter().map(|i| if let Json::Num(x) = i { *x } else { f64::NAN }).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// The top of the speed plot: the largest speed within ten times slerp's (slerp's is constant,
+/// the scale of the lesson), so a spike of lerp through nearly the origin (10⁸ °/unit) does
+/// not flatten the curves it is compared with; it leaves the plot and is named below it.
+fn speed_top(speeds: &[(Method, Vec<f64>)]) -> f64 {
+    let slerp = speeds.iter().find(|(m, _)| *m == Method::Slerp).and_then(|(_, v)| v.iter().copied().find(|x| x.is_finite())).unwrap_or(0.0);
+    let all = speeds.iter().flat_map(|(_, v)| v.iter().copied()).filter(|v| v.is_finite());
+    let cap = if slerp > 0.0 { 10.0 * slerp } else { f64::INFINITY };
+    all.filter(|v| *v <= cap).fold(slerp.max(1.0), f64::max)
+}
+
+/// A number in a short form: fixed below 10⁵, else with a power of ten (4.58e8).
+fn sci(x: f64) -> String {
+    if x.abs() < 1e5 { fixed(x, 1) } else { format!("{x:.3e}") }
+}
+
+/// One plot: each method's samples over t in [0, 1] from 0 to `y_max` (a sample above it is
+/// drawn at the top edge with an arrow, a sample without a value leaves a gap), a line at t now.
 fn plot(ui: &mut egui::Ui, pal: &Palette, ts: &[f64], curves: &[(Method, Vec<f64>)], y_max: f64, t_now: f64) {
     let size = egui::vec2(ui.available_width().min(300.0), 80.0);
     let (rect, _) = ui.allocate_exact_size(size, egui::Sense::hover());
@@ -166,9 +208,23 @@ fn plot(ui: &mut egui::Ui, pal: &Palette, ts: &[f64], curves: &[(Method, Vec<f64
     // and lerp's speed are one curve for the short way: q/|q| is the same orientation) show
     // as stripes rather than one hiding the other.
     for (k, (m, ys)) in curves.iter().rev().enumerate() {
-        let points: Vec<egui::Pos2> = ts.iter().zip(ys).filter(|(_, y)| y.is_finite()).map(|(t, y)| at(*t, *y)).collect();
-        let width = (4.5 - 1.5 * k as f32) * pal.line_scale;
-        painter.add(egui::Shape::line(points, egui::Stroke::new(width, labels::color(color(pal, *m)))));
+        let stroke = egui::Stroke::new((4.5 - 1.5 * k as f32) * pal.line_scale, labels::color(color(pal, *m)));
+        // Runs of defined samples; a gap where the speed has no value.
+        let mut run: Vec<egui::Pos2> = Vec::new();
+        for (t, y) in ts.iter().zip(ys) {
+            if y.is_finite() {
+                run.push(at(*t, *y));
+                if *y > y_max {
+                    // Off the top: an arrow up at the edge says the curve goes on.
+                    let p = at(*t, *y);
+                    painter.line_segment([p + egui::vec2(-4.0, 6.0), p], stroke);
+                    painter.line_segment([p + egui::vec2(4.0, 6.0), p], stroke);
+                }
+            } else if !run.is_empty() {
+                painter.add(egui::Shape::line(std::mem::take(&mut run), stroke));
+            }
+        }
+        painter.add(egui::Shape::line(run, stroke));
     }
     let x = at(t_now.clamp(0.0, 1.0), 0.0).x;
     painter.line_segment([egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())], egui::Stroke::new(pal.line_scale, labels::color(pal.text)));

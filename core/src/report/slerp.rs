@@ -8,8 +8,6 @@ use crate::state::Interp;
 
 /// Samples over [0, 1], both ends included (32 steps of 1/32, exact in binary).
 pub const SAMPLES: usize = 33;
-/// The step of the central difference for the angular speed.
-const H: f64 = 1e-4;
 
 /// One method's curves over t.
 #[derive(Clone, Debug, PartialEq)]
@@ -17,8 +15,9 @@ pub struct Curve {
     pub method: Method,
     /// |q(t)|: 1 for slerp and nlerp, below 1 inside the chord for lerp.
     pub norm: Vec<f64>,
-    /// Degrees of 3D rotation per unit t ([`interp::angular_speed`]).
-    pub speed_deg: Vec<f64>,
+    /// Degrees of 3D rotation per unit t ([`interp::angular_speed`], from the derivative);
+    /// `None` where the speed is not defined (the chord through the origin).
+    pub speed_deg: Vec<Option<f64>>,
 }
 
 /// The samples of `i`: the values of t, and a curve per method (slerp, nlerp, lerp).
@@ -30,19 +29,21 @@ pub fn samples(i: &Interp) -> (Vec<f64>, Vec<Curve>) {
         .map(|method| Curve {
             method,
             norm: ts.iter().map(|&t| quat::length(interp::interpolate(method, i.a, i.b, t, i.way))).collect(),
-            speed_deg: ts.iter().map(|&t| interp::angular_speed(method, i.a, i.b, t, i.way, H).to_degrees()).collect(),
+            speed_deg: ts.iter().map(|&t| interp::angular_speed(method, i.a, i.b, t, i.way).map(f64::to_degrees)).collect(),
         })
         .collect();
     (ts, curves)
 }
 
-/// `{ t: [...], slerp: { norm: [...], speed_deg: [...] }, nlerp: {...}, lerp: {...} }`.
+/// `{ t: [...], slerp: { norm: [...], speed_deg: [...] }, nlerp: {...}, lerp: {...} }`; a speed
+/// that is not defined is `null`.
 #[must_use]
 pub fn json(i: &Interp) -> Json {
     let (ts, curves) = samples(i);
     let mut fields = vec![("t".to_owned(), Json::nums(&ts))];
     for c in curves {
-        fields.push((c.method.name().to_owned(), Json::obj([("norm", Json::nums(&c.norm)), ("speed_deg", Json::nums(&c.speed_deg))])));
+        let speed = Json::Arr(c.speed_deg.iter().map(|s| s.map_or(Json::Null, Json::Num)).collect());
+        fields.push((c.method.name().to_owned(), Json::obj([("norm", Json::nums(&c.norm)), ("speed_deg", speed)])));
     }
     Json::Obj(fields)
 }
@@ -70,10 +71,25 @@ mod tests {
         assert!((lerp.norm[16] - 45f64.to_radians().cos()).abs() < 1e-15);
         assert!(slerp.norm.iter().chain(&nlerp.norm).all(|n| (n - 1.0).abs() < 1e-15));
         for s in &slerp.speed_deg {
-            assert!((s - 180.0).abs() < 1e-6, "slerp turns 180° per unit t: {s}");
+            assert!((s.unwrap() - 180.0).abs() < 1e-9, "slerp turns 180° per unit t: {s:?}");
         }
         // nlerp is faster in the middle than at the ends, by 1 / cos²(θ/2) = 2.
-        assert!((nlerp.speed_deg[16] / nlerp.speed_deg[0] - 2.0).abs() < 1e-6);
+        assert!((nlerp.speed_deg[16].unwrap() / nlerp.speed_deg[0].unwrap() - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_lerp_spike_of_nearly_opposite_keys_is_plotted_with_its_true_value() {
+        // The registry's "nearly opposite" state: lerp spins at 8/ε rad per unit t at t = 1/2.
+        let i = keys([-0.6, 0.0, 0.8, 0.0], [0.6, 0.000001, -0.8, 0.0], Way::Short);
+        let (_, curves) = samples(&i);
+        let peak = curves[2].speed_deg[16].unwrap();
+        assert!((peak / (8e6f64).to_degrees() - 1.0).abs() < 1e-6, "{peak}");
+        // Opposite keys the long way: nlerp does not move, and is undefined only at t = 1/2.
+        let i = keys([1.0, 0.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.0], Way::Long);
+        let nlerp = &samples(&i).1[1].speed_deg;
+        assert_eq!(nlerp[16], None);
+        assert!(nlerp.iter().enumerate().all(|(k, s)| k == 16 || s.is_some_and(|s| s < 1e-9)), "{nlerp:?}");
+        assert!(json(&i).to_text().contains("null"));
     }
 
     proptest! {
@@ -85,7 +101,7 @@ mod tests {
             let i = Interp { a, b, t: 0.5, method: Method::Lerp, way: if long { Way::Long } else { Way::Short } };
             let (_, curves) = samples(&i);
             for c in curves {
-                prop_assert!(c.norm.iter().chain(&c.speed_deg).all(|x| x.is_finite()), "{:?}", c);
+                prop_assert!(c.norm.iter().chain(c.speed_deg.iter().flatten()).all(|x| x.is_finite()), "{:?}", c);
             }
         }
     }
