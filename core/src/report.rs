@@ -24,8 +24,11 @@ pub mod slerp;
 #[must_use]
 pub fn euler_angles(state: &State) -> (Euler, [f64; 3], bool) {
     match state.rotation {
-        // (A replay turns the camera away from its angles: then they are read off it.)
-        Rotation::Euler { deg } if state.interp.is_none() && state.replay == 0.0 => {
+        // A replay turns the camera away from its angles: then they are read off it. At its ends
+        // (s = 0 and s = 1, where the turn is exactly 0° and q is exactly q₀) the camera is the
+        // typed angles' again, and so are the angles shown (and the lost axis, which at lock
+        // depends on the triple, not only on the orientation).
+        Rotation::Euler { deg } if state.interp.is_none() && crate::motion::replay_angle(state.replay) == 0.0 => {
             let e = Euler { order: state.order, angles: deg.map(f64::to_radians) };
             (e, deg, e.dof() < 3)
         }
@@ -33,6 +36,17 @@ pub fn euler_angles(state: &State) -> (Euler, [f64; 3], bool) {
             let x = Euler::from_quat(state.orientation(), state.order);
             (x.euler, x.euler.angles.map(f64::to_degrees), x.gimbal_lock)
         }
+    }
+}
+
+/// The polar values the UI shows: the state's own in the polar model (as typed, like the Euler
+/// model's angles: re-extracted from q at the pole they read 39.99999999999999 and
+/// 89.99999999999999), otherwise read off the orientation; and the roll polar cannot hold.
+#[must_use]
+pub fn polar_values(state: &State) -> (Polar, f64) {
+    match state.rotation {
+        Rotation::Polar { azimuth, elevation, radius } => (Polar { azimuth: azimuth.to_radians(), elevation: elevation.to_radians(), radius }, 0.0),
+        _ => Polar::from_quat(state.orientation(), state.distance()),
     }
 }
 
@@ -60,7 +74,7 @@ pub fn report(state: &State) -> Json {
     let q = pose.orientation;
     let (axis, angle) = quat::to_axis_angle(q);
     let (euler, euler_deg, gimbal_lock) = euler_angles(state);
-    let (polar, roll) = Polar::from_quat(q, state.distance());
+    let (polar, roll) = polar_values(state);
     let projection = state.lens.projection();
     let stereo = hypersphere::stereographic(q);
 
@@ -202,6 +216,37 @@ mod tests {
         assert_eq!(e.get("deg"), Some(&Json::nums(&[30.0, 90.0, 0.0])));
         let j = inspect("model=euler&euler=30,60,0");
         assert_eq!(j.get("euler").unwrap().get("dof"), Some(&Json::Num(3.0)));
+    }
+
+    #[test]
+    fn the_polar_model_reports_its_own_values() {
+        // At the pole, q's extraction gives 39.99999999999999 and 89.99999999999999.
+        let p = inspect("model=polar&polar=40,90,5");
+        let p = p.get("polar").unwrap();
+        assert_eq!(p.get("azimuth_deg"), Some(&Json::Num(40.0)));
+        assert_eq!(p.get("elevation_deg"), Some(&Json::Num(90.0)));
+        assert_eq!(p.get("radius"), Some(&Json::Num(5.0)));
+        assert_eq!(p.get("roll_deg"), Some(&Json::Num(0.0)));
+        // Other models read them off q, with the roll polar cannot hold.
+        let q = inspect("q=0.9,0.1,0.3,0.2");
+        assert!(num(q.get("polar").unwrap().get("roll_deg").unwrap()) != 0.0);
+    }
+
+    #[test]
+    fn at_the_replays_ends_the_typed_angles_and_their_lost_axis_are_shown() {
+        let typed = "lesson=euler&model=euler&order=XZY&euler=10,-90,20";
+        let start = inspect(typed);
+        let end = inspect(&format!("{typed}&replay=1"));
+        assert_eq!(start.get("q"), end.get("q"), "q is exactly q0 at s = 1");
+        for j in [&start, &end] {
+            let e = j.get("euler").unwrap();
+            assert_eq!(e.get("deg"), Some(&Json::nums(&[10.0, -90.0, 20.0])));
+        }
+        assert_eq!(start.get("euler").unwrap().get("lost_axis"), end.get("euler").unwrap().get("lost_axis"));
+        assert_eq!(end.get("replay").unwrap().get("euler_deg"), Some(&Json::nums(&[10.0, -90.0, 20.0])));
+        // In between, the angles are read off the turned camera.
+        let mid = inspect(&format!("{typed}&replay=0.5"));
+        assert_ne!(mid.get("euler").unwrap().get("deg"), Some(&Json::nums(&[10.0, -90.0, 20.0])));
     }
 
     #[test]

@@ -16,7 +16,9 @@ pub fn json(state: &State) -> Option<Json> {
     };
     let e = Euler { order: state.order, angles: deg.map(f64::to_radians) };
     let q = state.orientation();
-    let read = Euler::from_quat(q, state.order);
+    // The angles the turned camera needs (at the replay's ends, where q is exactly q₀, the
+    // typed ones: the same as `euler.deg`, see `report::euler_angles`).
+    let (_, needed, _) = crate::report::euler_angles(state);
     Some(Json::obj([
         ("s", Json::Num(state.replay)),
         ("angle_deg", Json::Num(motion::replay_angle(state.replay))),
@@ -24,7 +26,7 @@ pub fn json(state: &State) -> Option<Json> {
         ("axis_is_lost", Json::Bool(e.dof() < 3)),
         ("q0", Json::nums(&quat::to_wxyz(e.to_quat()))),
         ("q", Json::nums(&quat::to_wxyz(q))),
-        ("euler_deg", Json::nums(&read.euler.angles.map(f64::to_degrees))),
+        ("euler_deg", Json::nums(&needed)),
     ]))
 }
 
