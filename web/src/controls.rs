@@ -14,7 +14,7 @@ use hypercam_core::json::Json;
 use hypercam_core::lessons::{self, LESSONS};
 use hypercam_core::numbers::fixed;
 use hypercam_core::quat;
-use hypercam_core::state::{State, keys};
+use hypercam_core::state::{State, keys, limits};
 
 /// What the controls remember between frames.
 #[derive(Default)]
@@ -174,7 +174,7 @@ impl Controls {
             hypercam_core::state::Rotation::Polar { azimuth, elevation, radius } => polar(ui, state, [azimuth, elevation, radius]),
         }
         if !matches!(state.rotation, hypercam_core::state::Rotation::Polar { .. }) {
-            ui.add(egui::Slider::new(&mut state.dist, 0.5..=30.0).text("distance").logarithmic(true));
+            ui.add(egui::Slider::new(&mut state.dist, 0.5..=30.0).clamping(KEEP).text("distance").logarithmic(true));
         }
     }
 
@@ -209,6 +209,10 @@ impl Controls {
     }
 }
 
+/// The sliders' ranges are for dragging; a value from the URL outside them is shown as it is,
+/// never changed by being shown (the parser's `limits` are the only ranges a state has).
+const KEEP: egui::SliderClamping = egui::SliderClamping::Edits;
+
 fn euler(ui: &mut egui::Ui, state: &mut State, mut deg: [f64; 3]) {
     egui::ComboBox::from_label("order (intrinsic)").selected_text(state.order.name()).show_ui(ui, |ui| {
         for o in EulerOrder::ALL {
@@ -220,7 +224,7 @@ fn euler(ui: &mut egui::Ui, state: &mut State, mut deg: [f64; 3]) {
     for (i, (d, axis)) in deg.iter_mut().zip(axes).enumerate() {
         let range = if i == 1 { -90.0..=90.0 } else { -180.0..=180.0 };
         let text = format!("{} about {} ({})", ["1st", "2nd", "3rd"][i], axis.letter(), axis_name(axis));
-        changed |= ui.add(egui::Slider::new(d, range).text(text).suffix("°").max_decimals(2)).changed();
+        changed |= ui.add(egui::Slider::new(d, range).clamping(KEEP).text(text).suffix("°").max_decimals(2)).changed();
     }
     if changed {
         state.rotation = hypercam_core::state::Rotation::Euler { deg };
@@ -237,16 +241,16 @@ fn axis_name(a: Axis) -> &'static str {
 }
 
 fn polar(ui: &mut egui::Ui, state: &mut State, mut v: [f64; 3]) {
-    let mut changed = ui.add(egui::Slider::new(&mut v[0], -180.0..=180.0).text("azimuth (about Y)").suffix("°")).changed();
-    changed |= ui.add(egui::Slider::new(&mut v[1], -90.0..=90.0).text("elevation").suffix("°")).changed();
-    changed |= ui.add(egui::Slider::new(&mut v[2], 0.5..=30.0).text("radius").logarithmic(true)).changed();
+    let mut changed = ui.add(egui::Slider::new(&mut v[0], -180.0..=180.0).clamping(KEEP).text("azimuth (about Y)").suffix("°")).changed();
+    changed |= ui.add(egui::Slider::new(&mut v[1], limits::ELEVATION.inclusive()).clamping(KEEP).text("elevation").suffix("°")).changed();
+    changed |= ui.add(egui::Slider::new(&mut v[2], 0.5..=30.0).clamping(KEEP).text("radius").logarithmic(true)).changed();
     if changed {
         state.rotation = hypercam_core::state::Rotation::Polar { azimuth: v[0], elevation: v[1], radius: v[2] };
     }
     ui.horizontal(|ui| {
         ui.label("center");
         for c in [&mut state.target.x, &mut state.target.y, &mut state.target.z] {
-            ui.add(egui::DragValue::new(c).speed(0.05).max_decimals(3));
+            ui.add(egui::DragValue::new(c).speed(0.05).range(limits::TARGET.inclusive()).max_decimals(3));
         }
     });
 }
@@ -268,14 +272,14 @@ fn interp(ui: &mut egui::Ui, state: &mut State) {
 
 fn lens(ui: &mut egui::Ui, state: &mut State) {
     let l = &mut state.lens;
-    ui.add(egui::Slider::new(&mut l.fov, 5.0..=150.0).text("fov (vertical)").suffix("°"));
-    ui.add(egui::Slider::new(&mut l.aspect, 0.5..=3.0).text("aspect"));
+    ui.add(egui::Slider::new(&mut l.fov, 5.0..=150.0).clamping(KEEP).text("fov (vertical)").suffix("°"));
+    ui.add(egui::Slider::new(&mut l.aspect, 0.5..=3.0).clamping(KEEP).text("aspect"));
     let (mut near, mut far) = (l.near, l.far);
     ui.horizontal(|ui| {
         ui.label("near");
-        ui.add(egui::DragValue::new(&mut near).speed(0.01).range(0.001..=1000.0).max_decimals(3));
+        ui.add(egui::DragValue::new(&mut near).speed(0.01).range(limits::NEAR.inclusive()).clamp_existing_to_range(false).max_decimals(3));
         ui.label("far");
-        ui.add(egui::DragValue::new(&mut far).speed(0.5).range(0.002..=10000.0).max_decimals(3));
+        ui.add(egui::DragValue::new(&mut far).speed(0.5).range(limits::FAR.inclusive()).clamp_existing_to_range(false).max_decimals(3));
     });
     // near < far always: a change that would break it is not taken.
     if near < far {

@@ -56,9 +56,8 @@ impl fmt::Display for StateError {
             Problem::WrongCount { expected, got } => {
                 write!(f, "needs {expected} comma-separated numbers, got {got}")
             }
-            Problem::OutOfRange { value, allowed } => {
-                write!(f, "{value} is out of range ({allowed})")
-            }
+            // In the state format's own shortest form (1e-300, not 300 digits).
+            Problem::OutOfRange { value, allowed } => write!(f, "{} is out of range ({allowed})", super::number::format(*value)),
             Problem::ZeroQuaternion => write!(f, "a zero quaternion has no orientation"),
             Problem::UnknownValue { value, allowed } => {
                 write!(f, "'{}' is not one of {}", truncate(value), allowed.join(", "))

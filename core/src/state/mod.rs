@@ -18,6 +18,7 @@ use crate::polar::Polar;
 
 mod error;
 pub mod keys;
+pub mod limits;
 mod number;
 
 pub use number::{format as format_number, parse as parse_number};

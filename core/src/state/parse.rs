@@ -4,6 +4,7 @@ use glam::{DQuat, DVec3};
 
 use super::error::{Problem, StateError, Warning};
 use super::keys::{self, Lesson};
+use super::limits;
 use super::number;
 use super::{ArcballSettings, Interp, Lens, Parsed, Rotation, State};
 use crate::arcball::Mapping;
@@ -106,10 +107,8 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
             ignored(warnings, "euler", "model=polar does not use euler=");
             ignored(warnings, "dist", "model=polar takes its distance from the radius in polar=");
             let [azimuth, elevation, radius] = p.get("polar").map(|v| numbers::<3>("polar", v)).transpose()?.unwrap_or([0.0, 0.0, 5.0]);
-            if !(-90.0..=90.0).contains(&elevation) {
-                return Err(out_of_range("polar", elevation, "elevation must be in [-90, 90] degrees"));
-            }
-            positive("polar", radius, "radius must be > 0")?;
+            within("polar", elevation, &limits::ELEVATION)?;
+            within("polar", radius, &limits::RADIUS)?;
             Rotation::Polar { azimuth, elevation, radius }
         }
         _ => {
@@ -126,11 +125,15 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
     };
 
     if let Some(v) = p.get("target") {
-        s.target = DVec3::from_array(numbers::<3>("target", v)?);
+        let target = numbers::<3>("target", v)?;
+        for c in target {
+            within("target", c, &limits::TARGET)?;
+        }
+        s.target = DVec3::from_array(target);
     }
     if let Some(v) = p.get("dist") {
         s.dist = single("dist", v)?;
-        positive("dist", s.dist, "must be > 0")?;
+        within("dist", s.dist, &limits::DIST)?;
     }
 
     s.interp = interp(p)?;
@@ -287,9 +290,7 @@ fn interp(p: &Pairs) -> Result<Option<Interp>> {
         }
     };
     let t = single("t", t)?;
-    if !(0.0..=1.0).contains(&t) {
-        return Err(out_of_range("t", t, "must be in [0, 1]"));
-    }
+    within("t", t, &limits::UNIT)?;
     let method = match p.get("interp") {
         None => Method::default(),
         Some(v) => Method::parse(v).ok_or_else(|| unknown("interp", v, keys::METHODS))?,
@@ -305,20 +306,19 @@ fn lens(p: &Pairs) -> Result<Lens> {
     let mut l = Lens::default();
     if let Some(v) = p.get("fov") {
         l.fov = single("fov", v)?;
-        if !(l.fov > 0.0 && l.fov < 180.0) {
-            return Err(out_of_range("fov", l.fov, "must be in (0, 180) degrees"));
-        }
+        within("fov", l.fov, &limits::FOV)?;
     }
     if let Some(v) = p.get("aspect") {
         l.aspect = single("aspect", v)?;
-        positive("aspect", l.aspect, "must be > 0")?;
+        within("aspect", l.aspect, &limits::ASPECT)?;
     }
     if let Some(v) = p.get("near") {
         l.near = single("near", v)?;
-        positive("near", l.near, "must be > 0")?;
+        within("near", l.near, &limits::NEAR)?;
     }
     if let Some(v) = p.get("far") {
         l.far = single("far", v)?;
+        within("far", l.far, &limits::FAR)?;
     }
     if l.far <= l.near {
         // Name the key the user wrote (far, unless only near was given).
@@ -357,8 +357,9 @@ fn single(key: &str, v: &str) -> Result<f64> {
     numbers::<1>(key, v).map(|[x]| x)
 }
 
-fn positive(key: &str, x: f64, allowed: &'static str) -> Result<()> {
-    if x > 0.0 { Ok(()) } else { Err(out_of_range(key, x, allowed)) }
+/// `x` within the key's range of [`limits`], or the error naming the key and the range.
+fn within(key: &str, x: f64, range: &limits::Range) -> Result<()> {
+    if range.contains(x) { Ok(()) } else { Err(out_of_range(key, x, range.text)) }
 }
 
 fn out_of_range(key: &str, value: f64, allowed: &'static str) -> StateError {

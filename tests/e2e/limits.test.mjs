@@ -1,0 +1,72 @@
+// One state string, one picture: the page keeps every value the CLI keeps (the controls never
+// change a value by showing it, even outside their sliders' ranges), and refuses what the CLI
+// refuses, naming the same key.
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+import { ROOT, launch, settle } from './helpers.mjs';
+
+const cli = join(ROOT, 'target', 'release', 'hypercam');
+
+let browser;
+before(async () => {
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+});
+
+/** The CLI's verdict on a state: its canonical form, or its one-line error. */
+function inspect(state) {
+  try {
+    return { state: JSON.parse(execFileSync(cli, ['inspect', state], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] })).state };
+  } catch (e) {
+    return { error: String(e.stderr).trim() };
+  }
+}
+
+// Values beyond the controls' sliders (fov 5-150, aspect 0.5-3, distance and radius 0.5-30,
+// angles ±180) but within the state format's limits.
+const KEPT = [
+  'fov=170',
+  'fov=0.5&aspect=5',
+  'aspect=0.2&near=0.00001&far=100000000',
+  'q=0.5,0.5,0.5,0.5&dist=100000',
+  'target=100000,0,-3&dist=0.01',
+  'model=polar&polar=300,45,100',
+  'model=euler&euler=200,-100,400',
+  'model=polar&polar=40,90,5',
+];
+const REFUSED = ['fov=1e-300', 'fov=179.99999999999997', 'aspect=1e300', 'near=1e-320', 'far=1e308', 'dist=1e308', 'target=1.7e308,0,0&dist=1.7e308'];
+
+test('the page keeps every value the CLI keeps, outside the sliders\' ranges too', async () => {
+  const page = await browser.newPage('');
+  for (const s of KEPT) {
+    const cliState = inspect(s).state;
+    assert.ok(cliState !== undefined, `the CLI takes ${s}`);
+    await page.evaluate((s) => { location.hash = s; }, s);
+    await page.waitForFunction((c) => window.hypercam.state().state === c, cliState, { timeout: 10_000 }).catch(() => {});
+    await settle(page);
+    assert.equal((await page.evaluate(() => window.hypercam.state())).state, cliState, `${s}: the page draws the CLI's state`);
+    // And keeps it: the hash is the same canonical string after a few frames with the panel shown.
+    await page.waitForTimeout(300);
+    assert.equal(await page.evaluate(() => window.hypercam.canonical()), cliState, `${s}: still`);
+  }
+  assert.deepEqual(page.consoleErrors, []);
+  await page.close();
+});
+
+test('the page refuses what the CLI refuses, naming the same key', async () => {
+  for (const s of REFUSED) {
+    const { error } = inspect(s);
+    assert.ok(error, `the CLI refuses ${s}`);
+    const key = error.match(/bad state: (\w+):/)[1];
+    const page = await browser.newPage(s);
+    await settle(page);
+    const { state, notice } = await page.evaluate(() => ({ state: window.hypercam.state().state, notice: window.hypercam.notice() }));
+    assert.equal(state, '', `${s}: the default state is drawn instead`);
+    assert.ok(notice.includes(`${key}:`), `${s}: the notice names ${key}: ${notice}`);
+    await page.close();
+  }
+});
