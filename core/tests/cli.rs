@@ -103,3 +103,31 @@ fn lessons_lists_the_registry() {
     assert!(text.contains("\"state\":\"lesson=euler&model=euler&euler=30,-90,0\""), "{text}");
     assert_eq!(hypercam(&["lessons", "x"]).status.code(), Some(2));
 }
+
+#[test]
+fn render_refuses_an_output_it_does_not_write() {
+    for out in ["/tmp/hypercam-test-out.svg", "/tmp/hypercam-test-out", "/tmp/hypercam-test-out.jpg"] {
+        let o = hypercam(&["render", "", "-o", out]);
+        assert_eq!(o.status.code(), Some(2), "{out}");
+        let err = stderr(&o);
+        assert!(err.starts_with(&format!("hypercam: -o {out}: cannot write ")), "{err}");
+        assert!(!std::path::Path::new(out).exists(), "{out} was written");
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn an_argument_that_is_not_utf8_exits_2_naming_it() {
+    use std::os::unix::ffi::OsStrExt;
+    let bad = std::ffi::OsStr::from_bytes(b"q=\xff,0,0,0");
+    let o = Command::new(env!("CARGO_BIN_EXE_hypercam")).arg("inspect").arg(bad).output().expect("run hypercam");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).starts_with("hypercam: argument 2 is not valid UTF-8: q=\u{fffd},0,0,0"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_pasted_url_means_the_same_as_in_the_page() {
+    let o = hypercam(&["inspect", "%20%20q%3D0,1,0,0%20%20"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("{\"state\":\"q=0,1,0,0\""));
+}

@@ -37,7 +37,17 @@ enum Failure {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    // Arguments as the OS gives them: a byte that is not UTF-8 is refused by name, not a panic.
+    let mut args = Vec::new();
+    for (i, a) in std::env::args_os().skip(1).enumerate() {
+        match a.into_string() {
+            Ok(s) => args.push(s),
+            Err(raw) => {
+                eprintln!("hypercam: argument {} is not valid UTF-8: {}\n{USAGE}", i + 1, raw.to_string_lossy());
+                return ExitCode::from(2);
+            }
+        }
+    }
     match run(&args) {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Usage(m)) => {
@@ -156,6 +166,12 @@ fn render(args: &[String]) -> Result<(), Failure> {
     let state_text = state_text.ok_or_else(|| Failure::Usage("render needs a STATE ('' for the default)".to_owned()))?;
     let out = out.ok_or_else(|| Failure::Usage("render needs -o out.png".to_owned()))?;
     let mut state = parse_state(state_text)?;
+    // Only what it writes: a PNG in a file called .svg would open as an error in every program.
+    let extension = std::path::Path::new(out).extension().and_then(|e| e.to_str()).unwrap_or("");
+    if !extension.eq_ignore_ascii_case("png") {
+        let named = if extension.is_empty() { "no extension".to_owned() } else { format!("'.{extension}'") };
+        return Err(Failure::Usage(format!("-o {out}: cannot write {named}: render writes PNG (-o NAME.png)")));
+    }
     if let Some(views) = views {
         state.presentation.views = views;
     }

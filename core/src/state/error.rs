@@ -85,12 +85,19 @@ impl fmt::Display for Warning {
 }
 
 /// Echoed input is cut to 40 characters, so a hostile string cannot flood a notice.
+/// Echoed input is cut to 40 characters, so a hostile string cannot flood a notice, and the
+/// characters that would hide or rearrange text are written as escapes: controls, zero-width
+/// and bidirectional marks (a U+202E would reverse the rest of the notice; a key with a
+/// zero-width space would read as a plain `q`).
 fn truncate(s: &str) -> String {
     const MAX: usize = 40;
-    if s.chars().count() <= MAX {
-        s.to_owned()
-    } else {
-        let head: String = s.chars().take(MAX).collect();
-        format!("{head}…")
-    }
+    let shown = |c: char| if invisible(c) { format!("\\u{{{:04x}}}", u32::from(c)) } else { c.to_string() };
+    let head: String = s.chars().take(MAX).map(shown).collect();
+    if s.chars().count() <= MAX { head } else { format!("{head}…") }
+}
+
+/// Characters that change how the text around them reads without being seen themselves.
+fn invisible(c: char) -> bool {
+    c.is_control()
+        || matches!(c, '\u{00ad}' | '\u{061c}' | '\u{115f}' | '\u{1160}' | '\u{180e}' | '\u{200b}'..='\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2060}'..='\u{2069}' | '\u{3164}' | '\u{feff}' | '\u{ffa0}')
 }

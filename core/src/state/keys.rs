@@ -41,6 +41,10 @@ pub const ALL: &[&str] = &[
     "views", "panel", "scale", "theme",
 ];
 
+/// The keys whose values are words (read in any case; `order` is matched in any case by
+/// `EulerOrder::parse`).
+pub const WORDS: &[&str] = &["lesson", "model", "interp", "way", "arcball", "axis", "views", "panel", "theme"];
+
 pub const MODELS: &[&str] = &["quat", "euler", "polar"];
 pub const ORDERS: &[&str] = &["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"];
 pub const METHODS: &[&str] = &["slerp", "nlerp", "lerp"];

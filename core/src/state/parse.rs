@@ -38,27 +38,44 @@ pub(super) fn parse(input: &str) -> Result<Parsed> {
     Ok(Parsed { state, warnings })
 }
 
-/// Splits `k=v&k=v` (a leading `#` or `?` is allowed, empty pieces are skipped, values may be
-/// percent-encoded as a browser or a chat program may have done).
+/// At most this many unknown keys are named one by one; the rest are counted in one warning,
+/// so 64 KiB of `x&` cannot push every control out of the page's panel.
+pub const MAX_UNKNOWN_WARNINGS: usize = 8;
+
+/// Splits `k=v&k=v` (a leading `#` or `?` is allowed, empty pieces are skipped). The input is
+/// percent-decoded as a whole first, as the page's address bar and a chat program may have
+/// encoded it (`q%3D0,1,0,0`, `%20q=...`), so the page and the CLI read a pasted URL alike;
+/// invalid escapes are kept as written.
 fn split(input: &str, warnings: &mut Vec<Warning>) -> Result<Pairs> {
-    let body = input.trim().trim_start_matches(['#', '?']);
+    let decoded = percent_decode(input);
+    let body = decoded.trim().trim_start_matches(['#', '?']);
     let mut values: Vec<Option<String>> = vec![None; keys::ALL.len()];
+    let mut unknown_keys = 0usize;
     for piece in body.split('&').filter(|p| !p.trim().is_empty()) {
         let (key, value) = match piece.split_once('=') {
-            Some((k, v)) => (percent_decode(k.trim()), Some(percent_decode(v.trim()))),
-            None => (percent_decode(piece.trim()), None),
+            Some((k, v)) => (k.trim(), Some(v.trim())),
+            None => (piece.trim(), None),
         };
         let Some(i) = keys::ALL.iter().position(|k| *k == key) else {
-            warnings.push(Warning { key, message: "unknown key, ignored".to_owned() });
+            unknown_keys += 1;
+            if unknown_keys <= MAX_UNKNOWN_WARNINGS {
+                warnings.push(Warning { key: key.to_owned(), message: "unknown key, ignored".to_owned() });
+            }
             continue;
         };
         let Some(value) = value else {
-            return Err(StateError::new(&key, Problem::NoValue));
+            return Err(StateError::new(key, Problem::NoValue));
         };
         if values[i].is_some() {
-            return Err(StateError::new(&key, Problem::Duplicate));
+            return Err(StateError::new(key, Problem::Duplicate));
         }
-        values[i] = Some(value);
+        // Words are read in any case (`model=QUAT` as `order=xyz` always was); numbers as they are.
+        values[i] = Some(if keys::WORDS.contains(&key) { value.to_ascii_lowercase() } else { value.to_owned() });
+    }
+    if unknown_keys > MAX_UNKNOWN_WARNINGS {
+        let more = unknown_keys - MAX_UNKNOWN_WARNINGS;
+        warnings
+            .push(Warning { key: "…".to_owned(), message: format!("and {more} more unknown key{}, ignored", if more == 1 { "" } else { "s" }) });
     }
     Ok(Pairs { values })
 }

@@ -89,6 +89,30 @@ fn non_canonical_input_is_accepted() {
     assert_eq!(parse("views=hypersphere,world").to_string(), "views=world,hypersphere", "views in canonical order");
     assert_eq!(parse("views=camera,world,hypersphere&scale=1&theme=light").to_string(), "", "the defaults are left out");
     assert_eq!(parse("views=both").to_string(), "", "the CLI's old --view both is all three");
+    // One rule for every word: any case.
+    assert_eq!(parse("model=QUAT&order=xyz&lesson=Euler").to_string(), "lesson=euler&order=XYZ");
+    assert_eq!(parse("model=Euler&euler=1,2,3&theme=DARK&views=World,Camera").to_string(), "model=euler&euler=1,2,3&views=world,camera&theme=dark");
+    // A pasted URL is decoded as a whole, as the page does: the same state either way.
+    assert_eq!(parse("%20%20q=0,1,0,0%20%20").to_string(), "q=0,1,0,0");
+    assert_eq!(parse("q%3D0,1,0,0%26fov%3D45").to_string(), "q=0,1,0,0&fov=45");
+}
+
+#[test]
+fn echoed_input_cannot_hide_or_reverse_text() {
+    // A right-to-left override in a bad value, a zero-width space in a key: written as escapes.
+    let e = error("q=1,\u{202e}x,0,0");
+    assert_eq!(e.to_string(), "q: '\\u{202e}x' is not a finite number");
+    let w = State::parse("q\u{200b}=0,1,0,0").unwrap().warnings;
+    assert_eq!(w[0].to_string(), "q\\u{200b}: unknown key, ignored");
+}
+
+#[test]
+fn many_unknown_keys_are_summarised() {
+    let parsed = State::parse(&"x&".repeat(30_000)).unwrap();
+    assert_eq!(parsed.warnings.len(), super::parse::MAX_UNKNOWN_WARNINGS + 1);
+    assert_eq!(parsed.warnings.last().unwrap().to_string(), "…: and 29992 more unknown keys, ignored");
+    let text: String = parsed.warnings.iter().map(ToString::to_string).collect::<Vec<_>>().join("; ");
+    assert!(text.len() < 400, "{}", text.len());
 }
 
 #[test]
