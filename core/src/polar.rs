@@ -180,6 +180,21 @@ impl Polar {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_positive_twist_turns_the_picture_clockwise() {
+        // The camera at the identity rolled by +30° about its own +z: a twist of +30°, and world
+        // +x, on the right of the picture before, is now below the right (screen y down).
+        let q = crate::quat::from_axis_angle(glam::DVec3::Z, 30f64.to_radians()).unwrap();
+        assert!((Polar::twist(q).to_degrees() - 30.0).abs() < 1e-12);
+        let vp = crate::viewport::Viewport::new(
+            crate::camera::perspective_gl(1.0, 1.0, 0.1, 100.0),
+            crate::camera::Pose::orbit(glam::DVec3::ZERO, q, 5.0).view(),
+            crate::viewport::Rect::new(0.0, 0.0, 400.0, 400.0),
+        );
+        let p = vp.project(glam::DVec3::X).unwrap().px - glam::DVec2::new(200.0, 200.0);
+        assert!((p.y.atan2(p.x).to_degrees() - 30.0).abs() < 1e-9, "{p}");
+    }
     use crate::camera::{Pose, look_at, orbit_eye};
     use crate::test_util::{arb_unit_quat, arb_vec3, assert_close};
     use proptest::prelude::*;
