@@ -300,6 +300,8 @@ impl eframe::App for HypercamApp {
         assert!(!self.shared.borrow().panic_requested, "a test panic, requested by the page");
         let pending = self.shared.borrow_mut().pending.take();
         if let Some(text) = pending {
+            // A state given mid-drag ends the drag: the drag would otherwise overwrite it at once.
+            (self.drag, self.lesson_drag) = (None, None);
             self.apply(&text, "state given");
         }
         crate::visuals::apply(&ctx, self.state.presentation.theme);
