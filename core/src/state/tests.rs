@@ -37,7 +37,7 @@ fn canonical_strings_round_trip() {
         "sphere=0,1,0,0",
         "trail=1,0,0,0;0,1,0,0;0,0,1,0",
         "arcball=screen&axis=body-y",
-        "q=0.5,0.5,0.5,0.5&dist=1e-7",
+        "q=0.5,0.5,0.5,0.5&dist=1e-6",
         "lesson=matrices&probe=0,0,-3",
         "lesson=matrices&far=8&probe=-1000,0.25,1000",
         "lesson=algebra&q1=2,0,0,0&q2=0,-1,0.5,0.00001",
@@ -89,6 +89,30 @@ fn non_canonical_input_is_accepted() {
     assert_eq!(parse("views=hypersphere,world").to_string(), "views=world,hypersphere", "views in canonical order");
     assert_eq!(parse("views=camera,world,hypersphere&scale=1&theme=light").to_string(), "", "the defaults are left out");
     assert_eq!(parse("views=both").to_string(), "", "the CLI's old --view both is all three");
+    // One rule for every word: any case.
+    assert_eq!(parse("model=QUAT&order=xyz&lesson=Euler").to_string(), "lesson=euler&order=XYZ");
+    assert_eq!(parse("model=Euler&euler=1,2,3&theme=DARK&views=World,Camera").to_string(), "model=euler&euler=1,2,3&views=world,camera&theme=dark");
+    // A pasted URL is decoded as a whole, as the page does: the same state either way.
+    assert_eq!(parse("%20%20q=0,1,0,0%20%20").to_string(), "q=0,1,0,0");
+    assert_eq!(parse("q%3D0,1,0,0%26fov%3D45").to_string(), "q=0,1,0,0&fov=45");
+}
+
+#[test]
+fn echoed_input_cannot_hide_or_reverse_text() {
+    // A right-to-left override in a bad value, a zero-width space in a key: written as escapes.
+    let e = error("q=1,\u{202e}x,0,0");
+    assert_eq!(e.to_string(), "q: '\\u{202e}x' is not a finite number");
+    let w = State::parse("q\u{200b}=0,1,0,0").unwrap().warnings;
+    assert_eq!(w[0].to_string(), "q\\u{200b}: unknown key, ignored");
+}
+
+#[test]
+fn many_unknown_keys_are_summarised() {
+    let parsed = State::parse(&"x&".repeat(30_000)).unwrap();
+    assert_eq!(parsed.warnings.len(), super::parse::MAX_UNKNOWN_WARNINGS + 1);
+    assert_eq!(parsed.warnings.last().unwrap().to_string(), "…: and 29992 more unknown keys, ignored");
+    let text: String = parsed.warnings.iter().map(ToString::to_string).collect::<Vec<_>>().join("; ");
+    assert!(text.len() < 400, "{}", text.len());
 }
 
 #[test]
@@ -102,15 +126,22 @@ fn errors_name_the_key() {
         ("q=1e999,0,0,0", "q", "q: '1e999' is not a finite number"),
         ("q", "q", "q: has no value (write q=...)"),
         ("q=1,0,0,0&q=1,0,0,0", "q", "q: is given twice"),
-        ("fov=180", "fov", "fov: 180 is out of range (must be in (0, 180) degrees)"),
-        ("fov=0", "fov", "fov: 0 is out of range (must be in (0, 180) degrees)"),
-        ("near=0", "near", "near: 0 is out of range (must be > 0)"),
+        ("fov=180", "fov", "fov: 180 is out of range (must be in [0.01, 179.99] degrees)"),
+        ("fov=0", "fov", "fov: 0 is out of range (must be in [0.01, 179.99] degrees)"),
+        ("fov=1e-300", "fov", "fov: 1e-300 is out of range (must be in [0.01, 179.99] degrees)"),
+        ("fov=179.99999999999997", "fov", "fov: 179.99999999999997 is out of range (must be in [0.01, 179.99] degrees)"),
+        ("near=0", "near", "near: 0 is out of range (must be in [0.000001, 1000000])"),
+        ("near=1e-320", "near", "near: 1e-320 is out of range (must be in [0.000001, 1000000])"),
+        ("far=1e308", "far", "far: 1e308 is out of range (must be in [0.000001, 1000000000])"),
+        ("aspect=1e300", "aspect", "aspect: 1e300 is out of range (must be in [0.01, 100])"),
+        ("dist=1e308", "dist", "dist: 1e308 is out of range (must be in [0.000001, 1000000])"),
+        ("target=1.7e308,0,0", "target", "target: 1.7e308 is out of range (each coordinate must be within ±1000000)"),
         ("near=200", "near", "near: 200 is out of range (far must be greater than near)"),
         ("far=0.05", "far", "far: 0.05 is out of range (far must be greater than near)"),
-        ("aspect=-1", "aspect", "aspect: -1 is out of range (must be > 0)"),
-        ("dist=0", "dist", "dist: 0 is out of range (must be > 0)"),
+        ("aspect=-1", "aspect", "aspect: -1 is out of range (must be in [0.01, 100])"),
+        ("dist=0", "dist", "dist: 0 is out of range (must be in [0.000001, 1000000])"),
         ("polar=0,91,5", "polar", "polar: 91 is out of range (elevation must be in [-90, 90] degrees)"),
-        ("polar=0,0,0", "polar", "polar: 0 is out of range (radius must be > 0)"),
+        ("polar=0,0,0", "polar", "polar: 0 is out of range (radius must be in [0.000001, 1000000])"),
         ("a=1,0,0,0&b=1,0,0,0", "t", "t: needs a, b and t (they come together) as well"),
         ("t=0.5", "a", "a: needs a, b and t (they come together) as well"),
         ("a=1,0,0,0&b=1,0,0,0&t=2", "t", "t: 2 is out of range (must be in [0, 1])"),
@@ -130,7 +161,7 @@ fn errors_name_the_key() {
         ("lesson=algebra&q1=0,0,0,0", "q1", "q1: a zero quaternion has no orientation"),
         ("lesson=algebra&q2=1,2,3", "q2", "q2: needs 4 comma-separated numbers, got 3"),
         ("lesson=algebra&q2=1,2,3,1001", "q2", "q2: 1001 is out of range (each component must be in [-1000, 1000])"),
-        ("lesson=algebra&q1=1e-7,0,0,0", "q1", "q1: 0.0000001 is out of range (its length must be at least 1e-6, to normalize it)"),
+        ("lesson=algebra&q1=1e-7,0,0,0", "q1", "q1: 1e-7 is out of range (its length must be at least 1e-6, to normalize it)"),
         ("lesson=algebra&q1=inf,0,0,0", "q1", "q1: 'inf' is not a finite number"),
         ("p0=0,0", "p1", "p1: needs p0 and p1 (they come together) as well"),
         ("p1=0,0", "p0", "p0: needs p0 and p1 (they come together) as well"),
