@@ -243,8 +243,10 @@ window.addEventListener('pointerdown', (e) => {
   if (e.pointerType !== 'touch') held.add(e.button);
 }, true);
 window.addEventListener('pointermove', (e) => {
-  lastPointer = e;
+  // Released elsewhere: the drag ends where it was last seen (where it left the iframe), not
+  // where the pointer comes back.
   if (held.size > 0 && e.pointerType !== 'touch' && e.buttons === 0) endDrag();
+  lastPointer = e;
 }, true);
 for (const type of ['pointerup', 'pointercancel']) {
   window.addEventListener(type, (e) => {

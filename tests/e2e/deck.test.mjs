@@ -176,7 +176,9 @@ describe('the example deck, embedding the app from another site', () => {
     assert.equal((await frameFocus(frame)).active, 'CANVAS', 'the press gave the app the focus');
 
     const from = await receivedCount(page);
-    await page.keyboard.press('Shift+ArrowRight');
+    const dragged = await q(frame);
+    await page.keyboard.press('Shift+ArrowRight'); // the app's: a turn of the camera
+    await frame.waitForFunction((q1) => JSON.stringify(window.hypercam.state().q) !== JSON.stringify(q1), dragged);
     await page.keyboard.press('ArrowRight');
     await page.waitForFunction(() => Reveal.getIndices().f === 0);
     assert.deepEqual(await indices(page), { h: slideOf('matrices'), f: 0 }, 'Shift+ArrowRight did not move the deck');
@@ -184,7 +186,8 @@ describe('the example deck, embedding the app from another site', () => {
     await page.waitForFunction(() => Reveal.getIndices().f === 1);
     await page.keyboard.press('Space');
     await page.waitForFunction((h) => Reveal.getIndices().h === h, slideOf('matrices') + 1);
-    // Each forwarded key is also posted for other deck tools; the app's own key is not.
+    // Each forwarded key is also posted for other deck tools (after reveal's call); the app's own key is not.
+    await page.waitForFunction((from) => window.received.slice(from).filter((m) => m.eventName === 'key').length >= 3, from);
     const keys = await page.evaluate((from) => window.received.slice(from).filter((m) => m.eventName === 'key').map((m) => [m.key, m.code]), from);
     assert.deepEqual(keys, [['ArrowRight', 'ArrowRight'], ['PageDown', 'PageDown'], [' ', 'Space']]);
     assert.deepEqual(page.consoleErrors, []);
