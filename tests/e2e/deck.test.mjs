@@ -258,6 +258,7 @@ describe('the example deck, embedding the app from another site', () => {
     const page = await openDeck(b, '', `#/${slideOf('polar')}`);
     const frame = await appFrame(page, b, 'polar');
     const [x, y] = await worldCentre(page, frame);
+    const box = await page.evaluate(() => document.querySelector('section.present iframe').getBoundingClientRect().toJSON());
     await page.mouse.click(x, y);
     assert.equal(await topFocus(page), 'IFRAME');
     assert.deepEqual(await frameFocus(frame), { focused: true, active: 'CANVAS' });
@@ -267,6 +268,11 @@ describe('the example deck, embedding the app from another site', () => {
     assert.equal(await page.evaluate(() => Reveal.isOverview()), true, 'Esc is reveal\'s overview key');
     await page.keyboard.press('Escape'); // now the deck's own key
     await page.waitForFunction(() => !Reveal.isOverview());
+    // The slide animates back from the overview: click once it is where it was.
+    await page.waitForFunction((box) => {
+      const r = document.querySelector('section.present iframe').getBoundingClientRect();
+      return Math.abs(r.x - box.x) < 0.5 && Math.abs(r.y - box.y) < 0.5 && Math.abs(r.width - box.width) < 0.5;
+    }, box);
 
     await page.mouse.click(x, y);
     assert.equal(await topFocus(page), 'IFRAME');
