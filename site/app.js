@@ -31,14 +31,11 @@ let canvas = $('hypercam-canvas');
 /** In an iframe (a slide): the keys of the deck and the messages go to the parent window. */
 const embedded = window.parent !== window;
 
-/** The state string in the URL hash (percent-decoded when that is valid). */
+/** The state string in the URL hash. */
 function hashState() {
-  const raw = location.hash.slice(1);
-  try {
-    return decodeURIComponent(raw);
-  } catch {
-    return raw;
-  }
+  // As typed: the state parser percent-decodes the whole string itself, by the same rule as the
+  // CLI's (decoding here too would decode a state twice: %2541 is not A).
+  return location.hash.slice(1);
 }
 
 let handle = null;
@@ -574,7 +571,10 @@ const nativePixelRatio = () => {
   return r > 0 && Number.isFinite(r) ? r : 1;
 };
 let slideScale = 1;
-const MAX_BACKING_SIDE = 8192; // WebGL's usual max texture size: a larger canvas cannot be presented
+/** The slide's scale the deck asked for (1 when not on a scaled slide). */
+let requestedScale = 1;
+/** The GPU's largest texture side (read in hasWebGL2): a larger canvas cannot be presented. */
+let maxBackingSide = 8192;
 const effectivePixelRatio = () => nativePixelRatio() * slideScale;
 if (dprDescriptor && dprDescriptor.get && dprDescriptor.configurable) {
   Object.defineProperty(window, 'devicePixelRatio', { configurable: true, enumerable: true, get: effectivePixelRatio });
@@ -589,14 +589,26 @@ function applySlideScale(c) {
 }
 
 function setSlideScale(n) {
-  // Not beyond the largest backing store the GPU presents, nor below 1: a slide shown
-  // smaller than its iframe (the overview) is drawn at the iframe's own size.
+  requestedScale = n;
+  fitBackingStore();
+}
+
+/**
+ * The backing store's scale: the deck's, but not below 1 (a slide shown smaller than its
+ * iframe, the overview, is drawn at the iframe's own size) and never beyond the largest
+ * texture the GPU presents. A window wider than that (8193 px here) gets a scale below 1: the
+ * picture is drawn at the largest size the GPU can present and stretched the last bit, where
+ * eframe's surface would otherwise fail to configure and the app panic. Rounded down to a
+ * hundredth, so the backing store never rounds up past the limit.
+ */
+function fitBackingStore() {
   const side = Math.max(window.innerWidth, window.innerHeight, 1) * nativePixelRatio();
-  const s = Math.round(Math.min(Math.max(n, 1), MAX_BACKING_SIDE / side) * 100) / 100;
-  if (s === slideScale) return;
+  const s = Math.floor(Math.min(Math.max(requestedScale, 1), maxBackingSide / side) * 100) / 100;
+  if (s === slideScale || !(s > 0)) return;
   slideScale = s;
   applySlideScale(canvas);
 }
+window.addEventListener('resize', fitBackingStore);
 
 // --- A lost WebGL context: pause, keep the state, resume on a click --------------------------
 //
@@ -767,6 +779,8 @@ function hasWebGL2() {
   try {
     const gl = document.createElement('canvas').getContext('webgl2');
     if (!gl) return false;
+    const side = gl.getParameter(gl.MAX_TEXTURE_SIZE);
+    if (side > 0) maxBackingSide = Math.min(side, 16384);
     const ext = gl.getExtension('WEBGL_lose_context');
     if (ext) ext.loseContext(); // one fewer live context towards the browser's limit
     return true;
@@ -785,6 +799,7 @@ async function startRenderer(initial) {
   }
   applyReducedMotion();
   watchContext(canvas);
+  fitBackingStore();
   await handle.start(canvas, initial);
 }
 

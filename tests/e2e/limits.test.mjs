@@ -70,3 +70,44 @@ test('the page refuses what the CLI refuses, naming the same key', async () => {
     await page.close();
   }
 });
+
+test('a page wider than the GPU\'s largest texture, and one of 1x1, draw without a panic', async () => {
+  for (const size of [{ width: 8200, height: 600 }, { width: 1, height: 1 }]) {
+    const page = await browser.context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.setViewportSize(size);
+    await page.goto(`${browser.origin}/#q=0,0,1,0`);
+    await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 1, null, { timeout: 30_000 });
+    await settle(page);
+    const seen = await page.evaluate(() => ({
+      panic: document.getElementById('panic').hidden ? '' : document.getElementById('panic-message').textContent,
+      width: document.querySelector('canvas').width,
+      max: document.createElement('canvas').getContext('webgl2').getParameter(0x0d33), // MAX_TEXTURE_SIZE
+      state: window.hypercam.state().state,
+    }));
+    assert.equal(seen.panic, '', `${size.width}x${size.height}`);
+    assert.ok(seen.width <= seen.max, `the backing store (${seen.width} px) fits a texture (${seen.max})`);
+    assert.equal(seen.state, 'q=0,0,1,0');
+    assert.deepEqual(errors, []);
+    await page.close();
+  }
+});
+
+test('with prefers-reduced-motion the app knows it, and nothing moves by itself', async () => {
+  const page = await browser.context.newPage();
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await page.goto(`${browser.origin}/#lesson=doublecover&q=0.5,0.5,0.5,0.5`);
+  await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 30_000 });
+  await settle(page);
+  const l = await page.evaluate(() => window.hypercam.layout());
+  assert.equal(l.reduced_motion, true);
+  assert.ok(l.buttons['play-turn'], 'the Play button is there, paused');
+  const frames = await page.evaluate(() => window.hypercam.frames());
+  await page.waitForTimeout(500);
+  assert.equal(await page.evaluate(() => window.hypercam.frames()), frames, 'no frame without input');
+  assert.equal(await page.evaluate(() => window.hypercam.state().doublecover.turn_deg), 0);
+  await page.emulateMedia({ reducedMotion: 'no-preference' });
+  await page.waitForFunction(() => window.hypercam.layout().reduced_motion === false, null, { timeout: 10_000 });
+  await page.close();
+});

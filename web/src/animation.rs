@@ -20,6 +20,24 @@ pub enum End {
     Once,
 }
 
+/// Tells every player whether the user asked for reduced motion (`prefers-reduced-motion`, from
+/// the page): no animation of the app starts by itself anyway, and with it each Play button
+/// says so. Kept in egui's context (the one value every panel's player can read without each
+/// panel carrying it).
+pub fn set_reduced_motion(ctx: &egui::Context, on: bool) {
+    ctx.data_mut(|d| d.insert_temp(reduced_motion_id(), on));
+}
+
+/// Whether the user asked for reduced motion (see [`set_reduced_motion`]).
+#[must_use]
+pub fn reduced_motion(ctx: &egui::Context) -> bool {
+    ctx.data(|d| d.get_temp(reduced_motion_id())).unwrap_or(false)
+}
+
+fn reduced_motion_id() -> egui::Id {
+    egui::Id::unique("reduced-motion")
+}
+
 /// A frame longer than this (a hidden tab, a slow machine) counts as this long, so a motion
 /// never jumps.
 const MAX_STEP_S: f64 = 0.1;
@@ -58,6 +76,10 @@ impl Player {
             } else {
                 self.play();
             }
+        }
+        if !self.playing && reduced_motion(ui.ctx()) {
+            ui.weak("reduced motion: paused until you press it")
+                .on_hover_text("Your system asks for reduced motion, so no animation starts by itself");
         }
         response
     }

@@ -305,6 +305,8 @@ impl eframe::App for HypercamApp {
             self.apply(&text, "state given");
         }
         crate::visuals::apply(&ctx, self.state.presentation.theme);
+        let reduced_motion = self.shared.borrow().reduced_motion;
+        crate::animation::set_reduced_motion(&ctx, reduced_motion);
         // `scale=`: egui's zoom makes the UI and the views' text, lines and markers larger
         // together (the views are laid out in points, as the core lays them out in CSS px).
         let zoom = self.state.presentation.scale as f32;
@@ -377,8 +379,15 @@ impl eframe::App for HypercamApp {
                 view.viewport(labels::rect(rect)).project(at).map(|p| [p.px.x, p.px.y])
             });
             let world = self.rects.iter().find(|(k, _)| *k == ViewKind::World).map(|(_, r)| *r);
-            let layout =
-                layout_json::Frame { zoom, panel: mode, views: &self.rects, ball: world.map(drag::ball), q_point, buttons: &self.controls.buttons };
+            let layout = layout_json::Frame {
+                zoom,
+                panel: mode,
+                reduced_motion,
+                views: &self.rects,
+                ball: world.map(drag::ball),
+                q_point,
+                buttons: &self.controls.buttons,
+            };
             self.shared.borrow_mut().layout = layout.to_json().to_text();
         });
 

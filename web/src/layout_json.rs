@@ -14,6 +14,8 @@ pub struct Frame<'a> {
     pub zoom: f32,
     /// How the controls are shown (the state's `panel=`, or the default for the page's size).
     pub panel: PanelMode,
+    /// The user asked for reduced motion (animations wait for their Play button, which says so).
+    pub reduced_motion: bool,
     pub views: &'a [(ViewKind, egui::Rect)],
     /// The camera panel's ball.
     pub ball: Option<Ball>,
@@ -24,7 +26,7 @@ pub struct Frame<'a> {
 }
 
 impl Frame<'_> {
-    /// `{ panel, zoom, views: { name: {x, y, w, h} }, arcball: { center: [x, y], radius },
+    /// `{ panel, zoom, reduced_motion, views: { name: {x, y, w, h} }, arcball: { center: [x, y], radius },
     /// q_point: [x, y], buttons: { name: {x, y, w, h} } }`, all in CSS px.
     #[must_use]
     pub fn to_json(&self) -> Json {
@@ -40,6 +42,7 @@ impl Frame<'_> {
         Json::obj([
             ("panel", Json::Str(self.panel.name().to_owned())),
             ("zoom", Json::Num(z)),
+            ("reduced_motion", Json::Bool(self.reduced_motion)),
             ("views", Json::obj(self.views.iter().map(|(k, r)| (k.name(), rect(r))))),
             (
                 "arcball",
