@@ -9,7 +9,7 @@
 // Accept-Encoding allows it (with Content-Encoding and Vary: Accept-Encoding), answers 404 for
 // anything outside the root or missing, and sends ETags so `no-cache` costs a 304.
 import { createServer } from 'node:http';
-import { createReadStream, statSync } from 'node:fs';
+import { createReadStream, realpathSync, statSync } from 'node:fs';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -52,6 +52,19 @@ function fileStat(path) {
   }
 }
 
+/**
+ * Whether `path` really is inside `realRoot` once its symlinks are followed: a link inside
+ * the served folder to a file outside it (`dist/x -> /etc/passwd`) is not served.
+ */
+function reallyInside(realRoot, path) {
+  try {
+    const real = realpathSync(path);
+    return real === realRoot || real.startsWith(realRoot + sep);
+  } catch {
+    return false;
+  }
+}
+
 /** Maps a request path to a file under `root`, or null (traversal, bad encoding, NUL). */
 export function resolvePath(root, urlPath) {
   let decoded;
@@ -68,6 +81,7 @@ export function resolvePath(root, urlPath) {
 }
 
 function handler(root, log, delayWasmMs) {
+  const realRoot = realpathSync(root);
   return (req, res) => {
     if (delayWasmMs > 0 && /\.wasm(?:$|[?#])/.test(req.url || '')) {
       const timer = setTimeout(() => respond(req, res), delayWasmMs);
@@ -85,7 +99,7 @@ function handler(root, log, delayWasmMs) {
     if (req.method !== 'GET' && req.method !== 'HEAD') return send(405, 'method not allowed\n', { Allow: 'GET, HEAD' });
     const urlPath = (req.url || '/').split(/[?#]/, 1)[0];
     const path = urlPath.startsWith('/') ? resolvePath(root, urlPath) : null;
-    const stat = path && fileStat(path);
+    const stat = path && reallyInside(realRoot, path) && fileStat(path);
     if (!stat) return send(404, 'not found\n');
 
     const ext = extname(path).toLowerCase();
@@ -102,7 +116,7 @@ function handler(root, log, delayWasmMs) {
     let tag = `${stat.size.toString(36)}-${Math.floor(stat.mtimeMs).toString(36)}`;
     let hasVariants = false;
     for (const [enc, suffix] of [['br', '.br'], ['gzip', '.gz']]) {
-      const s = fileStat(path + suffix);
+      const s = reallyInside(realRoot, path + suffix) && fileStat(path + suffix);
       if (!s || s.mtimeMs < stat.mtimeMs) continue;
       hasVariants = true;
       if (file === path && accepted.has(enc)) {

@@ -54,12 +54,7 @@ export async function launch({ flags = [], hasTouch = false } = {}) {
     throw e;
   }
   const newPage = async (hash = '', { waitReady = true } = {}) => {
-    const page = await context.newPage();
-    page.consoleErrors = [];
-    page.requests = [];
-    page.on('console', (m) => m.type() === 'error' && page.consoleErrors.push(m.text()));
-    page.on('pageerror', (e) => page.consoleErrors.push(`pageerror: ${e.message}`));
-    page.on('request', (r) => page.requests.push(r.url()));
+    const page = watch(await context.newPage());
     await page.goto(`${origin}/${hash ? '#' + hash : ''}`);
     if (waitReady) await ready(page);
     return page;
@@ -112,13 +107,8 @@ export async function launchTwoSites({ flags = [], delayWasmMs = 0, viewport = V
     throw e;
   }
   const newPage = async (path) => {
-    const page = await context.newPage();
-    page.consoleErrors = [];
-    page.requests = [];
     // Console messages of cross-site iframes come through the page's event too.
-    page.on('console', (m) => m.type() === 'error' && page.consoleErrors.push(m.text()));
-    page.on('pageerror', (e) => page.consoleErrors.push(`pageerror: ${e.message}`));
-    page.on('request', (r) => page.requests.push(r.url()));
+    const page = watch(await context.newPage());
     await page.goto(deckOrigin + path.replaceAll('{app}', encodeURIComponent(appOrigin + '/')));
     return page;
   };
@@ -129,6 +119,16 @@ export async function launchTwoSites({ flags = [], delayWasmMs = 0, viewport = V
     rmSync(userDataDir, { recursive: true, force: true });
   };
   return { deckOrigin, appOrigin, context, newPage, close };
+}
+
+/** Records the page's console errors, page errors and every request URL on the page object. */
+export function watch(page) {
+  page.consoleErrors = [];
+  page.requests = [];
+  page.on('console', (m) => m.type() === 'error' && page.consoleErrors.push(m.text()));
+  page.on('pageerror', (e) => page.consoleErrors.push(`pageerror: ${e.message}`));
+  page.on('request', (r) => page.requests.push(r.url()));
+  return page;
 }
 
 /** The page's `window.hypercam.state()`: the report of the state drawn. */

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { ROOT, launch, layout, ready, settle, state } from './helpers.mjs';
+import { ROOT, launch, layout, ready, settle, state, watch } from './helpers.mjs';
 
 const cli = join(ROOT, 'target', 'release', 'hypercam');
 const lessons = JSON.parse(execFileSync(cli, ['lessons'], { encoding: 'utf8' }));
@@ -20,10 +20,7 @@ after(async () => {
 
 /** Opens the app with `hash` in a page of `size` CSS px. */
 async function open(hash, size) {
-  const page = await browser.context.newPage();
-  page.consoleErrors = [];
-  page.on('console', (m) => m.type() === 'error' && page.consoleErrors.push(m.text()));
-  page.on('pageerror', (e) => page.consoleErrors.push(`pageerror: ${e.message}`));
+  const page = watch(await browser.context.newPage());
   await page.setViewportSize(size);
   await page.goto(`${browser.origin}/#${hash}`);
   await ready(page);

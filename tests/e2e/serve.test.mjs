@@ -2,7 +2,7 @@
 // copies by Accept-Encoding, caching headers, 404s and no way out of the root.
 import assert from 'node:assert/strict';
 import { request } from 'node:http';
-import { mkdirSync, mkdtempSync, rmSync, utimesSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, symlinkSync, utimesSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
@@ -38,6 +38,9 @@ before(async () => {
   const old = new Date(Date.now() - 60_000);
   utimesSync(join(root, 'style.css.br'), old, old); // older than style.css: must not be served
   writeFileSync(join(root, 'pic.png'), 'PNG');
+  // Links inside the root: one to a file outside it (not served), one to a file inside (served).
+  symlinkSync(join(dir, 'secret.txt'), join(root, 'leak.txt'));
+  symlinkSync(join(root, 'pic.png'), join(root, 'alias.png'));
   server = await serve({ root, port: 0 });
 });
 
@@ -126,4 +129,13 @@ test('Accept-Encoding parsing', () => {
   assert.deepEqual([...acceptedEncodings('br;q=0')], []);
   assert.deepEqual([...acceptedEncodings('*')].sort(), ['*', 'br', 'gzip']);
   assert.deepEqual([...acceptedEncodings(undefined)], []);
+});
+
+test('a symlink inside the root to a file outside it is not served; one to a file inside is', async () => {
+  const leak = await get('/leak.txt');
+  assert.equal(leak.status, 404);
+  assert.ok(!leak.body.toString().includes('outside the root'));
+  const alias = await get('/alias.png');
+  assert.equal(alias.status, 200);
+  assert.equal(alias.body.toString(), 'PNG');
 });
