@@ -87,12 +87,19 @@ const postToApp = (page, data) => page.evaluate((data) => {
 
 /**
  * Waits for a message from an app, received after the first `from`, for which `pred(message,
- * arg)` holds (`pred` runs in the page: it sees only its arguments).
+ * arg)` holds. The predicate runs here, in the test (the deck's policy allows no eval), on the
+ * messages read from the page every 50 ms.
  */
-const waitMessage = (page, from, pred, arg = null) => page.waitForFunction(([from, pred, arg]) => {
-  const match = (0, eval)(pred);
-  return window.received.slice(from).find((m) => match(m, arg)) || false;
-}, [from, pred.toString(), arg], { polling: 50, timeout: 15_000 }).then((h) => h.jsonValue());
+async function waitMessage(page, from, pred, arg = null, timeout = 15_000) {
+  const t0 = Date.now();
+  for (;;) {
+    const received = await page.evaluate((from) => window.received.slice(from), from);
+    const match = received.find((m) => pred(m, arg));
+    if (match) return match;
+    if (Date.now() - t0 > timeout) throw new Error(`no message for ${pred} in ${timeout} ms (got ${JSON.stringify(received).slice(0, 300)})`);
+    await new Promise((resolve) => setTimeout(resolve, 50));
+  }
+}
 const receivedCount = (page) => page.evaluate(() => window.received.length);
 
 describe('the example deck, embedding the app from another site', () => {
