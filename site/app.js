@@ -52,6 +52,10 @@ ready.catch(() => {}); // a page without WebGL2 rejects it; that is shown, not a
 
 /** Promises waiting for a frame count above a number: [{ after, resolve, reject }]. */
 let frameWaiters = [];
+/** set() calls not drawn yet. */
+let pendingSets = 0;
+/** Hash navigations by the user whose state is not drawn yet: the page writes no hash meanwhile. */
+let userNavigations = 0;
 /** Frames drawn by the renderers before the current one (they restart after a lost context). */
 let framesBefore = 0;
 
@@ -104,7 +108,21 @@ const api = {
     const error = h.set(String(s));
     if (error !== undefined && error !== null) return Promise.reject(new Error(error));
     const after = api.frames();
-    return new Promise((resolve, reject) => frameWaiters.push({ after, resolve, reject }));
+    // Until it is drawn, a change of the state is this set()'s, not the user's (see canonicalChanged).
+    pendingSets++;
+    return new Promise((resolve, reject) =>
+      frameWaiters.push({
+        after,
+        resolve: (report) => {
+          pendingSets--;
+          resolve(report);
+        },
+        reject: (e) => {
+          pendingSets--;
+          reject(e);
+        },
+      }),
+    );
   },
 };
 window.hypercam = api;
@@ -303,7 +321,10 @@ function showNoWebGL(reason) {
 let jsNotice = '';
 let shownNotice = null;
 function updateNotice() {
-  const text = jsNotice;
+  // The page's own notice, else the app's when its panel (where the app shows it) is not open:
+  // an embed with panel=none or a closed panel still says what was wrong with its state.
+  const appNotice = handle && !paused && !resuming ? handle.notice() : '';
+  const text = jsNotice || (appNotice && panelMode() !== 'open' ? appNotice : '');
   if (text === shownNotice) return;
   shownNotice = text;
   $('notice').textContent = text;
@@ -423,6 +444,8 @@ const HASH_INTERVAL_MS = 250; // browsers throttle replaceState; a drag writes a
 
 function writeHash() {
   hashTimer = null;
+  // A user's navigation is on its way: writing the state now would undo it.
+  if (userNavigations > 0) return;
   lastHashWrite = performance.now();
   const base = location.pathname + location.search;
   const target = lastCanonical === '' ? base : base + '#' + encodeURI(lastCanonical);
@@ -438,24 +461,54 @@ function writeHash() {
 /** The state changed (by the user, a hash change or set()): mirror it in the hash, throttled. */
 function canonicalChanged(canonical) {
   lastCanonical = canonical;
-  jsNotice = ''; // the page's notice was about an older state
+  // A change the user made in the app (a drag, a control) makes the page's notice old news; a
+  // change by a set() still on its way does not (a good hash then a bad one in one frame: the
+  // notice is the bad one's).
+  if (pendingSets === 0) jsNotice = '';
+  scheduleHashWrite();
+}
+
+function scheduleHashWrite() {
   if (hashTimer !== null) return;
   const wait = Math.max(0, HASH_INTERVAL_MS - (performance.now() - lastHashWrite));
   hashTimer = setTimeout(writeHash, wait);
 }
 
-window.addEventListener('hashchange', () => {
+/** The state string of a URL's hash, as typed (the hash a hashchange went to). */
+function hashOfUrl(url) {
+  const i = String(url).indexOf('#');
+  return i < 0 ? '' : String(url).slice(i + 1);
+}
+
+window.addEventListener('hashchange', (event) => {
   if (!handle || stopped) return;
-  const s = hashState();
+  // Where the user went (location.hash may already hold a later write of the page's).
+  const s = hashOfUrl(event.newURL);
+  // A new navigation: the notice of an older one is out of date, also when it goes back to
+  // the state on screen.
+  showNotice('');
   if (s === lastCanonical) return;
   if (paused) {
     pausedState = s; // the URL is the state: shown when the view resumes
     return;
   }
-  jsNotice = '';
-  api.set(s).catch((e) => {
-    showNotice(`Bad state in the URL (${e.message}); showing the previous state instead.`);
-  });
+  // The user's navigation wins over the page's pending write of an older state (during Play
+  // the state changes every frame).
+  if (hashTimer !== null) {
+    clearTimeout(hashTimer);
+    hashTimer = null;
+  }
+  userNavigations++;
+  api
+    .set(s)
+    .catch((e) => {
+      showNotice(`Bad state in the URL (${e.message}); showing the previous state instead.`);
+    })
+    .finally(() => {
+      userNavigations--;
+      // Bring the hash to the canonical form of what is drawn (not for a bad one: it stays as typed).
+      if (userNavigations === 0 && jsNotice === '' && lastCanonical !== hashState()) scheduleHashWrite();
+    });
 });
 
 // --- "Open in Hypercam ↗" when the panel is hidden --------------------------------------
@@ -761,7 +814,9 @@ function onAnimationFrame(now) {
     if (frameWaiters.length) {
       const due = frameWaiters.filter((w) => frames > w.after);
       frameWaiters = frameWaiters.filter((w) => frames <= w.after);
-      for (const w of due) w.resolve();
+      // Each with what was drawn: the report of the frame's state.
+      const report = due.length ? api.state() : null;
+      for (const w of due) w.resolve(report);
     }
     if (!hasOnChange) {
       const canonical = handle.canonical();
