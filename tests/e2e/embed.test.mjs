@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, describe, test } from 'node:test';
 import { serve } from '../../scripts/serve.mjs';
-import { launch, launchTwoSites, settle } from './helpers.mjs';
+import { launch, launchTwoSites, pixelAt, settle } from './helpers.mjs';
 
 /**
  * Host pages on a third server (http://localhost:P3, another site than the app's): each
@@ -186,6 +186,30 @@ describe('on its own page', () => {
     assert.equal(await page.evaluate(() => window.hypercam.canonical()), before);
     assert.equal(await page.evaluate(() => window.hypercam.set('lesson=euler&model=euler&euler=30,-90,0').then(() => window.hypercam.state().euler.deg)).then(String), '30,-90,0');
     assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('the GPU process crashing loses the context too: the view comes back drawn, with its state', async () => {
+    const page = await browser.newPage('lesson=euler&model=euler&euler=30,-45,0');
+    const before = await page.evaluate(() => window.hypercam.canonical());
+    const w = (await page.evaluate(() => window.hypercam.layout())).views.world;
+    const centre = [Math.floor(w.x + w.w / 2), Math.floor(w.y + w.h / 2)];
+    const drawn = await pixelAt(page, ...centre);
+    await page.evaluate(() => {
+      window.contextEvents = [];
+      const c = document.getElementById('hypercam-canvas');
+      for (const e of ['webglcontextlost', 'webglcontextrestored']) c.addEventListener(e, () => window.contextEvents.push(e));
+    });
+    const frames = await page.evaluate(() => window.hypercam.frames());
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Browser.crashGpuProcess');
+    await page.waitForFunction(() => window.contextEvents.includes('webglcontextlost'), null, { timeout: 15_000 });
+    // Paused and resumed on the restore (at once here), drawing again with the same state.
+    await page.waitForFunction((n) => window.hypercam.paused() === null && window.hypercam.frames() > n, frames, { timeout: 15_000 });
+    await settle(page);
+    assert.equal(await page.evaluate(() => window.hypercam.canonical()), before);
+    assert.deepEqual(await pixelAt(page, ...centre), drawn, 'the same picture, not a blank canvas');
+    assert.equal(await page.evaluate(() => document.getElementById('panic').hidden), true);
     await page.close();
   });
 
