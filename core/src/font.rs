@@ -22,6 +22,14 @@ pub fn text_width(text: &str, size: f64) -> f64 {
     f64::from(units) * size / f64::from(m.units_per_em)
 }
 
+/// Whether [`SANS`] has a glyph of its own for `c` (not `.notdef`, the box a renderer draws for
+/// a character the font lacks). The subset has what a lecture on camera models writes; the UI
+/// tests its own words with this.
+#[must_use]
+pub fn has_glyph(c: char) -> bool {
+    metrics().glyphs.get(c as usize).is_some_and(|&g| g != 0)
+}
+
 /// The horizontal metrics of [`SANS`], read once from its `head`, `hhea`, `hmtx` and `cmap`
 /// tables (the few dozen lines of TrueType this needs are cheaper than a font crate in the wasm).
 struct Metrics {

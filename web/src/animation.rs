@@ -68,7 +68,8 @@ impl Player {
 
     /// A Play / Pause button; returns its response (the page's tests find it by its rect).
     pub fn button(&mut self, ui: &mut egui::Ui, play: &str) -> egui::Response {
-        let label = if self.playing { "⏸ Pause".to_owned() } else { format!("▶ {play}") };
+        // ▮▮, not ⏸ (U+23F8): the one font has no glyph for it, and egui would draw a box.
+        let label = if self.playing { "▮▮ Pause".to_owned() } else { format!("▶ {play}") };
         let response = ui.button(label);
         if response.clicked() {
             if self.playing {

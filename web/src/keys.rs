@@ -121,6 +121,16 @@ mod tests {
     }
 
     #[test]
+    fn the_words_the_app_writes_itself_have_glyphs_in_the_one_font() {
+        let words = ["▮▮ Pause", "▶ Play", "▤ Controls", "× Close"];
+        for text in words.iter().copied().chain(HELP.iter().flat_map(|(k, w)| [*k, *w])) {
+            for c in text.chars() {
+                assert!(hypercam_core::font::has_glyph(c), "{c:?} in {text:?} has no glyph: egui would draw a box");
+            }
+        }
+    }
+
+    #[test]
     fn no_key_of_a_slide_deck_moves_the_camera() {
         use egui::Key;
         for key in [
