@@ -56,6 +56,11 @@ let frameWaiters = [];
 let pendingSets = 0;
 /** Hash navigations by the user whose state is not drawn yet: the page writes no hash meanwhile. */
 let userNavigations = 0;
+/**
+ * The user's latest hash was refused: it stays in the address bar as typed (to be fixed), and
+ * the page writes no hash until the next navigation or a change the user makes in the app.
+ */
+let refusedHash = false;
 /** Frames drawn by the renderers before the current one (they restart after a lost context). */
 let framesBefore = 0;
 
@@ -105,6 +110,9 @@ const api = {
   set(s) {
     const h = needHandle();
     if (paused || resuming) return Promise.reject(pausedError());
+    // A new state asked for: the page's notice about an older one is out of date (a bad one
+    // sets its own again below, where it is refused).
+    if (jsNotice) showNotice('');
     const error = h.set(String(s));
     if (error !== undefined && error !== null) return Promise.reject(new Error(error));
     const after = api.frames();
@@ -444,8 +452,9 @@ const HASH_INTERVAL_MS = 250; // browsers throttle replaceState; a drag writes a
 
 function writeHash() {
   hashTimer = null;
-  // A user's navigation is on its way: writing the state now would undo it.
-  if (userNavigations > 0) return;
+  // A user's navigation is on its way, or was refused and stays as typed: writing the state
+  // now would undo it.
+  if (userNavigations > 0 || refusedHash) return;
   lastHashWrite = performance.now();
   const base = location.pathname + location.search;
   const target = lastCanonical === '' ? base : base + '#' + encodeURI(lastCanonical);
@@ -464,7 +473,10 @@ function canonicalChanged(canonical) {
   // A change the user made in the app (a drag, a control) makes the page's notice old news; a
   // change by a set() still on its way does not (a good hash then a bad one in one frame: the
   // notice is the bad one's).
-  if (pendingSets === 0) jsNotice = '';
+  if (pendingSets === 0) {
+    jsNotice = '';
+    refusedHash = false;
+  }
   scheduleHashWrite();
 }
 
@@ -487,6 +499,7 @@ window.addEventListener('hashchange', (event) => {
   // A new navigation: the notice of an older one is out of date, also when it goes back to
   // the state on screen.
   showNotice('');
+  refusedHash = false;
   if (s === lastCanonical) return;
   if (paused) {
     pausedState = s; // the URL is the state: shown when the view resumes
@@ -502,6 +515,7 @@ window.addEventListener('hashchange', (event) => {
   api
     .set(s)
     .catch((e) => {
+      refusedHash = true;
       showNotice(`Bad state in the URL (${e.message}); showing the previous state instead.`);
     })
     .finally(() => {
