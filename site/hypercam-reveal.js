@@ -7,7 +7,7 @@
  *   <script>Reveal.initialize({ plugins: [HypercamReveal] });</script>
  *
  *   <section>
- *     <iframe data-hypercam src="https://example.org/hypercam/#lesson=euler&model=euler&euler=30,-90,0&panel=none"
+ *     <iframe data-hypercam src="../index.html#lesson=euler&model=euler&euler=30,-90,0&panel=none"
  *             width="800" height="450" title="Hypercam: Euler angles"></iframe>
  *     <span class="fragment" data-hypercam-state="lesson=euler&model=euler&euler=30,-45,0&panel=none"></span>
  *   </section>
