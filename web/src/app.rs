@@ -219,32 +219,65 @@ impl HypercamApp {
     }
 }
 
+/// The report of one frame: the one the frame began with (the lesson panels among the controls
+/// show it), the one made again if the controls changed the state, and the numbers' rows of
+/// the latest, made once whether the panel shows them or only the page reads them.
+struct FrameReport {
+    start: Json,
+    made: Option<Json>,
+    rows: Option<Vec<(String, String)>>,
+}
+
+impl FrameReport {
+    fn new(state: &State) -> FrameReport {
+        FrameReport { start: report(state), made: None, rows: None }
+    }
+
+    /// The report of the state as it is now.
+    fn current(&self) -> &Json {
+        self.made.as_ref().unwrap_or(&self.start)
+    }
+
+    /// The controls changed the state: its report again (and its rows, when asked for).
+    fn remake(&mut self, state: &State) {
+        self.made = Some(report(state));
+        self.rows = None;
+    }
+
+    fn rows(&mut self) -> &[(String, String)] {
+        if self.rows.is_none() {
+            self.rows = Some(numbers::rows(self.current()));
+        }
+        self.rows.as_deref().unwrap_or_default()
+    }
+}
+
 impl HypercamApp {
     /// The controls and the numbers (the side panel, the bottom panel or the drawer). The
     /// controls may change the state; the numbers are of the state after them.
-    fn panel(&mut self, ui: &mut egui::Ui, start: &Json, notice: &str, made: &mut Option<Json>) {
+    fn panel(&mut self, ui: &mut egui::Ui, frame: &mut FrameReport, notice: &str) {
         egui::ScrollArea::vertical().show(ui, |ui| {
             if !notice.is_empty() {
                 ui.colored_label(labels::color(self.state.presentation.theme.palette().alert), notice);
                 ui.separator();
             }
             let before = self.state.clone();
-            if self.controls.show(ui, &mut self.state, start) {
+            if self.controls.show(ui, &mut self.state, &frame.start) {
                 self.trail.clear();
             }
             if self.state != before {
                 // The lesson panels showed the numbers of the state the frame began with: they
                 // catch up at the next frame.
                 ui.ctx().request_repaint();
-                *made = Some(report(&self.state));
+                frame.remake(&self.state);
             }
-            numbers::show(ui, &numbers::rows(made.as_ref().unwrap_or(start)), self.state.presentation.theme.palette());
+            numbers::show(ui, frame.rows(), self.state.presentation.theme.palette());
         });
     }
 
     /// `panel=closed`: the button that opens and closes the drawer, at the top right, and the
     /// drawer of controls over the left of the views.
-    fn drawer(&mut self, ctx: &egui::Context, screen: egui::Rect, start: &Json, notice: &str, made: &mut Option<Json>) {
+    fn drawer(&mut self, ctx: &egui::Context, screen: egui::Rect, frame: &mut FrameReport, notice: &str) {
         let label = if self.drawer_open { "× Close" } else { "▤ Controls" };
         let button = egui::Area::new(egui::Id::unique("controls-button"))
             .anchor(egui::Align2::RIGHT_TOP, egui::vec2(-8.0, 8.0))
@@ -257,12 +290,12 @@ impl HypercamApp {
         if self.drawer_open {
             let width = DRAWER_WIDTH.min(0.9 * screen.width());
             egui::Area::new(egui::Id::unique("controls-drawer")).fixed_pos(screen.min).order(egui::Order::Middle).show(ctx, |ui| {
-                let frame = egui::Frame::side_top_panel(ui.style());
-                let margin = frame.total_margin().sum();
-                frame.show(ui, |ui| {
+                let look = egui::Frame::side_top_panel(ui.style());
+                let margin = look.total_margin().sum();
+                look.show(ui, |ui| {
                     ui.set_width(width - margin.x);
                     ui.set_height(screen.height() - margin.y);
-                    self.panel(ui, start, notice, made);
+                    self.panel(ui, frame, notice);
                 });
             });
         }
@@ -325,26 +358,24 @@ impl eframe::App for HypercamApp {
         let before = self.state.clone();
         let notice = self.shared.borrow().notice.clone();
         // The lesson panels among the controls show the numbers of the state the frame began
-        // with (after the drag); if the controls change it, the report is made again (`made`)
-        // from the final state for the numbers, `state()` and the views.
-        let start = report(&self.state);
-        let mut made = None;
+        // with (after the drag); if the controls change it, the report is made again from the
+        // final state for the numbers, `state()` and the views.
+        let mut frame = FrameReport::new(&self.state);
         self.controls.buttons.clear();
         match mode {
             PanelMode::Open if css.x < NARROW => {
-                egui::Panel::bottom("controls-bottom").resizable(true).default_size(280.0).show(ui, |ui| self.panel(ui, &start, &notice, &mut made));
+                egui::Panel::bottom("controls-bottom").resizable(true).default_size(280.0).show(ui, |ui| self.panel(ui, &mut frame, &notice));
             }
             PanelMode::Open => {
-                egui::Panel::left("controls-side").resizable(true).default_size(310.0).show(ui, |ui| self.panel(ui, &start, &notice, &mut made));
+                egui::Panel::left("controls-side").resizable(true).default_size(310.0).show(ui, |ui| self.panel(ui, &mut frame, &notice));
             }
-            PanelMode::Closed => self.drawer(&ctx, screen, &start, &notice, &mut made),
+            PanelMode::Closed => self.drawer(&ctx, screen, &mut frame, &notice),
             PanelMode::None => {}
         }
         self.help(&ctx);
         if self.state != before && self.drag.map(|d| d.target) != Some(Target::Camera) {
             self.record_trail();
         }
-        let report = made.unwrap_or(start);
 
         // What the page and the controls button cover at the top right: captions clear it.
         let zoom = ctx.zoom_factor();
@@ -395,8 +426,8 @@ impl eframe::App for HypercamApp {
         let on_change = {
             let mut shared = self.shared.borrow_mut();
             shared.frames += 1;
-            shared.report = report.to_text();
-            shared.numbers = numbers::to_json(&numbers::rows(&report));
+            shared.report = frame.current().to_text();
+            shared.numbers = numbers::to_json(frame.rows());
             let changed = canonical != shared.canonical;
             if changed {
                 shared.canonical.clone_from(&canonical);
