@@ -113,16 +113,13 @@ impl PanelMode {
     }
 }
 
-/// The range of `scale=`: half size for a crowded laptop screen, four times for the back row.
-pub const SCALE_RANGE: std::ops::RangeInclusive<f64> = 0.5..=4.0;
-
 /// Everything about how the state is shown.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Presentation {
     pub views: Views,
     /// `None`: it depends on the page's size ([`PanelMode::resolve`]).
     pub panel: Option<PanelMode>,
-    /// Text, line widths and markers of the views and the UI, times this (in [`SCALE_RANGE`]).
+    /// Text, line widths and markers of the views and the UI, times this (in `state::limits::SCALE`).
     pub scale: f64,
     pub theme: Theme,
 }

@@ -50,6 +50,14 @@ pub const TARGET: Range = closed(-1e6, 1e6, "each coordinate must be within ±10
 pub const ELEVATION: Range = closed(-90.0, 90.0, "elevation must be in [-90, 90] degrees");
 /// The interpolation parameter and the Euler replay's s.
 pub const UNIT: Range = closed(0.0, 1.0, "must be in [0, 1]");
+/// The q and −q lesson's turn, degrees: two full turns bring q back.
+pub const TURN: Range = closed(0.0, crate::motion::MAX_TURN, "must be in [0, 720] degrees");
+/// Each coordinate of the matrices lesson's probe.
+pub const PROBE: Range = closed(-crate::matrices::PROBE_LIMIT, crate::matrices::PROBE_LIMIT, "each coordinate must be within ±1000");
+/// Each coordinate of an arcball drag's points, in ball units.
+pub const BALL: Range = closed(-crate::ball_drag::LIMIT, crate::ball_drag::LIMIT, "ball coordinates must be in [-100, 100]");
+/// `scale=`: half size for a crowded laptop screen, four times for the back row.
+pub const SCALE: Range = closed(0.5, 4.0, "must be in [0.5, 4]");
 
 #[cfg(test)]
 mod tests {
@@ -62,6 +70,8 @@ mod tests {
         assert!(DIST.contains(1e-6) && !DIST.contains(1e308));
         assert!(TARGET.contains(-1e6) && !TARGET.contains(1.7e308));
         assert!(!UNIT.contains(f64::NAN) && !FOV.contains(f64::NAN));
+        assert!(TURN.contains(720.0) && !TURN.contains(-0.5) && PROBE.contains(-1000.0) && !BALL.contains(100.5));
+        assert!(SCALE.contains(0.5) && SCALE.contains(4.0) && !SCALE.contains(0.25));
     }
 
     #[test]

@@ -10,7 +10,7 @@ use super::{ArcballSettings, Interp, Lens, Parsed, Rotation, State};
 use crate::arcball::Mapping;
 use crate::euler::EulerOrder;
 use crate::interp::{Method, Way};
-use crate::presentation::{PanelMode, Presentation, SCALE_RANGE, Views, ViewsError};
+use crate::presentation::{PanelMode, Presentation, Views, ViewsError};
 use crate::quat;
 use crate::theme::Theme;
 
@@ -161,10 +161,11 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
 
     s.lens = lens(p)?;
     if let Some(v) = p.get("probe") {
-        let probe = DVec3::from_array(numbers::<3>("probe", v)?);
-        if let Some(c) = probe.to_array().into_iter().find(|c| c.abs() > crate::matrices::PROBE_LIMIT) {
-            return Err(out_of_range("probe", c, "each coordinate must be within ±1000"));
+        let probe = numbers::<3>("probe", v)?;
+        for c in probe {
+            within("probe", c, &limits::PROBE)?;
         }
+        let probe = DVec3::from_array(probe);
         if s.lesson == Some(Lesson::Matrices) {
             s.probe = probe;
         } else {
@@ -227,9 +228,7 @@ fn presentation(p: &Pairs) -> Result<Presentation> {
     }
     if let Some(v) = p.get("scale") {
         out.scale = single("scale", v)?;
-        if !SCALE_RANGE.contains(&out.scale) {
-            return Err(out_of_range("scale", out.scale, "must be in [0.5, 4]"));
-        }
+        within("scale", out.scale, &limits::SCALE)?;
     }
     if let Some(v) = p.get("theme") {
         out.theme = Theme::parse(v).ok_or_else(|| unknown("theme", v, Theme::NAMES))?;
@@ -256,9 +255,7 @@ fn ball_drag(p: &Pairs, s: &State) -> Result<Option<crate::ball_drag::BallDrag>>
     let point = |key: &str, v: &str| -> Result<glam::DVec2> {
         let xy = numbers::<2>(key, v)?;
         for c in xy {
-            if c.abs() > crate::ball_drag::LIMIT {
-                return Err(out_of_range(key, c, "ball coordinates must be in [-100, 100]"));
-            }
+            within(key, c, &limits::BALL)?;
         }
         Ok(glam::DVec2::from_array(xy))
     };
@@ -270,15 +267,13 @@ fn ball_drag(p: &Pairs, s: &State) -> Result<Option<crate::ball_drag::BallDrag>>
 fn motion(p: &Pairs, s: &mut State, warnings: &mut Vec<Warning>) -> Result<()> {
     let quat_model = matches!(s.rotation, Rotation::Quat(_)) && s.interp.is_none();
     let euler_model = matches!(s.rotation, Rotation::Euler { .. });
-    for (key, lesson, model_ok, max, why) in [
-        ("turn", Lesson::DoubleCover, quat_model, crate::motion::MAX_TURN, "it needs lesson=doublecover and model=quat without a, b, t"),
-        ("replay", Lesson::Euler, euler_model, 1.0, "it needs lesson=euler and model=euler"),
+    for (key, lesson, model_ok, range, why) in [
+        ("turn", Lesson::DoubleCover, quat_model, &limits::TURN, "it needs lesson=doublecover and model=quat without a, b, t"),
+        ("replay", Lesson::Euler, euler_model, &limits::UNIT, "it needs lesson=euler and model=euler"),
     ] {
         let Some(v) = p.get(key) else { continue };
         let x = single(key, v)?;
-        if !(0.0..=max).contains(&x) {
-            return Err(out_of_range(key, x, if key == "turn" { "must be in [0, 720] degrees" } else { "must be in [0, 1]" }));
-        }
+        within(key, x, range)?;
         if s.lesson != Some(lesson) || !model_ok {
             warnings.push(Warning { key: key.to_owned(), message: format!("ignored: {why}") });
             continue;
