@@ -4,12 +4,10 @@
 // load, after a drag and with the app arriving late; fragments drive the app; a drag
 // released outside the iframe ends; Esc and Tab leave the app; the messages are answered.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { join } from 'node:path';
 import { after, before, describe, test } from 'node:test';
-import { ROOT, launchTwoSites, settle } from './helpers.mjs';
+import { launchTwoSites, lessonRegistry, settle } from './helpers.mjs';
 
-const LESSONS = JSON.parse(execFileSync(join(ROOT, 'target', 'release', 'hypercam'), ['lessons'], { encoding: 'utf8' }));
+const LESSONS = lessonRegistry();
 const slideOf = (name) => 1 + LESSONS.findIndex((l) => l.name === name); // slide 0 is the title
 const keyState = (name, key) => LESSONS.find((l) => l.name === name).key_states.find((k) => k.name === key).state;
 

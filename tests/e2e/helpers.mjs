@@ -1,6 +1,7 @@
 // Shared by the browser tests and scripts/measure.mjs: the static server on a free loopback
 // port, Debian's Chromium through playwright-core, page helpers, and a small PNG decoder for
 // screenshots.
+import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
@@ -11,6 +12,12 @@ import { serve } from '../../scripts/serve.mjs';
 
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
 export const DIST = join(ROOT, 'dist');
+/** The CLI that `npm run build` makes: the tests compare the page with it. */
+export const CLI = join(ROOT, 'target', 'release', 'hypercam');
+/** `hypercam ARGS...` printing JSON (inspect, lessons), parsed. */
+export const cliJson = (...args) => JSON.parse(execFileSync(CLI, args, { encoding: 'utf8' }));
+/** The lesson registry as `hypercam lessons` prints it: the tests walk it. */
+export const lessonRegistry = () => cliJson('lessons');
 export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 
 /** The flags that make headless Debian Chromium quiet, offline and WebGL2-capable (SwiftShader). */

@@ -3,15 +3,12 @@
 // 2 (0, v1 × v2) (checked against our own Hamilton product); after setting a pair with
 // parallel vector parts they agree; and the page's numbers are those of `hypercam inspect`.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { ROOT, launch, qmul, settle } from './helpers.mjs';
+import { cliJson, launch, lessonRegistry, qmul, settle } from './helpers.mjs';
 
-const cli = join(ROOT, 'target', 'release', 'hypercam');
-const lessons = JSON.parse(execFileSync(cli, ['lessons'], { encoding: 'utf8' }));
+const lessons = lessonRegistry();
 const lesson = lessons.find((l) => l.name === 'algebra');
-const inspect = (s) => JSON.parse(execFileSync(cli, ['inspect', s], { encoding: 'utf8' }));
+const inspect = (s) => cliJson('inspect', s);
 
 const close = (a, b, eps, what) =>
   a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) <= eps, `${what}[${i}]: ${x} vs ${b[i]}`));

@@ -3,12 +3,9 @@
 // lifted points; a closed loop back to the press point restores q exactly; the next press
 // folds the drag into q; the ball overlay is drawn where layout() says the ball is.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { ROOT, launch, layout, pixelAt, settle, state } from './helpers.mjs';
+import { CLI, cliJson, launch, layout, pixelAt, settle, state } from './helpers.mjs';
 
-const cli = join(ROOT, 'target', 'release', 'hypercam');
 const OPENING = 'lesson=arcball&q=0.9,0.1,0.3,0.1';
 
 let browser;
@@ -88,7 +85,7 @@ test('a real drag shows p0 and p1 in state(), turns by twice the arc, and is dra
   const canonical = await page.evaluate(() => window.hypercam.canonical());
   assert.match(canonical, /&p0=[^&]+&p1=/);
   // The page and the CLI agree on the dragged orientation of that state.
-  const expected = JSON.parse(execFileSync(cli, ['inspect', canonical], { encoding: 'utf8' }));
+  const expected = cliJson('inspect', canonical);
   assert.ok(maxDiff(s.q, expected.q) < 1e-12, `page ${s.q}, CLI ${expected.q}`);
   // The overlay draws p0 under the press and p1 under the pointer.
   assertColour(await pixelAt(page, ...at(a)), P0_COLOUR, 'p0 at the press point');

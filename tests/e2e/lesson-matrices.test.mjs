@@ -2,13 +2,10 @@
 // computation from the view and projection matrices the page reports; V·M is the identity;
 // WebGPU's depth is (z + 1)/2 of the lecture's; the NDC view replaces the hypersphere.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { ROOT, launch, set, settle, state } from './helpers.mjs';
+import { launch, lessonRegistry, set, settle, state } from './helpers.mjs';
 
-const cli = join(ROOT, 'target', 'release', 'hypercam');
-const lesson = JSON.parse(execFileSync(cli, ['lessons'], { encoding: 'utf8' })).find((l) => l.name === 'matrices');
+const lesson = lessonRegistry().find((l) => l.name === 'matrices');
 
 let browser;
 before(async () => {

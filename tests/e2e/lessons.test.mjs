@@ -2,13 +2,10 @@
 // without console errors, and the page reports the same numbers as `hypercam inspect` of that
 // state: a new lesson is tested here without touching this file.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { ROOT, launch, settle } from './helpers.mjs';
+import { cliJson, launch, lessonRegistry, settle } from './helpers.mjs';
 
-const cli = join(ROOT, 'target', 'release', 'hypercam');
-const lessons = JSON.parse(execFileSync(cli, ['lessons'], { encoding: 'utf8' }));
+const lessons = lessonRegistry();
 
 let browser;
 before(async () => {
@@ -33,7 +30,7 @@ for (const lesson of lessons) {
     assert.equal(state.lesson, lesson.name);
     assert.equal(await page.evaluate(() => window.hypercam.notice()), '');
     assert.deepEqual(page.consoleErrors, []);
-    const expected = JSON.parse(execFileSync(cli, ['inspect', lesson.state], { encoding: 'utf8' }));
+    const expected = cliJson('inspect', lesson.state);
     // wasm's and the native libm's sin and cos may differ in the last bit.
     state.q.forEach((x, i) => assert.ok(Math.abs(x - expected.q[i]) < 1e-12, `q[${i}]: ${x} vs ${expected.q[i]}`));
     assert.equal(state.euler.gimbal_lock, expected.euler.gimbal_lock);
@@ -64,7 +61,7 @@ test('a URL that names only the lesson offers its opening state: Start the lesso
   await page.mouse.click(b.x + b.w / 2, b.y + b.h / 2);
   await settle(page);
   const after = await page.evaluate(() => window.hypercam.state());
-  const expected = JSON.parse(execFileSync(cli, ['inspect', euler.state], { encoding: 'utf8' }));
+  const expected = cliJson('inspect', euler.state);
   assert.equal(after.state, expected.state);
   assert.equal(after.euler.dof, 2);
   assert.deepEqual(page.consoleErrors, []);

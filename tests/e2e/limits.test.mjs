@@ -3,11 +3,9 @@
 // refuses, naming the same key.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { ROOT, launch, settle } from './helpers.mjs';
+import { CLI, launch, settle } from './helpers.mjs';
 
-const cli = join(ROOT, 'target', 'release', 'hypercam');
 
 let browser;
 before(async () => {
@@ -20,7 +18,7 @@ after(async () => {
 /** The CLI's verdict on a state: its canonical form, or its one-line error. */
 function inspect(state) {
   try {
-    return { state: JSON.parse(execFileSync(cli, ['inspect', state], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] })).state };
+    return { state: JSON.parse(execFileSync(CLI, ['inspect', state], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] })).state };
   } catch (e) {
     return { error: String(e.stderr).trim() };
   }

@@ -2,11 +2,9 @@
 // the URL hash is the state, window.hypercam's set()/state()/numbers() agree, and a panic
 // is shown in the page.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
-import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { ROOT, launch, settle } from './helpers.mjs';
+import { CLI, cliJson, launch, settle } from './helpers.mjs';
 
 let browser;
 before(async () => {
@@ -62,10 +60,9 @@ test('the URL hash sets the state; state() is the CLI inspect report', async () 
   assert.equal(await page.evaluate(() => window.hypercam.notice()), '');
 
   // The same JSON as `hypercam inspect` (native vs wasm maths may differ in the last bits).
-  const cli = join(ROOT, 'target', 'release', 'hypercam');
-  if (!existsSync(cli)) assert.fail('target/release/hypercam is missing: npm run build makes it');
+  if (!existsSync(CLI)) assert.fail('target/release/hypercam is missing: npm run build makes it');
   const state = 'q=0.9,0.1,0.3,0.2&fov=50&dist=7';
-  const expected = JSON.parse(execFileSync(cli, ['inspect', state], { encoding: 'utf8' }));
+  const expected = cliJson('inspect', state);
   await page.evaluate((s) => window.hypercam.set(s), state);
   assertClose(await page.evaluate(() => window.hypercam.state()), expected, 1e-12, 'state()');
   assert.deepEqual(page.consoleErrors, []);

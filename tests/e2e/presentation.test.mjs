@@ -2,13 +2,10 @@
 // views fill the frame, the controls stay out of their way (a drawer behind a button, or none),
 // a resize gives the layout of a fresh load, and the drawer's controls work.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { ROOT, launch, layout, ready, settle, state, watch } from './helpers.mjs';
+import { launch, layout, lessonRegistry, ready, settle, state, watch } from './helpers.mjs';
 
-const cli = join(ROOT, 'target', 'release', 'hypercam');
-const lessons = JSON.parse(execFileSync(cli, ['lessons'], { encoding: 'utf8' }));
+const lessons = lessonRegistry();
 
 let browser;
 before(async () => {
