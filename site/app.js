@@ -520,8 +520,8 @@ window.addEventListener('hashchange', (event) => {
     })
     .finally(() => {
       userNavigations--;
-      // Bring the hash to the canonical form of what is drawn (not for a bad one: it stays as typed).
-      if (userNavigations === 0 && jsNotice === '' && lastCanonical !== hashState()) scheduleHashWrite();
+      // Bring the hash to the canonical form of what is drawn (writeHash leaves a refused one as typed).
+      if (userNavigations === 0 && lastCanonical !== hashState()) scheduleHashWrite();
     });
 });
 
