@@ -98,6 +98,23 @@ async function waitMessage(page, from, pred, arg = null, timeout = 15_000) {
     await new Promise((resolve) => setTimeout(resolve, 50));
   }
 }
+/**
+ * On the title slide with the first lesson's app preloaded (`frame`): the deck keeps the
+ * keyboard, ArrowRight goes to the lesson's slide, where the app, shown now, draws and still
+ * leaves the keys to the deck (the next ArrowRight shows the first fragment). Closes the page.
+ */
+async function arrowsStayWithTheDeck(page, frame) {
+  assert.equal(await topFocus(page), 'BODY');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => Reveal.getIndices().h === 1);
+  await frame.waitForFunction(() => window.hypercam.frames() > 2);
+  assert.equal(await topFocus(page), 'BODY');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => Reveal.getIndices().f === 0);
+  assert.deepEqual(page.consoleErrors, []);
+  await page.close();
+}
+
 const receivedCount = (page) => page.evaluate(() => window.received.length);
 
 describe('the example deck, embedding the app from another site', () => {
@@ -156,16 +173,7 @@ describe('the example deck, embedding the app from another site', () => {
     const page = await openDeck(b, '&preloadIframes=true');
     const frame = await appFrame(page, b, 'matrices', { drawn: false }); // loaded while the title is shown
     assert.deepEqual(await indices(page), { h: 0, f: -1 });
-    assert.equal(await topFocus(page), 'BODY');
-    await page.keyboard.press('ArrowRight');
-    await page.waitForFunction(() => Reveal.getIndices().h === 1);
-    // Shown now, it draws, and still leaves the keys to the deck.
-    await frame.waitForFunction(() => window.hypercam.frames() > 2);
-    assert.equal(await topFocus(page), 'BODY');
-    await page.keyboard.press('ArrowRight');
-    await page.waitForFunction(() => Reveal.getIndices().f === 0);
-    assert.deepEqual(page.consoleErrors, []);
-    await page.close();
+    await arrowsStayWithTheDeck(page, frame);
   });
 
   test('after a drag in the app, ArrowRight, PageDown and Space advance the deck; Shift+ArrowRight stays in the app', async () => {
@@ -373,15 +381,7 @@ describe('the example deck with the app\'s wasm arriving 1.5 s late', () => {
     const t0 = Date.now();
     const frame = await appFrame(page, b, 'matrices', { drawn: false });
     assert.ok(Date.now() - t0 > 1000, 'the app started after the delay');
-    assert.equal(await topFocus(page), 'BODY');
-    await page.keyboard.press('ArrowRight');
-    await page.waitForFunction(() => Reveal.getIndices().h === 1);
-    await frame.waitForFunction(() => window.hypercam.frames() > 2);
-    assert.equal(await topFocus(page), 'BODY');
-    await page.keyboard.press('ArrowRight');
-    await page.waitForFunction(() => Reveal.getIndices().f === 0);
-    assert.deepEqual(page.consoleErrors, []);
-    await page.close();
+    await arrowsStayWithTheDeck(page, frame);
   });
 
   test('a fragment shown before the app is ready sets its state when the app starts', async () => {
