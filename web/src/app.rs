@@ -132,8 +132,6 @@ impl HypercamApp {
         let Some(mut active) = self.drag else { return };
         let (q, going_on) = ctx.input(|i| active.update(i));
         match active.target {
-            // A press that has not moved changes nothing (not even the last digit of a polar angle).
-            Target::Camera if q == self.state.orientation() => {}
             Target::Camera => self.set_orientation(q),
             Target::Sphere => self.state.sphere = q,
         }
@@ -167,9 +165,7 @@ impl HypercamApp {
         let Some(pose) = pose else { return self.touches.gesture() };
         // The second finger ends the first one's drag where it got to.
         (self.drag, self.lesson_drag) = (None, None);
-        if quat::angle_between(pose.q, q) > 0.0 {
-            self.set_orientation(pose.q);
-        }
+        self.set_orientation(pose.q);
         keys::set_distance(&mut self.state, pose.distance);
         true
     }
@@ -177,6 +173,11 @@ impl HypercamApp {
     /// Sets the camera's orientation in the current model (an interpolation becomes a free
     /// quaternion; the polar model keeps what it can, dropping the roll).
     fn set_orientation(&mut self, q: DQuat) {
+        // The orientation it already has changes nothing: not a press that has not moved, not
+        // a pinch without a twist, not even the last digit of a polar angle re-read from q.
+        if q == self.state.orientation() {
+            return;
+        }
         // A lesson's motion (q is the turned orientation) is folded into the model's values.
         (self.state.turn, self.state.replay) = (0.0, 0.0);
         self.controls.stop_animations();
