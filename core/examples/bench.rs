@@ -94,11 +94,11 @@ fn main() {
     let (free_lists, free_report, (free_render, _)) = (lists(free), reports(free), render_ms(free, 960, 540, 9));
     println!("free camera: display lists {free_lists:.3} ms, report {:.1} µs, render 960x540 {free_render:.1} ms", free_report * 1e3);
     for l in &LESSONS {
-        let s = State::parse(l.state).expect("lesson state").state;
+        let s = State::parse(l.info().state).expect("lesson state").state;
         let (d, r, (p, _)) = (lists(&s), reports(&s), render_ms(&s, 960, 540, 9));
         println!(
             "lesson {:<12} display lists {d:.3} ms ({:.2}x), report {:.1} µs ({:.2}x), render {p:.1} ms ({:.2}x)",
-            l.lesson.name(),
+            l.info().name,
             d / free_lists,
             r * 1e3,
             r / free_report,

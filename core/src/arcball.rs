@@ -277,6 +277,13 @@ fn constrain(v: DVec3, axis: DVec3) -> DVec3 {
     DVec3::new(-axis.y, axis.x, 0.0).try_normalize().unwrap_or(DVec3::X)
 }
 
+/// How drags turn the camera.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct ArcballSettings {
+    pub mapping: Mapping,
+    pub constraint: Constraint,
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -119,6 +119,31 @@ pub fn rows3(m: DMat3) -> [[f64; 3]; 3] {
     [t.x_axis.to_array(), t.y_axis.to_array(), t.z_axis.to_array()]
 }
 
+/// The camera's lens: the inputs of the projection matrix.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lens {
+    /// Vertical field of view, degrees, in (0, 180).
+    pub fov: f64,
+    /// Width / height of the camera's image.
+    pub aspect: f64,
+    pub near: f64,
+    pub far: f64,
+}
+
+impl Default for Lens {
+    fn default() -> Lens {
+        Lens { fov: 60.0, aspect: 1.5, near: 0.1, far: 100.0 }
+    }
+}
+
+impl Lens {
+    /// The lecture's projection matrix (OpenGL, depth to [-1, 1]).
+    #[must_use]
+    pub fn projection(&self) -> glam::DMat4 {
+        perspective_gl(self.fov.to_radians(), self.aspect, self.near, self.far)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,7 +2,7 @@
 //! `window.hypercam.state()` print the same text). Hand-written to keep serde out of the
 //! wasm bundle; object keys keep their insertion order, so the output is deterministic.
 
-use crate::state;
+use crate::exact;
 
 /// A JSON value.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,7 +56,7 @@ impl Json {
         match self {
             Json::Null => out.push_str("null"),
             Json::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
-            Json::Num(x) if x.is_finite() => out.push_str(&state::format_number(*x)),
+            Json::Num(x) if x.is_finite() => out.push_str(&exact::format(*x)),
             Json::Num(_) => out.push_str("null"),
             Json::Str(s) => write_str(s, out),
             Json::Arr(items) => {

@@ -12,20 +12,18 @@
 //! Nothing here knows about a GPU, egui or the browser. The tiny-skia renderer sits behind
 //! the `raster` feature so that the web build does not carry it.
 
-pub mod algebra;
 pub mod arcball;
 pub mod axis;
-pub mod ball_drag;
 pub mod camera;
 pub mod contrast;
 pub mod display;
 pub mod euler;
+pub mod exact;
 pub mod font;
 pub mod hypersphere;
 pub mod interp;
 pub mod json;
 pub mod lessons;
-pub mod matrices;
 pub mod motion;
 pub mod numbers;
 pub mod polar;
@@ -35,6 +33,7 @@ pub mod report;
 pub mod scene;
 pub mod state;
 pub mod theme;
+pub mod view;
 pub mod viewport;
 
 #[cfg(feature = "raster")]

@@ -1,6 +1,6 @@
 //! Numbers as the UI shows them (captions, panels): rounded to a fixed number of decimals,
 //! trailing zeros dropped, a true minus sign, and never "-0". The state format keeps every
-//! digit (`state::format_number`); this is only for reading.
+//! digit (`exact::format`); this is only for reading.
 
 use glam::{DQuat, DVec3};
 

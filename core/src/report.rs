@@ -5,50 +5,14 @@
 //! is computed from the same [`State`] methods the view builders call.
 
 use crate::camera::{GL_TO_ZERO_ONE, rows3, rows4};
-use crate::euler::Euler;
 use crate::hypersphere::{self, Stereo};
 use crate::interp::Method;
 use crate::json::Json;
 use crate::polar::Polar;
 use crate::quat;
-use crate::state::{Rotation, State};
+use crate::state::State;
 
-mod arcball;
-pub mod doublecover;
-pub mod replay;
-pub mod slerp;
-
-/// The Euler angles the UI shows for a state, with their degrees and whether they are at
-/// gimbal lock: the state's own angles in the Euler model (the degrees exactly as typed, not
-/// re-extracted), otherwise the angles read off its orientation in its order.
-#[must_use]
-pub fn euler_angles(state: &State) -> (Euler, [f64; 3], bool) {
-    match state.rotation {
-        // A replay turns the camera away from its angles: then they are read off it. At its ends
-        // (s = 0 and s = 1, where the turn is exactly 0° and q is exactly q₀) the camera is the
-        // typed angles' again, and so are the angles shown (and the lost axis, which at lock
-        // depends on the triple, not only on the orientation).
-        Rotation::Euler { deg } if state.interp.is_none() && crate::motion::replay_angle(state.replay) == 0.0 => {
-            let e = Euler { order: state.order, angles: deg.map(f64::to_radians) };
-            (e, deg, e.dof() < 3)
-        }
-        _ => {
-            let x = Euler::from_quat(state.orientation(), state.order);
-            (x.euler, x.euler.angles.map(f64::to_degrees), x.gimbal_lock)
-        }
-    }
-}
-
-/// The polar values the UI shows: the state's own in the polar model (as typed, like the Euler
-/// model's angles: re-extracted from q at the pole they read 39.99999999999999 and
-/// 89.99999999999999), otherwise read off the orientation; and the roll polar cannot hold.
-#[must_use]
-pub fn polar_values(state: &State) -> (Polar, f64) {
-    match state.rotation {
-        Rotation::Polar { azimuth, elevation, radius } => (Polar { azimuth: azimuth.to_radians(), elevation: elevation.to_radians(), radius }, 0.0),
-        _ => Polar::from_quat(state.orientation(), state.distance()),
-    }
-}
+pub use crate::state::shown::{euler_angles, polar_values};
 
 fn stereo_json(s: Stereo) -> Json {
     match s {
@@ -80,7 +44,7 @@ pub fn report(state: &State) -> Json {
 
     let mut fields = vec![
         ("state", Json::Str(state.to_string())),
-        ("lesson", state.lesson.map_or(Json::Null, |l| Json::Str(l.name().to_owned()))),
+        ("lesson", state.lesson.map_or(Json::Null, |l| Json::Str(l.info().name.to_owned()))),
         ("model", Json::Str(state.rotation.model().to_owned())),
         ("q", Json::nums(&quat::to_wxyz(q))),
         ("norm", Json::Num(quat::length(q))),
@@ -93,7 +57,7 @@ pub fn report(state: &State) -> Json {
                 ("deg", Json::nums(&euler_deg)),
                 ("gimbal_lock", Json::Bool(gimbal_lock)),
                 ("dof", Json::Num(euler.dof() as f64)),
-                ("lost_axis", replay::lost_axis(&euler).map_or(Json::Null, |a| Json::nums(&a.to_array()))),
+                ("lost_axis", crate::lessons::euler::report::lost_axis(&euler).map_or(Json::Null, |a| Json::nums(&a.to_array()))),
             ]),
         ),
         (
@@ -126,9 +90,6 @@ pub fn report(state: &State) -> Json {
         ("stereo_antipode", stereo_json(hypersphere::antipode(stereo))),
         ("presentation", presentation(&state.presentation)),
     ];
-    if state.lesson == Some(crate::state::Lesson::Matrices) {
-        fields.push(("matrices", crate::matrices::report(state)));
-    }
     if let Some(i) = &state.interp {
         let lerp = i.value(Method::Lerp);
         fields.push((
@@ -148,21 +109,16 @@ pub fn report(state: &State) -> Json {
                 ("angle_deg", Json::Num(2.0 * crate::interp::arc(i.a, i.b, i.way).to_degrees())),
                 ("short_angle_deg", Json::Num(quat::angle_between(i.a, i.b).to_degrees())),
                 ("circle", Json::Str(crate::interp::circle(i.a, i.b, i.way).describe().to_owned())),
-                ("plot", slerp::json(i)),
+                ("plot", crate::lessons::slerp::report::json(i)),
             ]),
         ));
     }
-    if state.lesson == Some(crate::state::Lesson::Algebra) {
-        fields.push(("algebra", crate::algebra::report::algebra(&state.algebra, q)));
-    }
+    // A drag is shared (any quaternion state may hold one); its picture is the arcball lesson's.
     if let Some(d) = &state.ball_drag {
-        fields.push(("arcball", arcball::arcball(state, d)));
+        fields.push(("arcball", crate::lessons::arcball::report::arcball(state, d)));
     }
-    if let Some(d) = doublecover::numbers(state) {
-        fields.push(("doublecover", doublecover::json(&d)));
-    }
-    if let Some(r) = replay::json(state) {
-        fields.push(("replay", r));
+    if let Some(lesson) = state.lesson {
+        lesson.report(state, &mut fields);
     }
     Json::obj(fields)
 }

@@ -5,7 +5,7 @@
 //! (`hypercam render 'STATE' -o NAME.png --size 800x450` makes the same picture); which views
 //! it shows, at which `scale=` and in which `theme=`, is part of the state.
 
-use hypercam_core::lessons::LESSONS;
+use hypercam_core::lessons::key_states;
 
 /// One snapshot: a file name and a state string.
 #[derive(Clone, Debug)]
@@ -75,8 +75,6 @@ pub const NAMED: &[Named] = &[
 #[must_use]
 pub fn snapshots() -> Vec<Snapshot> {
     let named = NAMED.iter().map(|n| Snapshot { name: n.name.to_owned(), state: n.state });
-    let lessons = LESSONS
-        .iter()
-        .flat_map(|l| l.key_states.iter().map(move |(key, state)| Snapshot { name: format!("lesson-{}-{key}", l.lesson.name()), state }));
+    let lessons = key_states().map(|(l, key, state)| Snapshot { name: format!("lesson-{}-{key}", l.info().name), state });
     named.chain(lessons).collect()
 }

@@ -43,7 +43,7 @@ pub struct HypercamApp {
     trail: Vec<DQuat>,
     drag: Option<drag::Active>,
     /// A lesson's own drag in the world view (polar orbit, arcball-lesson drag), if any.
-    lesson_drag: Option<crate::lesson_drag::Active>,
+    lesson_drag: Option<crate::lessons::drag::Active>,
     /// The view rectangles of the last frame (points), for starting drags.
     rects: Vec<(ViewKind, egui::Rect)>,
     controls: controls::Controls,
@@ -118,7 +118,7 @@ impl HypercamApp {
         // A lesson's own mouse comes first (in its world view); the live trail follows it.
         if self.drag.is_none()
             && let Some(world) = world
-            && ctx.input(|i| crate::lesson_drag::handle(i, &mut self.lesson_drag, world, &mut self.state))
+            && ctx.input(|i| crate::lessons::drag::handle(i, &mut self.lesson_drag, world, &mut self.state))
         {
             self.record_trail();
             return;

@@ -11,25 +11,30 @@ use hypercam_core::axis::Axis;
 use hypercam_core::euler::EulerOrder;
 use hypercam_core::interp::{Method, Way};
 use hypercam_core::json::Json;
-use hypercam_core::lessons::{self, LESSONS};
+use hypercam_core::lessons::LESSONS;
 use hypercam_core::numbers::fixed;
 use hypercam_core::quat;
 use hypercam_core::state::{State, keys, limits};
 
+use crate::lessons::LessonPanel;
+
 /// What the controls remember between frames.
-#[derive(Default)]
 pub struct Controls {
     /// The quaternion as typed (before normalization), so its length can be shown.
     typed: Option<[f64; 4]>,
     /// The state string being edited, and the error of the last attempt to apply it.
     editing: Option<String>,
     error: String,
-    /// The animated lessons' panels (each holds its player).
-    doublecover: crate::lesson_doublecover::Panel,
-    slerp: crate::lesson_slerp::Panel,
-    euler: crate::lesson_euler::Panel,
+    /// Every lesson's panel, by name ([`crate::lessons::panels`]); an animated one holds its player.
+    panels: Vec<(&'static str, Box<dyn LessonPanel>)>,
     /// Buttons of this frame by name, for the page's `layout()` (tests click them).
     pub buttons: Vec<(&'static str, egui::Rect)>,
+}
+
+impl Default for Controls {
+    fn default() -> Controls {
+        Controls { typed: None, editing: None, error: String::new(), panels: crate::lessons::panels(), buttons: Vec::new() }
+    }
 }
 
 impl Controls {
@@ -43,9 +48,9 @@ impl Controls {
 
     /// Pauses every animation (the state was replaced, or the camera is being dragged).
     pub fn stop_animations(&mut self) {
-        self.doublecover.stop();
-        self.slerp.stop();
-        self.euler.stop();
+        for (_, panel) in &mut self.panels {
+            panel.stop();
+        }
     }
 
     /// Shows the controls; returns true when the state was replaced as a whole (reset or a
@@ -81,15 +86,18 @@ impl Controls {
             if ui.selectable_label(state.lesson.is_none(), "Free camera · turn it any way you like").clicked() {
                 chosen = Some(State::default());
             }
-            for l in &LESSONS {
-                let entry = ui.selectable_label(state.lesson == Some(l.lesson), format!("{} · {}", l.title, l.summary));
+            for lesson in LESSONS {
+                let l = lesson.info();
+                let entry = ui.selectable_label(state.lesson == Some(lesson), format!("{} · {}", l.title, l.summary));
                 if entry.clicked() {
                     // The registry's tests guarantee that every lesson state parses.
                     chosen = State::parse(l.state).ok().map(|p| p.state);
                 }
             }
         });
-        if let Some(l) = state.lesson.map(lessons::info) {
+        let name = state.lesson.map(|l| l.info().name);
+        let mut panel = self.panels.iter_mut().find(|(n, _)| Some(*n) == name).map(|(_, p)| p);
+        if let Some(l) = state.lesson.map(|l| l.info()) {
             egui::Frame::group(ui.style()).show(ui, |ui| {
                 ui.horizontal(|ui| {
                     ui.strong(l.title);
@@ -102,13 +110,14 @@ impl Controls {
                     }
                 });
                 ui.label(l.text);
-                self.doublecover.show(ui, state, report, &mut self.buttons);
-                self.slerp.show(ui, state, report, &mut self.buttons);
-                self.euler.show(ui, state, report, &mut self.buttons);
+                if let Some(panel) = panel.as_mut() {
+                    panel.show(ui, state, report, &mut self.buttons);
+                }
             });
         }
-        crate::lesson_matrices::controls(ui, state);
-        crate::lesson_algebra::show(ui, state, report);
+        if let Some(panel) = panel {
+            panel.sections(ui, state, report);
+        }
         let replaced = chosen.is_some();
         if let Some(next) = chosen {
             *state = next;
@@ -163,7 +172,7 @@ impl Controls {
         }
         if state.interp.is_some() {
             // The interpolation lesson's panel has these controls (and more).
-            if state.lesson != Some(hypercam_core::state::Lesson::Slerp) {
+            if !state.lesson_is(hypercam_core::lessons::slerp::NAME) {
                 interp(ui, state);
             }
             return;

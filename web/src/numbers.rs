@@ -109,7 +109,7 @@ pub fn rows(report: &Json) -> Vec<(String, String)> {
     rows.matrix("rotation (lecture)", get("rotation"));
     rows.matrix("view", get("view"));
     rows.matrix("projection", get("projection"));
-    crate::lesson_matrices::rows(&mut rows, report);
+    crate::lessons::matrices::rows(&mut rows, report);
     rows.row("eye", list(&nums(get("eye")), DECIMALS));
     let stereo = nums(get("stereo"));
     rows.row("s of q", if stereo.is_empty() { "∞".to_owned() } else { list(&stereo, DECIMALS) });

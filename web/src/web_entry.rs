@@ -117,7 +117,8 @@ impl WebHandle {
         use hypercam_core::lessons::LESSONS;
         let s = |t: &str| Json::Str(t.to_owned());
         let list = LESSONS.iter().map(|l| {
-            Json::obj([("name", s(l.lesson.name())), ("title", s(l.title)), ("summary", s(l.summary)), ("text", s(l.text)), ("state", s(l.state))])
+            let l = l.info();
+            Json::obj([("name", s(l.name)), ("title", s(l.title)), ("summary", s(l.summary)), ("text", s(l.text)), ("state", s(l.state))])
         });
         Json::Arr(list.collect()).to_text()
     }

@@ -97,19 +97,21 @@ fn inspect(args: &[String]) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The lesson registry as one JSON array: name, title, summary, text, opening state and key
-/// states (the page's tests walk it).
+/// The lesson registry as one JSON array: name, title, summary, text, opening state, its own
+/// state keys and key states (the page's tests walk it).
 fn lessons(args: &[String]) -> Result<(), Failure> {
     if !args.is_empty() {
         return Err(Failure::Usage("lessons takes no arguments".to_owned()));
     }
-    let list = LESSONS.iter().map(|l| {
+    let list = LESSONS.iter().map(|lesson| {
+        let l = lesson.info();
         Json::obj([
-            ("name", Json::Str(l.lesson.name().to_owned())),
+            ("name", Json::Str(l.name.to_owned())),
             ("title", Json::Str(l.title.to_owned())),
             ("summary", Json::Str(l.summary.to_owned())),
             ("text", Json::Str(l.text.to_owned())),
             ("state", Json::Str(l.state.to_owned())),
+            ("keys", Json::Arr(lesson.keys().iter().map(|k| Json::Str(k.name.to_owned())).collect())),
             (
                 "key_states",
                 Json::Arr(

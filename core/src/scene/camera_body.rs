@@ -18,7 +18,7 @@ pub fn camera_body(pal: &Palette, pose: &Pose, lens: &Lens, dist: f64, target: D
     let [right, up, back] = pose.axes();
     let eye = pose.eye;
     // Sizes scale gently with the distance so that a far camera stays visible.
-    let s = (dist / 5.0).clamp(0.4, 4.0);
+    let s = size(dist);
 
     let body = pal.camera;
     let light = body.mix(pal.background, 0.25);
@@ -67,4 +67,12 @@ pub fn camera_body(pal: &Palette, pose: &Pose, lens: &Lens, dist: f64, target: D
     list.point(target, 3.5, pal.text_muted, Marker::Disc);
     list.label(eye - up * (0.3 * s), "camera", 13.0, pal.text, [0.0, 14.0], Align::Center);
     list
+}
+
+/// The size of what is drawn around a camera at distance `dist` from its target (its body, the
+/// gimbal rings, a lesson's ghosts), relative to the default distance of 5: it grows with the
+/// orbit so that it reads at any zoom, within [0.4, 4].
+#[must_use]
+pub fn size(dist: f64) -> f64 {
+    (dist / 5.0).clamp(0.4, 4.0)
 }

@@ -9,7 +9,7 @@ use crate::hypersphere::{self, Stereo};
 use crate::numbers::{degrees, fixed, quaternion, vector};
 use crate::polar::Polar;
 use crate::quat;
-use crate::report::euler_angles;
+use crate::state::shown::euler_angles;
 use crate::state::{Rotation, State};
 use crate::viewport::Rect;
 
@@ -18,7 +18,7 @@ use crate::viewport::Rect;
 pub fn world(state: &State) -> Vec<String> {
     let q = state.orientation();
     let title = match state.lesson {
-        Some(l) => format!("{} · world view", crate::lessons::info(l).title),
+        Some(l) => format!("{} · world view", l.info().title),
         None => format!("World · camera at distance {}", fixed(state.distance(), 3)),
     };
     let mut lines = vec![title];
@@ -31,7 +31,6 @@ pub fn world(state: &State) -> Vec<String> {
                 let (a, b) = (lock.first.letter(), lock.third.letter());
                 lines.push(format!("gimbal lock: 2 dof, only {a} {} {b} counts", lock.combination.symbol()));
             }
-            lines.extend(super::lesson_euler_replay::caption(state));
         }
         (None, Rotation::Polar { azimuth, elevation, radius }) => {
             lines.push(format!("polar: az {}°, el {}°, r {}", fixed(azimuth, 2), fixed(elevation, 2), fixed(radius, 3)));
@@ -42,11 +41,8 @@ pub fn world(state: &State) -> Vec<String> {
         }
         (None, Rotation::Quat(_)) => {}
     }
-    if state.lesson == Some(crate::state::Lesson::Polar) {
-        lines.extend(super::lesson_polar::caption_lines(state));
-    }
-    if state.lesson == Some(crate::state::Lesson::Arcball) {
-        lines.extend(super::lesson_arcball::caption_lines(state));
+    if let Some(lesson) = state.lesson {
+        lines.extend(lesson.world_numbers(state));
     }
     lines.push(format!("q = {}", quaternion(q)));
     lines
@@ -73,13 +69,11 @@ pub fn hypersphere(state: &State) -> Vec<String> {
         Stereo::Infinity => "at infinity".to_owned(),
     };
     let s = hypersphere::stereographic(q);
-    let mut lines = vec![
+    let lines = vec![
         "Hypersphere S³ · s = (x, y, z) / (1 + w)".to_owned(),
         format!("q: {} about {}", degrees(angle), vector(axis, 3)),
         format!("q {} = tan(θ/4), −q {}", at(s), at(hypersphere::antipode(s))),
     ];
-    lines.extend(super::lesson_doublecover::caption(state));
-    lines.extend(super::lesson_slerp::caption(state));
     lines
 }
 

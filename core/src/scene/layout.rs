@@ -8,7 +8,7 @@ use glam::DVec2;
 use super::sphere::hypersphere_view;
 use super::world::{camera_view, world_view};
 use super::{Panel, View, ViewKind};
-use crate::state::{Lesson, State};
+use crate::state::State;
 use crate::viewport::Rect;
 
 /// The gap between a panel's edge and the camera inset, CSS px.
@@ -36,7 +36,7 @@ pub fn layout(w: f64, h: f64, state: &State) -> Vec<(ViewKind, Rect)> {
     }
     if views.hypersphere {
         // The camera-matrices lesson shows where the scene lands in NDC instead of S³.
-        shares.push(if state.lesson == Some(Lesson::Matrices) { ViewKind::Ndc } else { ViewKind::Hypersphere });
+        shares.push(state.lesson.map_or(ViewKind::Hypersphere, |l| l.sphere_view()));
     }
     let cells = split(Rect::new(0.0, 0.0, w, h), shares.len());
     let mut out = Vec::new();
@@ -57,8 +57,8 @@ pub fn layout(w: f64, h: f64, state: &State) -> Vec<(ViewKind, Rect)> {
         }
         // The arcball lesson's ball lies on the world view, drawn last (over the inset too: the
         // drag uses the whole ball, wherever the inset is).
-        if state.lesson == Some(Lesson::Arcball) {
-            out.push((ViewKind::Ball, world));
+        if let Some(overlay) = state.lesson.and_then(|l| l.world_overlay()) {
+            out.push((overlay, world));
         }
     }
     out
@@ -66,7 +66,7 @@ pub fn layout(w: f64, h: f64, state: &State) -> Vec<(ViewKind, Rect)> {
 
 /// `n` equal shares of `frame`, side by side when it is landscape, else stacked (rounded to
 /// whole CSS px, the last share taking the remainder).
-fn split(frame: Rect, n: usize) -> Vec<Rect> {
+pub fn split(frame: Rect, n: usize) -> Vec<Rect> {
     let n = n.max(1);
     let landscape = frame.w >= frame.h;
     let side = if landscape { frame.w } else { frame.h };
@@ -81,38 +81,31 @@ fn split(frame: Rect, n: usize) -> Vec<Rect> {
 }
 
 /// The camera's picture in `cell`: an inset at the bottom left of the world, or the whole cell
-/// letterboxed; the q and −q lesson shows two, side by side.
+/// letterboxed; a lesson may show cameras of its own instead (the q and −q lesson's two).
 fn cameras(cell: Rect, aspect: f64, state: &State, inset: bool) -> Vec<(ViewKind, Rect)> {
-    let two = state.lesson == Some(Lesson::DoubleCover);
-    match (inset, two) {
-        (true, false) => {
-            let inset_w = (0.36 * cell.w).min(0.42 * cell.h * aspect);
-            let inset_h = inset_w / aspect;
-            vec![(ViewKind::Camera, Rect::new(cell.x + INSET_MARGIN, cell.y + cell.h - inset_h - INSET_MARGIN, inset_w, inset_h))]
-        }
-        (true, true) => {
-            let (q, minus) = super::lesson_doublecover::insets(cell, aspect);
-            vec![(ViewKind::Camera, q), (ViewKind::CameraMinus, minus)]
-        }
-        (false, false) => vec![(ViewKind::Camera, cell.fit_aspect(aspect))],
-        (false, true) => {
-            let halves = split(cell, 2);
-            vec![(ViewKind::Camera, halves[0].fit_aspect(aspect)), (ViewKind::CameraMinus, halves[1].fit_aspect(aspect))]
-        }
+    if let Some(own) = state.lesson.and_then(|l| l.cameras(cell, aspect, inset)) {
+        return own;
+    }
+    if inset {
+        let inset_w = (0.36 * cell.w).min(0.42 * cell.h * aspect);
+        let inset_h = inset_w / aspect;
+        vec![(ViewKind::Camera, Rect::new(cell.x + INSET_MARGIN, cell.y + cell.h - inset_h - INSET_MARGIN, inset_w, inset_h))]
+    } else {
+        vec![(ViewKind::Camera, cell.fit_aspect(aspect))]
     }
 }
 
 /// The view of `kind` for a rectangle of `size` CSS px.
 #[must_use]
 pub fn build(state: &State, kind: ViewKind, size: DVec2) -> View {
+    if let Some(view) = state.lesson.and_then(|l| l.view(state, kind, size)) {
+        return view;
+    }
     match kind {
         ViewKind::World => world_view(state, size),
-        ViewKind::Camera if state.lesson == Some(Lesson::DoubleCover) => super::lesson_doublecover::camera_q_view(state),
-        ViewKind::Camera => camera_view(state),
-        ViewKind::CameraMinus => super::lesson_doublecover::camera_minus_view(state),
         ViewKind::Hypersphere => hypersphere_view(state, size),
-        ViewKind::Ndc => super::ndc::ndc_view(state, size),
-        ViewKind::Ball => super::lesson_arcball::ball_view(state, size),
+        // The views only a lesson builds (its hook above), were one asked for outside it.
+        ViewKind::Camera | ViewKind::CameraMinus | ViewKind::Ndc | ViewKind::Ball => camera_view(state),
     }
 }
 
@@ -239,11 +232,7 @@ mod tests {
 
     #[test]
     fn captions_fit_their_views_and_clear_each_other_and_the_insets_at_every_size() {
-        let states: Vec<String> = std::iter::once(String::new())
-            .chain(
-                crate::lessons::LESSONS.iter().flat_map(|l| std::iter::once(l.state).chain(l.key_states.iter().map(|(_, s)| *s)).map(str::to_owned)),
-            )
-            .collect();
+        let states: Vec<String> = std::iter::once("").chain(crate::lessons::key_states().map(|(_, _, s)| s)).map(str::to_owned).collect();
         let corner = Rect::new(800.0 - 150.0, 0.0, 150.0, 32.0);
         for text in &states {
             let s = State::parse(text).unwrap().state;

@@ -1,25 +1,11 @@
 //! Views of a state: what each shows (a display list) and through which camera.
 
-use glam::DMat4;
-
-use crate::display::{DisplayList, Rgba};
-use crate::theme::Palette;
-use crate::viewport::{Rect, Viewport};
-
-mod camera_body;
+pub mod camera_body;
 pub mod caption;
 mod gimbal;
 pub mod layout;
-mod lesson_algebra;
-pub mod lesson_arcball;
-mod lesson_doublecover;
-mod lesson_euler_replay;
-pub mod lesson_matrices;
-pub mod lesson_polar;
-pub mod lesson_slerp;
-pub mod ndc;
-mod observer;
-mod shapes;
+pub mod observer;
+pub mod shapes;
 pub mod sphere;
 pub mod subject;
 mod world;
@@ -30,82 +16,14 @@ pub use layout::{build, default_scale, frame, layout, panels, pixel_scale};
 pub use sphere::hypersphere_view;
 pub use world::{camera_view, world_view};
 
-/// The three pictures of the demo.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum ViewKind {
-    /// The world from an observer: the subject, and the camera drawn in it.
-    World,
-    /// What the camera itself sees.
-    Camera,
-    /// The same camera with its quaternion negated (lesson `doublecover`): the same picture.
-    CameraMinus,
-    /// The camera's orientation as a point of S³, stereographically projected.
-    Hypersphere,
-    /// The camera-matrices lesson: the scene in normalized device coordinates, the cube [−1, 1]³.
-    Ndc,
-    /// The arcball lesson's ball, an overlay on the world view (transparent, ball units).
-    Ball,
-}
-
-impl ViewKind {
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            ViewKind::World => "world",
-            ViewKind::Camera => "camera",
-            ViewKind::CameraMinus => "camera-minus",
-            ViewKind::Hypersphere => "hypersphere",
-            ViewKind::Ndc => "ndc",
-            ViewKind::Ball => "ball",
-        }
-    }
-}
-
-/// A display list and the camera it is seen through.
-#[derive(Clone, Debug, PartialEq)]
-pub struct View {
-    pub kind: ViewKind,
-    pub list: DisplayList,
-    /// World to view space.
-    pub view: DMat4,
-    /// The lecture's OpenGL projection (depth to `[-1, 1]`).
-    pub projection: DMat4,
-    pub background: Rgba,
-    /// The palette the view was built in: the renderers take their own colours and strokes
-    /// (captions, ring fills, ring widths) from it, so they match the list's.
-    pub palette: &'static Palette,
-    /// Lines of text for a corner of the view: its title, then the numbers it shows.
-    pub caption: Vec<String>,
-    pub caption_corner: Corner,
-}
-
-/// A corner of a view, for its caption.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Corner {
-    TopLeft,
-    BottomLeft,
-}
-
-impl View {
-    /// This view drawn into `rect`.
-    #[must_use]
-    pub fn viewport(&self, rect: Rect) -> Viewport {
-        Viewport::new(self.projection, self.view, rect)
-    }
-}
-
-/// A view and where on the picture it goes.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Panel {
-    pub view: View,
-    pub rect: Rect,
-}
+pub use crate::view::{Corner, Panel, View, ViewKind};
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::contrast;
     use crate::display::Marker;
+    use crate::display::Rgba;
     use crate::hypersphere::{self, Stereo};
     use crate::state::tests::arb_state;
     use crate::test_util::state;
@@ -141,9 +59,7 @@ mod tests {
 
     /// The states of the lessons' registry (openings and key states) and the default.
     fn lesson_states() -> Vec<&'static str> {
-        std::iter::once("")
-            .chain(crate::lessons::LESSONS.iter().flat_map(|l| std::iter::once(l.state).chain(l.key_states.iter().map(|(_, s)| *s))))
-            .collect()
+        std::iter::once("").chain(crate::lessons::key_states().map(|(_, _, s)| s)).collect()
     }
 
     fn themed(text: &str, theme: Theme) -> crate::state::State {

@@ -34,7 +34,9 @@ const PIN: f64 = 2.85;
 #[must_use]
 pub fn hypersphere_view(state: &State, size: DVec2) -> View {
     let mut caption = super::caption::hypersphere(state);
-    super::lesson_algebra::sphere_caption(state, &mut caption);
+    if let Some(lesson) = state.lesson {
+        lesson.sphere_caption(state, &mut caption);
+    }
     let band = super::caption::band(caption.len(), size.y);
     let (observer, projection) = observer(state.sphere, DVec3::ZERO, EXTENT, 0.86, size.x / size.y, -band);
     let pal = state.presentation.theme.palette();
@@ -43,14 +45,14 @@ pub fn hypersphere_view(state: &State, size: DVec2) -> View {
     shells(&mut list, pal, eye);
     axes(&mut list, pal);
     trail(&mut list, pal, &state.trail);
-    super::lesson_doublecover::sphere_extras(&mut list, state);
     if let Some(i) = &state.interp {
         interpolation(&mut list, pal, i, observer.axes()[0]);
     }
-    super::lesson_slerp::sphere_extras(&mut list, state);
+    if let Some(lesson) = state.lesson {
+        lesson.sphere(state, &mut list, observer.axes());
+    }
     // Which way is right on screen: labels of points pinned at the edge go inwards.
     let right = observer.axes()[0];
-    super::lesson_algebra::sphere(state, &mut list, observer.axes());
     orientation(&mut list, pal, state.orientation(), right);
     pal.adapt(&mut list, pal.background);
     View {
@@ -118,7 +120,7 @@ fn trail(list: &mut DisplayList, pal: &Palette, trail: &[DQuat]) {
 /// Calls `f(i, a, b)` for each consecutive pair of points that are both drawn and close: a
 /// path is broken where a point is off the picture or where it jumps (passing near the pole,
 /// where the projection tears S³ open).
-pub(super) fn for_each_step(points: &[Option<DVec3>], mut f: impl FnMut(usize, DVec3, DVec3)) {
+pub fn for_each_step(points: &[Option<DVec3>], mut f: impl FnMut(usize, DVec3, DVec3)) {
     for (i, w) in points.windows(2).enumerate() {
         if let [Some(a), Some(b)] = *w
             && (a - b).length() < 1.0
@@ -180,7 +182,7 @@ pub fn marker_position(s: Stereo) -> Option<DVec3> {
     }
 }
 
-pub(super) fn marker(list: &mut DisplayList, pal: &Palette, s: Stereo, name: &str, color: crate::display::Rgba, marker: Marker, right: DVec3) {
+pub fn marker(list: &mut DisplayList, pal: &Palette, s: Stereo, name: &str, color: crate::display::Rgba, marker: Marker, right: DVec3) {
     match (s, marker_position(s)) {
         (Stereo::Finite(p), Some(at)) if at == p => {
             list.point(p, 7.0, color, marker);
@@ -206,7 +208,7 @@ pub(super) fn marker(list: &mut DisplayList, pal: &Palette, s: Stereo, name: &st
     }
 }
 
-pub(super) fn finite_within(s: Stereo, limit: f64) -> Option<DVec3> {
+pub fn finite_within(s: Stereo, limit: f64) -> Option<DVec3> {
     match s {
         Stereo::Finite(p) if p.length() <= limit => Some(p),
         _ => None,

@@ -8,9 +8,9 @@ use super::observer::observer;
 use super::subject::subject;
 use super::{View, ViewKind};
 use crate::polar::Polar;
-use crate::report::euler_angles;
 use crate::state::Rotation;
 use crate::state::State;
+use crate::state::shown::euler_angles;
 
 /// The outer gimbal ring's radius, world units at the default distance of 5.
 const RING_RADIUS: f64 = 1.9;
@@ -27,28 +27,19 @@ pub fn world_view(state: &State, size: DVec2) -> View {
     // The scale of what is drawn around the camera, and the margin the framing leaves for it
     // beyond the orbit: the camera's body, or in the Euler model its three gimbal rings (large
     // enough to read on a projector: they are the lesson), driven by the angles.
-    let scale = (state.distance() / 5.0).clamp(0.4, 4.0);
+    let scale = super::camera_body::size(state.distance());
     let rings = matches!((state.rotation, &state.interp), (Rotation::Euler { .. }, None));
     let margin = if rings { RING_RADIUS } else { 1.2 } * scale;
     if rings {
         let (euler, _, _) = euler_angles(state);
         list.extend(gimbal_rings(pal, &euler, pose.eye, RING_RADIUS * scale));
     }
-    if state.lesson == Some(crate::state::Lesson::Matrices) {
-        list.extend(super::lesson_matrices::world_extras(state));
-    }
-    if state.lesson == Some(crate::state::Lesson::Polar) {
-        list.extend(super::lesson_polar::polar_extras(state));
-    }
-    if state.lesson == Some(crate::state::Lesson::DoubleCover) {
-        super::lesson_doublecover::world_extras(&mut list, state);
-    }
-    super::lesson_slerp::world_extras(&mut list, state);
-    super::lesson_euler_replay::world_extras(&mut list, state);
     let look = Polar { azimuth: 35f64.to_radians(), elevation: 24f64.to_radians(), radius: 1.0 }.orientation();
     let radius = state.distance() + margin;
     let mut caption = super::caption::world(state);
-    super::lesson_algebra::world(state, &mut list, &mut caption);
+    if let Some(lesson) = state.lesson {
+        lesson.world(state, &mut list, &mut caption);
+    }
     let band = super::caption::band(caption.len(), size.y);
     let (observer, projection) = observer(look, state.target, radius, 0.95, size.x / size.y, band);
     pal.adapt(&mut list, pal.background);
@@ -71,8 +62,8 @@ pub fn camera_view(state: &State) -> View {
     let pal = state.presentation.theme.palette();
     let pose = state.pose();
     let mut list = subject(pal);
-    if state.lesson == Some(crate::state::Lesson::Matrices) {
-        list.extend(super::lesson_matrices::camera_extras(state));
+    if let Some(lesson) = state.lesson {
+        lesson.camera(state, &mut list);
     }
     pal.adapt(&mut list, pal.camera_background);
     View {

@@ -29,7 +29,7 @@ pub enum Problem {
     /// A quaternion with zero length (no orientation).
     ZeroQuaternion,
     /// A word that is not one of the allowed ones.
-    UnknownValue { value: String, allowed: &'static [&'static str] },
+    UnknownValue { value: String, allowed: Vec<&'static str> },
     /// Keys that only make sense together (a, b and t), with the missing ones.
     Missing { needs: &'static str },
     /// Two keys that contradict each other; the text says how.
@@ -57,7 +57,7 @@ impl fmt::Display for StateError {
                 write!(f, "needs {expected} comma-separated numbers, got {got}")
             }
             // In the state format's own shortest form (1e-300, not 300 digits).
-            Problem::OutOfRange { value, allowed } => write!(f, "{} is out of range ({allowed})", super::number::format(*value)),
+            Problem::OutOfRange { value, allowed } => write!(f, "{} is out of range ({allowed})", crate::exact::format(*value)),
             Problem::ZeroQuaternion => write!(f, "a zero quaternion has no orientation"),
             Problem::UnknownValue { value, allowed } => {
                 write!(f, "'{}' is not one of {}", truncate(value), allowed.join(", "))

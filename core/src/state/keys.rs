@@ -33,13 +33,41 @@
 use crate::arcball::Constraint;
 use crate::axis::Axis;
 
-/// Every key, in the order the canonical string writes them.
-pub const ALL: &[&str] = &[
-    "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov", "aspect", "near", "far", "probe",
-    "sphere", "trail", "arcball", "axis", "q1", "q2", "p0", "p1", "turn", "replay",
+/// The shared keys, in the order the canonical string writes them. A lesson's own keys
+/// ([`super::Lesson::keys`]: `probe`, `q1`, `q2`, `turn`, `replay`) go right after the shared
+/// key each names; [`all`] lists them in place.
+pub const SHARED: &[&str] = &[
+    "lesson", "model", "q", "euler", "order", "polar", "target", "dist", "a", "b", "t", "interp", "way", "fov", "aspect", "near", "far", "sphere",
+    "trail", "arcball", "axis", "p0", "p1",
     // How the state is shown (see `crate::presentation`), last: a lesson's URL reads first what it shows.
     "views", "panel", "scale", "theme",
 ];
+
+/// Where `key` goes in the canonical string: the shared keys in [`SHARED`] order, each
+/// followed by the keys of `lesson` placed after it. `None` for a key that is neither.
+#[must_use]
+pub fn position(key: &str, lesson: Option<&dyn super::Lesson>) -> Option<(usize, usize)> {
+    if let Some(i) = SHARED.iter().position(|k| *k == key) {
+        return Some((i, 0));
+    }
+    let own = lesson?.keys();
+    let i = own.iter().position(|k| k.name == key)?;
+    Some((SHARED.iter().position(|k| *k == own[i].after)?, 1 + i))
+}
+
+/// Every key of the format, shared and the lessons', in canonical order.
+#[must_use]
+pub fn all(lessons: &[&'static dyn super::Lesson]) -> Vec<&'static str> {
+    let mut keys: Vec<((usize, usize, usize), &'static str)> = SHARED.iter().enumerate().map(|(i, k)| ((i, 0, 0), *k)).collect();
+    for (l, lesson) in lessons.iter().enumerate() {
+        for key in lesson.keys() {
+            let (at, sub) = position(key.name, Some(*lesson)).expect("a lesson key names a shared key to follow");
+            keys.push(((at, 1 + l, sub), key.name));
+        }
+    }
+    keys.sort_by_key(|(at, _)| *at);
+    keys.into_iter().map(|(_, k)| k).collect()
+}
 
 /// The keys whose values are words (read in any case; `order` is matched in any case by
 /// `EulerOrder::parse`).
@@ -56,35 +84,6 @@ pub const CONSTRAINTS: &[&str] = &["free", "camera-x", "camera-y", "camera-z", "
 pub const MAX_TRAIL: usize = 1024;
 /// The longest state string accepted.
 pub const MAX_LEN: usize = 64 * 1024;
-
-/// A lesson of the lecture; `lesson=` names one.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Lesson {
-    Matrices,
-    Polar,
-    Euler,
-    Algebra,
-    DoubleCover,
-    Arcball,
-    Slerp,
-}
-
-impl Lesson {
-    /// In the lecture's order.
-    pub const ALL: [Lesson; 7] =
-        [Lesson::Matrices, Lesson::Polar, Lesson::Euler, Lesson::Algebra, Lesson::DoubleCover, Lesson::Arcball, Lesson::Slerp];
-    pub const NAMES: &'static [&'static str] = &["matrices", "polar", "euler", "algebra", "doublecover", "arcball", "slerp"];
-
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        Lesson::NAMES[self as usize]
-    }
-
-    #[must_use]
-    pub fn parse(s: &str) -> Option<Lesson> {
-        Lesson::NAMES.iter().position(|n| *n == s).map(|i| Lesson::ALL[i])
-    }
-}
 
 /// The state-format word of an arcball constraint.
 #[must_use]

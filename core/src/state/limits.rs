@@ -53,9 +53,11 @@ pub const UNIT: Range = closed(0.0, 1.0, "must be in [0, 1]");
 /// The q and −q lesson's turn, degrees: two full turns bring q back.
 pub const TURN: Range = closed(0.0, crate::motion::MAX_TURN, "must be in [0, 720] degrees");
 /// Each coordinate of the matrices lesson's probe.
-pub const PROBE: Range = closed(-crate::matrices::PROBE_LIMIT, crate::matrices::PROBE_LIMIT, "each coordinate must be within ±1000");
+pub const PROBE: Range =
+    closed(-crate::lessons::matrices::model::PROBE_LIMIT, crate::lessons::matrices::model::PROBE_LIMIT, "each coordinate must be within ±1000");
 /// Each coordinate of an arcball drag's points, in ball units.
-pub const BALL: Range = closed(-crate::ball_drag::LIMIT, crate::ball_drag::LIMIT, "ball coordinates must be in [-100, 100]");
+pub const BALL: Range =
+    closed(-crate::lessons::arcball::model::LIMIT, crate::lessons::arcball::model::LIMIT, "ball coordinates must be in [-100, 100]");
 /// `scale=`: half size for a crowded laptop screen, four times for the back row.
 pub const SCALE: Range = closed(0.5, 4.0, "must be in [0.5, 4]");
 

@@ -9,24 +9,25 @@
 
 use glam::{DQuat, DVec3};
 
-use crate::arcball::{Constraint, Mapping};
-use crate::ball_drag::BallDrag;
-use crate::camera::{Pose, perspective_gl};
+pub use crate::arcball::ArcballSettings;
+pub use crate::camera::Lens;
+use crate::camera::Pose;
 use crate::euler::{Euler, EulerOrder};
 use crate::interp::{self, Method, Way};
+use crate::lessons::arcball::model::BallDrag;
 use crate::polar::Polar;
 
 mod error;
 pub mod keys;
+pub mod lesson;
 pub mod limits;
-mod number;
-
-pub use number::{format as format_number, parse as parse_number};
-mod parse;
-mod print;
+pub mod shown;
+pub use crate::exact::{format as format_number, parse as parse_number};
+pub mod parse;
+pub mod print;
 
 pub use error::{Problem, StateError, Warning};
-pub use keys::Lesson;
+pub use lesson::{Info, Key, Lesson};
 
 /// How the camera's orientation is given: the lecture's three spherical camera models.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -63,31 +64,6 @@ impl Rotation {
     }
 }
 
-/// The camera's lens: the inputs of the projection matrix.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Lens {
-    /// Vertical field of view, degrees, in (0, 180).
-    pub fov: f64,
-    /// Width / height of the camera's image.
-    pub aspect: f64,
-    pub near: f64,
-    pub far: f64,
-}
-
-impl Default for Lens {
-    fn default() -> Lens {
-        Lens { fov: 60.0, aspect: 1.5, near: 0.1, far: 100.0 }
-    }
-}
-
-impl Lens {
-    /// The lecture's projection matrix (OpenGL, depth to [-1, 1]).
-    #[must_use]
-    pub fn projection(&self) -> glam::DMat4 {
-        perspective_gl(self.fov.to_radians(), self.aspect, self.near, self.far)
-    }
-}
-
 /// An interpolation between two key orientations; when present it drives the camera.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Interp {
@@ -108,17 +84,11 @@ impl Interp {
     }
 }
 
-/// How drags turn the camera.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub struct ArcballSettings {
-    pub mapping: Mapping,
-    pub constraint: Constraint,
-}
-
 /// Everything that determines a picture of the demo.
 #[derive(Clone, Debug, PartialEq)]
 pub struct State {
-    pub lesson: Option<Lesson>,
+    /// The lesson the state is in (`lesson=`), one of [`crate::lessons::LESSONS`].
+    pub lesson: Option<&'static dyn Lesson>,
     pub rotation: Rotation,
     /// The Euler order: the Euler model's angles are in it, and every model reports its
     /// orientation's Euler angles in it.
@@ -137,7 +107,7 @@ pub struct State {
     /// The camera-matrices lesson's probe, a world point traced to NDC (only that lesson uses it).
     pub probe: DVec3,
     /// The algebra lesson's q1 and q2, as typed (meaningful with `lesson=algebra`).
-    pub algebra: crate::algebra::Pair,
+    pub algebra: crate::lessons::algebra::model::Pair,
     /// An arcball drag (`p0`, `p1`, quaternion model only): the camera is `q` followed by it.
     pub ball_drag: Option<BallDrag>,
     /// Lesson `doublecover`: degrees in [0, 720] the camera is turned about world Y (see [`crate::motion`]).
@@ -168,8 +138,8 @@ impl Default for State {
             sphere: default_sphere_view(),
             trail: Vec::new(),
             arcball: ArcballSettings::default(),
-            probe: crate::matrices::DEFAULT_PROBE,
-            algebra: crate::algebra::Pair::default(),
+            probe: crate::lessons::matrices::model::DEFAULT_PROBE,
+            algebra: crate::lessons::algebra::model::Pair::default(),
             ball_drag: None,
             turn: 0.0,
             replay: 0.0,
@@ -194,13 +164,16 @@ impl State {
                 }
             }
         };
-        match self.rotation {
-            _ if self.turn != 0.0 => crate::motion::turned(q, self.turn),
-            Rotation::Euler { deg } if self.replay != 0.0 => {
-                crate::motion::replayed(&Euler { order: self.order, angles: deg.map(f64::to_radians) }, self.replay)
-            }
-            _ => q,
+        match self.lesson {
+            Some(l) => l.orientation(self, q),
+            None => q,
         }
+    }
+
+    /// Whether the state is in the lesson named `name`.
+    #[must_use]
+    pub fn lesson_is(&self, name: &str) -> bool {
+        self.lesson.is_some_and(|l| l.info().name == name)
     }
 
     /// The distance from eye to target.
@@ -220,7 +193,7 @@ impl State {
 
     /// Parses a state string; see [`keys`] for the keys. Unknown keys become warnings.
     pub fn parse(s: &str) -> Result<Parsed, StateError> {
-        parse::parse(s)
+        parse::parse(s, &crate::lessons::LESSONS)
     }
 
     /// This state converted to another rotation model, keeping the orientation (polar cannot

@@ -3,12 +3,13 @@
 use glam::{DQuat, DVec3};
 
 use super::error::{Problem, StateError, Warning};
-use super::keys::{self, Lesson};
+use super::keys;
+use super::lesson::Lesson;
 use super::limits;
-use super::number;
 use super::{ArcballSettings, Interp, Lens, Parsed, Rotation, State};
 use crate::arcball::Mapping;
 use crate::euler::EulerOrder;
+use crate::exact as number;
 use crate::interp::{Method, Way};
 use crate::presentation::{PanelMode, Presentation, Views, ViewsError};
 use crate::quat;
@@ -16,25 +17,39 @@ use crate::theme::Theme;
 
 type Result<T> = std::result::Result<T, StateError>;
 
-/// The raw `key=value` pairs of a known key, in [`keys::ALL`] order.
-struct Pairs {
-    values: Vec<Option<String>>,
+/// The raw `key=value` pairs of the known keys (the shared ones and every lesson's).
+pub struct Pairs {
+    values: Vec<(&'static str, String)>,
 }
 
 impl Pairs {
-    fn get(&self, key: &str) -> Option<&str> {
-        let i = keys::ALL.iter().position(|k| *k == key).expect("a key of keys::ALL");
-        self.values[i].as_deref()
+    /// The value given for `key`, as written (words in lower case).
+    #[must_use]
+    pub fn get(&self, key: &str) -> Option<&str> {
+        self.values.iter().find(|(k, _)| *k == key).map(|(_, v)| v.as_str())
+    }
+
+    /// Warns that `key`, when given, is ignored and why.
+    pub fn ignored(&self, warnings: &mut Vec<Warning>, key: &str, why: &str) {
+        if self.get(key).is_some() {
+            warnings.push(Warning { key: key.to_owned(), message: format!("ignored: {why}") });
+        }
     }
 }
 
-pub(super) fn parse(input: &str) -> Result<Parsed> {
+/// Parses `input` with the lessons of `lessons` (the registry: `lesson=` names one of them,
+/// and their keys are known keys).
+pub fn parse(input: &str, lessons: &[&'static dyn Lesson]) -> Result<Parsed> {
     if input.len() > keys::MAX_LEN {
         return Err(StateError::new("state", Problem::TooLarge { limit: keys::MAX_LEN, what: "bytes" }));
     }
     let mut warnings = Vec::new();
-    let pairs = split(input, &mut warnings)?;
-    let state = build(&pairs, &mut warnings)?;
+    let pairs = split(input, &keys::all(lessons), &mut warnings)?;
+    let mut state = build(&pairs, lessons, &mut warnings)?;
+    for lesson in lessons {
+        lesson.parse(&pairs, &mut state, &mut warnings)?;
+    }
+    state.presentation = presentation(&pairs)?;
     Ok(Parsed { state, warnings })
 }
 
@@ -46,17 +61,17 @@ pub const MAX_UNKNOWN_WARNINGS: usize = 8;
 /// percent-decoded as a whole first, as the page's address bar and a chat program may have
 /// encoded it (`q%3D0,1,0,0`, `%20q=...`), so the page and the CLI read a pasted URL alike;
 /// invalid escapes are kept as written.
-fn split(input: &str, warnings: &mut Vec<Warning>) -> Result<Pairs> {
+fn split(input: &str, known: &[&'static str], warnings: &mut Vec<Warning>) -> Result<Pairs> {
     let decoded = percent_decode(input);
     let body = decoded.trim().trim_start_matches(['#', '?']);
-    let mut values: Vec<Option<String>> = vec![None; keys::ALL.len()];
+    let mut values: Vec<(&'static str, String)> = Vec::new();
     let mut unknown_keys = 0usize;
     for piece in body.split('&').filter(|p| !p.trim().is_empty()) {
         let (key, value) = match piece.split_once('=') {
             Some((k, v)) => (k.trim(), Some(v.trim())),
             None => (piece.trim(), None),
         };
-        let Some(i) = keys::ALL.iter().position(|k| *k == key) else {
+        let Some(&known_key) = known.iter().find(|k| **k == key) else {
             unknown_keys += 1;
             if unknown_keys <= MAX_UNKNOWN_WARNINGS {
                 warnings.push(Warning { key: key.to_owned(), message: "unknown key, ignored".to_owned() });
@@ -66,11 +81,11 @@ fn split(input: &str, warnings: &mut Vec<Warning>) -> Result<Pairs> {
         let Some(value) = value else {
             return Err(StateError::new(key, Problem::NoValue));
         };
-        if values[i].is_some() {
+        if values.iter().any(|(k, _)| *k == key) {
             return Err(StateError::new(key, Problem::Duplicate));
         }
         // Words are read in any case (`model=QUAT` as `order=xyz` always was); numbers as they are.
-        values[i] = Some(if keys::WORDS.contains(&key) { value.to_ascii_lowercase() } else { value.to_owned() });
+        values.push((known_key, if keys::WORDS.contains(&key) { value.to_ascii_lowercase() } else { value.to_owned() }));
     }
     if unknown_keys > MAX_UNKNOWN_WARNINGS {
         let more = unknown_keys - MAX_UNKNOWN_WARNINGS;
@@ -80,16 +95,13 @@ fn split(input: &str, warnings: &mut Vec<Warning>) -> Result<Pairs> {
     Ok(Pairs { values })
 }
 
-fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
+/// The shared keys into a state (the lessons' keys and the presentation follow).
+fn build(p: &Pairs, lessons: &[&'static dyn Lesson], warnings: &mut Vec<Warning>) -> Result<State> {
     let mut s = State::default();
-    let ignored = |warnings: &mut Vec<Warning>, key: &str, why: &str| {
-        if p.get(key).is_some() {
-            warnings.push(Warning { key: key.to_owned(), message: format!("ignored: {why}") });
-        }
-    };
+    let ignored = |warnings: &mut Vec<Warning>, key: &str, why: &str| p.ignored(warnings, key, why);
 
     if let Some(v) = p.get("lesson") {
-        s.lesson = Some(Lesson::parse(v).ok_or_else(|| unknown("lesson", v, Lesson::NAMES))?);
+        s.lesson = Some(*lessons.iter().find(|l| l.info().name == v).ok_or_else(|| unknown_lesson(v, lessons))?);
     }
     if let Some(v) = p.get("order") {
         s.order = EulerOrder::parse(v).ok_or_else(|| unknown("order", v, keys::ORDERS))?;
@@ -160,18 +172,6 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
     }
 
     s.lens = lens(p)?;
-    if let Some(v) = p.get("probe") {
-        let probe = numbers::<3>("probe", v)?;
-        for c in probe {
-            within("probe", c, &limits::PROBE)?;
-        }
-        let probe = DVec3::from_array(probe);
-        if s.lesson == Some(Lesson::Matrices) {
-            s.probe = probe;
-        } else {
-            ignored(warnings, "probe", "only lesson=matrices has a probe");
-        }
-    }
     if let Some(v) = p.get("sphere") {
         s.sphere = quaternion("sphere", v)?;
     }
@@ -194,19 +194,7 @@ fn build(p: &Pairs, warnings: &mut Vec<Warning>) -> Result<State> {
             Some(v) => keys::parse_constraint(v).ok_or_else(|| unknown("axis", v, keys::CONSTRAINTS))?,
         },
     };
-    if s.lesson == Some(Lesson::Algebra) {
-        for (key, q) in [("q1", &mut s.algebra.q1), ("q2", &mut s.algebra.q2)] {
-            if let Some(v) = p.get(key) {
-                *q = crate::algebra::check(numbers::<4>(key, v)?).map_err(|e| StateError::new(key, e))?;
-            }
-        }
-    } else {
-        ignored(warnings, "q1", "it needs lesson=algebra");
-        ignored(warnings, "q2", "it needs lesson=algebra");
-    }
     s.ball_drag = ball_drag(p, &s)?;
-    motion(p, &mut s, warnings)?;
-    s.presentation = presentation(p)?;
     Ok(s)
 }
 
@@ -218,7 +206,7 @@ fn presentation(p: &Pairs) -> Result<Presentation> {
             let problem = match e {
                 ViewsError::Empty => Problem::Conflict("needs at least one of world, camera, hypersphere, comma-separated"),
                 ViewsError::Twice(word) => Problem::ListedTwice(word),
-                ViewsError::Unknown(word) => Problem::UnknownValue { value: word, allowed: Views::NAMES },
+                ViewsError::Unknown(word) => Problem::UnknownValue { value: word, allowed: Views::NAMES.to_vec() },
             };
             StateError::new("views", problem)
         })?;
@@ -236,9 +224,9 @@ fn presentation(p: &Pairs) -> Result<Presentation> {
     Ok(out)
 }
 
-/// `p0` and `p1`: both or neither, finite, within [`crate::ball_drag::LIMIT`], and only where
+/// `p0` and `p1`: both or neither, finite, within [`limits::BALL`], and only where
 /// the quaternion model's q is what they turn.
-fn ball_drag(p: &Pairs, s: &State) -> Result<Option<crate::ball_drag::BallDrag>> {
+fn ball_drag(p: &Pairs, s: &State) -> Result<Option<crate::lessons::arcball::model::BallDrag>> {
     let (p0, p1) = match (p.get("p0"), p.get("p1")) {
         (None, None) => return Ok(None),
         (Some(a), Some(b)) => (a, b),
@@ -259,30 +247,7 @@ fn ball_drag(p: &Pairs, s: &State) -> Result<Option<crate::ball_drag::BallDrag>>
         }
         Ok(glam::DVec2::from_array(xy))
     };
-    Ok(Some(crate::ball_drag::BallDrag { p0: point("p0", p0)?, p1: point("p1", p1)? }))
-}
-
-/// `turn` and `replay`, the lessons' animated parameters: each belongs to its lesson and to the
-/// model it turns, and is ignored (with a warning) elsewhere.
-fn motion(p: &Pairs, s: &mut State, warnings: &mut Vec<Warning>) -> Result<()> {
-    let quat_model = matches!(s.rotation, Rotation::Quat(_)) && s.interp.is_none();
-    let euler_model = matches!(s.rotation, Rotation::Euler { .. });
-    for (key, lesson, model_ok, range, why) in [
-        ("turn", Lesson::DoubleCover, quat_model, &limits::TURN, "it needs lesson=doublecover and model=quat without a, b, t"),
-        ("replay", Lesson::Euler, euler_model, &limits::UNIT, "it needs lesson=euler and model=euler"),
-    ] {
-        let Some(v) = p.get(key) else { continue };
-        let x = single(key, v)?;
-        within(key, x, range)?;
-        if s.lesson != Some(lesson) || !model_ok {
-            warnings.push(Warning { key: key.to_owned(), message: format!("ignored: {why}") });
-            continue;
-        }
-        // -0 is 0: one canonical form.
-        let x = x + 0.0;
-        if key == "turn" { s.turn = x } else { s.replay = x }
-    }
-    Ok(())
+    Ok(Some(crate::lessons::arcball::model::BallDrag { p0: point("p0", p0)?, p1: point("p1", p1)? }))
 }
 
 fn interp(p: &Pairs) -> Result<Option<Interp>> {
@@ -343,7 +308,7 @@ fn lens(p: &Pairs) -> Result<Lens> {
 
 /// `w,x,y,z` normalized (sign kept); the scale is taken out first so that no finite input
 /// overflows or underflows on the way.
-fn quaternion(key: &str, v: &str) -> Result<DQuat> {
+pub fn quaternion(key: &str, v: &str) -> Result<DQuat> {
     let c = numbers::<4>(key, v)?;
     let m = c.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if m == 0.0 {
@@ -353,7 +318,7 @@ fn quaternion(key: &str, v: &str) -> Result<DQuat> {
     quat::normalize(quat::from_wxyz(c)).ok_or_else(|| StateError::new(key, Problem::ZeroQuaternion))
 }
 
-fn numbers<const N: usize>(key: &str, v: &str) -> Result<[f64; N]> {
+pub fn numbers<const N: usize>(key: &str, v: &str) -> Result<[f64; N]> {
     let items: Vec<&str> = v.split(',').collect();
     if items.len() != N {
         return Err(StateError::new(key, Problem::WrongCount { expected: N, got: items.len() }));
@@ -365,21 +330,26 @@ fn numbers<const N: usize>(key: &str, v: &str) -> Result<[f64; N]> {
     Ok(out)
 }
 
-fn single(key: &str, v: &str) -> Result<f64> {
+pub fn single(key: &str, v: &str) -> Result<f64> {
     numbers::<1>(key, v).map(|[x]| x)
 }
 
 /// `x` within the key's range of [`limits`], or the error naming the key and the range.
-fn within(key: &str, x: f64, range: &limits::Range) -> Result<()> {
+pub fn within(key: &str, x: f64, range: &limits::Range) -> Result<()> {
     if range.contains(x) { Ok(()) } else { Err(out_of_range(key, x, range.text)) }
 }
 
-fn out_of_range(key: &str, value: f64, allowed: &'static str) -> StateError {
+pub fn out_of_range(key: &str, value: f64, allowed: &'static str) -> StateError {
     StateError::new(key, Problem::OutOfRange { value, allowed })
 }
 
-fn unknown(key: &str, value: &str, allowed: &'static [&'static str]) -> StateError {
-    StateError::new(key, Problem::UnknownValue { value: value.to_owned(), allowed })
+pub fn unknown(key: &str, value: &str, allowed: &'static [&'static str]) -> StateError {
+    StateError::new(key, Problem::UnknownValue { value: value.to_owned(), allowed: allowed.to_vec() })
+}
+
+/// `lesson=` naming no lesson of the registry: the error lists the registry's names.
+fn unknown_lesson(value: &str, lessons: &[&'static dyn Lesson]) -> StateError {
+    StateError::new("lesson", Problem::UnknownValue { value: value.to_owned(), allowed: lessons.iter().map(|l| l.info().name).collect() })
 }
 
 /// `%XX` escapes decoded (invalid escapes and non-UTF-8 results are kept as written).

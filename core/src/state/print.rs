@@ -1,22 +1,22 @@
-//! [`State`] to its canonical text: keys in [`keys::ALL`] order (sorted at the end, so each
+//! [`State`] to its canonical text: keys in canonical order ([`keys::position`]) (sorted at the end, so each
 //! value is pushed where it is easiest to read), values equal to their
 //! defaults left out, numbers in their shortest exact form.
 
 use glam::DQuat;
 
-use super::keys::{self, Lesson};
-use super::number::format;
+use super::keys;
 use super::{Lens, Rotation, State, default_sphere_view};
 use crate::arcball::Mapping;
 use crate::euler::EulerOrder;
+use crate::exact::format;
 use crate::interp::{Method, Way};
 use crate::quat;
 
 pub(super) fn print(s: &State) -> String {
-    let mut out: Vec<(&str, String)> = Vec::new();
+    let mut out: Vec<(&'static str, String)> = Vec::new();
     let defaults = State::default();
     if let Some(l) = s.lesson {
-        out.push(("lesson", Lesson::name(l).to_owned()));
+        out.push(("lesson", l.info().name.to_owned()));
     }
     match s.rotation {
         Rotation::Quat(q) => {
@@ -65,9 +65,6 @@ pub(super) fn print(s: &State) -> String {
             out.push((key, format(value)));
         }
     }
-    if s.lesson == Some(Lesson::Matrices) && s.probe != defaults.probe {
-        out.push(("probe", list(&s.probe.to_array())));
-    }
     if s.sphere != default_sphere_view() {
         out.push(("sphere", quaternion(s.sphere)));
     }
@@ -84,22 +81,12 @@ pub(super) fn print(s: &State) -> String {
     if s.arcball.constraint != Default::default() {
         out.push(("axis", keys::constraint_name(s.arcball.constraint).to_owned()));
     }
-    if s.lesson == Some(Lesson::Algebra) {
-        let d = crate::algebra::Pair::default();
-        for (key, q, default) in [("q1", s.algebra.q1, d.q1), ("q2", s.algebra.q2, d.q2)] {
-            if q != default {
-                out.push((key, quaternion(q)));
-            }
-        }
-    }
     if let Some(d) = &s.ball_drag {
         out.push(("p0", list(&d.p0.to_array())));
         out.push(("p1", list(&d.p1.to_array())));
     }
-    for (key, value) in [("turn", s.turn), ("replay", s.replay)] {
-        if value != 0.0 {
-            out.push((key, format(value)));
-        }
+    if let Some(l) = s.lesson {
+        l.print(s, &mut out);
     }
     let shown = &s.presentation;
     if shown.views != defaults.presentation.views {
@@ -114,19 +101,18 @@ pub(super) fn print(s: &State) -> String {
     if shown.theme != defaults.presentation.theme {
         out.push(("theme", shown.theme.name().to_owned()));
     }
-    out.sort_by_key(|(k, _)| key_index(k));
+    out.sort_by_key(|(k, _)| keys::position(k, s.lesson).unwrap_or((usize::MAX, 0)));
     out.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join("&")
 }
 
-fn key_index(key: &str) -> usize {
-    keys::ALL.iter().position(|k| *k == key).unwrap_or(usize::MAX)
-}
-
 /// `w,x,y,z`.
-pub(crate) fn quaternion(q: DQuat) -> String {
+#[must_use]
+pub fn quaternion(q: DQuat) -> String {
     list(&quat::to_wxyz(q))
 }
 
-fn list(xs: &[f64]) -> String {
+/// Numbers separated by commas, each in its shortest exact form.
+#[must_use]
+pub fn list(xs: &[f64]) -> String {
     xs.iter().map(|x| format(*x)).collect::<Vec<_>>().join(",")
 }

@@ -218,7 +218,7 @@ fn unknown_and_ignored_keys_are_warnings() {
     // The probe belongs to the matrices lesson: elsewhere it is ignored, and not kept.
     let p = State::parse("lesson=polar&probe=1,2,3").unwrap();
     assert_eq!(p.warnings[0].to_string(), "probe: ignored: only lesson=matrices has a probe");
-    assert_eq!(p.state.probe, crate::matrices::DEFAULT_PROBE);
+    assert_eq!(p.state.probe, crate::lessons::matrices::model::DEFAULT_PROBE);
     assert_eq!(p.state.to_string(), "lesson=polar");
     let p = State::parse("lesson=matrices&probe=1,2,3").unwrap();
     assert!(p.warnings.is_empty());
@@ -226,7 +226,7 @@ fn unknown_and_ignored_keys_are_warnings() {
     assert_eq!(State::parse("lesson=matrices&probe=1.2,1,0.6").unwrap().state.to_string(), "lesson=matrices", "the default is left out");
     let p = State::parse("lesson=slerp&q1=1,0,0,0").unwrap();
     assert_eq!(p.warnings[0].to_string(), "q1: ignored: it needs lesson=algebra");
-    assert_eq!(p.state.algebra, crate::algebra::Pair::default());
+    assert_eq!(p.state.algebra, crate::lessons::algebra::model::Pair::default());
     // The motions belong to their lesson and model.
     for s in ["turn=90", "lesson=doublecover&model=euler&turn=90", "lesson=doublecover&a=1,0,0,0&b=0,1,0,0&t=0&turn=90"] {
         let p = State::parse(s).unwrap();
@@ -261,9 +261,8 @@ fn settings_parse() {
         let c = keys::parse_constraint(name).unwrap();
         assert_eq!(keys::constraint_name(c), *name, "constraint {i}");
     }
-    for l in Lesson::ALL {
-        assert_eq!(Lesson::parse(l.name()), Some(l));
-        assert_eq!(parse(&format!("lesson={}", l.name())).lesson, Some(l));
+    for l in crate::lessons::LESSONS {
+        assert_eq!(parse(&format!("lesson={}", l.info().name)).lesson, Some(l));
     }
 }
 
@@ -311,7 +310,13 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
         0.01..100.0f64,
         interp,
         (0.1..179.9f64, 0.1..10.0f64, 0.001..10.0f64, 0.001..1000.0f64),
-        (arb_unit_quat(), proptest::collection::vec(arb_unit_quat(), 0..5), 0..7usize, any::<bool>(), proptest::option::of(0..7usize)),
+        (
+            arb_unit_quat(),
+            proptest::collection::vec(arb_unit_quat(), 0..5),
+            0..keys::CONSTRAINTS.len(),
+            any::<bool>(),
+            proptest::option::of(0..crate::lessons::LESSONS.len()),
+        ),
         // The lessons' own keys: the probe, q1 and q2, an arcball drag, the motions.
         (
             [-1000.0..=1000.0f64, -1000.0..=1000.0f64, -1000.0..=1000.0f64],
@@ -337,16 +342,17 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
             )| {
                 let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
                 let polar = matches!(rotation, Rotation::Polar { .. });
-                let lesson = lesson.map(|i| Lesson::ALL[i]);
+                let lesson = lesson.map(|i| crate::lessons::LESSONS[i]);
+                let is = |name: &str| lesson.is_some_and(|l| l.info().name == name);
                 // q1 and q2 belong to the algebra lesson (elsewhere they are ignored).
-                let algebra = if lesson == Some(Lesson::Algebra) { crate::algebra::Pair { q1, q2 } } else { Default::default() };
+                let algebra = if is("algebra") { crate::lessons::algebra::model::Pair { q1, q2 } } else { Default::default() };
                 // The motions exist only in their lesson and model (else parse ignores them).
-                let turn = match (lesson, rotation, &interp) {
-                    (Some(Lesson::DoubleCover), Rotation::Quat(_), None) => turn.unwrap_or(0.0),
+                let turn = match (rotation, &interp) {
+                    (Rotation::Quat(_), None) if is("doublecover") => turn.unwrap_or(0.0),
                     _ => 0.0,
                 };
-                let replay = match (lesson, rotation) {
-                    (Some(Lesson::Euler), Rotation::Euler { .. }) => replay.unwrap_or(0.0),
+                let replay = match rotation {
+                    Rotation::Euler { .. } if is("euler") => replay.unwrap_or(0.0),
                     _ => 0.0,
                 };
                 State {
@@ -367,11 +373,11 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
                         constraint: keys::parse_constraint(keys::CONSTRAINTS[c]).unwrap(),
                     },
                     // Only the matrices lesson keeps a probe (elsewhere it is ignored, so default).
-                    probe: if lesson == Some(Lesson::Matrices) { DVec3::from_array(probe) } else { crate::matrices::DEFAULT_PROBE },
+                    probe: if is("matrices") { DVec3::from_array(probe) } else { crate::lessons::matrices::model::DEFAULT_PROBE },
                     // A drag turns the quaternion model's q only.
                     ball_drag: drag
                         .filter(|_| matches!(rotation, Rotation::Quat(_)) && interp.is_none())
-                        .map(|[a, b, c, d]| crate::ball_drag::BallDrag { p0: glam::DVec2::new(a, b), p1: glam::DVec2::new(c, d) }),
+                        .map(|[a, b, c, d]| crate::lessons::arcball::model::BallDrag { p0: glam::DVec2::new(a, b), p1: glam::DVec2::new(c, d) }),
                     presentation,
                 }
             },
@@ -396,7 +402,7 @@ proptest! {
     #[test]
     fn parse_never_panics_on_near_misses(
         parts in proptest::collection::vec(
-            (proptest::sample::select(keys::ALL), "[-0-9.,;eE%a-z]{0,24}"), 0..6)
+            (proptest::sample::select(keys::all(&crate::lessons::LESSONS)), "[-0-9.,;eE%a-z]{0,24}"), 0..6)
     ) {
         let s = parts.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join("&");
         if let Ok(p) = State::parse(&s) {

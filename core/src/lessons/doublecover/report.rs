@@ -1,0 +1,96 @@
+//! The `doublecover` object of the report: how far the turn has taken q on S³, against how far
+//! it has turned the camera.
+//!
+//! Two different angles between q₀ (turn 0) and q (now), both reported and named:
+//! - `s3_arc_deg`, the angle between the two points of S³, `acos(q₀·q)` in [0°, 180°]: the
+//!   shorter great-circle arc. For a turn about one axis the point walks `turn / 2` along its
+//!   great circle (`s3_travelled_deg`), so the arc is `turn / 2` up to 360° of turn and comes
+//!   back to 0 at 720°;
+//! - `rotation_deg`, the angle of the rotation from q₀ to q, `2 acos(|q₀·q|)` in [0°, 180°]
+//!   (ERRATA point 5): 0° at turn 360, where q = −q₀ is the same orientation, although the
+//!   points are 180° apart on S³ (ERRATA point 10).
+
+use glam::DQuat;
+
+use crate::json::Json;
+use crate::quat;
+use crate::state::State;
+
+/// The numbers of the double-cover lesson (the caption, the panel and the report share them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DoubleCover {
+    pub turn_deg: f64,
+    /// The orientation before the turn (the state's `q`).
+    pub q0: DQuat,
+    /// The orientation now.
+    pub q: DQuat,
+    /// The arc walked along the great circle: `turn / 2`, in [0°, 360°].
+    pub s3_travelled_deg: f64,
+    /// The angle between q₀ and q as points of S³, in [0°, 180°].
+    pub s3_arc_deg: f64,
+    /// The angle of the rotation from q₀ to q, in [0°, 180°].
+    pub rotation_deg: f64,
+}
+
+/// The numbers of a state of the double-cover lesson.
+#[must_use]
+pub fn numbers(state: &State) -> DoubleCover {
+    let q0 = state.rotation.orientation(state.order);
+    let q = state.orientation();
+    DoubleCover {
+        turn_deg: state.turn,
+        q0,
+        q,
+        s3_travelled_deg: 0.5 * state.turn,
+        // 2 atan2(|a − b|, |a + b|) is acos(a·b) without acos' lost digits near ±1.
+        s3_arc_deg: (2.0 * quat::length(q0 - q).atan2(quat::length(q0 + q))).to_degrees(),
+        rotation_deg: quat::angle_between(q0, q).to_degrees(),
+    }
+}
+
+/// The report's `doublecover` object.
+#[must_use]
+pub fn json(d: &DoubleCover) -> Json {
+    Json::obj([
+        ("turn_deg", Json::Num(d.turn_deg)),
+        ("q0", Json::nums(&quat::to_wxyz(d.q0))),
+        ("q", Json::nums(&quat::to_wxyz(d.q))),
+        ("minus_q", Json::nums(&quat::to_wxyz(-d.q))),
+        ("dot_q0_q", Json::Num(quat::dot(d.q0, d.q))),
+        ("s3_travelled_deg", Json::Num(d.s3_travelled_deg)),
+        ("s3_arc_deg", Json::Num(d.s3_arc_deg)),
+        ("rotation_deg", Json::Num(d.rotation_deg)),
+    ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(turn: f64) -> DoubleCover {
+        numbers(&State::parse(&format!("lesson=doublecover&q=0.5,0.5,0.5,0.5&turn={turn}")).unwrap().state)
+    }
+
+    #[test]
+    fn a_full_turn_is_half_a_great_circle_and_no_rotation() {
+        let half = at(360.0);
+        assert_eq!(half.q, -half.q0);
+        assert_eq!((half.s3_travelled_deg, half.s3_arc_deg, half.rotation_deg), (180.0, 180.0, 0.0));
+        let back = at(720.0);
+        assert_eq!(back.q, back.q0);
+        assert_eq!((back.s3_travelled_deg, back.s3_arc_deg, back.rotation_deg), (360.0, 0.0, 0.0));
+        // Only the lesson reports them.
+        assert!(crate::report::report(&State::default()).get("doublecover").is_none());
+    }
+
+    #[test]
+    fn the_arc_on_s3_is_half_the_turn_and_the_rotation_is_the_turn_folded() {
+        for turn in [10.0, 90.0, 200.0, 359.0, 361.0, 500.0, 719.0] {
+            let d = at(turn);
+            let arc = if turn <= 360.0 { turn / 2.0 } else { 360.0 - turn / 2.0 };
+            let rotation = if turn <= 360.0 { turn.min(360.0 - turn) } else { (turn - 360.0).min(720.0 - turn) };
+            assert!((d.s3_arc_deg - arc).abs() < 1e-10, "{turn}: arc {}", d.s3_arc_deg);
+            assert!((d.rotation_deg - rotation).abs() < 1e-10, "{turn}: rotation {}", d.rotation_deg);
+        }
+    }
+}

@@ -1,0 +1,70 @@
+//! The Euler-angles lesson: the gimbal rings, gimbal lock, and the replay about the lost axis
+//! (`replay=`).
+
+pub mod keys;
+pub mod report;
+pub mod scene;
+
+use glam::DQuat;
+
+use crate::display::DisplayList;
+use crate::euler::Euler;
+use crate::json::Json;
+use crate::state::parse::Pairs;
+use crate::state::{Info, Key, Lesson, Rotation, State, StateError, Warning};
+
+/// The lesson (its hooks are below; the registry holds it).
+pub struct EulerLesson;
+
+/// Its `lesson=` value.
+pub const NAME: &str = "euler";
+
+const INFO: Info = Info {
+    name: NAME,
+    title: "Euler angles and gimbal lock",
+    summary: "Three rotations in a chosen order, and the lost degree of freedom",
+    text: "Pitch, yaw and roll are names from a convention (the lecture pairs them with other axes); what counts is each angle's axis and the order, here Y, then X, then Z by default, each about the already rotated axes. \
+When the middle rotation reaches ±90°, the first and third axes line up: the three angles control only two degrees of freedom. \
+That is gimbal lock, and it happens exactly where the order predicts.",
+    state: "lesson=euler&model=euler&euler=30,-90,0",
+    key_states: &[
+        ("lock", "lesson=euler&model=euler&euler=30,-90,0"),
+        ("free", "lesson=euler&model=euler&euler=30,-45,20"),
+        // Halfway through the replay: 60° about the lost axis, by quaternions.
+        ("replay", "lesson=euler&model=euler&euler=30,-90,0&replay=0.5"),
+    ],
+};
+
+impl Lesson for EulerLesson {
+    fn info(&self) -> &'static Info {
+        &INFO
+    }
+    fn keys(&self) -> &'static [Key] {
+        keys::KEYS
+    }
+    fn parse(&self, pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
+        keys::parse(pairs, state, warnings)
+    }
+    fn print(&self, state: &State, out: &mut Vec<(&'static str, String)>) {
+        keys::print(state, out);
+    }
+    fn orientation(&self, state: &State, q: DQuat) -> DQuat {
+        match (state.rotation, &state.interp) {
+            (Rotation::Euler { deg }, None) if state.replay != 0.0 => {
+                crate::motion::replayed(&Euler { order: state.order, angles: deg.map(f64::to_radians) }, state.replay)
+            }
+            _ => q,
+        }
+    }
+    fn report(&self, state: &State, fields: &mut Vec<(&'static str, Json)>) {
+        if let Some(r) = report::json(state) {
+            fields.push(("replay", r));
+        }
+    }
+    fn world(&self, state: &State, list: &mut DisplayList, _caption: &mut Vec<String>) {
+        scene::world_extras(list, state);
+    }
+    fn world_numbers(&self, state: &State) -> Vec<String> {
+        scene::caption(state)
+    }
+}

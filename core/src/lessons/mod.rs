@@ -1,0 +1,121 @@
+//! The lessons of the lecture, registered in one place. The parser, the printer, the report,
+//! the views, the app's menu and panels, the CLI's `lessons`, the snapshot goldens, the property
+//! tests' states and the browser tests all walk [`LESSONS`], so a lesson cannot exist without
+//! its text, its URL and its goldens.
+//!
+//! A lesson is a folder here (`NAME/mod.rs` holds its [`Info`] and its hooks of the
+//! [`Lesson`] trait; `keys.rs`, `model.rs`, `report.rs`, `scene.rs` the parts it has), a panel
+//! in `web/src/lessons/NAME.rs`, and one line of [`LESSONS`] (and of the web's panel list).
+//!
+//! Each text is two to four sentences that are right where the lecture is not
+//! (`shared/lecture/ERRATA.md`).
+
+pub mod algebra;
+pub mod arcball;
+pub mod doublecover;
+pub mod euler;
+pub mod matrices;
+pub mod polar;
+pub mod slerp;
+
+pub use crate::state::{Info, Lesson};
+
+/// The lessons in the lecture's order.
+pub static LESSONS: [&'static dyn Lesson; 7] = [
+    &matrices::Matrices,
+    &polar::PolarLesson,
+    &euler::EulerLesson,
+    &algebra::Algebra,
+    &doublecover::DoubleCover,
+    &arcball::ArcballLesson,
+    &slerp::Slerp,
+];
+
+/// Every key state of every lesson, `(lesson, name, state)`, in the registry's order (the first
+/// of each lesson is its opening state): what the goldens, the property tests and the
+/// captions' checks walk.
+pub fn key_states() -> impl Iterator<Item = (&'static dyn Lesson, &'static str, &'static str)> {
+    LESSONS.iter().flat_map(|l| l.info().key_states.iter().map(move |(name, s)| (*l, *name, *s)))
+}
+
+/// The lesson named `name` (its `lesson=` value).
+#[must_use]
+pub fn find(name: &str) -> Option<&'static dyn Lesson> {
+    LESSONS.iter().copied().find(|l| l.info().name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::{Rotation, State, keys};
+
+    fn open(name: &str) -> State {
+        State::parse(find(name).unwrap().info().state).unwrap().state
+    }
+
+    #[test]
+    fn the_registry_holds_each_lesson_once_under_its_folders_name() {
+        let names: Vec<&str> = LESSONS.iter().map(|l| l.info().name).collect();
+        assert_eq!(names, ["matrices", "polar", "euler", "algebra", "doublecover", "arcball", "slerp"], "the lecture's order");
+        for l in LESSONS {
+            assert_eq!(find(l.info().name), Some(l));
+        }
+        assert_eq!(find("nope"), None);
+    }
+
+    #[test]
+    fn every_lesson_key_has_one_place_and_one_owner() {
+        let all = keys::all(&LESSONS);
+        let mut sorted = all.clone();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(sorted.len(), all.len(), "a key is declared twice: {all:?}");
+        for l in LESSONS {
+            for k in l.keys() {
+                assert!(keys::SHARED.contains(&k.after), "{}: {} follows the unknown key {}", l.info().name, k.name, k.after);
+            }
+        }
+    }
+
+    #[test]
+    fn every_lesson_state_parses_cleanly_and_names_its_lesson() {
+        for l in LESSONS {
+            let info = l.info();
+            assert_eq!(info.key_states[0].1, info.state, "{}: the first key state is the opening state", info.title);
+            for (name, s) in info.key_states {
+                let p = State::parse(s).unwrap_or_else(|e| panic!("{} {name}: {e}", info.title));
+                assert!(p.warnings.is_empty(), "{} {name}: {:?}", info.title, p.warnings);
+                assert_eq!(p.state.lesson, Some(l), "{} {name}", info.title);
+                assert_eq!(State::parse(&p.state.to_string()).unwrap().state, p.state, "{} {name}: prints and reads back", info.title);
+            }
+        }
+    }
+
+    #[test]
+    fn each_lesson_opens_in_the_model_its_panel_drives() {
+        assert!(open("slerp").interp.is_some(), "the slerp panel's keys come from its opening state");
+        assert!(matches!(open("euler").rotation, Rotation::Euler { .. }));
+        assert!(matches!(open("polar").rotation, Rotation::Polar { .. }));
+        assert!(matches!(open("doublecover").rotation, Rotation::Quat(_)));
+        assert!(open("arcball").ball_drag.is_some(), "the arcball lesson opens on a drag");
+    }
+
+    #[test]
+    fn texts_have_two_to_four_sentences() {
+        for l in LESSONS {
+            let info = l.info();
+            let sentences = info.text.matches(". ").count() + 1;
+            assert!((2..=4).contains(&sentences), "{}: {sentences} sentences", info.title);
+            assert!(info.summary.len() < 80, "{}: the menu line is too long", info.title);
+        }
+    }
+
+    #[test]
+    fn the_texts_say_what_the_errata_say() {
+        let text = |name| find(name).unwrap().info().text;
+        assert!(text("algebra").contains("kj = −i"));
+        assert!(text("algebra").contains("non-commutative"));
+        assert!(text("doublecover").contains("|q₁·q₂|"));
+        assert!(text("arcball").contains("twice the arc"));
+    }
+}

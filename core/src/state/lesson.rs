@@ -1,0 +1,144 @@
+//! What a lesson is to the rest of the demo: the one trait every lesson implements.
+//!
+//! A lesson lives in its own folder, `core/src/lessons/NAME/`, and is one line of the registry
+//! (`crate::lessons::LESSONS`). The shared code never asks which lesson a state is in: the
+//! parser, the printer, the report, the layout and the view builders call the hooks of
+//! `state.lesson`, each of which defaults to nothing, so a lesson says only what it adds.
+//!
+//! The trait is declared here, in the state layer, because the state holds its lesson
+//! (`State::lesson`) and every hook's signature uses types of this layer or below; the
+//! lessons implement it in the layers above (their `keys`, `report` and `scene` files).
+
+use glam::{DQuat, DVec2, DVec3};
+
+use super::State;
+use super::error::{StateError, Warning};
+use super::parse::Pairs;
+use crate::display::DisplayList;
+use crate::json::Json;
+use crate::view::{View, ViewKind};
+use crate::viewport::Rect;
+
+/// What the menu lists, what the panel says, and the states that show the lesson.
+#[derive(Clone, Copy, Debug)]
+pub struct Info {
+    /// The `lesson=` value, and the name of its folder, panel, tests and goldens.
+    pub name: &'static str,
+    pub title: &'static str,
+    /// One line for the menu.
+    pub summary: &'static str,
+    /// Two to four sentences for the panel.
+    pub text: &'static str,
+    /// The state the lesson opens with: it shows its point at once.
+    pub state: &'static str,
+    /// Its key states, `(name, state)`, rendered as snapshot goldens (the first is `state`).
+    pub key_states: &'static [(&'static str, &'static str)],
+}
+
+/// A state key of a lesson's own, and where the canonical string writes it: right after the
+/// shared key `after` (so that adding a lesson never moves a key of a canonical string).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Key {
+    pub name: &'static str,
+    pub after: &'static str,
+}
+
+/// The lesson's hooks into the shared parts, in the order a state goes through them. Only
+/// [`Lesson::info`] is required.
+pub trait Lesson: Sync {
+    fn info(&self) -> &'static Info;
+
+    // The state format.
+
+    /// Its own keys (the shared parser knows them from here).
+    fn keys(&self) -> &'static [Key] {
+        &[]
+    }
+    /// Reads its keys from `pairs` into `state`. Called for every lesson of the registry, after
+    /// the shared keys, with `state.lesson` already set: a lesson's key in another lesson's
+    /// state is still checked (a bad value is an error wherever it is) and then ignored with a
+    /// warning.
+    fn parse(&self, pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
+        let _ = (pairs, state, warnings);
+        Ok(())
+    }
+    /// Its keys' canonical text, defaults left out (called for the state's own lesson only).
+    fn print(&self, state: &State, out: &mut Vec<(&'static str, String)>) {
+        let _ = (state, out);
+    }
+    /// The camera's orientation once the lesson's motion is applied on top of the rotation
+    /// model's `q` (the double cover's turn, the Euler replay).
+    fn orientation(&self, state: &State, q: DQuat) -> DQuat {
+        let _ = state;
+        q
+    }
+
+    // The report.
+
+    /// Its objects of the inspection report, appended after the shared ones.
+    fn report(&self, state: &State, fields: &mut Vec<(&'static str, Json)>) {
+        let _ = (state, fields);
+    }
+
+    // The views.
+
+    /// What it draws in the world view, over the shared picture; `caption` is the view's
+    /// caption so far, to which it may add lines at the end.
+    fn world(&self, state: &State, list: &mut DisplayList, caption: &mut Vec<String>) {
+        let _ = (state, list, caption);
+    }
+    /// Lines of the world caption about the rotation model's values, before the `q = …` line.
+    fn world_numbers(&self, state: &State) -> Vec<String> {
+        let _ = state;
+        Vec::new()
+    }
+    /// What it draws in the camera's own view, over the subject.
+    fn camera(&self, state: &State, list: &mut DisplayList) {
+        let _ = (state, list);
+    }
+    /// What it draws on the hypersphere, before q and −q (which stay on top); `axes` are the
+    /// observer's right, up and back, for placing labels.
+    fn sphere(&self, state: &State, list: &mut DisplayList, axes: [DVec3; 3]) {
+        let _ = (state, list, axes);
+    }
+    /// Lines it adds at the end of the hypersphere caption.
+    fn sphere_caption(&self, state: &State, caption: &mut Vec<String>) {
+        let _ = (state, caption);
+    }
+
+    // The layout.
+
+    /// The view in the hypersphere's share of the picture (the camera-matrices lesson shows NDC).
+    fn sphere_view(&self) -> ViewKind {
+        ViewKind::Hypersphere
+    }
+    /// A transparent view drawn over the world view, last (the arcball lesson's ball).
+    fn world_overlay(&self) -> Option<ViewKind> {
+        None
+    }
+    /// The camera pictures in `cell` (CSS px) when the lesson shows more than one: as insets of
+    /// the world view when `inset`, else filling the cell. `None`: the shared single camera.
+    fn cameras(&self, cell: Rect, aspect: f64, inset: bool) -> Option<Vec<(ViewKind, Rect)>> {
+        let _ = (cell, aspect, inset);
+        None
+    }
+    /// The lesson's own build of a view of `kind` (`size` CSS px), for the views it adds or
+    /// captions differently; `None` leaves it to the shared builders.
+    fn view(&self, state: &State, kind: ViewKind, size: DVec2) -> Option<View> {
+        let _ = (state, kind, size);
+        None
+    }
+}
+
+impl PartialEq for dyn Lesson {
+    /// Two lessons are the same when they have the same name (the registry holds each once).
+    fn eq(&self, other: &dyn Lesson) -> bool {
+        self.info().name == other.info().name
+    }
+}
+
+impl std::fmt::Debug for dyn Lesson {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.info().name)
+    }
+}

@@ -1,0 +1,79 @@
+//! A view: a display list, the camera it is seen through and its caption; and where on the
+//! picture it goes. The scene builders make them, both renderers draw them.
+
+use glam::DMat4;
+
+use crate::display::{DisplayList, Rgba};
+use crate::theme::Palette;
+use crate::viewport::{Rect, Viewport};
+
+/// The three pictures of the demo.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ViewKind {
+    /// The world from an observer: the subject, and the camera drawn in it.
+    World,
+    /// What the camera itself sees.
+    Camera,
+    /// The same camera with its quaternion negated (lesson `doublecover`): the same picture.
+    CameraMinus,
+    /// The camera's orientation as a point of S³, stereographically projected.
+    Hypersphere,
+    /// The camera-matrices lesson: the scene in normalized device coordinates, the cube [−1, 1]³.
+    Ndc,
+    /// The arcball lesson's ball, an overlay on the world view (transparent, ball units).
+    Ball,
+}
+
+impl ViewKind {
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            ViewKind::World => "world",
+            ViewKind::Camera => "camera",
+            ViewKind::CameraMinus => "camera-minus",
+            ViewKind::Hypersphere => "hypersphere",
+            ViewKind::Ndc => "ndc",
+            ViewKind::Ball => "ball",
+        }
+    }
+}
+
+/// A display list and the camera it is seen through.
+#[derive(Clone, Debug, PartialEq)]
+pub struct View {
+    pub kind: ViewKind,
+    pub list: DisplayList,
+    /// World to view space.
+    pub view: DMat4,
+    /// The lecture's OpenGL projection (depth to `[-1, 1]`).
+    pub projection: DMat4,
+    pub background: Rgba,
+    /// The palette the view was built in: the renderers take their own colours and strokes
+    /// (captions, ring fills, ring widths) from it, so they match the list's.
+    pub palette: &'static Palette,
+    /// Lines of text for a corner of the view: its title, then the numbers it shows.
+    pub caption: Vec<String>,
+    pub caption_corner: Corner,
+}
+
+/// A corner of a view, for its caption.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Corner {
+    TopLeft,
+    BottomLeft,
+}
+
+impl View {
+    /// This view drawn into `rect`.
+    #[must_use]
+    pub fn viewport(&self, rect: Rect) -> Viewport {
+        Viewport::new(self.projection, self.view, rect)
+    }
+}
+
+/// A view and where on the picture it goes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Panel {
+    pub view: View,
+    pub rect: Rect,
+}

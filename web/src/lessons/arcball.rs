@@ -1,0 +1,67 @@
+//! The arcball lesson's mouse: a drag in the world view is held in the state as `p0` (the
+//! press) and `p1` (now), in ball coordinates, so the URL and `state()` show the drag in
+//! progress and the core computes the orientation from them (`ball_drag`), exactly as
+//! `hypercam inspect` does for the same state. The model's `q` stays the orientation at the
+//! press during the drag; the drag stays displayed after the release, and the next press
+//! folds it into `q` (q ← the dragged orientation) before a new `p0` begins.
+
+use eframe::egui;
+use glam::DVec2;
+use hypercam_core::arcball::Ball;
+use hypercam_core::lessons::arcball::model::BallDrag;
+use hypercam_core::state::{Rotation, State};
+
+use crate::drag;
+
+/// The lesson's panel: its controls are the drag in the world view ([`super::drag`]).
+pub struct Panel;
+
+impl super::LessonPanel for Panel {}
+
+/// Whether the lesson's drag applies: the arcball lesson with the quaternion model driving.
+#[must_use]
+pub fn applies(state: &State) -> bool {
+    state.lesson_is(hypercam_core::lessons::arcball::NAME) && state.interp.is_none() && matches!(state.rotation, Rotation::Quat(_))
+}
+
+/// An arcball-lesson drag in progress.
+#[derive(Clone, Copy, Debug)]
+pub struct Drag {
+    /// The ball of the world view at the press (the overlay draws the same one).
+    ball: Ball,
+    last: DVec2,
+}
+
+fn point(p: egui::Pos2) -> DVec2 {
+    DVec2::new(f64::from(p.x), f64::from(p.y))
+}
+
+/// Starts a drag if the primary button was just pressed inside the world view: folds the
+/// previous drag into `q` and sets `p0 = p1 =` the press point.
+#[must_use]
+pub fn begin(input: &egui::InputState, world: egui::Rect, state: &mut State) -> Option<Drag> {
+    if !input.pointer.primary_pressed() {
+        return None;
+    }
+    let press = input.pointer.press_origin().filter(|p| world.contains(*p))?;
+    let ball = drag::ball(world);
+    let p0 = BallDrag::ball_point(ball, point(press))?;
+    if state.ball_drag.is_some() {
+        state.rotation = Rotation::Quat(state.orientation());
+    }
+    state.ball_drag = Some(BallDrag { p0, p1: p0 });
+    Some(Drag { ball, last: point(press) })
+}
+
+impl Drag {
+    /// Moves `p1` to the pointer; false once the buttons are up (`p0`, `p1` stay).
+    pub fn update(&mut self, input: &egui::InputState, state: &mut State) -> bool {
+        if let Some(p) = input.pointer.latest_pos() {
+            self.last = point(p);
+        }
+        if let (Some(d), Some(p1)) = (state.ball_drag.as_mut(), BallDrag::ball_point(self.ball, self.last)) {
+            d.p1 = p1;
+        }
+        input.pointer.any_down()
+    }
+}

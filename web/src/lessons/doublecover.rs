@@ -1,0 +1,65 @@
+//! The double-cover lesson's panel: the turn about the world's vertical axis (slider and
+//! Play/Pause, looping 0° → 720°) and the angles of the report's `doublecover` object.
+
+use eframe::egui;
+use hypercam_core::json::Json;
+use hypercam_core::motion::MAX_TURN;
+use hypercam_core::numbers::{fixed, list};
+use hypercam_core::state::{Rotation, State};
+
+use crate::animation::{End, Player};
+use crate::numbers::{num, nums};
+
+/// Degrees of turn per second while playing: the two full turns in 8 s.
+const TURN_PER_S: f64 = 90.0;
+
+#[derive(Default)]
+pub struct Panel {
+    player: Player,
+}
+
+impl super::LessonPanel for Panel {
+    fn stop(&mut self) {
+        self.player.stop();
+    }
+
+    /// Shown in the lesson only; `buttons` gets the Play button's rect (for the page's tests).
+    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut super::Buttons) {
+        if !matches!(state.rotation, Rotation::Quat(_)) || state.interp.is_some() {
+            ui.label("The turn turns the quaternion: choose the Quaternion model.");
+            return;
+        }
+        self.player.advance(ui.ctx(), &mut state.turn, 0.0..=MAX_TURN, TURN_PER_S, End::Loop);
+        ui.horizontal(|ui| {
+            buttons.push(("play-turn", self.player.button(ui, "Play the turn").rect));
+            let slider = ui.add(egui::Slider::new(&mut state.turn, 0.0..=MAX_TURN).text("turn about Y").suffix("°"));
+            if slider.drag_started() {
+                self.player.stop();
+            }
+        });
+        // The numbers of the state as it is now (after the slider and the player).
+        let r = report;
+        let Some(d) = r.get("doublecover") else {
+            return;
+        };
+        let deg = |k: &str| format!("{}°", fixed(num(d.get(k)), 2));
+        let q = |k: &str| list(&nums(d.get(k)), 4);
+        egui::Grid::new("doublecover").num_columns(2).striped(true).show(ui, |ui| {
+            let mut row = |label: &str, value: String| {
+                ui.label(label);
+                ui.monospace(value);
+                ui.end_row();
+            };
+            row("turned the camera", deg("turn_deg"));
+            row("walked on S³ (turn / 2)", deg("s3_travelled_deg"));
+            row("q₀ to q on S³, acos(q₀·q)", deg("s3_arc_deg"));
+            row("rotation q₀ → q, 2 acos|q₀·q|", deg("rotation_deg"));
+            row("q₀ (turn 0)", q("q0"));
+            row("q", q("q"));
+            row("−q", q("minus_q"));
+        });
+        if let Json::Num(dot) = d.get("dot_q0_q").cloned().unwrap_or(Json::Null) {
+            ui.label(format!("q₀·q = {}: at 360° it is −1, q = −q₀, and the camera is where it started.", fixed(dot, 4)));
+        }
+    }
+}

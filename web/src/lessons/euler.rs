@@ -1,0 +1,58 @@
+//! The Euler lesson's replay: at gimbal lock, the camera turned about the lost axis with
+//! quaternion control (a smooth motion), while the panel shows the Euler angles that orientation
+//! needs, read off it: they jump, because the three angles cannot follow that motion smoothly.
+//! The replay is the state's `replay` parameter, advanced by the shared player.
+
+use eframe::egui;
+use hypercam_core::json::Json;
+use hypercam_core::numbers::{fixed, list};
+use hypercam_core::state::{Rotation, State};
+
+use crate::animation::{End, Player};
+use crate::numbers::{num, nums};
+
+/// The replay's s per second: out and back in 4 s.
+const S_PER_S: f64 = 0.25;
+
+#[derive(Default)]
+pub struct Panel {
+    player: Player,
+}
+
+impl super::LessonPanel for Panel {
+    fn stop(&mut self) {
+        self.player.stop();
+    }
+
+    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut super::Buttons) {
+        if !matches!(state.rotation, Rotation::Euler { .. }) || state.interp.is_some() {
+            return;
+        }
+        self.player.advance(ui.ctx(), &mut state.replay, 0.0..=1.0, S_PER_S, End::Once);
+        let r = report;
+        let Some(replay) = r.get("replay") else {
+            return;
+        };
+        // Whether the slider angles (not the ones read off the turned camera) are at lock.
+        let lost = replay.get("axis_is_lost") == Some(&Json::Bool(true));
+        let axis = nums(replay.get("axis"));
+        if !lost {
+            ui.label(format!("3 degrees of freedom: no axis is lost. The replay turns about {} anyway.", list(&axis, 3)));
+        } else {
+            ui.label(format!("Lost: no small change of the three angles turns the camera about {} (world).", list(&axis, 3)));
+        }
+        ui.horizontal(|ui| {
+            buttons.push(("replay", self.player.button(ui, "Replay with quaternions").rect));
+            if ui.add(egui::Slider::new(&mut state.replay, 0.0..=1.0).text("replay s")).drag_started() {
+                self.player.stop();
+            }
+        });
+        let needed = nums(replay.get("euler_deg"));
+        ui.label(format!(
+            "turned {}° about that axis by q·q₀; the angles it needs: {}",
+            fixed(num(replay.get("angle_deg")), 1),
+            needed.iter().map(|d| format!("{}°", fixed(*d, 1))).collect::<Vec<_>>().join(", ")
+        ));
+        ui.label("The camera moves smoothly; the first and third angles jump to follow it.");
+    }
+}

@@ -1,0 +1,59 @@
+//! The lessons' panels, one file each (`NAME.rs`, named as the core's `lessons/NAME/`), and
+//! their registry: [`panels`] has one line per lesson, and a test checks it against the core's
+//! registry, so a lesson cannot go without its panel.
+
+use eframe::egui;
+use hypercam_core::json::Json;
+use hypercam_core::lessons as core;
+use hypercam_core::state::State;
+
+pub mod algebra;
+pub mod arcball;
+pub mod doublecover;
+pub mod drag;
+pub mod euler;
+pub mod matrices;
+pub mod polar;
+pub mod slerp;
+
+/// Named buttons of a frame (the page's `layout()` reports them; tests click them).
+pub type Buttons = Vec<(&'static str, egui::Rect)>;
+
+/// A lesson's part of the side panel. The controls call the hooks of the state's lesson only;
+/// each defaults to nothing.
+pub trait LessonPanel {
+    /// Inside the lesson's box, below its text: the lesson's own controls and numbers.
+    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut Buttons) {
+        let _ = (ui, state, report, buttons);
+    }
+    /// Below the lesson's box: sections of their own (the probe, the quaternion pair).
+    fn sections(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json) {
+        let _ = (ui, state, report);
+    }
+    /// Stops its animation (the state was replaced, or the camera is being dragged).
+    fn stop(&mut self) {}
+}
+
+/// Every lesson's panel, by the core lesson's name, in the registry's order.
+#[must_use]
+pub fn panels() -> Vec<(&'static str, Box<dyn LessonPanel>)> {
+    vec![
+        (core::matrices::NAME, Box::new(matrices::Panel)),
+        (core::polar::NAME, Box::new(polar::Panel)),
+        (core::euler::NAME, Box::<euler::Panel>::default()),
+        (core::algebra::NAME, Box::new(algebra::Panel)),
+        (core::doublecover::NAME, Box::<doublecover::Panel>::default()),
+        (core::arcball::NAME, Box::new(arcball::Panel)),
+        (core::slerp::NAME, Box::<slerp::Panel>::default()),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn every_lesson_of_the_core_has_its_panel_in_the_same_order() {
+        let names: Vec<&str> = super::panels().iter().map(|(n, _)| *n).collect();
+        let core: Vec<&str> = hypercam_core::lessons::LESSONS.iter().map(|l| l.info().name).collect();
+        assert_eq!(names, core);
+    }
+}
