@@ -83,6 +83,12 @@ pub fn replayed(e: &Euler, s: f64) -> DQuat {
     quat::compose_world(e.to_quat(), rotation_deg(replay_axis(e), replay_angle(s)))
 }
 
+/// The world axis lost at gimbal lock ([`motion::replay_axis`]), `None` with 3 dof.
+#[must_use]
+pub fn lost_axis(e: &Euler) -> Option<glam::DVec3> {
+    (e.dof() < 3).then(|| replay_axis(e))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

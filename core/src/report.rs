@@ -57,7 +57,7 @@ pub fn report(state: &State) -> Json {
                 ("deg", Json::nums(&euler_deg)),
                 ("gimbal_lock", Json::Bool(gimbal_lock)),
                 ("dof", Json::Num(euler.dof() as f64)),
-                ("lost_axis", crate::lessons::euler::report::lost_axis(&euler).map_or(Json::Null, |a| Json::nums(&a.to_array()))),
+                ("lost_axis", crate::motion::lost_axis(&euler).map_or(Json::Null, |a| Json::nums(&a.to_array()))),
             ]),
         ),
         (

@@ -18,14 +18,15 @@ use std::path::Path;
 /// folder, fails as missing instead of inheriting a layer by accident.
 const LAYERS: &[(u8, &[&str])] = &[
     // Maths, and the plain types every layer draws and prints with.
-    (0, &["arcball", "axis", "camera", "contrast", "display", "euler", "font", "hypersphere", "interp", "json"]),
-    (0, &["numbers", "polar", "quat", "theme", "viewport"]),
+    (0, &["arcball", "axis", "camera", "contrast", "display", "euler", "exact", "font", "hypersphere", "interp", "json"]),
+    (0, &["numbers", "polar", "quat", "theme", "view", "viewport", "motion"]),
     // A lesson's own maths, before there is a state to hold it.
-    (1, &["algebra", "ball_drag", "matrices", "motion", "lessons::*::model"]),
-    // The state and its text format (`presentation` is its `views=`, `panel=`, `scale=`, `theme=`).
+    (1, &["lessons::*::model", "lessons::matrices::clip"]),
+    // The state and its text format (`presentation` is its `views=`, `panel=`, `scale=`, `theme=`;
+    // `state::lesson` declares the `Lesson` trait every lesson implements).
     (2, &["state", "presentation", "lessons::*::keys"]),
     // What a state shows: the numbers (the JSON report) and the pictures (display lists).
-    (3, &["report", "algebra::report", "matrices::report", "lessons::*::report", "scene", "lessons::*::scene"]),
+    (3, &["report", "lessons::*::report", "scene", "lessons::*::scene", "lessons::matrices::ndc"]),
     // The registry (a lesson folder's mod.rs is named after the folder, `lessons::NAME`), and
     // the renderer, which draws the scene's panels.
     (4, &["lessons", "lessons::*", "raster"]),
@@ -35,10 +36,9 @@ const LAYERS: &[(u8, &[&str])] = &[
 
 /// Layer 3 has two sides that must not use each other (issue 10: "report, scene: neither
 /// depends on the other"); a module's side is its matching prefix's.
-const APART: [&[&str]; 2] = [&["report", "algebra::report", "matrices::report", "lessons::*::report"], &["scene", "lessons::*::scene"]];
+const APART: [&[&str]; 2] = [&["report", "lessons::*::report"], &["scene", "lessons::*::scene", "lessons::matrices::ndc"]];
 
 #[test]
-#[ignore = "issue 10: the restructure in progress removes the cycles listed"]
 fn modules_depend_one_way() {
     let start = std::time::Instant::now();
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root");
@@ -411,7 +411,7 @@ fn check(files: &[(String, String)], layers: &[(u8, &[&str])], apart: [&[&str]; 
     let related = |a: &str, b: &str| a.starts_with(&format!("{b}::")) || b.starts_with(&format!("{a}::"));
     let inside: BTreeSet<(String, String)> = edges.keys().filter(|(a, b)| node(a) == node(b) && !related(a, b)).cloned().collect();
     let inside = cycles(&inside);
-    writeln!(r, "cycles inside one node (allowed; between nodes once the files move to lessons/NAME/): {}", inside.len()).unwrap();
+    writeln!(r, "cycles inside one node (allowed: a module and its own files): {}", inside.len()).unwrap();
     for cycle in inside {
         writeln!(r, "  {}", cycle.join(" -> ")).unwrap();
     }

@@ -19,6 +19,7 @@ pub mod polar;
 pub mod slerp;
 
 pub use crate::state::{Info, Lesson};
+use crate::state::{Parsed, State, StateError};
 
 /// The lessons in the lecture's order.
 pub static LESSONS: [&'static dyn Lesson; 7] = [
@@ -30,6 +31,22 @@ pub static LESSONS: [&'static dyn Lesson; 7] = [
     &arcball::ArcballLesson,
     &slerp::Slerp,
 ];
+
+impl State {
+    /// Parses a state string with the lessons of the registry; see [`crate::state::keys`] for the
+    /// keys. Unknown keys become warnings. (Written here, not in `state`, because it walks the
+    /// registry, which sits above the state: the state's own parser takes the lessons it knows.)
+    pub fn parse(s: &str) -> Result<Parsed, StateError> {
+        crate::state::parse::parse(s, &LESSONS)
+    }
+}
+
+impl std::str::FromStr for State {
+    type Err = StateError;
+    fn from_str(s: &str) -> Result<State, StateError> {
+        State::parse(s).map(|p| p.state)
+    }
+}
 
 /// Every key state of every lesson, `(lesson, name, state)`, in the registry's order (the first
 /// of each lesson is its opening state): what the goldens, the property tests and the
@@ -47,7 +64,7 @@ pub fn find(name: &str) -> Option<&'static dyn Lesson> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::state::{Rotation, State, keys};
+    use crate::state::{Rotation, keys};
 
     fn open(name: &str) -> State {
         State::parse(find(name).unwrap().info().state).unwrap().state

@@ -191,11 +191,6 @@ impl State {
         Pose::orbit(self.target, self.orientation(), self.distance())
     }
 
-    /// Parses a state string; see [`keys`] for the keys. Unknown keys become warnings.
-    pub fn parse(s: &str) -> Result<Parsed, StateError> {
-        parse::parse(s, &crate::lessons::LESSONS)
-    }
-
     /// This state converted to another rotation model, keeping the orientation (polar cannot
     /// hold a roll: it is dropped, and returned so the caller can say so). The camera's eye
     /// stays where it is: converting to polar takes the current distance as radius.
@@ -239,13 +234,6 @@ impl std::fmt::Display for State {
     /// The canonical state string.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(&print::print(self))
-    }
-}
-
-impl std::str::FromStr for State {
-    type Err = StateError;
-    fn from_str(s: &str) -> Result<State, StateError> {
-        State::parse(s).map(|p| p.state)
     }
 }
 

@@ -17,7 +17,7 @@ use hypercam_core::quat;
 use hypercam_core::state::State;
 use hypercam_core::theme::Palette;
 
-use crate::numbers::{num, nums};
+use crate::rows::{num, nums};
 
 const DECIMALS: usize = 4;
 

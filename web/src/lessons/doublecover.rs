@@ -8,7 +8,7 @@ use hypercam_core::numbers::{fixed, list};
 use hypercam_core::state::{Rotation, State};
 
 use crate::animation::{End, Player};
-use crate::numbers::{num, nums};
+use crate::rows::{num, nums};
 
 /// Degrees of turn per second while playing: the two full turns in 8 s.
 const TURN_PER_S: f64 = 90.0;

@@ -9,7 +9,7 @@ use hypercam_core::numbers::{fixed, list};
 use hypercam_core::state::{Rotation, State};
 
 use crate::animation::{End, Player};
-use crate::numbers::{num, nums};
+use crate::rows::{num, nums};
 
 /// The replay's s per second: out and back in 4 s.
 const S_PER_S: f64 = 0.25;

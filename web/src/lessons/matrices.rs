@@ -8,7 +8,7 @@ use hypercam_core::lessons::matrices::model::{DEFAULT_PROBE, PROBE_LIMIT};
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::state::State;
 
-use crate::numbers::{Rows, num, nums};
+use crate::rows::{Rows, num, nums};
 
 /// Decimals of the trace's numbers.
 const DECIMALS: usize = 4;

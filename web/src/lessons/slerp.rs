@@ -16,7 +16,7 @@ use hypercam_core::theme::Palette;
 
 use crate::animation::{End, Player};
 use crate::labels;
-use crate::numbers::{num, nums};
+use crate::rows::{num, nums};
 
 /// t per second while playing: a to b in 4 s.
 const T_PER_S: f64 = 0.25;

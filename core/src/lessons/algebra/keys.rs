@@ -9,10 +9,13 @@ use crate::state::parse::{Pairs, numbers};
 use crate::state::print::quaternion;
 use crate::state::{Key, Problem, State, StateError, Warning};
 
+/// The lesson's `lesson=` value (its keys need it to know they are at home).
+pub const NAME: &str = "algebra";
+
 pub const KEYS: &[Key] = &[Key { name: "q1", after: "axis" }, Key { name: "q2", after: "axis" }];
 
 pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
-    if !state.lesson_is(super::NAME) {
+    if !state.lesson_is(NAME) {
         pairs.ignored(warnings, "q1", "it needs lesson=algebra");
         pairs.ignored(warnings, "q2", "it needs lesson=algebra");
         return Ok(());

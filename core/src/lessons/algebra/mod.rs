@@ -16,8 +16,7 @@ use crate::state::{Info, Key, Lesson, State, StateError, Warning};
 /// The lesson (its hooks are below; the registry holds it).
 pub struct Algebra;
 
-/// Its `lesson=` value.
-pub const NAME: &str = "algebra";
+pub use keys::NAME;
 
 const INFO: Info = Info {
     name: NAME,

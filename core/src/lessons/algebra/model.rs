@@ -229,5 +229,5 @@ pub fn axis_angle(q: DQuat) -> (DVec3, f64) {
 }
 
 #[cfg(test)]
-#[path = "model_tests.rs"]
+#[path = "tests.rs"]
 mod tests;

@@ -13,8 +13,8 @@
 
 use glam::{DQuat, DVec2, DVec3};
 
+use crate::arcball::ArcballSettings;
 use crate::arcball::{self, Ball};
-use crate::state::ArcballSettings;
 
 /// The largest |coordinate| of `p0` and `p1`, in ball radii: beyond the rim is allowed (it
 /// lifts to the rim; the screen mapping turns on), up to this.

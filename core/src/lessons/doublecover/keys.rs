@@ -5,6 +5,9 @@ use crate::exact::format;
 use crate::state::parse::{Pairs, single, within};
 use crate::state::{Key, Rotation, State, StateError, Warning, limits};
 
+/// The lesson's `lesson=` value (its keys need it to know they are at home).
+pub const NAME: &str = "doublecover";
+
 pub const KEYS: &[Key] = &[Key { name: "turn", after: "p1" }];
 
 pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
@@ -12,7 +15,7 @@ pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> R
     let turn = single("turn", v)?;
     within("turn", turn, &limits::TURN)?;
     let quat_model = matches!(state.rotation, Rotation::Quat(_)) && state.interp.is_none();
-    if state.lesson_is(super::NAME) && quat_model {
+    if state.lesson_is(NAME) && quat_model {
         // -0 is 0: one canonical form.
         state.turn = turn + 0.0;
     } else {
@@ -25,4 +28,10 @@ pub fn print(state: &State, out: &mut Vec<(&'static str, String)>) {
     if state.turn != 0.0 {
         out.push(("turn", format(state.turn)));
     }
+}
+
+/// The lesson's numbers of `state`: its report object and its captions show these.
+#[must_use]
+pub fn numbers(state: &State) -> super::model::DoubleCover {
+    super::model::numbers(state.rotation.orientation(state.order), state.orientation(), state.turn)
 }

@@ -2,6 +2,7 @@
 //! S³, and the two cameras q and −q that see the same picture.
 
 pub mod keys;
+pub mod model;
 pub mod report;
 pub mod scene;
 
@@ -17,8 +18,7 @@ use crate::viewport::Rect;
 /// The lesson (its hooks are below; the registry holds it).
 pub struct DoubleCover;
 
-/// Its `lesson=` value.
-pub const NAME: &str = "doublecover";
+pub use keys::NAME;
 
 const INFO: Info = Info {
     name: NAME,
@@ -55,7 +55,7 @@ impl Lesson for DoubleCover {
         if state.turn != 0.0 { crate::motion::turned(q, state.turn) } else { q }
     }
     fn report(&self, state: &State, fields: &mut Vec<(&'static str, Json)>) {
-        fields.push(("doublecover", report::json(&report::numbers(state))));
+        fields.push(("doublecover", report::json(&keys::numbers(state))));
     }
     fn world(&self, state: &State, list: &mut DisplayList, _caption: &mut Vec<String>) {
         scene::world_extras(list, state);

@@ -10,43 +10,9 @@
 //!   (ERRATA point 5): 0° at turn 360, where q = −q₀ is the same orientation, although the
 //!   points are 180° apart on S³ (ERRATA point 10).
 
-use glam::DQuat;
-
+use super::model::DoubleCover;
 use crate::json::Json;
 use crate::quat;
-use crate::state::State;
-
-/// The numbers of the double-cover lesson (the caption, the panel and the report share them).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DoubleCover {
-    pub turn_deg: f64,
-    /// The orientation before the turn (the state's `q`).
-    pub q0: DQuat,
-    /// The orientation now.
-    pub q: DQuat,
-    /// The arc walked along the great circle: `turn / 2`, in [0°, 360°].
-    pub s3_travelled_deg: f64,
-    /// The angle between q₀ and q as points of S³, in [0°, 180°].
-    pub s3_arc_deg: f64,
-    /// The angle of the rotation from q₀ to q, in [0°, 180°].
-    pub rotation_deg: f64,
-}
-
-/// The numbers of a state of the double-cover lesson.
-#[must_use]
-pub fn numbers(state: &State) -> DoubleCover {
-    let q0 = state.rotation.orientation(state.order);
-    let q = state.orientation();
-    DoubleCover {
-        turn_deg: state.turn,
-        q0,
-        q,
-        s3_travelled_deg: 0.5 * state.turn,
-        // 2 atan2(|a − b|, |a + b|) is acos(a·b) without acos' lost digits near ±1.
-        s3_arc_deg: (2.0 * quat::length(q0 - q).atan2(quat::length(q0 + q))).to_degrees(),
-        rotation_deg: quat::angle_between(q0, q).to_degrees(),
-    }
-}
 
 /// The report's `doublecover` object.
 #[must_use]
@@ -66,6 +32,8 @@ pub fn json(d: &DoubleCover) -> Json {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::lessons::doublecover::keys::numbers;
+    use crate::state::State;
 
     fn at(turn: f64) -> DoubleCover {
         numbers(&State::parse(&format!("lesson=doublecover&q=0.5,0.5,0.5,0.5&turn={turn}")).unwrap().state)

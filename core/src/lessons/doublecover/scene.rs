@@ -5,7 +5,7 @@
 
 use glam::DVec3;
 
-use super::report::numbers;
+use super::keys::numbers;
 use crate::display::{Align, DisplayList, Marker};
 use crate::hypersphere;
 use crate::motion::{self, MAX_TURN};

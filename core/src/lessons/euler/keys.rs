@@ -5,13 +5,16 @@ use crate::exact::format;
 use crate::state::parse::{Pairs, single, within};
 use crate::state::{Key, Rotation, State, StateError, Warning, limits};
 
+/// The lesson's `lesson=` value (its keys need it to know they are at home).
+pub const NAME: &str = "euler";
+
 pub const KEYS: &[Key] = &[Key { name: "replay", after: "p1" }];
 
 pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
     let Some(v) = pairs.get("replay") else { return Ok(()) };
     let replay = single("replay", v)?;
     within("replay", replay, &limits::UNIT)?;
-    if state.lesson_is(super::NAME) && matches!(state.rotation, Rotation::Euler { .. }) {
+    if state.lesson_is(NAME) && matches!(state.rotation, Rotation::Euler { .. }) {
         // -0 is 0: one canonical form.
         state.replay = replay + 0.0;
     } else {

@@ -16,8 +16,7 @@ use crate::state::{Info, Key, Lesson, Rotation, State, StateError, Warning};
 /// The lesson (its hooks are below; the registry holds it).
 pub struct EulerLesson;
 
-/// Its `lesson=` value.
-pub const NAME: &str = "euler";
+pub use keys::NAME;
 
 const INFO: Info = Info {
     name: NAME,

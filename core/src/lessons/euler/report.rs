@@ -18,7 +18,7 @@ pub fn json(state: &State) -> Option<Json> {
     let q = state.orientation();
     // The angles the turned camera needs (at the replay's ends, where q is exactly q₀, the
     // typed ones: the same as `euler.deg`, see `report::euler_angles`).
-    let (_, needed, _) = crate::report::euler_angles(state);
+    let (_, needed, _) = crate::state::shown::euler_angles(state);
     Some(Json::obj([
         ("s", Json::Num(state.replay)),
         ("angle_deg", Json::Num(motion::replay_angle(state.replay))),
@@ -28,10 +28,4 @@ pub fn json(state: &State) -> Option<Json> {
         ("q", Json::nums(&quat::to_wxyz(q))),
         ("euler_deg", Json::nums(&needed)),
     ]))
-}
-
-/// The world axis lost at gimbal lock ([`motion::replay_axis`]), `None` with 3 dof.
-#[must_use]
-pub fn lost_axis(e: &Euler) -> Option<glam::DVec3> {
-    (e.dof() < 3).then(|| motion::replay_axis(e))
 }

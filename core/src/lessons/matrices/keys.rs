@@ -7,6 +7,9 @@ use crate::state::parse::{Pairs, numbers, within};
 use crate::state::print::list;
 use crate::state::{Key, State, StateError, Warning, limits};
 
+/// The lesson's `lesson=` value (its keys need it to know they are at home).
+pub const NAME: &str = "matrices";
+
 pub const KEYS: &[Key] = &[Key { name: "probe", after: "far" }];
 
 pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
@@ -15,7 +18,7 @@ pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> R
     for c in probe {
         within("probe", c, &limits::PROBE)?;
     }
-    if state.lesson_is(super::NAME) {
+    if state.lesson_is(NAME) {
         state.probe = DVec3::from_array(probe);
     } else {
         pairs.ignored(warnings, "probe", "only lesson=matrices has a probe");

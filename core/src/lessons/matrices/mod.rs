@@ -19,8 +19,7 @@ use crate::view::{View, ViewKind};
 /// The lesson (its hooks are below; the registry holds it).
 pub struct Matrices;
 
-/// Its `lesson=` value.
-pub const NAME: &str = "matrices";
+pub use keys::NAME;
 
 const INFO: Info = Info {
     name: NAME,

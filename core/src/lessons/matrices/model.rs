@@ -17,8 +17,7 @@
 
 use glam::{DMat4, DVec2, DVec3, DVec4};
 
-use crate::camera::{GL_TO_ZERO_ONE, Pose};
-use crate::state::State;
+use crate::camera::{GL_TO_ZERO_ONE, Lens, Pose};
 use crate::viewport::{Rect, Viewport};
 
 /// The probe of the state format's `probe=` before it is moved: a little above, right of and
@@ -76,15 +75,15 @@ impl Trace {
 
 /// The camera image the probe's pixels refer to: `IMAGE_HEIGHT` tall, with the lens' aspect.
 #[must_use]
-pub fn image_size(state: &State) -> DVec2 {
-    DVec2::new(state.lens.aspect * IMAGE_HEIGHT, IMAGE_HEIGHT)
+pub fn image_size(lens: &Lens) -> DVec2 {
+    DVec2::new(lens.aspect * IMAGE_HEIGHT, IMAGE_HEIGHT)
 }
 
-/// The trace of world point `p` through the state's camera and lens.
+/// The trace of world point `p` through a camera at `pose` with `lens`.
 #[must_use]
-pub fn trace(state: &State, p: DVec3) -> Trace {
-    let view_m = state.pose().view();
-    let projection = state.lens.projection();
+pub fn trace(pose: &Pose, lens: &Lens, p: DVec3) -> Trace {
+    let view_m = pose.view();
+    let projection = lens.projection();
     let view = (view_m * p.extend(1.0)).truncate();
     let clip = projection * view.extend(1.0);
     let clip_zero_one = GL_TO_ZERO_ONE * clip;
@@ -92,7 +91,7 @@ pub fn trace(state: &State, p: DVec3) -> Trace {
     // A positive w can still be tiny enough to overflow the divide: only finite NDC is NDC.
     let ndc = divided.filter(|n| n.is_finite());
     let depth_zero_one = ndc.map(|_| clip_zero_one.z / clip_zero_one.w);
-    let size = image_size(state);
+    let size = image_size(lens);
     // The viewport transform of the one place that maps NDC to pixels (y flips: pixels go down).
     let image = Viewport::new(projection, view_m, Rect::new(0.0, 0.0, size.x, size.y));
     let pixel = ndc.map(|n| image.ndc_to_px(n.truncate()));
@@ -129,6 +128,7 @@ pub fn inverse_check(pose: &Pose) -> Inverse {
 mod tests {
     use super::*;
     use crate::camera::rows4;
+    use crate::state::State;
     use crate::test_util::{arb_unit_quat, arb_vec3, assert_close, state};
     use proptest::prelude::*;
 
@@ -136,7 +136,10 @@ mod tests {
 
     #[test]
     fn the_default_probe_is_inside_the_opening_frustum_and_off_centre() {
-        let t = trace(&state(OPENING), DEFAULT_PROBE);
+        let t = {
+            let s = state(OPENING);
+            trace(&s.pose(), &s.lens, DEFAULT_PROBE)
+        };
         assert!(t.inside, "{t:?}");
         let n = t.ndc.unwrap();
         assert!(n.x.abs() > 0.1 && n.y.abs() > 0.1, "{n}");
@@ -145,7 +148,7 @@ mod tests {
     #[test]
     fn the_target_is_at_the_centre_of_the_picture() {
         let s = state(OPENING);
-        let t = trace(&s, s.target);
+        let t = trace(&s.pose(), &s.lens, s.target);
         assert_close(t.view.to_array(), [0.0, 0.0, -5.0], 1e-12);
         let n = t.ndc.unwrap();
         assert_close([n.x, n.y], [0.0, 0.0], 1e-12);
@@ -161,14 +164,14 @@ mod tests {
         let pose = s.pose();
         let forward = -pose.axes()[2];
         for (d, gl, zero_one) in [(1.0, -1.0, 0.0), (8.0, 1.0, 1.0)] {
-            let t = trace(&s, pose.eye + forward * d);
+            let t = trace(&s.pose(), &s.lens, pose.eye + forward * d);
             assert!((t.ndc.unwrap().z - gl).abs() < 1e-12, "{t:?}");
             assert!((t.depth_zero_one.unwrap() - zero_one).abs() < 1e-12, "{t:?}");
             assert!(t.inside);
         }
-        let t = trace(&s, pose.eye + forward * 0.5);
+        let t = trace(&s.pose(), &s.lens, pose.eye + forward * 0.5);
         assert_eq!(t.outside_reason(), Some("nearer than the near plane"));
-        let t = trace(&s, pose.eye + forward * 9.0);
+        let t = trace(&s.pose(), &s.lens, pose.eye + forward * 9.0);
         assert_eq!(t.outside_reason(), Some("beyond the far plane"));
     }
 
@@ -177,7 +180,7 @@ mod tests {
         let s = state(OPENING);
         let pose = s.pose();
         for p in [pose.eye, pose.eye + pose.axes()[2] * 2.0, pose.eye + pose.axes()[0]] {
-            let t = trace(&s, p);
+            let t = trace(&s.pose(), &s.lens, p);
             assert!(t.clip.w <= 1e-12, "{t:?}");
             assert!(t.ndc.is_none() && t.depth_zero_one.is_none() && t.pixel.is_none() && !t.inside);
             assert_eq!(t.outside_reason(), Some("behind the eye (w ≤ 0)"));
@@ -194,8 +197,8 @@ mod tests {
         // The top-left corner of the frustum at distance 3 is pixel (0, 0); bottom right (w, h).
         let tl = pose.eye + 3.0 * (-back - 2.0 * half_h * right + half_h * up);
         let br = pose.eye + 3.0 * (-back + 2.0 * half_h * right - half_h * up);
-        assert_close(trace(&s, tl).pixel.unwrap().to_array(), [0.0, 0.0], 1e-9);
-        assert_close(trace(&s, br).pixel.unwrap().to_array(), [2160.0, 1080.0], 1e-9);
+        assert_close(trace(&s.pose(), &s.lens, tl).pixel.unwrap().to_array(), [0.0, 0.0], 1e-9);
+        assert_close(trace(&s.pose(), &s.lens, br).pixel.unwrap().to_array(), [2160.0, 1080.0], 1e-9);
     }
 
     #[test]
@@ -211,7 +214,7 @@ mod tests {
                                       fov in 1.0..179.0f64, aspect in 0.1..10.0f64, near in 0.001..10.0f64, extra in 0.001..1000.0f64) {
             let mut s = State { rotation: crate::state::Rotation::Quat(q), target, dist, ..State::default() };
             s.lens = crate::state::Lens { fov, aspect, near, far: near + extra };
-            let t = trace(&s, p);
+            let t = trace(&s.pose(), &s.lens, p);
             let pose = s.pose();
             // glam's own look-at and projections, independent of the core's matrices.
             let v = glam::dcamera::rh::view::look_at_mat4(pose.eye, target, pose.axes()[1]);
@@ -241,7 +244,7 @@ mod tests {
         fn inside_means_ndc_in_the_cube(q in arb_unit_quat(), p in arb_vec3(), fov in 5.0..150.0f64, near in 0.01..5.0f64, extra in 0.1..100.0f64) {
             let mut s = State { rotation: crate::state::Rotation::Quat(q), ..State::default() };
             s.lens = crate::state::Lens { fov, aspect: 1.5, near, far: near + extra };
-            let t = trace(&s, p);
+            let t = trace(&s.pose(), &s.lens, p);
             match t.ndc {
                 Some(n) => prop_assert_eq!(t.inside, n.abs().max_element() <= 1.0 && t.outside_reason().is_none()),
                 None => prop_assert!(!t.inside && t.outside_reason().is_some()),

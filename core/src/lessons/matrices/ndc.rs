@@ -41,7 +41,7 @@ fn divide(c: DVec4) -> Option<DVec3> {
 /// The NDC view of a state; `size` is the view's size in CSS px.
 #[must_use]
 pub fn ndc_view(state: &State, size: DVec2) -> View {
-    let t = trace(state, state.probe);
+    let t = trace(&state.pose(), &state.lens, state.probe);
     let caption = caption(state, &t);
     let band = crate::scene::caption::band(caption.len(), size.y);
     let look = Polar { azimuth: 26f64.to_radians(), elevation: 18f64.to_radians(), radius: 1.0 }.orientation();
@@ -152,7 +152,7 @@ fn caption(state: &State, t: &Trace) -> Vec<String> {
         (Some(n), Some(d), Some(px)) => {
             lines.push(format!("NDC {}", vector(n, 3)));
             lines.push(format!("depth {} (GL, [−1, 1]) · {} (WebGPU, [0, 1])", fixed(n.z, 3), fixed(d, 3)));
-            let size = image_size(state);
+            let size = image_size(&state.lens);
             lines.push(format!("pixel ({}, {}) of {} × {}", fixed(px.x, 1), fixed(px.y, 1), fixed(size.x, 0), fixed(size.y, 0)));
             lines.push(t.outside_reason().unwrap_or("inside the frustum").to_owned());
         }
@@ -172,7 +172,7 @@ mod tests {
     fn the_probe_is_drawn_at_its_ndc() {
         let s = state("lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8");
         let v = ndc_view(&s, DVec2::new(480.0, 540.0));
-        let n = trace(&s, s.probe).ndc.unwrap();
+        let n = trace(&s.pose(), &s.lens, s.probe).ndc.unwrap();
         let p = v.list.points.iter().find(|p| p.color == crate::theme::LIGHT.probe && p.marker == Marker::Disc).unwrap();
         assert_eq!(p.p, place(n));
         assert!(v.caption.iter().any(|l| l.contains("WebGPU")));

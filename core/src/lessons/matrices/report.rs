@@ -15,7 +15,7 @@ fn opt(xs: Option<&[f64]>) -> Json {
 /// The report's `matrices` object.
 #[must_use]
 pub fn report(state: &State) -> Json {
-    let t = trace(state, state.probe);
+    let t = trace(&state.pose(), &state.lens, state.probe);
     let i = inverse_check(&state.pose());
     let ndc = t.ndc.map(|n| n.to_array());
     let pixel = t.pixel.map(|p| p.to_array());
@@ -32,7 +32,7 @@ pub fn report(state: &State) -> Json {
                 ("depth", ndc.map_or(Json::Null, |n| Json::Num(n[2]))),
                 ("depth_zero_one", t.depth_zero_one.map_or(Json::Null, Json::Num)),
                 ("pixel", opt(pixel.as_ref().map(|p| &p[..]))),
-                ("image_size", Json::nums(&image_size(state).to_array())),
+                ("image_size", Json::nums(&image_size(&state.lens).to_array())),
                 ("inside", Json::Bool(t.inside)),
                 ("outside", t.outside_reason().map_or(Json::Null, |r| Json::Str(r.to_owned()))),
             ]),

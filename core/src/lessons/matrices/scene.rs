@@ -34,7 +34,7 @@ pub fn world_extras(state: &State) -> DisplayList {
     for i in 0..4 {
         list.segment(near[i], far[i], 1.25, pal.frustum.with_alpha(200));
     }
-    let t = trace(state, state.probe);
+    let t = trace(&state.pose(), &state.lens, state.probe);
     let eye = state.pose().eye;
     // The ray from the eye through the probe: every point on it lands on the same pixel.
     list.segment(eye, state.probe, 2.0, pal.probe.with_alpha(220));
