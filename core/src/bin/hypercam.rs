@@ -111,7 +111,7 @@ fn lessons(args: &[String]) -> Result<(), Failure> {
             ("summary", Json::Str(l.summary.to_owned())),
             ("text", Json::Str(l.text.to_owned())),
             ("state", Json::Str(l.state.to_owned())),
-            ("keys", Json::Arr(lesson.keys().iter().map(|k| Json::Str(k.name.to_owned())).collect())),
+            ("keys", Json::Arr(lesson.keys().keys.iter().map(|k| Json::Str(k.name.to_owned())).collect())),
             (
                 "key_states",
                 Json::Arr(

@@ -88,7 +88,7 @@ mod tests {
         sorted.dedup();
         assert_eq!(sorted.len(), all.len(), "a key is declared twice: {all:?}");
         for l in LESSONS {
-            for k in l.keys() {
+            for k in l.keys().keys {
                 assert!(keys::SHARED.contains(&k.after), "{}: {} follows the unknown key {}", l.info().name, k.name, k.after);
             }
         }

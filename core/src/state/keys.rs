@@ -50,7 +50,7 @@ pub fn position(key: &str, lesson: Option<&dyn super::Lesson>) -> Option<(usize,
     if let Some(i) = SHARED.iter().position(|k| *k == key) {
         return Some((i, 0));
     }
-    let own = lesson?.keys();
+    let own = lesson?.keys().keys;
     let i = own.iter().position(|k| k.name == key)?;
     Some((SHARED.iter().position(|k| *k == own[i].after)?, 1 + i))
 }
@@ -60,7 +60,7 @@ pub fn position(key: &str, lesson: Option<&dyn super::Lesson>) -> Option<(usize,
 pub fn all(lessons: &[&'static dyn super::Lesson]) -> Vec<&'static str> {
     let mut keys: Vec<((usize, usize, usize), &'static str)> = SHARED.iter().enumerate().map(|(i, k)| ((i, 0, 0), *k)).collect();
     for (l, lesson) in lessons.iter().enumerate() {
-        for key in lesson.keys() {
+        for key in lesson.keys().keys {
             let (at, sub) = position(key.name, Some(*lesson)).expect("a lesson key names a shared key to follow");
             keys.push(((at, 1 + l, sub), key.name));
         }

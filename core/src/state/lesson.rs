@@ -43,6 +43,24 @@ pub struct Key {
     pub after: &'static str,
 }
 
+/// A lesson's own state keys and the rules that read and write them.
+#[derive(Clone, Copy)]
+pub struct Keys {
+    pub keys: &'static [Key],
+    /// Reads the keys from `pairs` into the state. Called for every lesson of the registry, after
+    /// the shared keys, with `state.lesson` already set: a lesson's key in another lesson's
+    /// state is still checked (a bad value is an error wherever it is) and then ignored with a
+    /// warning.
+    pub parse: fn(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError>,
+    /// Their canonical text, defaults left out (called for the state's own lesson only).
+    pub print: fn(state: &State, out: &mut Vec<(&'static str, String)>),
+}
+
+impl Keys {
+    /// A lesson without keys of its own.
+    pub const NONE: Keys = Keys { keys: &[], parse: |_, _, _| Ok(()), print: |_, _| {} };
+}
+
 /// The lesson's hooks into the shared parts, in the order a state goes through them. Only
 /// [`Lesson::info`] is required.
 pub trait Lesson: Sync {
@@ -50,21 +68,9 @@ pub trait Lesson: Sync {
 
     // The state format.
 
-    /// Its own keys (the shared parser knows them from here).
-    fn keys(&self) -> &'static [Key] {
-        &[]
-    }
-    /// Reads its keys from `pairs` into `state`. Called for every lesson of the registry, after
-    /// the shared keys, with `state.lesson` already set: a lesson's key in another lesson's
-    /// state is still checked (a bad value is an error wherever it is) and then ignored with a
-    /// warning.
-    fn parse(&self, pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
-        let _ = (pairs, state, warnings);
-        Ok(())
-    }
-    /// Its keys' canonical text, defaults left out (called for the state's own lesson only).
-    fn print(&self, state: &State, out: &mut Vec<(&'static str, String)>) {
-        let _ = (state, out);
+    /// Its own keys and their rules (the shared parser and printer walk them).
+    fn keys(&self) -> &'static Keys {
+        &Keys::NONE
     }
     /// The camera's orientation once the lesson's motion is applied on top of the rotation
     /// model's `q` (the double cover's turn, the Euler replay).

@@ -27,7 +27,7 @@ pub mod parse;
 pub mod print;
 
 pub use error::{Problem, StateError, Warning};
-pub use lesson::{Info, Key, Lesson};
+pub use lesson::{Info, Key, Keys, Lesson};
 
 /// How the camera's orientation is given: the lecture's three spherical camera models.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -47,7 +47,7 @@ pub fn parse(input: &str, lessons: &[&'static dyn Lesson]) -> Result<Parsed> {
     let pairs = split(input, &keys::all(lessons), &mut warnings)?;
     let mut state = build(&pairs, lessons, &mut warnings)?;
     for lesson in lessons {
-        lesson.parse(&pairs, &mut state, &mut warnings)?;
+        (lesson.keys().parse)(&pairs, &mut state, &mut warnings)?;
     }
     state.presentation = presentation(&pairs)?;
     Ok(Parsed { state, warnings })

@@ -86,7 +86,7 @@ pub(super) fn print(s: &State) -> String {
         out.push(("p1", list(&d.p1.to_array())));
     }
     if let Some(l) = s.lesson {
-        l.print(s, &mut out);
+        (l.keys().print)(s, &mut out);
     }
     let shown = &s.presentation;
     if shown.views != defaults.presentation.views {

@@ -7,12 +7,12 @@ use super::model::{MAX_COMPONENT, MIN_LENGTH, Pair};
 use crate::quat;
 use crate::state::parse::{Pairs, numbers};
 use crate::state::print::quaternion;
-use crate::state::{Key, Problem, State, StateError, Warning};
+use crate::state::{Key, Keys, Problem, State, StateError, Warning};
 
 /// The lesson's `lesson=` value (its keys need it to know they are at home).
 pub const NAME: &str = "algebra";
 
-pub const KEYS: &[Key] = &[Key { name: "q1", after: "axis" }, Key { name: "q2", after: "axis" }];
+pub const KEYS: Keys = Keys { keys: &[Key { name: "q1", after: "axis" }, Key { name: "q2", after: "axis" }], parse, print };
 
 pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
     if !state.lesson_is(NAME) {

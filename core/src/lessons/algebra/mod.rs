@@ -10,8 +10,7 @@ use glam::DVec3;
 
 use crate::display::DisplayList;
 use crate::json::Json;
-use crate::state::parse::Pairs;
-use crate::state::{Info, Key, Lesson, State, StateError, Warning};
+use crate::state::{Info, Keys, Lesson, State};
 
 /// The lesson (its hooks are below; the registry holds it).
 pub struct Algebra;
@@ -39,14 +38,8 @@ impl Lesson for Algebra {
     fn info(&self) -> &'static Info {
         &INFO
     }
-    fn keys(&self) -> &'static [Key] {
-        keys::KEYS
-    }
-    fn parse(&self, pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
-        keys::parse(pairs, state, warnings)
-    }
-    fn print(&self, state: &State, out: &mut Vec<(&'static str, String)>) {
-        keys::print(state, out);
+    fn keys(&self) -> &'static Keys {
+        &keys::KEYS
     }
     fn report(&self, state: &State, fields: &mut Vec<(&'static str, Json)>) {
         fields.push(("algebra", report::algebra(&state.algebra, state.orientation())));

@@ -10,8 +10,7 @@ use glam::{DQuat, DVec2, DVec3};
 
 use crate::display::DisplayList;
 use crate::json::Json;
-use crate::state::parse::Pairs;
-use crate::state::{Info, Key, Lesson, State, StateError, Warning};
+use crate::state::{Info, Keys, Lesson, State};
 use crate::view::{View, ViewKind};
 use crate::viewport::Rect;
 
@@ -42,14 +41,8 @@ impl Lesson for DoubleCover {
     fn info(&self) -> &'static Info {
         &INFO
     }
-    fn keys(&self) -> &'static [Key] {
-        keys::KEYS
-    }
-    fn parse(&self, pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
-        keys::parse(pairs, state, warnings)
-    }
-    fn print(&self, state: &State, out: &mut Vec<(&'static str, String)>) {
-        keys::print(state, out);
+    fn keys(&self) -> &'static Keys {
+        &keys::KEYS
     }
     fn orientation(&self, state: &State, q: DQuat) -> DQuat {
         if state.turn != 0.0 { crate::motion::turned(q, state.turn) } else { q }

@@ -3,12 +3,12 @@
 
 use crate::exact::format;
 use crate::state::parse::{Pairs, single, within};
-use crate::state::{Key, Rotation, State, StateError, Warning, limits};
+use crate::state::{Key, Keys, Rotation, State, StateError, Warning, limits};
 
 /// The lesson's `lesson=` value (its keys need it to know they are at home).
 pub const NAME: &str = "euler";
 
-pub const KEYS: &[Key] = &[Key { name: "replay", after: "p1" }];
+pub const KEYS: Keys = Keys { keys: &[Key { name: "replay", after: "p1" }], parse, print };
 
 pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
     let Some(v) = pairs.get("replay") else { return Ok(()) };

@@ -10,8 +10,7 @@ use glam::DQuat;
 use crate::display::DisplayList;
 use crate::euler::Euler;
 use crate::json::Json;
-use crate::state::parse::Pairs;
-use crate::state::{Info, Key, Lesson, Rotation, State, StateError, Warning};
+use crate::state::{Info, Keys, Lesson, Rotation, State};
 
 /// The lesson (its hooks are below; the registry holds it).
 pub struct EulerLesson;
@@ -38,14 +37,8 @@ impl Lesson for EulerLesson {
     fn info(&self) -> &'static Info {
         &INFO
     }
-    fn keys(&self) -> &'static [Key] {
-        keys::KEYS
-    }
-    fn parse(&self, pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
-        keys::parse(pairs, state, warnings)
-    }
-    fn print(&self, state: &State, out: &mut Vec<(&'static str, String)>) {
-        keys::print(state, out);
+    fn keys(&self) -> &'static Keys {
+        &keys::KEYS
     }
     fn orientation(&self, state: &State, q: DQuat) -> DQuat {
         match (state.rotation, &state.interp) {

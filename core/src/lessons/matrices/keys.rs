@@ -5,12 +5,12 @@ use glam::DVec3;
 use super::model::DEFAULT_PROBE;
 use crate::state::parse::{Pairs, numbers, within};
 use crate::state::print::list;
-use crate::state::{Key, State, StateError, Warning, limits};
+use crate::state::{Key, Keys, State, StateError, Warning, limits};
 
 /// The lesson's `lesson=` value (its keys need it to know they are at home).
 pub const NAME: &str = "matrices";
 
-pub const KEYS: &[Key] = &[Key { name: "probe", after: "far" }];
+pub const KEYS: Keys = Keys { keys: &[Key { name: "probe", after: "far" }], parse, print };
 
 pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
     let Some(v) = pairs.get("probe") else { return Ok(()) };

@@ -12,8 +12,7 @@ use glam::DVec2;
 
 use crate::display::DisplayList;
 use crate::json::Json;
-use crate::state::parse::Pairs;
-use crate::state::{Info, Key, Lesson, State, StateError, Warning};
+use crate::state::{Info, Keys, Lesson, State};
 use crate::view::{View, ViewKind};
 
 /// The lesson (its hooks are below; the registry holds it).
@@ -40,14 +39,8 @@ impl Lesson for Matrices {
     fn info(&self) -> &'static Info {
         &INFO
     }
-    fn keys(&self) -> &'static [Key] {
-        keys::KEYS
-    }
-    fn parse(&self, pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
-        keys::parse(pairs, state, warnings)
-    }
-    fn print(&self, state: &State, out: &mut Vec<(&'static str, String)>) {
-        keys::print(state, out);
+    fn keys(&self) -> &'static Keys {
+        &keys::KEYS
     }
     fn report(&self, state: &State, fields: &mut Vec<(&'static str, Json)>) {
         fields.push(("matrices", report::report(state)));
