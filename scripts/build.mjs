@@ -1,3 +1,4 @@
+// @ts-check
 // `npm run build`: the static site in `dist/`, ready for any static host.
 //
 //   dist/index.html, app.js, style.css, favicon.svg   copied from site/

@@ -1,3 +1,4 @@
+// @ts-check
 // `npm run measure`: the time from navigation to the app's first frame in headless Chromium
 // (WebGL2 on SwiftShader), median of N loads (default 7; `--loads N`), each in a fresh tab
 // of a fresh profile (nothing cached) and then reloaded (cached, revalidated with 304s), and

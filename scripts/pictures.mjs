@@ -1,3 +1,4 @@
+// @ts-check
 // `npm run pictures`: re-render the README's picture with the release CLI. The trail is a
 // slerp from the identity to q, computed by the CLI itself (`inspect`), not re-derived here.
 import { execFileSync } from 'node:child_process';

@@ -1,3 +1,4 @@
+// @ts-check
 // `npm run screenshot`: the README's picture of the page, taken in headless Chromium from the
 // built site (run `npm run build` first), with a state that shows a dragged path on S³.
 import { existsSync } from 'node:fs';

@@ -1,3 +1,4 @@
+// @ts-check
 // A small static file server for `dist/` (no dependencies), loopback only.
 //
 //   node scripts/serve.mjs [--port 8080] [--root dist] [--delay-wasm MS]
@@ -145,21 +146,23 @@ function handler(root, log, delayWasmMs) {
 /**
  * Serves `root` on 127.0.0.1:`port` (0 picks a free port). Resolves to
  * `{ port, url, close }`; `close()` resolves when the server has stopped.
+ * @param {{ root: string, port?: number, host?: string, log?: boolean, delayWasmMs?: number }} options
+ * @returns {Promise<{ port: number, url: string, close: () => Promise<void> }>}
  */
-export function serve({ root, port = 8080, host = '127.0.0.1', log = false, delayWasmMs = 0 } = {}) {
+export function serve({ root, port = 8080, host = '127.0.0.1', log = false, delayWasmMs = 0 }) {
   const absRoot = resolve(root);
   const server = createServer(handler(absRoot, log, delayWasmMs));
   return new Promise((ok, fail) => {
     server.once('error', fail);
     server.listen(port, host, () => {
-      const actual = server.address().port;
+      const actual = /** @type {import('node:net').AddressInfo} */ (server.address()).port;
       ok({
         port: actual,
         url: `http://${host}:${actual}/`,
-        close: () => new Promise((done) => {
+        close: () => /** @type {Promise<void>} */ (new Promise((done) => {
           server.close(() => done());
           server.closeAllConnections();
-        }),
+        })),
       });
     });
   });

@@ -1,3 +1,4 @@
+// @ts-check
 // `npm start`: build the site into dist/ (installing what a fresh clone lacks, skipping what
 // is up to date) and serve it on http://127.0.0.1:8080 (`npm start -- --port N`); the example
 // reveal.js deck is at /deck/.

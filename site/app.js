@@ -1,3 +1,4 @@
+// @ts-check
 // The page around the wasm app: starts it on the canvas from the URL hash, keeps the hash
 // and the state in step, shows a loading indicator, a panic's message, or an explanation
 // with a pre-rendered picture when WebGL2 is missing, and offers `window.hypercam`:
@@ -27,7 +28,7 @@ import init, { WebHandle } from './pkg/hypercam_web.js';
 
 const $ = (id) => document.getElementById(id);
 /** The app's canvas; replaced by a fresh one when the renderer restarts after a lost context. */
-let canvas = $('hypercam-canvas');
+let canvas = /** @type {HTMLCanvasElement} */ ($('hypercam-canvas'));
 /** In an iframe (a slide): the keys of the deck and the messages go to the parent window. */
 const embedded = window.parent !== window;
 
@@ -152,7 +153,11 @@ window.hypercam = api;
 let pressing = false; // a pointer press on the canvas is being handled
 const nativeFocus = HTMLElement.prototype.focus;
 
-/** The canvas or eframe's hidden text input (which it inserts right after the canvas). */
+/**
+ * The canvas or eframe's hidden text input (which it inserts right after the canvas).
+ * @param {unknown} el
+ * @returns {el is HTMLElement}
+ */
 const isAppElement = (el) => !!el && (el === canvas || (el instanceof HTMLInputElement && el.previousSibling === canvas));
 const appHasFocus = () => document.hasFocus() && isAppElement(document.activeElement);
 
@@ -175,7 +180,7 @@ new MutationObserver((records) => {
 /** Esc in a slide: the keyboard goes back to the deck. */
 function giveFocusBack() {
   pressing = false;
-  const active = document.activeElement;
+  const active = /** @type {HTMLElement | null} */ (document.activeElement);
   if (active && active !== document.body && typeof active.blur === 'function') active.blur();
   try {
     window.parent.focus(); // allowed across origins (a WindowProxy's focus())
@@ -271,7 +276,7 @@ window.addEventListener('pointermove', (e) => {
   if (held.size > 0 && e.pointerType !== 'touch' && e.buttons === 0) endDrag();
   lastPointer = e;
 }, true);
-for (const type of ['pointerup', 'pointercancel']) {
+for (const type of /** @type {const} */ (['pointerup', 'pointercancel'])) {
   window.addEventListener(type, (e) => {
     lastPointer = e;
     held.delete(e.button);
@@ -315,7 +320,7 @@ function showNoWebGL(reason) {
   if (reason) $('nowebgl-reason').append(` (${reason})`);
   const state = hashState();
   $('nowebgl-state').textContent = state === '' ? "'' (the default state)" : `'${state}'`;
-  const img = $('fallback');
+  const img = /** @type {HTMLImageElement} */ ($('fallback'));
   img.src = img.dataset.src; // loaded only when shown
   $('nowebgl').hidden = false;
   rejectReady(new Error(`WebGL2 is not available${reason ? ': ' + reason : ''}`));
@@ -540,7 +545,7 @@ function panelMode() {
 }
 
 function updateOpenLink() {
-  const link = $('open-full');
+  const link = /** @type {HTMLAnchorElement} */ ($('open-full'));
   if (!handle || lastCanonical === null) return;
   const show = panelMode() === 'none';
   if (show) {
@@ -722,7 +727,7 @@ async function resume() {
   if (!paused || resuming || stopped) return;
   resuming = true;
   $('paused-message').textContent = 'Resuming…';
-  const fresh = canvas.cloneNode(false); // same id, label and attributes, no context
+  const fresh = /** @type {HTMLCanvasElement} */ (canvas.cloneNode(false)); // same id, label and attributes, no context
   fresh.removeAttribute('width');
   fresh.removeAttribute('height');
   canvas.replaceWith(fresh);

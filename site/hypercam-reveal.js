@@ -1,3 +1,4 @@
+// @ts-check
 /*
  * hypercam-reveal.js: a reveal.js plugin for slides that embed Hypercam in an iframe.
  * Plain JavaScript, no build step, no dependencies; reveal.js 4 or later (tested with 6.0.2).

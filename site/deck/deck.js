@@ -1,3 +1,4 @@
+// @ts-check
 // The example deck's start: ?app=URL points its iframes at another Hypercam, then reveal.js
 // starts with the Hypercam plugin. (A file of its own, not inline: the deck runs under a
 // Content-Security-Policy without 'unsafe-inline'.)

@@ -1,3 +1,4 @@
+// @ts-check
 // Shared by the browser tests and scripts/measure.mjs: the static server on a free loopback
 // port, Debian's Chromium through playwright-core, page helpers, and a small PNG decoder for
 // screenshots.
@@ -153,7 +154,7 @@ export async function ready(page, timeout = 60_000) {
 
 /** Waits until the app has drawn everything queued: the frame count stays put for 3 animation frames. */
 export async function settle(page, timeout = 10_000) {
-  await page.evaluate((timeout) => new Promise((resolve, reject) => {
+  await page.evaluate((timeout) => /** @type {Promise<void>} */ (new Promise((resolve, reject) => {
     const t0 = performance.now();
     let last = -1;
     let still = 0;
@@ -166,7 +167,7 @@ export async function settle(page, timeout = 10_000) {
       requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);
-  }), timeout);
+  })), timeout);
 }
 
 /** Decodes an 8-bit RGB or RGBA, non-interlaced PNG (what Chromium's screenshots are). */
