@@ -66,6 +66,7 @@ pub fn layout(w: f64, h: f64, state: &State) -> Vec<(ViewKind, Rect)> {
 
 /// `n` equal shares of `frame`, side by side when it is landscape, else stacked (rounded to
 /// whole CSS px, the last share taking the remainder).
+#[must_use]
 pub fn split(frame: Rect, n: usize) -> Vec<Rect> {
     let n = n.max(1);
     let landscape = frame.w >= frame.h;

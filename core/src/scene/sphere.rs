@@ -208,6 +208,7 @@ pub fn marker(list: &mut DisplayList, pal: &Palette, s: Stereo, name: &str, colo
     }
 }
 
+#[must_use]
 pub fn finite_within(s: Stereo, limit: f64) -> Option<DVec3> {
     match s {
         Stereo::Finite(p) if p.length() <= limit => Some(p),

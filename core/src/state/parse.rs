@@ -339,10 +339,12 @@ pub fn within(key: &str, x: f64, range: &limits::Range) -> Result<()> {
     if range.contains(x) { Ok(()) } else { Err(out_of_range(key, x, range.text)) }
 }
 
+#[must_use]
 pub fn out_of_range(key: &str, value: f64, allowed: &'static str) -> StateError {
     StateError::new(key, Problem::OutOfRange { value, allowed })
 }
 
+#[must_use]
 pub fn unknown(key: &str, value: &str, allowed: &'static [&'static str]) -> StateError {
     StateError::new(key, Problem::UnknownValue { value: value.to_owned(), allowed: allowed.to_vec() })
 }
