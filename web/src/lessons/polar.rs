@@ -75,7 +75,7 @@ pub fn begin(input: &egui::InputState, world: egui::Rect, state: &State) -> Opti
         return None;
     }
     let q = state.orientation();
-    let s = (radius / 5.0).clamp(0.4, 4.0);
+    let s = hypercam_core::scene::camera_body::size(radius);
     Some(Drag {
         mode: if middle || input.modifiers.shift { Mode::Pan } else { Mode::Orbit },
         press,

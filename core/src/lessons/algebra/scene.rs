@@ -20,7 +20,7 @@ use crate::theme::Palette;
 pub fn world(state: &State, list: &mut DisplayList, caption: &mut Vec<String>) {
     let pal = state.presentation.theme.palette();
     let (world, local) = compositions(state.orientation(), state.algebra.q1);
-    let s = (state.distance() / 5.0).clamp(0.4, 4.0);
+    let s = crate::scene::camera_body::size(state.distance());
     for (q, color, name) in [(world, pal.ghost_world, "q₁·q (world frame)"), (local, pal.ghost_local, "q·q₁ (local frame)")] {
         ghost(list, pal, &Pose::orbit(state.target, q, state.distance()), state.target, s, color, name);
     }

@@ -27,7 +27,7 @@ pub fn world_extras(list: &mut DisplayList, state: &State) {
     let axis = motion::replay_axis(&e);
     let eye = state.pose().eye;
     // Longer than the outer gimbal ring (radius 1.3 at the default distance), so its name is clear of them.
-    let size = 2.4 * (state.distance() / 5.0).clamp(0.4, 4.0);
+    let size = 2.4 * crate::scene::camera_body::size(state.distance());
     let color = state.presentation.theme.palette().antipode;
     list.segment(eye - axis * size, eye, 2.0, color.with_alpha(160));
     arrow(list, eye, eye + axis * size, 0.12 * size, 2.5, color);

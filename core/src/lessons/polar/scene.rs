@@ -35,7 +35,7 @@ pub fn polar_extras(state: &State) -> DisplayList {
     let mut list = DisplayList::new();
     let (c, r) = (state.target, state.distance());
     // Sizes as the camera body's, so the ticks read at any zoom.
-    let s = (r / 5.0).clamp(0.4, 4.0);
+    let s = crate::scene::camera_body::size(r);
     let (x, y, z) = (DVec3::X, DVec3::Y, DVec3::Z);
 
     circle(&mut list, c, (x, -z), r, SEGMENTS, 1.25, pal.grid_major);
