@@ -96,8 +96,12 @@ fn lessons_lists_the_registry() {
     let o = hypercam(&["lessons"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
-    for name in ["matrices", "polar", "euler", "algebra", "doublecover", "arcball", "slerp"] {
+    // Walked from the registry itself, so an eighth lesson is checked without an edit here.
+    for lesson in hypercam_core::lessons::LESSONS {
+        let name = lesson.info().name;
         assert!(text.contains(&format!("\"name\":\"{name}\"")), "missing {name}");
+        let keys: Vec<String> = lesson.keys().keys.iter().map(|k| format!("\"{}\"", k.name)).collect();
+        assert!(text.contains(&format!("\"keys\":[{}]", keys.join(","))), "{name}: its keys");
     }
     // Every opening state renders.
     assert!(text.contains("\"state\":\"lesson=euler&model=euler&euler=30,-90,0\""), "{text}");
