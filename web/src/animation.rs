@@ -42,6 +42,22 @@ fn reduced_motion_id() -> egui::Id {
 /// never jumps.
 const MAX_STEP_S: f64 = 0.1;
 
+/// A lesson's animated parameter: how it moves and what its row of controls says. The three
+/// animated lessons (the turn, the replay, t) are each one of these and one [`Player`].
+#[derive(Clone, Debug)]
+pub struct Motion {
+    /// The Play button's name in the page's `layout().buttons` (the browser tests click it).
+    pub id: &'static str,
+    /// The Play button's text.
+    pub play: &'static str,
+    /// The slider's text and the unit after its value.
+    pub slider: &'static str,
+    pub suffix: &'static str,
+    pub range: RangeInclusive<f64>,
+    pub per_second: f64,
+    pub end: End,
+}
+
 /// Play/pause for one parameter.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Player {
@@ -83,6 +99,20 @@ impl Player {
                 .on_hover_text("Your system asks for reduced motion, so no animation starts by itself");
         }
         response
+    }
+
+    /// The whole control of a [`Motion`]: advances `value` while playing, then shows the Play
+    /// button and the slider in one row (dragging the slider pauses); the button's rect goes
+    /// to `buttons` under the motion's id.
+    pub fn row(&mut self, ui: &mut egui::Ui, motion: &Motion, value: &mut f64, buttons: &mut Vec<(&'static str, egui::Rect)>) {
+        self.advance(ui.ctx(), value, motion.range.clone(), motion.per_second, motion.end);
+        ui.horizontal(|ui| {
+            buttons.push((motion.id, self.button(ui, motion.play).rect));
+            let slider = egui::Slider::new(value, motion.range.clone()).text(motion.slider).suffix(motion.suffix);
+            if ui.add(slider).drag_started() {
+                self.stop();
+            }
+        });
     }
 
     /// While playing: moves `value` on by `per_second` times the real time since the last

@@ -48,8 +48,8 @@ impl Controls {
 
     /// Pauses every animation (the state was replaced, or the camera is being dragged).
     pub fn stop_animations(&mut self) {
-        for (_, panel) in &mut self.panels {
-            panel.stop();
+        for player in self.panels.iter_mut().filter_map(|(_, panel)| panel.player()) {
+            player.stop();
         }
     }
 
@@ -190,14 +190,7 @@ impl Controls {
     /// Four typed components, normalized visibly: the typed length is shown next to them.
     fn quaternion(&mut self, ui: &mut egui::Ui, state: &mut State, q: DQuat) {
         let mut c = self.typed.unwrap_or(quat::to_wxyz(q));
-        let mut changed = false;
-        ui.horizontal(|ui| {
-            for (v, name) in c.iter_mut().zip(["w", "x", "y", "z"]) {
-                ui.label(name);
-                changed |= ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(4)).changed();
-            }
-        });
-        if changed {
+        if crate::quat_edit::row(ui, "", &mut c, f64::NEG_INFINITY..=f64::INFINITY) {
             match quat::normalize(quat::from_wxyz(c)) {
                 Some(n) => {
                     state.rotation = hypercam_core::state::Rotation::Quat(n);

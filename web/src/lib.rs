@@ -15,6 +15,7 @@ pub mod labels;
 pub mod layout_json;
 pub mod lessons;
 pub mod numbers;
+pub mod quat_edit;
 pub mod rows;
 pub mod shared;
 pub mod touch;

@@ -78,20 +78,12 @@ fn edit(ui: &mut egui::Ui, pal: &Palette, name: &str, j: Option<&Json>, q: &mut 
     };
     let length = num(j.get("length"));
     let mut problem = None;
-    ui.horizontal(|ui| {
-        ui.strong(name);
-        let mut changed = false;
-        for (v, n) in c.iter_mut().zip(["w", "x", "y", "z"]) {
-            ui.label(n);
-            changed |= ui.add(egui::DragValue::new(v).speed(0.01).range(-MAX_COMPONENT..=MAX_COMPONENT).max_decimals(4)).changed();
+    if crate::quat_edit::row(ui, egui::RichText::new(name).strong(), &mut c, -MAX_COMPONENT..=MAX_COMPONENT) {
+        match check(c) {
+            Ok(next) => *q = next,
+            Err(e) => problem = Some(hypercam_core::state::StateError::new(&name.replace('₁', "1").replace('₂', "2"), e).to_string()),
         }
-        if changed {
-            match check(c) {
-                Ok(next) => *q = next,
-                Err(e) => problem = Some(hypercam_core::state::StateError::new(&name.replace('₁', "1").replace('₂', "2"), e).to_string()),
-            }
-        }
-    });
+    }
     let axis = nums(j.get("axis"));
     let (Ok(mut axis), mut angle) = (<[f64; 3]>::try_from(axis), num(j.get("angle_deg"))) else {
         return;

@@ -7,11 +7,12 @@ use hypercam_core::motion::MAX_TURN;
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::state::{Rotation, State};
 
-use crate::animation::{End, Player};
+use crate::animation::{End, Motion, Player};
 use crate::rows::{num, nums};
 
-/// Degrees of turn per second while playing: the two full turns in 8 s.
-const TURN_PER_S: f64 = 90.0;
+/// The turn: the two full turns in 8 s, looping.
+const TURN: Motion =
+    Motion { id: "play-turn", play: "Play the turn", slider: "turn about Y", suffix: "°", range: 0.0..=MAX_TURN, per_second: 90.0, end: End::Loop };
 
 #[derive(Default)]
 pub struct Panel {
@@ -19,8 +20,8 @@ pub struct Panel {
 }
 
 impl super::LessonPanel for Panel {
-    fn stop(&mut self) {
-        self.player.stop();
+    fn player(&mut self) -> Option<&mut Player> {
+        Some(&mut self.player)
     }
 
     /// Shown in the lesson only; `buttons` gets the Play button's rect (for the page's tests).
@@ -29,14 +30,7 @@ impl super::LessonPanel for Panel {
             ui.label("The turn turns the quaternion: choose the Quaternion model.");
             return;
         }
-        self.player.advance(ui.ctx(), &mut state.turn, 0.0..=MAX_TURN, TURN_PER_S, End::Loop);
-        ui.horizontal(|ui| {
-            buttons.push(("play-turn", self.player.button(ui, "Play the turn").rect));
-            let slider = ui.add(egui::Slider::new(&mut state.turn, 0.0..=MAX_TURN).text("turn about Y").suffix("°"));
-            if slider.drag_started() {
-                self.player.stop();
-            }
-        });
+        self.player.row(ui, &TURN, &mut state.turn, buttons);
         // The numbers of the state as it is now (after the slider and the player).
         let r = report;
         let Some(d) = r.get("doublecover") else {

@@ -8,11 +8,12 @@ use hypercam_core::json::Json;
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::state::{Rotation, State};
 
-use crate::animation::{End, Player};
+use crate::animation::{End, Motion, Player};
 use crate::rows::{num, nums};
 
-/// The replay's s per second: out and back in 4 s.
-const S_PER_S: f64 = 0.25;
+/// The replay: s out and back in 4 s, once.
+const REPLAY: Motion =
+    Motion { id: "replay", play: "Replay with quaternions", slider: "replay s", suffix: "", range: 0.0..=1.0, per_second: 0.25, end: End::Once };
 
 #[derive(Default)]
 pub struct Panel {
@@ -20,15 +21,14 @@ pub struct Panel {
 }
 
 impl super::LessonPanel for Panel {
-    fn stop(&mut self) {
-        self.player.stop();
+    fn player(&mut self) -> Option<&mut Player> {
+        Some(&mut self.player)
     }
 
     fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut super::Buttons) {
         if !matches!(state.rotation, Rotation::Euler { .. }) || state.interp.is_some() {
             return;
         }
-        self.player.advance(ui.ctx(), &mut state.replay, 0.0..=1.0, S_PER_S, End::Once);
         let r = report;
         let Some(replay) = r.get("replay") else {
             return;
@@ -41,12 +41,7 @@ impl super::LessonPanel for Panel {
         } else {
             ui.label(format!("Lost: no small change of the three angles turns the camera about {} (world).", list(&axis, 3)));
         }
-        ui.horizontal(|ui| {
-            buttons.push(("replay", self.player.button(ui, "Replay with quaternions").rect));
-            if ui.add(egui::Slider::new(&mut state.replay, 0.0..=1.0).text("replay s")).drag_started() {
-                self.player.stop();
-            }
-        });
+        self.player.row(ui, &REPLAY, &mut state.replay, buttons);
         let needed = nums(replay.get("euler_deg"));
         ui.label(format!(
             "turned {}° about that axis by q·q₀; the angles it needs: {}",

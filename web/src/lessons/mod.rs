@@ -30,8 +30,11 @@ pub trait LessonPanel {
     fn sections(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json) {
         let _ = (ui, state, report);
     }
-    /// Stops its animation (the state was replaced, or the camera is being dragged).
-    fn stop(&mut self) {}
+    /// The player of its animated parameter, if it has one ([`crate::animation::Motion`]): the
+    /// controls pause it when the state is replaced or the camera is dragged.
+    fn player(&mut self) -> Option<&mut crate::animation::Player> {
+        None
+    }
 }
 
 /// Every lesson's panel, by the core lesson's name, in the registry's order.

@@ -14,12 +14,12 @@ use hypercam_core::quat;
 use hypercam_core::state::{Interp, Rotation, State};
 use hypercam_core::theme::Palette;
 
-use crate::animation::{End, Player};
+use crate::animation::{End, Motion, Player};
 use crate::labels;
 use crate::rows::{num, nums};
 
-/// t per second while playing: a to b in 4 s.
-const T_PER_S: f64 = 0.25;
+/// t: a to b in 4 s, looping.
+const T: Motion = Motion { id: "play-t", play: "Play t", slider: "t", suffix: "", range: 0.0..=1.0, per_second: 0.25, end: End::Loop };
 
 #[derive(Default)]
 pub struct Panel {
@@ -30,8 +30,8 @@ pub struct Panel {
 }
 
 impl super::LessonPanel for Panel {
-    fn stop(&mut self) {
-        self.player.stop();
+    fn player(&mut self) -> Option<&mut Player> {
+        Some(&mut self.player)
     }
 
     fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut super::Buttons) {
@@ -40,13 +40,7 @@ impl super::LessonPanel for Panel {
             return;
         };
         let pal = state.presentation.theme.palette();
-        self.player.advance(ui.ctx(), &mut i.t, 0.0..=1.0, T_PER_S, End::Loop);
-        ui.horizontal(|ui| {
-            buttons.push(("play-t", self.player.button(ui, "Play t").rect));
-            if ui.add(egui::Slider::new(&mut i.t, 0.0..=1.0).text("t")).drag_started() {
-                self.player.stop();
-            }
-        });
+        self.player.row(ui, &T, &mut i.t, buttons);
         ui.horizontal(|ui| {
             ui.label("camera follows");
             for m in Method::ALL {
@@ -118,13 +112,7 @@ impl Panel {
 /// A key's four components, typed; normalized when changed (a zero key is refused).
 fn key(ui: &mut egui::Ui, name: &str, q: &mut DQuat) {
     let mut c = quat::to_wxyz(*q);
-    let mut changed = false;
-    ui.horizontal(|ui| {
-        ui.label(format!("{name} ="));
-        for v in &mut c {
-            changed |= ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(4)).changed();
-        }
-    });
+    let changed = crate::quat_edit::row(ui, format!("{name} ="), &mut c, f64::NEG_INFINITY..=f64::INFINITY);
     if changed && let Some(n) = quat::normalize(quat::from_wxyz(c)) {
         *q = n;
     }

@@ -1,0 +1,25 @@
+//! The one quaternion editor: a name, then w, x, y, z, each dragged or typed. Every quaternion
+//! the panel edits (the free camera's q, the interpolation's keys a and b, the algebra lesson's
+//! q₁ and q₂) is this row; what a change means (normalized at once, kept as typed, checked
+//! against limits) is the caller's, since the lessons differ exactly there.
+
+use std::ops::RangeInclusive;
+
+use eframe::egui;
+
+/// One row: `name` (left out when empty), then the four components in the order `w, x, y, z`,
+/// each within `range`, four decimals. True when one of them changed this frame.
+pub fn row(ui: &mut egui::Ui, name: impl Into<egui::WidgetText>, c: &mut [f64; 4], range: RangeInclusive<f64>) -> bool {
+    let name = name.into();
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        if !name.is_empty() {
+            ui.label(name);
+        }
+        for (v, component) in c.iter_mut().zip(["w", "x", "y", "z"]) {
+            ui.label(component);
+            changed |= ui.add(egui::DragValue::new(v).speed(0.01).range(range.clone()).max_decimals(4)).changed();
+        }
+    });
+    changed
+}
