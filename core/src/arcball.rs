@@ -277,6 +277,18 @@ fn constrain(v: DVec3, axis: DVec3) -> DVec3 {
     DVec3::new(-axis.y, axis.x, 0.0).try_normalize().unwrap_or(DVec3::X)
 }
 
+crate::words::words!(Mapping { Mapping::Shoemake => "shoemake", Mapping::Screen => "screen" });
+
+crate::words::words!(Constraint {
+    Constraint::Free => "free",
+    Constraint::Camera(Axis::X) => "camera-x",
+    Constraint::Camera(Axis::Y) => "camera-y",
+    Constraint::Camera(Axis::Z) => "camera-z",
+    Constraint::Body(Axis::X) => "body-x",
+    Constraint::Body(Axis::Y) => "body-y",
+    Constraint::Body(Axis::Z) => "body-z",
+});
+
 /// How drags turn the camera.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct ArcballSettings {

@@ -85,25 +85,6 @@ impl EulerOrder {
         }
     }
 
-    /// `"YXZ"` etc.
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            EulerOrder::XYZ => "XYZ",
-            EulerOrder::XZY => "XZY",
-            EulerOrder::YXZ => "YXZ",
-            EulerOrder::YZX => "YZX",
-            EulerOrder::ZXY => "ZXY",
-            EulerOrder::ZYX => "ZYX",
-        }
-    }
-
-    /// Parses `"YXZ"` (either case); `None` for anything that is not one of the six.
-    #[must_use]
-    pub fn parse(s: &str) -> Option<EulerOrder> {
-        EulerOrder::ALL.into_iter().find(|o| o.name().eq_ignore_ascii_case(s))
-    }
-
     /// The parity `s = e1 · (e2 × e3)` of the axis permutation: `+1.0` for the cyclic orders
     /// XYZ, YZX, ZXY and `-1.0` for XZY, YXZ, ZYX. It is the only thing in which the matrix
     /// formulas of the six orders differ (besides which rows and columns they read), and the
@@ -116,6 +97,15 @@ impl EulerOrder {
         }
     }
 }
+
+crate::words::words!(EulerOrder {
+    EulerOrder::XYZ => "XYZ",
+    EulerOrder::XZY => "XZY",
+    EulerOrder::YXZ => "YXZ",
+    EulerOrder::YZX => "YZX",
+    EulerOrder::ZXY => "ZXY",
+    EulerOrder::ZYX => "ZYX",
+});
 
 /// Three intrinsic angles (radians), `angles[i]` about `order.axes()[i]`.
 #[derive(Clone, Copy, Debug, PartialEq)]

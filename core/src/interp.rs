@@ -44,43 +44,15 @@ pub enum Method {
 
 impl Way {
     pub const ALL: [Way; 2] = [Way::Short, Way::Long];
-
-    /// `"short"` or `"long"`, the name in the state format.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Way::Short => "short",
-            Way::Long => "long",
-        }
-    }
-
-    /// The way named `"short"` or `"long"` (ASCII case ignored, surrounding blanks too).
-    #[must_use]
-    pub fn parse(s: &str) -> Option<Way> {
-        Way::ALL.into_iter().find(|w| s.trim().eq_ignore_ascii_case(w.name()))
-    }
 }
+
+crate::words::words!(Way { Way::Short => "short", Way::Long => "long" });
 
 impl Method {
     pub const ALL: [Method; 3] = [Method::Slerp, Method::Nlerp, Method::Lerp];
-
-    /// `"slerp"`, `"nlerp"` or `"lerp"`, the name in the state format.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Method::Slerp => "slerp",
-            Method::Nlerp => "nlerp",
-            Method::Lerp => "lerp",
-        }
-    }
-
-    /// The method named `"slerp"`, `"nlerp"` or `"lerp"` (ASCII case and surrounding blanks
-    /// ignored).
-    #[must_use]
-    pub fn parse(s: &str) -> Option<Method> {
-        Method::ALL.into_iter().find(|m| s.trim().eq_ignore_ascii_case(m.name()))
-    }
 }
+
+crate::words::words!(Method { Method::Slerp => "slerp", Method::Nlerp => "nlerp", Method::Lerp => "lerp" });
 
 /// Below this hypersphere angle (radians) [`slerp`] uses [`nlerp`], and within this of `π` it
 /// takes its fixed great circle (see [`slerp`]).
@@ -367,7 +339,8 @@ mod tests {
         for w in Way::ALL {
             assert_eq!(Way::parse(w.name()), Some(w));
         }
-        assert_eq!(Method::parse(" SLERP "), Some(Method::Slerp));
+        assert_eq!(Method::parse("SLERP"), Some(Method::Slerp));
+        assert_eq!(Method::parse(" slerp"), None, "the state parser trims; a word is a word");
         assert_eq!(Method::parse("squad"), None);
         assert_eq!(Way::parse("Long"), Some(Way::Long));
         assert_eq!(Way::parse(""), None);

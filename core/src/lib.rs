@@ -35,6 +35,7 @@ pub mod state;
 pub mod theme;
 pub mod view;
 pub mod viewport;
+mod words;
 
 #[cfg(feature = "raster")]
 pub mod raster;

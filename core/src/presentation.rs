@@ -89,20 +89,9 @@ pub enum PanelMode {
 }
 
 impl PanelMode {
-    pub const NAMES: &'static [&'static str] = &["open", "closed", "none"];
     /// Below this size (CSS px) the default is [`PanelMode::Closed`]: a slide's iframe
     /// (800×450, 640×360) is too small to share with the controls.
     pub const OPEN_MIN: (f64, f64) = (960.0, 600.0);
-
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        PanelMode::NAMES[self as usize]
-    }
-
-    #[must_use]
-    pub fn parse(s: &str) -> Option<PanelMode> {
-        PanelMode::NAMES.iter().position(|n| *n == s).map(|i| [PanelMode::Open, PanelMode::Closed, PanelMode::None][i])
-    }
 
     /// The mode of a `width` × `height` CSS px page: the state's own, else open when the
     /// page is at least [`PanelMode::OPEN_MIN`], else closed. (A default that depends on the
@@ -112,6 +101,8 @@ impl PanelMode {
         panel.unwrap_or(if width >= PanelMode::OPEN_MIN.0 && height >= PanelMode::OPEN_MIN.1 { PanelMode::Open } else { PanelMode::Closed })
     }
 }
+
+crate::words::words!(PanelMode { PanelMode::Open => "open", PanelMode::Closed => "closed", PanelMode::None => "none" });
 
 /// Everything about how the state is shown.
 #[derive(Clone, Copy, Debug, PartialEq)]

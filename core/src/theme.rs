@@ -24,17 +24,6 @@ pub enum Theme {
 
 impl Theme {
     pub const ALL: [Theme; 3] = [Theme::Light, Theme::Dark, Theme::Contrast];
-    pub const NAMES: &'static [&'static str] = &["light", "dark", "contrast"];
-
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        Theme::NAMES[self as usize]
-    }
-
-    #[must_use]
-    pub fn parse(s: &str) -> Option<Theme> {
-        Theme::NAMES.iter().position(|n| *n == s).map(|i| Theme::ALL[i])
-    }
 
     /// The theme's colours and weights.
     #[must_use]
@@ -46,6 +35,8 @@ impl Theme {
         }
     }
 }
+
+crate::words::words!(Theme { Theme::Light => "light", Theme::Dark => "dark", Theme::Contrast => "contrast" });
 
 /// Every colour role of the pictures and the UI, and the weights of a theme.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -19,7 +19,7 @@ use std::path::Path;
 const LAYERS: &[(u8, &[&str])] = &[
     // Maths, and the plain types every layer draws and prints with.
     (0, &["arcball", "axis", "camera", "contrast", "display", "euler", "exact", "font", "hypersphere", "interp", "json"]),
-    (0, &["numbers", "polar", "quat", "theme", "view", "viewport", "motion"]),
+    (0, &["numbers", "polar", "quat", "theme", "view", "viewport", "motion", "words"]),
     // A lesson's own maths, before there is a state to hold it.
     (1, &["lessons::*::model", "lessons::matrices::clip"]),
     // The state and its text format (`presentation` is its `views=`, `panel=`, `scale=`, `theme=`;

@@ -6,7 +6,7 @@
 
 use eframe::egui;
 use glam::DQuat;
-use hypercam_core::arcball::Mapping;
+use hypercam_core::arcball::{Constraint, Mapping};
 use hypercam_core::axis::Axis;
 use hypercam_core::euler::EulerOrder;
 use hypercam_core::interp::{Method, Way};
@@ -14,7 +14,7 @@ use hypercam_core::json::Json;
 use hypercam_core::lessons::LESSONS;
 use hypercam_core::numbers::fixed;
 use hypercam_core::quat;
-use hypercam_core::state::{State, keys, limits};
+use hypercam_core::state::{State, limits};
 
 use crate::lessons::LessonPanel;
 
@@ -296,11 +296,9 @@ fn arcball(ui: &mut egui::Ui, state: &mut State) {
         ui.selectable_value(&mut a.mapping, Mapping::Shoemake, "Shoemake arcball");
         ui.selectable_value(&mut a.mapping, Mapping::Screen, "screen = full turns");
     });
-    egui::ComboBox::from_label("constraint").selected_text(keys::constraint_name(a.constraint)).show_ui(ui, |ui| {
-        for name in keys::CONSTRAINTS {
-            if let Some(c) = keys::parse_constraint(name) {
-                ui.selectable_value(&mut a.constraint, c, *name);
-            }
+    egui::ComboBox::from_label("constraint").selected_text(a.constraint.name()).show_ui(ui, |ui| {
+        for (c, name) in Constraint::WORDS {
+            ui.selectable_value(&mut a.constraint, *c, *name);
         }
     });
 }

@@ -30,9 +30,6 @@
 //! | `scale`  | in [0.5, 4]: text, line widths and markers of the views and the UI | `1` |
 //! | `theme`  | `light`, `dark`, `contrast` | `light` |
 
-use crate::arcball::Constraint;
-use crate::axis::Axis;
-
 /// The shared keys, in the order the canonical string writes them. A lesson's own keys
 /// ([`super::Lesson::keys`]: `probe`, `q1`, `q2`, `turn`, `replay`) go right after the shared
 /// key each names; [`all`] lists them in place.
@@ -74,34 +71,8 @@ pub fn all(lessons: &[&'static dyn super::Lesson]) -> Vec<&'static str> {
 pub const WORDS: &[&str] = &["lesson", "model", "interp", "way", "arcball", "axis", "views", "panel", "theme"];
 
 pub const MODELS: &[&str] = &["quat", "euler", "polar"];
-pub const ORDERS: &[&str] = &["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"];
-pub const METHODS: &[&str] = &["slerp", "nlerp", "lerp"];
-pub const WAYS: &[&str] = &["short", "long"];
-pub const MAPPINGS: &[&str] = &["shoemake", "screen"];
-pub const CONSTRAINTS: &[&str] = &["free", "camera-x", "camera-y", "camera-z", "body-x", "body-y", "body-z"];
 
 /// The most orientations a trail may hold (a hostile URL cannot make the picture expensive).
 pub const MAX_TRAIL: usize = 1024;
 /// The longest state string accepted.
 pub const MAX_LEN: usize = 64 * 1024;
-
-/// The state-format word of an arcball constraint.
-#[must_use]
-pub fn constraint_name(c: Constraint) -> &'static str {
-    match c {
-        Constraint::Free => "free",
-        Constraint::Camera(a) => ["camera-x", "camera-y", "camera-z"][a.index()],
-        Constraint::Body(a) => ["body-x", "body-y", "body-z"][a.index()],
-    }
-}
-
-/// The constraint named by a state-format word.
-#[must_use]
-pub fn parse_constraint(s: &str) -> Option<Constraint> {
-    let i = CONSTRAINTS.iter().position(|n| *n == s)?;
-    Some(match i {
-        0 => Constraint::Free,
-        1..=3 => Constraint::Camera(Axis::ALL[i - 1]),
-        _ => Constraint::Body(Axis::ALL[i - 4]),
-    })
-}

@@ -7,7 +7,7 @@ use super::keys;
 use super::lesson::Lesson;
 use super::limits;
 use super::{ArcballSettings, Interp, Lens, Parsed, Rotation, State};
-use crate::arcball::Mapping;
+use crate::arcball::{Constraint, Mapping};
 use crate::euler::EulerOrder;
 use crate::exact as number;
 use crate::interp::{Method, Way};
@@ -104,7 +104,7 @@ fn build(p: &Pairs, lessons: &[&'static dyn Lesson], warnings: &mut Vec<Warning>
         s.lesson = Some(*lessons.iter().find(|l| l.info().name == v).ok_or_else(|| unknown_lesson(v, lessons))?);
     }
     if let Some(v) = p.get("order") {
-        s.order = EulerOrder::parse(v).ok_or_else(|| unknown("order", v, keys::ORDERS))?;
+        s.order = EulerOrder::parse(v).ok_or_else(|| unknown("order", v, EulerOrder::NAMES))?;
     }
 
     let interpolating = p.get("a").is_some() || p.get("b").is_some() || p.get("t").is_some();
@@ -185,13 +185,11 @@ fn build(p: &Pairs, lessons: &[&'static dyn Lesson], warnings: &mut Vec<Warning>
     s.arcball = ArcballSettings {
         mapping: match p.get("arcball") {
             None => Mapping::default(),
-            Some("shoemake") => Mapping::Shoemake,
-            Some("screen") => Mapping::Screen,
-            Some(v) => return Err(unknown("arcball", v, keys::MAPPINGS)),
+            Some(v) => Mapping::parse(v).ok_or_else(|| unknown("arcball", v, Mapping::NAMES))?,
         },
         constraint: match p.get("axis") {
             None => Default::default(),
-            Some(v) => keys::parse_constraint(v).ok_or_else(|| unknown("axis", v, keys::CONSTRAINTS))?,
+            Some(v) => Constraint::parse(v).ok_or_else(|| unknown("axis", v, Constraint::NAMES))?,
         },
     };
     s.ball_drag = ball_drag(p, &s)?;
@@ -270,11 +268,11 @@ fn interp(p: &Pairs) -> Result<Option<Interp>> {
     within("t", t, &limits::UNIT)?;
     let method = match p.get("interp") {
         None => Method::default(),
-        Some(v) => Method::parse(v).ok_or_else(|| unknown("interp", v, keys::METHODS))?,
+        Some(v) => Method::parse(v).ok_or_else(|| unknown("interp", v, Method::NAMES))?,
     };
     let way = match p.get("way") {
         None => Way::default(),
-        Some(v) => Way::parse(v).ok_or_else(|| unknown("way", v, keys::WAYS))?,
+        Some(v) => Way::parse(v).ok_or_else(|| unknown("way", v, Way::NAMES))?,
     };
     Ok(Some(Interp { a: quaternion("a", a)?, b: quaternion("b", b)?, t, method, way }))
 }

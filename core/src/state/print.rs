@@ -72,14 +72,10 @@ pub(super) fn print(s: &State) -> String {
         out.push(("trail", s.trail.iter().map(|q| quaternion(*q)).collect::<Vec<_>>().join(";")));
     }
     if s.arcball.mapping != Mapping::default() {
-        let name = match s.arcball.mapping {
-            Mapping::Shoemake => "shoemake",
-            Mapping::Screen => "screen",
-        };
-        out.push(("arcball", name.to_owned()));
+        out.push(("arcball", s.arcball.mapping.name().to_owned()));
     }
     if s.arcball.constraint != Default::default() {
-        out.push(("axis", keys::constraint_name(s.arcball.constraint).to_owned()));
+        out.push(("axis", s.arcball.constraint.name().to_owned()));
     }
     if let Some(d) = &s.ball_drag {
         out.push(("p0", list(&d.p0.to_array())));

@@ -257,9 +257,9 @@ fn settings_parse() {
     assert_eq!(s.arcball.mapping, crate::arcball::Mapping::Screen);
     assert_eq!(s.arcball.constraint, Constraint::Body(Axis::Y));
     assert_eq!(parse("axis=camera-z").arcball.constraint, Constraint::Camera(Axis::Z));
-    for (i, name) in keys::CONSTRAINTS.iter().enumerate() {
-        let c = keys::parse_constraint(name).unwrap();
-        assert_eq!(keys::constraint_name(c), *name, "constraint {i}");
+    for (c, name) in Constraint::WORDS {
+        assert_eq!(Constraint::parse(name), Some(*c));
+        assert_eq!(c.name(), *name);
     }
     for l in crate::lessons::LESSONS {
         assert_eq!(parse(&format!("lesson={}", l.info().name)).lesson, Some(l));
@@ -268,9 +268,14 @@ fn settings_parse() {
 
 #[test]
 fn the_word_lists_agree_with_the_types() {
-    assert_eq!(keys::ORDERS, EulerOrder::ALL.map(EulerOrder::name));
-    assert_eq!(keys::METHODS, Method::ALL.map(Method::name));
-    assert_eq!(keys::WAYS, Way::ALL.map(Way::name));
+    // Each enum's one table holds every value once (its `ALL`), so no value goes without a word.
+    assert_eq!(EulerOrder::WORDS.iter().map(|(o, _)| *o).collect::<Vec<_>>(), EulerOrder::ALL);
+    assert_eq!(Method::WORDS.iter().map(|(m, _)| *m).collect::<Vec<_>>(), Method::ALL);
+    assert_eq!(Way::WORDS.iter().map(|(w, _)| *w).collect::<Vec<_>>(), Way::ALL);
+    assert_eq!(crate::theme::Theme::WORDS.iter().map(|(t, _)| *t).collect::<Vec<_>>(), crate::theme::Theme::ALL);
+    assert_eq!(crate::arcball::Mapping::NAMES, ["shoemake", "screen"]);
+    assert_eq!(crate::presentation::PanelMode::NAMES, ["open", "closed", "none"]);
+    assert_eq!(Constraint::NAMES.len(), 7, "free, and three axes in each of two frames");
     assert_eq!(
         keys::MODELS,
         [Rotation::Quat(DQuat::IDENTITY), Rotation::Euler { deg: [0.0; 3] }, Rotation::Polar { azimuth: 0.0, elevation: 0.0, radius: 1.0 }]
@@ -313,7 +318,7 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
         (
             arb_unit_quat(),
             proptest::collection::vec(arb_unit_quat(), 0..5),
-            0..keys::CONSTRAINTS.len(),
+            0..Constraint::WORDS.len(),
             any::<bool>(),
             proptest::option::of(0..crate::lessons::LESSONS.len()),
         ),
@@ -370,7 +375,7 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
                     trail,
                     arcball: ArcballSettings {
                         mapping: if screen { crate::arcball::Mapping::Screen } else { Default::default() },
-                        constraint: keys::parse_constraint(keys::CONSTRAINTS[c]).unwrap(),
+                        constraint: Constraint::WORDS[c].0,
                     },
                     // Only the matrices lesson keeps a probe (elsewhere it is ignored, so default).
                     probe: if is("matrices") { DVec3::from_array(probe) } else { crate::lessons::matrices::model::DEFAULT_PROBE },

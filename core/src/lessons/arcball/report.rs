@@ -4,7 +4,7 @@ use crate::arcball::Mapping;
 use crate::json::Json;
 use crate::lessons::arcball::model::{BallDrag, arc_angle};
 use crate::quat;
-use crate::state::{State, keys};
+use crate::state::State;
 
 /// `{ p0, p1, v0, v1, arc_deg, rotation: { axis, angle_deg }, scene_rotation, q0, q, mapping,
 /// constraint, constraint_axis }`: the two points in ball coordinates and lifted onto the ball
@@ -40,7 +40,7 @@ pub fn arcball(state: &State, drag: &BallDrag) -> Json {
                 .to_owned(),
             ),
         ),
-        ("constraint", Json::Str(keys::constraint_name(settings.constraint).to_owned())),
+        ("constraint", Json::Str(settings.constraint.name().to_owned())),
         ("constraint_axis", axis_of_constraint.map_or(Json::Null, |a| Json::nums(&a.to_array()))),
     ])
 }

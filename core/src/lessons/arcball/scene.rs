@@ -24,7 +24,7 @@ use crate::lessons::arcball::model::{BallDrag, arc_angle};
 use crate::numbers::fixed;
 use crate::quat;
 use crate::scene::shapes::{arrow, circle, dashed_circle, plane_basis};
-use crate::state::{State, keys};
+use crate::state::State;
 use crate::theme::Palette;
 use crate::view::{Corner, View, ViewKind};
 
@@ -164,7 +164,7 @@ fn constraint_picture(list: &mut DisplayList, pal: &Palette, c: Constraint, a: D
         Constraint::Camera(axis) | Constraint::Body(axis) => pal.axis(axis),
     };
     list.dashed(-1.35 * a, 1.35 * a, 14, 1.5, color);
-    list.label(1.35 * a, keys::constraint_name(c), 13.0, color, [0.0, -12.0], Align::Center);
+    list.label(1.35 * a, c.name(), 13.0, color, [0.0, -12.0], Align::Center);
     let (u, v) = plane_basis(a);
     dashed_circle(list, DVec3::ZERO, (u, v), 1.0, 96, 1.25, color.fade(0.8));
 }
