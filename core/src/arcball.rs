@@ -53,6 +53,15 @@ pub struct Ball {
     pub radius: f64,
 }
 
+impl Ball {
+    /// The ball of a view: centred on it, its radius half the shorter side. Every drag in a
+    /// view uses this ball, and the arcball lesson's overlay draws it.
+    #[must_use]
+    pub fn of_view(rect: crate::viewport::Rect) -> Ball {
+        Ball { center: DVec2::new(rect.x + 0.5 * rect.w, rect.y + 0.5 * rect.h), radius: 0.5 * rect.w.min(rect.h) }
+    }
+}
+
 /// One drag, from its press to wherever the pointer is now.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Drag {

@@ -31,8 +31,7 @@ pub struct Active {
 /// The ball of a view rectangle: centred, radius half its shorter side.
 #[must_use]
 pub fn ball(rect: egui::Rect) -> Ball {
-    let c = rect.center();
-    Ball { center: DVec2::new(f64::from(c.x), f64::from(c.y)), radius: 0.5 * f64::from(rect.width().min(rect.height())) }
+    Ball::of_view(crate::labels::rect(rect))
 }
 
 /// Starts a drag if the primary button was just pressed inside one of the targets' rects.

@@ -18,7 +18,7 @@ use std::f64::consts::TAU;
 
 use glam::{DMat4, DVec2, DVec3, DVec4};
 
-use crate::arcball::{Constraint, Mapping};
+use crate::arcball::{Ball, Constraint, Mapping};
 use crate::display::{Align, DisplayList, Marker, Rgba};
 use crate::lessons::arcball::model::{BallDrag, arc_angle};
 use crate::numbers::fixed;
@@ -27,6 +27,7 @@ use crate::scene::shapes::{arrow, circle, dashed_circle, plane_basis};
 use crate::state::State;
 use crate::theme::Palette;
 use crate::view::{Corner, View, ViewKind};
+use crate::viewport::Rect;
 
 /// The overlay's background: fully transparent, the world view shows through.
 pub const TRANSPARENT: Rgba = Rgba { r: 0, g: 0, b: 0, a: 0 };
@@ -41,7 +42,7 @@ const SEGMENTS: usize = 144;
 /// distance 3 (the lecture's OpenGL depth, near 1, far 5).
 #[must_use]
 pub fn projection(size: DVec2) -> DMat4 {
-    let r = 0.5 * size.min_element();
+    let r = Ball::of_view(Rect::new(0.0, 0.0, size.x, size.y)).radius;
     // Half the view's extent in ball units; guarded so a degenerate size stays finite.
     let half = if r > 0.0 && r.is_finite() { 0.5 * size / r } else { DVec2::ONE };
     let (near, far) = (1.0, 5.0);
