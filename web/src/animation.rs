@@ -108,7 +108,10 @@ impl Player {
         self.advance(ui.ctx(), value, motion.range.clone(), motion.per_second, motion.end);
         ui.horizontal(|ui| {
             buttons.push((motion.id, self.button(ui, motion.play).rect));
-            let slider = egui::Slider::new(value, motion.range.clone()).text(motion.slider).suffix(motion.suffix);
+            let mut slider = egui::Slider::new(value, motion.range.clone()).text(motion.slider);
+            if !motion.suffix.is_empty() {
+                slider = slider.suffix(motion.suffix);
+            }
             if ui.add(slider).drag_started() {
                 self.stop();
             }
