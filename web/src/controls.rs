@@ -194,7 +194,7 @@ impl Controls {
         ui.horizontal(|ui| {
             for (v, name) in c.iter_mut().zip(["w", "x", "y", "z"]) {
                 ui.label(name);
-                changed |= ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(4)).changed();
+                changed |= ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(4)).accessible_name(name).changed();
             }
         });
         if changed {

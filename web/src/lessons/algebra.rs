@@ -83,7 +83,10 @@ fn edit(ui: &mut egui::Ui, pal: &Palette, name: &str, j: Option<&Json>, q: &mut 
         let mut changed = false;
         for (v, n) in c.iter_mut().zip(["w", "x", "y", "z"]) {
             ui.label(n);
-            changed |= ui.add(egui::DragValue::new(v).speed(0.01).range(-MAX_COMPONENT..=MAX_COMPONENT).max_decimals(4)).changed();
+            changed |= ui
+                .add(egui::DragValue::new(v).speed(0.01).range(-MAX_COMPONENT..=MAX_COMPONENT).max_decimals(4))
+                .accessible_name(format!("{name} {n}"))
+                .changed();
         }
         if changed {
             match check(c) {

@@ -26,8 +26,8 @@ impl super::LessonPanel for Panel {
 fn controls(ui: &mut egui::Ui, state: &mut State) {
     ui.horizontal(|ui| {
         ui.label("probe p");
-        for c in [&mut state.probe.x, &mut state.probe.y, &mut state.probe.z] {
-            ui.add(egui::DragValue::new(c).speed(0.02).range(-PROBE_LIMIT..=PROBE_LIMIT).max_decimals(3));
+        for (c, axis) in [&mut state.probe.x, &mut state.probe.y, &mut state.probe.z].into_iter().zip(["x", "y", "z"]) {
+            ui.add(egui::DragValue::new(c).speed(0.02).range(-PROBE_LIMIT..=PROBE_LIMIT).max_decimals(3)).accessible_name(format!("probe p {axis}"));
         }
         if ui.small_button("reset").on_hover_text("Back to the default probe").clicked() {
             state.probe = DEFAULT_PROBE;
