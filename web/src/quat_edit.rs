@@ -11,6 +11,8 @@ use eframe::egui;
 /// each within `range`, four decimals. True when one of them changed this frame.
 pub fn row(ui: &mut egui::Ui, name: impl Into<egui::WidgetText>, c: &mut [f64; 4], range: RangeInclusive<f64>) -> bool {
     let name = name.into();
+    // Each field's name for screen readers (and the panel tests): "w", or "q₁ w" after a name.
+    let prefix = name.text().trim_end_matches(" =").to_owned();
     let mut changed = false;
     ui.horizontal(|ui| {
         if !name.is_empty() {
@@ -18,7 +20,9 @@ pub fn row(ui: &mut egui::Ui, name: impl Into<egui::WidgetText>, c: &mut [f64; 4
         }
         for (v, component) in c.iter_mut().zip(["w", "x", "y", "z"]) {
             ui.label(component);
-            changed |= ui.add(egui::DragValue::new(v).speed(0.01).range(range.clone()).max_decimals(4)).changed();
+            let field = ui.add(egui::DragValue::new(v).speed(0.01).range(range.clone()).max_decimals(4));
+            let accessible = if prefix.is_empty() { component.to_owned() } else { format!("{prefix} {component}") };
+            changed |= field.accessible_name(accessible).changed();
         }
     });
     changed
