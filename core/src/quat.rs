@@ -176,6 +176,29 @@ pub fn is_finite(q: DQuat) -> bool {
     q.x.is_finite() && q.y.is_finite() && q.z.is_finite() && q.w.is_finite()
 }
 
+/// A rotation as its axis and angle in degrees, as the report writes it (`{ axis, angle_deg }`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisAngle {
+    pub axis: [f64; 3],
+    pub angle_deg: f64,
+}
+
+impl AxisAngle {
+    /// [`to_axis_angle`] of `q`, in degrees.
+    #[must_use]
+    pub fn of(q: DQuat) -> AxisAngle {
+        let (axis, angle) = to_axis_angle(q);
+        AxisAngle { axis: axis.to_array(), angle_deg: angle.to_degrees() }
+    }
+
+    /// `{ axis, angle_deg }`.
+    #[must_use]
+    pub fn to_json(&self) -> crate::json::Json {
+        use crate::json::Json;
+        Json::obj([("axis", Json::nums(&self.axis)), ("angle_deg", Json::Num(self.angle_deg))])
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

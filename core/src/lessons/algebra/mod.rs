@@ -42,7 +42,7 @@ impl Lesson for Algebra {
         &keys::KEYS
     }
     fn report(&self, state: &State, fields: &mut Vec<(&'static str, Json)>) {
-        fields.push(("algebra", report::algebra(&state.algebra, state.orientation())));
+        fields.push(("algebra", report::report(state).to_json()));
     }
     fn world(&self, state: &State, list: &mut DisplayList, caption: &mut Vec<String>) {
         scene::world(state, list, caption);

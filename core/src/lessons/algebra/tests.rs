@@ -147,7 +147,7 @@ proptest! {
     #[test]
     fn accepted_quaternions_give_finite_reports(c in [-1000.0..1000.0f64, -1000.0..1000.0f64, -1000.0..1000.0f64, -1000.0..1000.0f64], d in [-1000.0..1000.0f64, -1000.0..1000.0f64, -1000.0..1000.0f64, -1000.0..1000.0f64], cam in arb_unit_quat()) {
         if let (Ok(q1), Ok(q2)) = (check(c), check(d)) {
-            let j = crate::lessons::algebra::report::algebra(&Pair { q1, q2 }, cam).to_text();
+            let j = crate::lessons::algebra::report::algebra(&Pair { q1, q2 }, cam).to_json().to_text();
             prop_assert!(!j.contains("null") || j.matches("null").count() == j.matches("\"slide\":null").count(), "{}", j);
             let (axis, angle) = axis_angle(q1);
             prop_assert!(axis.is_finite() && angle.is_finite());

@@ -48,7 +48,7 @@ impl Lesson for DoubleCover {
         if state.turn != 0.0 { crate::motion::turned(q, state.turn) } else { q }
     }
     fn report(&self, state: &State, fields: &mut Vec<(&'static str, Json)>) {
-        fields.push(("doublecover", report::json(&keys::numbers(state))));
+        fields.push(("doublecover", report::report(state).to_json()));
     }
     fn world(&self, state: &State, list: &mut DisplayList, _caption: &mut Vec<String>) {
         scene::world_extras(list, state);

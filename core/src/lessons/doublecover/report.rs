@@ -13,20 +13,41 @@
 use super::model::DoubleCover;
 use crate::json::Json;
 use crate::quat;
+use crate::state::State;
 
-/// The report's `doublecover` object.
+/// The lesson's numbers for `state` (the hook writes them, the panel shows them).
 #[must_use]
-pub fn json(d: &DoubleCover) -> Json {
-    Json::obj([
-        ("turn_deg", Json::Num(d.turn_deg)),
-        ("q0", Json::nums(&quat::to_wxyz(d.q0))),
-        ("q", Json::nums(&quat::to_wxyz(d.q))),
-        ("minus_q", Json::nums(&quat::to_wxyz(-d.q))),
-        ("dot_q0_q", Json::Num(quat::dot(d.q0, d.q))),
-        ("s3_travelled_deg", Json::Num(d.s3_travelled_deg)),
-        ("s3_arc_deg", Json::Num(d.s3_arc_deg)),
-        ("rotation_deg", Json::Num(d.rotation_deg)),
-    ])
+pub fn report(state: &State) -> DoubleCover {
+    super::keys::numbers(state)
+}
+
+impl DoubleCover {
+    /// `−q`, the other point of S³ with the same orientation.
+    #[must_use]
+    pub fn minus_q(&self) -> glam::DQuat {
+        -self.q
+    }
+
+    /// `q₀·q`, the cosine of the arc on S³.
+    #[must_use]
+    pub fn dot_q0_q(&self) -> f64 {
+        quat::dot(self.q0, self.q)
+    }
+
+    /// The report's `doublecover` object.
+    #[must_use]
+    pub fn to_json(&self) -> Json {
+        Json::obj([
+            ("turn_deg", Json::Num(self.turn_deg)),
+            ("q0", Json::nums(&quat::to_wxyz(self.q0))),
+            ("q", Json::nums(&quat::to_wxyz(self.q))),
+            ("minus_q", Json::nums(&quat::to_wxyz(self.minus_q()))),
+            ("dot_q0_q", Json::Num(self.dot_q0_q())),
+            ("s3_travelled_deg", Json::Num(self.s3_travelled_deg)),
+            ("s3_arc_deg", Json::Num(self.s3_arc_deg)),
+            ("rotation_deg", Json::Num(self.rotation_deg)),
+        ])
+    }
 }
 
 #[cfg(test)]

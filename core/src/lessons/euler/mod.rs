@@ -49,8 +49,8 @@ impl Lesson for EulerLesson {
         }
     }
     fn report(&self, state: &State, fields: &mut Vec<(&'static str, Json)>) {
-        if let Some(r) = report::json(state) {
-            fields.push(("replay", r));
+        if let Some(r) = report::report(state) {
+            fields.push(("replay", r.to_json()));
         }
     }
     fn world(&self, state: &State, list: &mut DisplayList, _caption: &mut Vec<String>) {

@@ -8,24 +8,55 @@ use crate::motion;
 use crate::quat;
 use crate::state::{Rotation, State};
 
+/// The report's `replay` object.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Replay {
+    /// The replay's parameter, in [0, 1].
+    pub s: f64,
+    pub angle_deg: f64,
+    /// The axis turned about (the lost one at gimbal lock).
+    pub axis: [f64; 3],
+    pub axis_is_lost: bool,
+    /// The typed angles' orientation and the turned one.
+    pub q0: [f64; 4],
+    pub q: [f64; 4],
+    /// The Euler angles the turned camera needs.
+    pub euler_deg: [f64; 3],
+}
+
 /// The replay's numbers, `None` outside the Euler lesson's Euler model.
 #[must_use]
-pub fn json(state: &State) -> Option<Json> {
+pub fn report(state: &State) -> Option<Replay> {
     let (Rotation::Euler { deg }, None) = (state.rotation, &state.interp) else {
         return None;
     };
     let e = Euler { order: state.order, angles: deg.map(f64::to_radians) };
-    let q = state.orientation();
     // The angles the turned camera needs (at the replay's ends, where q is exactly q₀, the
     // typed ones: the same as `euler.deg`, see `report::euler_angles`).
     let (_, needed, _) = crate::state::shown::euler_angles(state);
-    Some(Json::obj([
-        ("s", Json::Num(state.replay)),
-        ("angle_deg", Json::Num(motion::replay_angle(state.replay))),
-        ("axis", Json::nums(&motion::replay_axis(&e).to_array())),
-        ("axis_is_lost", Json::Bool(e.dof() < 3)),
-        ("q0", Json::nums(&quat::to_wxyz(e.to_quat()))),
-        ("q", Json::nums(&quat::to_wxyz(q))),
-        ("euler_deg", Json::nums(&needed)),
-    ]))
+    Some(Replay {
+        s: state.replay,
+        angle_deg: motion::replay_angle(state.replay),
+        axis: motion::replay_axis(&e).to_array(),
+        axis_is_lost: e.dof() < 3,
+        q0: quat::to_wxyz(e.to_quat()),
+        q: quat::to_wxyz(state.orientation()),
+        euler_deg: needed,
+    })
+}
+
+impl Replay {
+    /// `{ s, angle_deg, axis, axis_is_lost, q0, q, euler_deg }`.
+    #[must_use]
+    pub fn to_json(&self) -> Json {
+        Json::obj([
+            ("s", Json::Num(self.s)),
+            ("angle_deg", Json::Num(self.angle_deg)),
+            ("axis", Json::nums(&self.axis)),
+            ("axis_is_lost", Json::Bool(self.axis_is_lost)),
+            ("q0", Json::nums(&self.q0)),
+            ("q", Json::nums(&self.q)),
+            ("euler_deg", Json::nums(&self.euler_deg)),
+        ])
+    }
 }

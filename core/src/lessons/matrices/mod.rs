@@ -43,7 +43,7 @@ impl Lesson for Matrices {
         &keys::KEYS
     }
     fn report(&self, state: &State, fields: &mut Vec<(&'static str, Json)>) {
-        fields.push(("matrices", report::report(state)));
+        fields.push(("matrices", report::report(state).to_json()));
     }
     fn world(&self, state: &State, list: &mut DisplayList, _caption: &mut Vec<String>) {
         list.extend(scene::world_extras(state));

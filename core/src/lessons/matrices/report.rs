@@ -8,40 +8,103 @@ use crate::json::Json;
 use crate::state::State;
 
 /// A vector, or `null` when there is none (no NDC behind the eye).
-fn opt(xs: Option<&[f64]>) -> Json {
+fn opt_nums(xs: Option<&[f64]>) -> Json {
     xs.map_or(Json::Null, Json::nums)
 }
 
 /// The report's `matrices` object.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MatricesReport {
+    pub probe: Probe,
+    /// `M = T(eye)·R`, rows.
+    pub camera_to_world: [[f64; 4]; 4],
+    /// `V·M`, the identity up to rounding.
+    pub view_times_world: [[f64; 4]; 4],
+    pub max_deviation: f64,
+    /// `P·V`.
+    pub clip_from_world: [[f64; 4]; 4],
+}
+
+/// The probe followed through the pipeline (see [`super::model::Trace`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Probe {
+    pub world: [f64; 3],
+    pub view: [f64; 3],
+    pub clip: [f64; 4],
+    pub clip_zero_one: [f64; 4],
+    /// The distance in front of the eye.
+    pub w: f64,
+    /// `None` at or behind the eye (no perspective divide).
+    pub ndc: Option<[f64; 3]>,
+    /// The NDC depth, GL's [−1, 1].
+    pub depth: Option<f64>,
+    /// WebGPU's [0, 1].
+    pub depth_zero_one: Option<f64>,
+    pub pixel: Option<[f64; 2]>,
+    pub image_size: [f64; 2],
+    pub inside: bool,
+    /// Why it is not on the picture.
+    pub outside: Option<&'static str>,
+}
+
+/// The lesson's numbers for `state`.
 #[must_use]
-pub fn report(state: &State) -> Json {
+pub fn report(state: &State) -> MatricesReport {
     let t = trace(&state.pose(), &state.lens, state.probe);
     let i = inverse_check(&state.pose());
     let ndc = t.ndc.map(|n| n.to_array());
-    let pixel = t.pixel.map(|p| p.to_array());
-    Json::obj([
-        (
-            "probe",
-            Json::obj([
-                ("world", Json::nums(&t.world.to_array())),
-                ("view", Json::nums(&t.view.to_array())),
-                ("clip", Json::nums(&t.clip.to_array())),
-                ("clip_zero_one", Json::nums(&t.clip_zero_one.to_array())),
-                ("w", Json::Num(t.clip.w)),
-                ("ndc", opt(ndc.as_ref().map(|n| &n[..]))),
-                ("depth", ndc.map_or(Json::Null, |n| Json::Num(n[2]))),
-                ("depth_zero_one", t.depth_zero_one.map_or(Json::Null, Json::Num)),
-                ("pixel", opt(pixel.as_ref().map(|p| &p[..]))),
-                ("image_size", Json::nums(&image_size(&state.lens).to_array())),
-                ("inside", Json::Bool(t.inside)),
-                ("outside", t.outside_reason().map_or(Json::Null, |r| Json::Str(r.to_owned()))),
-            ]),
-        ),
-        ("camera_to_world", Json::rows(&rows4(i.camera_to_world))),
-        ("view_times_world", Json::rows(&rows4(i.product))),
-        ("max_deviation", Json::Num(i.max_deviation)),
-        ("clip_from_world", Json::rows(&rows4(state.lens.projection() * i.view))),
-    ])
+    MatricesReport {
+        probe: Probe {
+            world: t.world.to_array(),
+            view: t.view.to_array(),
+            clip: t.clip.to_array(),
+            clip_zero_one: t.clip_zero_one.to_array(),
+            w: t.clip.w,
+            ndc,
+            depth: ndc.map(|n| n[2]),
+            depth_zero_one: t.depth_zero_one,
+            pixel: t.pixel.map(|p| p.to_array()),
+            image_size: image_size(&state.lens).to_array(),
+            inside: t.inside,
+            outside: t.outside_reason(),
+        },
+        camera_to_world: rows4(i.camera_to_world),
+        view_times_world: rows4(i.product),
+        max_deviation: i.max_deviation,
+        clip_from_world: rows4(state.lens.projection() * i.view),
+    }
+}
+
+impl MatricesReport {
+    /// `{ probe: {...}, camera_to_world, view_times_world, max_deviation, clip_from_world }`; a
+    /// value the probe does not have (no NDC behind the eye) is `null`.
+    #[must_use]
+    pub fn to_json(&self) -> Json {
+        let p = &self.probe;
+        Json::obj([
+            (
+                "probe",
+                Json::obj([
+                    ("world", Json::nums(&p.world)),
+                    ("view", Json::nums(&p.view)),
+                    ("clip", Json::nums(&p.clip)),
+                    ("clip_zero_one", Json::nums(&p.clip_zero_one)),
+                    ("w", Json::Num(p.w)),
+                    ("ndc", opt_nums(p.ndc.as_ref().map(|n| &n[..]))),
+                    ("depth", p.depth.map_or(Json::Null, Json::Num)),
+                    ("depth_zero_one", p.depth_zero_one.map_or(Json::Null, Json::Num)),
+                    ("pixel", opt_nums(p.pixel.as_ref().map(|x| &x[..]))),
+                    ("image_size", Json::nums(&p.image_size)),
+                    ("inside", Json::Bool(p.inside)),
+                    ("outside", p.outside.map_or(Json::Null, |r| Json::Str(r.to_owned()))),
+                ]),
+            ),
+            ("camera_to_world", Json::rows(&self.camera_to_world)),
+            ("view_times_world", Json::rows(&self.view_times_world)),
+            ("max_deviation", Json::Num(self.max_deviation)),
+            ("clip_from_world", Json::rows(&self.clip_from_world)),
+        ])
+    }
 }
 
 #[cfg(test)]

@@ -35,17 +35,32 @@ pub fn samples(i: &Interp) -> (Vec<f64>, Vec<Curve>) {
     (ts, curves)
 }
 
-/// `{ t: [...], slerp: { norm: [...], speed_deg: [...] }, nlerp: {...}, lerp: {...} }`; a speed
-/// that is not defined is `null`.
+/// The plot's samples: the values of t and a curve per method (slerp, nlerp, lerp).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plot {
+    pub t: Vec<f64>,
+    pub curves: Vec<Curve>,
+}
+
+/// The plot of `i`.
 #[must_use]
-pub fn json(i: &Interp) -> Json {
-    let (ts, curves) = samples(i);
-    let mut fields = vec![("t".to_owned(), Json::nums(&ts))];
-    for c in curves {
-        let speed = Json::Arr(c.speed_deg.iter().map(|s| s.map_or(Json::Null, Json::Num)).collect());
-        fields.push((c.method.name().to_owned(), Json::obj([("norm", Json::nums(&c.norm)), ("speed_deg", speed)])));
+pub fn plot(i: &Interp) -> Plot {
+    let (t, curves) = samples(i);
+    Plot { t, curves }
+}
+
+impl Plot {
+    /// `{ t: [...], slerp: { norm: [...], speed_deg: [...] }, nlerp: {...}, lerp: {...} }`; a
+    /// speed that is not defined is `null`.
+    #[must_use]
+    pub fn to_json(&self) -> Json {
+        let mut fields = vec![("t".to_owned(), Json::nums(&self.t))];
+        for c in &self.curves {
+            let speed = Json::Arr(c.speed_deg.iter().map(|s| s.map_or(Json::Null, Json::Num)).collect());
+            fields.push((c.method.name().to_owned(), Json::obj([("norm", Json::nums(&c.norm)), ("speed_deg", speed)])));
+        }
+        Json::Obj(fields)
     }
-    Json::Obj(fields)
 }
 
 #[cfg(test)]
@@ -89,7 +104,7 @@ mod tests {
         let nlerp = &samples(&i).1[1].speed_deg;
         assert_eq!(nlerp[16], None);
         assert!(nlerp.iter().enumerate().all(|(k, s)| k == 16 || s.is_some_and(|s| s < 1e-9)), "{nlerp:?}");
-        assert!(json(&i).to_text().contains("null"));
+        assert!(plot(&i).to_json().to_text().contains("null"));
     }
 
     proptest! {
