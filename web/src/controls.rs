@@ -6,7 +6,7 @@
 
 use eframe::egui;
 use glam::DQuat;
-use hypercam_core::arcball::Mapping;
+use hypercam_core::arcball::{Constraint, Mapping};
 use hypercam_core::axis::Axis;
 use hypercam_core::euler::EulerOrder;
 use hypercam_core::interp::{Method, Way};
@@ -14,7 +14,7 @@ use hypercam_core::json::Json;
 use hypercam_core::lessons::LESSONS;
 use hypercam_core::numbers::fixed;
 use hypercam_core::quat;
-use hypercam_core::state::{State, keys, limits};
+use hypercam_core::state::{State, limits};
 
 use crate::lessons::LessonPanel;
 
@@ -48,8 +48,8 @@ impl Controls {
 
     /// Pauses every animation (the state was replaced, or the camera is being dragged).
     pub fn stop_animations(&mut self) {
-        for (_, panel) in &mut self.panels {
-            panel.stop();
+        for player in self.panels.iter_mut().filter_map(|(_, panel)| panel.player()) {
+            player.stop();
         }
     }
 
@@ -190,14 +190,7 @@ impl Controls {
     /// Four typed components, normalized visibly: the typed length is shown next to them.
     fn quaternion(&mut self, ui: &mut egui::Ui, state: &mut State, q: DQuat) {
         let mut c = self.typed.unwrap_or(quat::to_wxyz(q));
-        let mut changed = false;
-        ui.horizontal(|ui| {
-            for (v, name) in c.iter_mut().zip(["w", "x", "y", "z"]) {
-                ui.label(name);
-                changed |= ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(4)).changed();
-            }
-        });
-        if changed {
+        if crate::quat_edit::row(ui, "", &mut c, f64::NEG_INFINITY..=f64::INFINITY) {
             match quat::normalize(quat::from_wxyz(c)) {
                 Some(n) => {
                     state.rotation = hypercam_core::state::Rotation::Quat(n);
@@ -303,11 +296,9 @@ fn arcball(ui: &mut egui::Ui, state: &mut State) {
         ui.selectable_value(&mut a.mapping, Mapping::Shoemake, "Shoemake arcball");
         ui.selectable_value(&mut a.mapping, Mapping::Screen, "screen = full turns");
     });
-    egui::ComboBox::from_label("constraint").selected_text(keys::constraint_name(a.constraint)).show_ui(ui, |ui| {
-        for name in keys::CONSTRAINTS {
-            if let Some(c) = keys::parse_constraint(name) {
-                ui.selectable_value(&mut a.constraint, c, *name);
-            }
+    egui::ComboBox::from_label("constraint").selected_text(a.constraint.name()).show_ui(ui, |ui| {
+        for (c, name) in Constraint::WORDS {
+            ui.selectable_value(&mut a.constraint, *c, *name);
         }
     });
 }

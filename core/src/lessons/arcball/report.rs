@@ -4,7 +4,7 @@ use crate::arcball::{Constraint, Mapping};
 use crate::json::Json;
 use crate::lessons::arcball::model::{BallDrag, arc_angle};
 use crate::quat::{self, AxisAngle};
-use crate::state::{State, keys};
+use crate::state::State;
 
 /// The report's `arcball` object: the two points in ball coordinates and lifted onto the ball
 /// (view space, as the rotation uses them), the arc between the lifted points, the scene's
@@ -70,7 +70,7 @@ impl ArcballReport {
             ("q0", Json::nums(&self.q0)),
             ("q", Json::nums(&self.q)),
             ("mapping", Json::Str(mapping.to_owned())),
-            ("constraint", Json::Str(keys::constraint_name(self.constraint).to_owned())),
+            ("constraint", Json::Str(self.constraint.name().to_owned())),
             ("constraint_axis", self.constraint_axis.map_or(Json::Null, |a| Json::nums(&a))),
         ])
     }
