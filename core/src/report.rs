@@ -282,7 +282,14 @@ impl InterpReport {
 /// state's lesson's objects.
 #[must_use]
 pub fn report(state: &State) -> Json {
-    let mut fields = Report::new(state).fields();
+    json(state, &Report::new(state))
+}
+
+/// The report's JSON from `shared`, the [`Report`] already made of `state`, and the lesson's
+/// objects of `state` (the app writes the report its panels showed).
+#[must_use]
+pub fn json(state: &State, shared: &Report) -> Json {
+    let mut fields = shared.fields();
     if let Some(lesson) = state.lesson {
         lesson.report(state, &mut fields);
     }

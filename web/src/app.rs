@@ -10,9 +10,8 @@
 
 use eframe::egui;
 use glam::DQuat;
-use hypercam_core::json::Json;
 use hypercam_core::presentation::PanelMode;
-use hypercam_core::report::report;
+use hypercam_core::report::{self, Report};
 use hypercam_core::scene::{self, ViewKind};
 use hypercam_core::state::{Rotation, State};
 use hypercam_core::viewport::Rect;
@@ -220,36 +219,36 @@ impl HypercamApp {
     }
 }
 
-/// The report of one frame: the one the frame began with (the lesson panels among the controls
-/// show it), the one made again if the controls changed the state, and the numbers' rows of
-/// the latest, made once whether the panel shows them or only the page reads them.
+/// The report of one frame: of the state the frame began with (the lesson panels among the
+/// controls show it), made again if the controls changed the state, with the state it is of
+/// (the lessons' numbers and the JSON are of that state), and the numbers' rows of the latest,
+/// made once whether the panel shows them or only the page reads them.
 struct FrameReport {
-    start: Json,
-    made: Option<Json>,
+    state: State,
+    report: Report,
     rows: Option<Vec<(String, String)>>,
 }
 
 impl FrameReport {
     fn new(state: &State) -> FrameReport {
-        FrameReport { start: report(state), made: None, rows: None }
-    }
-
-    /// The report of the state as it is now.
-    fn current(&self) -> &Json {
-        self.made.as_ref().unwrap_or(&self.start)
+        FrameReport { state: state.clone(), report: Report::new(state), rows: None }
     }
 
     /// The controls changed the state: its report again (and its rows, when asked for).
     fn remake(&mut self, state: &State) {
-        self.made = Some(report(state));
-        self.rows = None;
+        *self = FrameReport::new(state);
     }
 
     fn rows(&mut self) -> &[(String, String)] {
         if self.rows.is_none() {
-            self.rows = Some(numbers::rows(self.current()));
+            self.rows = Some(numbers::rows(&self.report, &self.state));
         }
         self.rows.as_deref().unwrap_or_default()
+    }
+
+    /// The report's JSON text (`state()`).
+    fn json(&self) -> String {
+        report::json(&self.state, &self.report).to_text()
     }
 }
 
@@ -263,7 +262,7 @@ impl HypercamApp {
                 ui.separator();
             }
             let before = self.state.clone();
-            if self.controls.show(ui, &mut self.state, &frame.start) {
+            if self.controls.show(ui, &mut self.state, &frame.report) {
                 self.trail.clear();
             }
             if self.state != before {
@@ -427,7 +426,7 @@ impl eframe::App for HypercamApp {
         let on_change = {
             let mut shared = self.shared.borrow_mut();
             shared.frames += 1;
-            shared.report = frame.current().to_text();
+            shared.report = frame.json();
             shared.numbers = numbers::to_json(frame.rows());
             let changed = canonical != shared.canonical;
             if changed {

@@ -10,10 +10,10 @@ use hypercam_core::arcball::{Constraint, Mapping};
 use hypercam_core::axis::Axis;
 use hypercam_core::euler::EulerOrder;
 use hypercam_core::interp::{Method, Way};
-use hypercam_core::json::Json;
 use hypercam_core::lessons::LESSONS;
 use hypercam_core::numbers::fixed;
 use hypercam_core::quat;
+use hypercam_core::report::Report;
 use hypercam_core::state::{State, limits};
 
 use crate::lessons::LessonPanel;
@@ -55,7 +55,7 @@ impl Controls {
 
     /// Shows the controls; returns true when the state was replaced as a whole (reset or a
     /// typed state string), so the caller clears the trail.
-    pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json) -> bool {
+    pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report) -> bool {
         let mut replaced = false;
         self.buttons.clear();
         ui.horizontal(|ui| {
@@ -80,7 +80,7 @@ impl Controls {
 
     /// The lessons in the lecture's order (from the core's registry) and the free camera;
     /// the active lesson's text below them.
-    fn lessons(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json) -> bool {
+    fn lessons(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report) -> bool {
         let mut chosen: Option<State> = None;
         egui::CollapsingHeader::new("Lessons").default_open(state.lesson.is_none()).show(ui, |ui| {
             if ui.selectable_label(state.lesson.is_none(), "Free camera · turn it any way you like").clicked() {

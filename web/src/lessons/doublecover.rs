@@ -2,13 +2,13 @@
 //! Play/Pause, looping 0° → 720°) and the angles of the report's `doublecover` object.
 
 use eframe::egui;
-use hypercam_core::json::Json;
 use hypercam_core::motion::MAX_TURN;
 use hypercam_core::numbers::{fixed, list};
+use hypercam_core::quat;
+use hypercam_core::report::Report;
 use hypercam_core::state::{Rotation, State};
 
 use crate::animation::{End, Motion, Player};
-use crate::rows::{num, nums};
 
 /// The turn: the two full turns in 8 s, looping.
 const TURN: Motion =
@@ -25,35 +25,30 @@ impl super::LessonPanel for Panel {
     }
 
     /// Shown in the lesson only; `buttons` gets the Play button's rect (for the page's tests).
-    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut super::Buttons) {
+    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, _report: &Report, buttons: &mut super::Buttons) {
         if !matches!(state.rotation, Rotation::Quat(_)) || state.interp.is_some() {
             ui.label("The turn turns the quaternion: choose the Quaternion model.");
             return;
         }
         self.player.row(ui, &TURN, &mut state.turn, buttons);
         // The numbers of the state as it is now (after the slider and the player).
-        let r = report;
-        let Some(d) = r.get("doublecover") else {
-            return;
-        };
-        let deg = |k: &str| format!("{}°", fixed(num(d.get(k)), 2));
-        let q = |k: &str| list(&nums(d.get(k)), 4);
+        let d = hypercam_core::lessons::doublecover::report::report(state);
+        let deg = |x: f64| format!("{}°", fixed(x, 2));
+        let q = |x: glam::DQuat| list(&quat::to_wxyz(x), 4);
         egui::Grid::new("doublecover").num_columns(2).striped(true).show(ui, |ui| {
             let mut row = |label: &str, value: String| {
                 ui.label(label);
                 ui.monospace(value);
                 ui.end_row();
             };
-            row("turned the camera", deg("turn_deg"));
-            row("walked on S³ (turn / 2)", deg("s3_travelled_deg"));
-            row("q₀ to q on S³, acos(q₀·q)", deg("s3_arc_deg"));
-            row("rotation q₀ → q, 2 acos|q₀·q|", deg("rotation_deg"));
-            row("q₀ (turn 0)", q("q0"));
-            row("q", q("q"));
-            row("−q", q("minus_q"));
+            row("turned the camera", deg(d.turn_deg));
+            row("walked on S³ (turn / 2)", deg(d.s3_travelled_deg));
+            row("q₀ to q on S³, acos(q₀·q)", deg(d.s3_arc_deg));
+            row("rotation q₀ → q, 2 acos|q₀·q|", deg(d.rotation_deg));
+            row("q₀ (turn 0)", q(d.q0));
+            row("q", q(d.q));
+            row("−q", q(d.minus_q()));
         });
-        if let Json::Num(dot) = d.get("dot_q0_q").cloned().unwrap_or(Json::Null) {
-            ui.label(format!("q₀·q = {}: at 360° it is −1, q = −q₀, and the camera is where it started.", fixed(dot, 4)));
-        }
+        ui.label(format!("q₀·q = {}: at 360° it is −1, q = −q₀, and the camera is where it started.", fixed(d.dot_q0_q(), 4)));
     }
 }

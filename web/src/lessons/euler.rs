@@ -4,12 +4,11 @@
 //! The replay is the state's `replay` parameter, advanced by the shared player.
 
 use eframe::egui;
-use hypercam_core::json::Json;
 use hypercam_core::numbers::{fixed, list};
+use hypercam_core::report::Report;
 use hypercam_core::state::{Rotation, State};
 
 use crate::animation::{End, Motion, Player};
-use crate::rows::{num, nums};
 
 /// The replay: s out and back in 4 s, once.
 const REPLAY: Motion =
@@ -25,27 +24,26 @@ impl super::LessonPanel for Panel {
         Some(&mut self.player)
     }
 
-    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut super::Buttons) {
+    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, _report: &Report, buttons: &mut super::Buttons) {
         if !matches!(state.rotation, Rotation::Euler { .. }) || state.interp.is_some() {
             return;
         }
-        let r = report;
-        let Some(replay) = r.get("replay") else {
+        let Some(replay) = hypercam_core::lessons::euler::report::report(state) else {
             return;
         };
         // Whether the slider angles (not the ones read off the turned camera) are at lock.
-        let lost = replay.get("axis_is_lost") == Some(&Json::Bool(true));
-        let axis = nums(replay.get("axis"));
+        let lost = replay.axis_is_lost;
+        let axis = replay.axis;
         if !lost {
             ui.label(format!("3 degrees of freedom: no axis is lost. The replay turns about {} anyway.", list(&axis, 3)));
         } else {
             ui.label(format!("Lost: no small change of the three angles turns the camera about {} (world).", list(&axis, 3)));
         }
         self.player.row(ui, &REPLAY, &mut state.replay, buttons);
-        let needed = nums(replay.get("euler_deg"));
+        let needed = replay.euler_deg;
         ui.label(format!(
             "turned {}° about that axis by q·q₀; the angles it needs: {}",
-            fixed(num(replay.get("angle_deg")), 1),
+            fixed(replay.angle_deg, 1),
             needed.iter().map(|d| format!("{}°", fixed(*d, 1))).collect::<Vec<_>>().join(", ")
         ));
         ui.label("The camera moves smoothly; the first and third angles jump to follow it.");

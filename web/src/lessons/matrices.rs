@@ -1,14 +1,14 @@
 //! The camera-matrices lesson's part of the side panel: the probe's controls (in the lesson
-//! section) and its numbers (in the numbers panel, read from the report's `matrices` object,
-//! so every number shown is the one `state()` returns and the NDC view draws).
+//! section) and its numbers (in the numbers panel, read from the lesson's typed
+//! `matrices` numbers, the ones `state()`'s `matrices` object is written from and the NDC view draws).
 
 use eframe::egui;
-use hypercam_core::json::Json;
 use hypercam_core::lessons::matrices::model::{DEFAULT_PROBE, PROBE_LIMIT};
 use hypercam_core::numbers::{fixed, list};
+use hypercam_core::report::Report;
 use hypercam_core::state::State;
 
-use crate::rows::{Rows, num, nums};
+use crate::rows::Rows;
 
 /// Decimals of the trace's numbers.
 const DECIMALS: usize = 4;
@@ -18,7 +18,7 @@ const DECIMALS: usize = 4;
 pub struct Panel;
 
 impl super::LessonPanel for Panel {
-    fn sections(&mut self, ui: &mut egui::Ui, state: &mut State, _report: &Json) {
+    fn sections(&mut self, ui: &mut egui::Ui, state: &mut State, _report: &Report) {
         controls(ui, state);
     }
 }
@@ -36,32 +36,31 @@ fn controls(ui: &mut egui::Ui, state: &mut State) {
     ui.label("Move p, and change fov, aspect, near and far below: the NDC view and the numbers follow.");
 }
 
-/// The rows of the report's `matrices` object (absent outside the lesson).
-pub(crate) fn rows(rows: &mut Rows, report: &Json) {
-    let Some(m) = report.get("matrices") else { return };
-    let Some(p) = m.get("probe") else { return };
-    let vector = |key: &str| list(&nums(p.get(key)), DECIMALS);
-    rows.row("probe p (world)", vector("world"));
-    rows.row("view V·p", vector("view"));
-    rows.row("clip P·V·p", vector("clip"));
-    rows.row("w (in front of the eye)", fixed(num(p.get("w")), DECIMALS));
-    let reason = match p.get("outside") {
-        Some(Json::Str(s)) => s.clone(),
-        _ => "inside the frustum".to_owned(),
-    };
-    if nums(p.get("ndc")).is_empty() {
-        rows.row("NDC = clip ÷ w", format!("none: {reason}"));
-    } else {
-        rows.row("NDC = clip ÷ w", vector("ndc"));
-        rows.row("depth, GL [−1, 1]", fixed(num(p.get("depth")), DECIMALS));
-        rows.row("depth, WebGPU [0, 1]", fixed(num(p.get("depth_zero_one")), DECIMALS));
-        let size = nums(p.get("image_size"));
-        let of = if size.len() == 2 { format!(" of {} × {}", fixed(size[0], 0), fixed(size[1], 0)) } else { String::new() };
-        rows.row("pixel", format!("{}{of}", list(&nums(p.get("pixel")), 1)));
-        rows.row("frustum", reason);
+/// The rows of the lesson's `matrices` numbers (absent outside the lesson), for `state`, whose
+/// shared report is `report`.
+pub(crate) fn rows(rows: &mut Rows, report: &Report, state: &State) {
+    if report.lesson != Some(hypercam_core::lessons::matrices::NAME) {
+        return;
     }
-    rows.matrix("P₀₁ (WebGPU depth)", report.get("projection_zero_one"));
-    rows.matrix("camera M = T(eye)·R", m.get("camera_to_world"));
-    rows.matrix("V·M (the identity)", m.get("view_times_world"));
-    rows.row("max |V·M − I|", format!("{:.1e}", num(m.get("max_deviation"))));
+    let m = hypercam_core::lessons::matrices::report::report(state);
+    let p = &m.probe;
+    rows.row("probe p (world)", list(&p.world, DECIMALS));
+    rows.row("view V·p", list(&p.view, DECIMALS));
+    rows.row("clip P·V·p", list(&p.clip, DECIMALS));
+    rows.row("w (in front of the eye)", fixed(p.w, DECIMALS));
+    let reason = p.outside.unwrap_or("inside the frustum").to_owned();
+    if let (Some(ndc), Some(depth), Some(depth_zero_one), Some(pixel)) = (p.ndc, p.depth, p.depth_zero_one, p.pixel) {
+        rows.row("NDC = clip ÷ w", list(&ndc, DECIMALS));
+        rows.row("depth, GL [−1, 1]", fixed(depth, DECIMALS));
+        rows.row("depth, WebGPU [0, 1]", fixed(depth_zero_one, DECIMALS));
+        let [w, h] = p.image_size;
+        rows.row("pixel", format!("{} of {} × {}", list(&pixel, 1), fixed(w, 0), fixed(h, 0)));
+        rows.row("frustum", reason);
+    } else {
+        rows.row("NDC = clip ÷ w", format!("none: {reason}"));
+    }
+    rows.matrix("P₀₁ (WebGPU depth)", &report.projection_zero_one);
+    rows.matrix("camera M = T(eye)·R", &m.camera_to_world);
+    rows.matrix("V·M (the identity)", &m.view_times_world);
+    rows.row("max |V·M − I|", format!("{:.1e}", m.max_deviation));
 }

@@ -3,8 +3,8 @@
 //! registry, so a lesson cannot go without its panel.
 
 use eframe::egui;
-use hypercam_core::json::Json;
 use hypercam_core::lessons as core;
+use hypercam_core::report::Report;
 use hypercam_core::state::State;
 
 pub mod algebra;
@@ -20,14 +20,17 @@ pub mod slerp;
 pub type Buttons = Vec<(&'static str, egui::Rect)>;
 
 /// A lesson's part of the side panel. The controls call the hooks of the state's lesson only;
-/// each defaults to nothing.
+/// each defaults to nothing. `report` is the shared report of the state the frame began with;
+/// a lesson's own numbers come from its core `report.rs` (`lessons::NAME::report::report`),
+/// the function its objects of the JSON are written from, called with `state` as the hook gets
+/// it (before the hook's edits: the same state).
 pub trait LessonPanel {
     /// Inside the lesson's box, below its text: the lesson's own controls and numbers.
-    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut Buttons) {
+    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report, buttons: &mut Buttons) {
         let _ = (ui, state, report, buttons);
     }
     /// Below the lesson's box: sections of their own (the probe, the quaternion pair).
-    fn sections(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json) {
+    fn sections(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report) {
         let _ = (ui, state, report);
     }
     /// The player of its animated parameter, if it has one ([`crate::animation::Motion`]): the

@@ -6,17 +6,16 @@
 use eframe::egui;
 use glam::DQuat;
 use hypercam_core::interp::{Method, Way};
-use hypercam_core::json::Json;
 use hypercam_core::lessons;
 use hypercam_core::lessons::slerp::scene::color;
 use hypercam_core::numbers::fixed;
 use hypercam_core::quat;
+use hypercam_core::report::Report;
 use hypercam_core::state::{Interp, Rotation, State};
 use hypercam_core::theme::Palette;
 
 use crate::animation::{End, Motion, Player};
 use crate::labels;
-use crate::rows::{num, nums};
 
 /// t: a to b in 4 s, looping.
 const T: Motion = Motion { id: "play-t", play: "Play t", slider: "t", suffix: "", range: 0.0..=1.0, per_second: 0.25, end: End::Loop };
@@ -34,7 +33,7 @@ impl super::LessonPanel for Panel {
         Some(&mut self.player)
     }
 
-    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Json, buttons: &mut super::Buttons) {
+    fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report, buttons: &mut super::Buttons) {
         let Some(mut i) = state.interp else {
             self.dragged(ui, state, buttons);
             return;
@@ -119,20 +118,19 @@ fn key(ui: &mut egui::Ui, name: &str, q: &mut DQuat) {
 }
 
 /// The two plots of the report's samples, with the current t marked, in the state's palette.
-fn plots(ui: &mut egui::Ui, pal: &Palette, r: &Json) {
-    let Some(i) = r.get("interp") else { return };
-    let Some(p) = i.get("plot") else { return };
-    let ts = nums(p.get("t"));
-    let t_now = num(i.get("t"));
-    let curve = |m: Method, k: &str| samples(p.get(m.name()).and_then(|c| c.get(k)));
-    let norms: Vec<_> = Method::ALL.iter().map(|&m| (m, curve(m, "norm"))).collect();
-    let speeds: Vec<_> = Method::ALL.iter().map(|&m| (m, curve(m, "speed_deg"))).collect();
+fn plots(ui: &mut egui::Ui, pal: &Palette, r: &Report) {
+    let Some(i) = &r.interp else { return };
+    let ts = &i.plot.t;
+    let t_now = i.t;
+    let norms: Vec<_> = i.plot.curves.iter().map(|c| (c.method, c.norm.clone())).collect();
+    // A speed without a value is NaN, so the samples stay aligned with t.
+    let speeds: Vec<_> = i.plot.curves.iter().map(|c| (c.method, c.speed_deg.iter().map(|s| s.unwrap_or(f64::NAN)).collect())).collect();
     let lerp_mid = norms[2].1.get(ts.len() / 2).copied().unwrap_or(f64::NAN);
     ui.label(format!("|q(t)|: slerp and nlerp stay on S³; lerp dips to {} at t = 0.5", fixed(lerp_mid, 3)));
-    plot(ui, pal, &ts, &norms, 1.05, t_now);
+    plot(ui, pal, ts, &norms, 1.05, t_now);
     let top = speed_top(&speeds);
     ui.label(format!("angular speed, degrees per unit t (top {}): slerp's is flat", fixed(top, 1)));
-    plot(ui, pal, &ts, &speeds, 1.1 * top, t_now);
+    plot(ui, pal, ts, &speeds, 1.1 * top, t_now);
     // What leaves the plot is said with its true value, and where the speed has no value.
     for (m, ys) in &speeds {
         if let Some((t, peak)) = ts.iter().zip(ys).filter(|(_, y)| y.is_finite()).map(|(t, y)| (*t, *y)).max_by(|a, b| a.1.total_cmp(&b.1))
@@ -150,14 +148,6 @@ fn plots(ui: &mut egui::Ui, pal: &Palette, r: &Json) {
                 format!("{}: no speed at t = {} (the chord passes through 0: no orientation there)", m.name(), undefined.join(", ")),
             );
         }
-    }
-}
-
-/// A report's number list with its `null`s as NaN, so the samples stay aligned with t.
-fn samples(j: Option<&Json>) -> Vec<f64> {
-    match j {
-        Some(Json::Arr(items)) => items.iter().map(|i| if let Json::Num(x) = i { *x } else { f64::NAN }).collect(),
-        _ => Vec::new(),
     }
 }
 
