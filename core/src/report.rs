@@ -4,25 +4,113 @@
 //! the numbers a test reads are the numbers the UI shows and the renderer used: the report
 //! is computed from the same [`State`] methods the view builders call.
 
-use crate::camera::{GL_TO_ZERO_ONE, rows3, rows4};
+use crate::camera::{GL_TO_ZERO_ONE, Lens, rows3, rows4};
+use crate::euler::EulerOrder;
 use crate::hypersphere::{self, Stereo};
-use crate::interp::Method;
+use crate::interp::{Circle, Method, Way};
 use crate::json::Json;
+use crate::lessons::arcball::report::ArcballReport;
+use crate::lessons::slerp::report::Plot;
 use crate::polar::Polar;
-use crate::quat;
+use crate::presentation::Presentation;
+use crate::quat::{self, AxisAngle};
 use crate::state::State;
 
 pub use crate::state::shown::{euler_angles, polar_values};
 
-fn stereo_json(s: Stereo) -> Json {
+/// The shared part of the report: every number the demo shows whatever the lesson. The
+/// lessons' objects are typed in their own `lessons/NAME/report.rs` (each lesson's panel calls
+/// the same function its [`crate::state::Lesson::report`] hook writes from), so this struct
+/// does not know the lessons.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    /// The canonical state string.
+    pub state: String,
+    /// The lesson's name (`lesson=`).
+    pub lesson: Option<&'static str>,
+    /// The rotation model's name (`model=`).
+    pub model: &'static str,
+    /// `[w, x, y, z]`.
+    pub q: [f64; 4],
+    pub norm: f64,
+    pub axis_angle: AxisAngle,
+    pub euler: EulerReport,
+    pub polar: PolarReport,
+    /// The lecture's rotation matrix, rows.
+    pub rotation: [[f64; 3]; 3],
+    pub view: [[f64; 4]; 4],
+    pub projection: [[f64; 4]; 4],
+    pub projection_zero_one: [[f64; 4]; 4],
+    pub eye: [f64; 3],
+    pub target: [f64; 3],
+    pub distance: f64,
+    pub lens: Lens,
+    /// The stereographic point of q; `None` at infinity (q = −1).
+    pub stereo: Option<[f64; 3]>,
+    pub stereo_antipode: Option<[f64; 3]>,
+    pub presentation: Presentation,
+    pub interp: Option<InterpReport>,
+    /// A drag held in the state (any quaternion state may hold one; its picture is the arcball
+    /// lesson's).
+    pub arcball: Option<ArcballReport>,
+}
+
+/// The `euler` object: the angles shown in the state's order.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerReport {
+    pub order: EulerOrder,
+    pub deg: [f64; 3],
+    pub gimbal_lock: bool,
+    /// Degrees of freedom: 2 at gimbal lock.
+    pub dof: usize,
+    /// The axis the angles lost at gimbal lock.
+    pub lost_axis: Option<[f64; 3]>,
+}
+
+/// The `polar` object: the polar camera's values, and the roll and twist it cannot hold.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PolarReport {
+    pub azimuth_deg: f64,
+    pub elevation_deg: f64,
+    pub radius: f64,
+    pub roll_deg: f64,
+    pub twist_deg: f64,
+}
+
+/// The `interp` object: the keys, the three interpolants at t, the angles and the plot.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InterpReport {
+    pub a: [f64; 4],
+    pub b: [f64; 4],
+    pub t: f64,
+    pub method: Method,
+    pub way: Way,
+    pub slerp: [f64; 4],
+    pub nlerp: [f64; 4],
+    pub lerp: [f64; 4],
+    pub lerp_norm: f64,
+    /// What slerp turns from a to b' the way asked (more than 180° the long way).
+    pub angle_deg: f64,
+    /// The smallest rotation between the two orientations.
+    pub short_angle_deg: f64,
+    pub circle: Circle,
+    pub plot: Plot,
+}
+
+fn stereo(s: Stereo) -> Option<[f64; 3]> {
     match s {
-        Stereo::Finite(v) => Json::nums(&v.to_array()),
-        Stereo::Infinity => Json::Null,
+        Stereo::Finite(v) => Some(v.to_array()),
+        Stereo::Infinity => None,
     }
 }
 
+/// A vector, or `null`.
+fn opt_nums(xs: Option<&[f64]>) -> Json {
+    xs.map_or(Json::Null, Json::nums)
+}
+
 /// How the state is shown; `panel` is null when it depends on the page's size.
-fn presentation(p: &crate::presentation::Presentation) -> Json {
+fn presentation(p: &Presentation) -> Json {
     Json::obj([
         ("views", Json::Arr(p.views.names().into_iter().map(|n| Json::Str(n.to_owned())).collect())),
         ("panel", p.panel.map_or(Json::Null, |m| Json::Str(m.name().to_owned()))),
@@ -31,92 +119,177 @@ fn presentation(p: &crate::presentation::Presentation) -> Json {
     ])
 }
 
-/// The report as a JSON value (see the README for the fields).
+impl Report {
+    /// The shared report of `state`.
+    #[must_use]
+    pub fn new(state: &State) -> Report {
+        let pose = state.pose();
+        let q = pose.orientation;
+        let (euler, deg, gimbal_lock) = euler_angles(state);
+        let (polar, roll) = polar_values(state);
+        let projection = state.lens.projection();
+        let s = hypersphere::stereographic(q);
+        Report {
+            state: state.to_string(),
+            lesson: state.lesson.map(|l| l.info().name),
+            model: state.rotation.model(),
+            q: quat::to_wxyz(q),
+            norm: quat::length(q),
+            axis_angle: AxisAngle::of(q),
+            euler: EulerReport {
+                order: euler.order,
+                deg,
+                gimbal_lock,
+                dof: euler.dof(),
+                lost_axis: crate::motion::lost_axis(&euler).map(|a| a.to_array()),
+            },
+            polar: PolarReport {
+                azimuth_deg: polar.azimuth.to_degrees(),
+                elevation_deg: polar.elevation.to_degrees(),
+                radius: polar.radius,
+                roll_deg: roll.to_degrees(),
+                twist_deg: Polar::twist(q).to_degrees(),
+            },
+            rotation: rows3(quat::to_matrix(q)),
+            view: rows4(pose.view()),
+            projection: rows4(projection),
+            projection_zero_one: rows4(GL_TO_ZERO_ONE * projection),
+            eye: pose.eye.to_array(),
+            target: state.target.to_array(),
+            distance: state.distance(),
+            lens: state.lens,
+            stereo: stereo(s),
+            stereo_antipode: stereo(hypersphere::antipode(s)),
+            presentation: state.presentation,
+            interp: state.interp.as_ref().map(InterpReport::new),
+            arcball: state.ball_drag.as_ref().map(|d| crate::lessons::arcball::report::arcball(state, d)),
+        }
+    }
+
+    /// The shared fields as JSON (without the lesson's objects, which [`report`] appends).
+    #[must_use]
+    pub fn to_json(&self) -> Json {
+        Json::obj(self.fields())
+    }
+
+    /// The shared fields, in the report's order.
+    fn fields(&self) -> Vec<(&'static str, Json)> {
+        let e = &self.euler;
+        let p = &self.polar;
+        let stereo = |s: &Option<[f64; 3]>| opt_nums(s.as_ref().map(|v| &v[..]));
+        let mut fields = vec![
+            ("state", Json::Str(self.state.clone())),
+            ("lesson", self.lesson.map_or(Json::Null, |l| Json::Str(l.to_owned()))),
+            ("model", Json::Str(self.model.to_owned())),
+            ("q", Json::nums(&self.q)),
+            ("norm", Json::Num(self.norm)),
+            ("axis_angle", self.axis_angle.to_json()),
+            (
+                "euler",
+                Json::obj([
+                    ("order", Json::Str(e.order.name().to_owned())),
+                    ("axes", Json::Arr(e.order.axes().iter().map(|a| Json::Str(a.letter().to_string())).collect())),
+                    ("deg", Json::nums(&e.deg)),
+                    ("gimbal_lock", Json::Bool(e.gimbal_lock)),
+                    ("dof", Json::Num(e.dof as f64)),
+                    ("lost_axis", opt_nums(e.lost_axis.as_ref().map(|a| &a[..]))),
+                ]),
+            ),
+            (
+                "polar",
+                Json::obj([
+                    ("azimuth_deg", Json::Num(p.azimuth_deg)),
+                    ("elevation_deg", Json::Num(p.elevation_deg)),
+                    ("radius", Json::Num(p.radius)),
+                    ("roll_deg", Json::Num(p.roll_deg)),
+                    ("twist_deg", Json::Num(p.twist_deg)),
+                ]),
+            ),
+            ("rotation", Json::rows(&self.rotation)),
+            ("view", Json::rows(&self.view)),
+            ("projection", Json::rows(&self.projection)),
+            ("projection_zero_one", Json::rows(&self.projection_zero_one)),
+            ("eye", Json::nums(&self.eye)),
+            ("target", Json::nums(&self.target)),
+            ("distance", Json::Num(self.distance)),
+            (
+                "lens",
+                Json::obj([
+                    ("fov_deg", Json::Num(self.lens.fov)),
+                    ("aspect", Json::Num(self.lens.aspect)),
+                    ("near", Json::Num(self.lens.near)),
+                    ("far", Json::Num(self.lens.far)),
+                ]),
+            ),
+            ("stereo", stereo(&self.stereo)),
+            ("stereo_antipode", stereo(&self.stereo_antipode)),
+            ("presentation", presentation(&self.presentation)),
+        ];
+        if let Some(i) = &self.interp {
+            fields.push(("interp", i.to_json()));
+        }
+        if let Some(a) = &self.arcball {
+            fields.push(("arcball", a.to_json()));
+        }
+        fields
+    }
+}
+
+impl InterpReport {
+    /// The interpolation's numbers.
+    #[must_use]
+    pub fn new(i: &crate::state::Interp) -> InterpReport {
+        let lerp = i.value(Method::Lerp);
+        InterpReport {
+            a: quat::to_wxyz(i.a),
+            b: quat::to_wxyz(i.b),
+            t: i.t,
+            method: i.method,
+            way: i.way,
+            slerp: quat::to_wxyz(i.value(Method::Slerp)),
+            nlerp: quat::to_wxyz(i.value(Method::Nlerp)),
+            lerp: quat::to_wxyz(lerp),
+            lerp_norm: quat::length(lerp),
+            angle_deg: 2.0 * crate::interp::arc(i.a, i.b, i.way).to_degrees(),
+            short_angle_deg: quat::angle_between(i.a, i.b).to_degrees(),
+            circle: crate::interp::circle(i.a, i.b, i.way),
+            plot: crate::lessons::slerp::report::plot(i),
+        }
+    }
+
+    /// The `interp` object.
+    #[must_use]
+    pub fn to_json(&self) -> Json {
+        Json::obj([
+            ("a", Json::nums(&self.a)),
+            ("b", Json::nums(&self.b)),
+            ("t", Json::Num(self.t)),
+            ("method", Json::Str(self.method.name().to_owned())),
+            ("way", Json::Str(self.way.name().to_owned())),
+            ("slerp", Json::nums(&self.slerp)),
+            ("nlerp", Json::nums(&self.nlerp)),
+            ("lerp", Json::nums(&self.lerp)),
+            ("lerp_norm", Json::Num(self.lerp_norm)),
+            ("angle_deg", Json::Num(self.angle_deg)),
+            ("short_angle_deg", Json::Num(self.short_angle_deg)),
+            ("circle", Json::Str(self.circle.describe().to_owned())),
+            ("plot", self.plot.to_json()),
+        ])
+    }
+}
+
+/// The report as a JSON value (see the README for the fields): the shared [`Report`], then the
+/// state's lesson's objects.
 #[must_use]
 pub fn report(state: &State) -> Json {
-    let pose = state.pose();
-    let q = pose.orientation;
-    let (axis, angle) = quat::to_axis_angle(q);
-    let (euler, euler_deg, gimbal_lock) = euler_angles(state);
-    let (polar, roll) = polar_values(state);
-    let projection = state.lens.projection();
-    let stereo = hypersphere::stereographic(q);
+    json(state, &Report::new(state))
+}
 
-    let mut fields = vec![
-        ("state", Json::Str(state.to_string())),
-        ("lesson", state.lesson.map_or(Json::Null, |l| Json::Str(l.info().name.to_owned()))),
-        ("model", Json::Str(state.rotation.model().to_owned())),
-        ("q", Json::nums(&quat::to_wxyz(q))),
-        ("norm", Json::Num(quat::length(q))),
-        ("axis_angle", Json::obj([("axis", Json::nums(&axis.to_array())), ("angle_deg", Json::Num(angle.to_degrees()))])),
-        (
-            "euler",
-            Json::obj([
-                ("order", Json::Str(euler.order.name().to_owned())),
-                ("axes", Json::Arr(euler.order.axes().iter().map(|a| Json::Str(a.letter().to_string())).collect())),
-                ("deg", Json::nums(&euler_deg)),
-                ("gimbal_lock", Json::Bool(gimbal_lock)),
-                ("dof", Json::Num(euler.dof() as f64)),
-                ("lost_axis", crate::motion::lost_axis(&euler).map_or(Json::Null, |a| Json::nums(&a.to_array()))),
-            ]),
-        ),
-        (
-            "polar",
-            Json::obj([
-                ("azimuth_deg", Json::Num(polar.azimuth.to_degrees())),
-                ("elevation_deg", Json::Num(polar.elevation.to_degrees())),
-                ("radius", Json::Num(polar.radius)),
-                ("roll_deg", Json::Num(roll.to_degrees())),
-                ("twist_deg", Json::Num(Polar::twist(q).to_degrees())),
-            ]),
-        ),
-        ("rotation", Json::rows(&rows3(quat::to_matrix(q)))),
-        ("view", Json::rows(&rows4(pose.view()))),
-        ("projection", Json::rows(&rows4(projection))),
-        ("projection_zero_one", Json::rows(&rows4(GL_TO_ZERO_ONE * projection))),
-        ("eye", Json::nums(&pose.eye.to_array())),
-        ("target", Json::nums(&state.target.to_array())),
-        ("distance", Json::Num(state.distance())),
-        (
-            "lens",
-            Json::obj([
-                ("fov_deg", Json::Num(state.lens.fov)),
-                ("aspect", Json::Num(state.lens.aspect)),
-                ("near", Json::Num(state.lens.near)),
-                ("far", Json::Num(state.lens.far)),
-            ]),
-        ),
-        ("stereo", stereo_json(stereo)),
-        ("stereo_antipode", stereo_json(hypersphere::antipode(stereo))),
-        ("presentation", presentation(&state.presentation)),
-    ];
-    if let Some(i) = &state.interp {
-        let lerp = i.value(Method::Lerp);
-        fields.push((
-            "interp",
-            Json::obj([
-                ("a", Json::nums(&quat::to_wxyz(i.a))),
-                ("b", Json::nums(&quat::to_wxyz(i.b))),
-                ("t", Json::Num(i.t)),
-                ("method", Json::Str(i.method.name().to_owned())),
-                ("way", Json::Str(i.way.name().to_owned())),
-                ("slerp", Json::nums(&quat::to_wxyz(i.value(Method::Slerp)))),
-                ("nlerp", Json::nums(&quat::to_wxyz(i.value(Method::Nlerp)))),
-                ("lerp", Json::nums(&quat::to_wxyz(lerp))),
-                ("lerp_norm", Json::Num(quat::length(lerp))),
-                // What slerp turns from a to b' the way asked (more than 180° the long way), and
-                // the smallest rotation between the two orientations.
-                ("angle_deg", Json::Num(2.0 * crate::interp::arc(i.a, i.b, i.way).to_degrees())),
-                ("short_angle_deg", Json::Num(quat::angle_between(i.a, i.b).to_degrees())),
-                ("circle", Json::Str(crate::interp::circle(i.a, i.b, i.way).describe().to_owned())),
-                ("plot", crate::lessons::slerp::report::json(i)),
-            ]),
-        ));
-    }
-    // A drag is shared (any quaternion state may hold one); its picture is the arcball lesson's.
-    if let Some(d) = &state.ball_drag {
-        fields.push(("arcball", crate::lessons::arcball::report::arcball(state, d)));
-    }
+/// The report's JSON from `shared`, the [`Report`] already made of `state`, and the lesson's
+/// objects of `state` (the app writes the report its panels showed).
+#[must_use]
+pub fn json(state: &State, shared: &Report) -> Json {
+    let mut fields = shared.fields();
     if let Some(lesson) = state.lesson {
         lesson.report(state, &mut fields);
     }

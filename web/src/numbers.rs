@@ -1,16 +1,18 @@
-//! The live numbers: read straight from the frame's report (the JSON `state()` returns), so
-//! the panel, the page API and the picture cannot disagree. Returns what it showed, as JSON
+//! The live numbers: read straight from the frame's typed report (the structs the JSON
+//! `state()` returns is written from), so the panel, the page API and the picture cannot disagree. Returns what it showed, as JSON
 //! `[[label, text], ...]`, for `window.hypercam.numbers()`.
 
 use eframe::egui;
 use hypercam_core::json::Json;
 use hypercam_core::numbers::{fixed, list};
+use hypercam_core::report::Report;
+use hypercam_core::state::State;
 use hypercam_core::theme::Palette;
 
 /// The widest usual value: four negative numbers (q, the matrices' rows).
 const WIDEST: &str = "[−0.0000, −0.0000, −0.0000, −0.0000]";
 
-use crate::rows::{DECIMALS, Rows, num, nums, text};
+use crate::rows::{DECIMALS, Rows};
 
 /// The JSON `[[label, text], ...]` of `rows` (`window.hypercam.numbers()`).
 #[must_use]
@@ -41,57 +43,44 @@ pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
     });
 }
 
-/// The numbers of `report`, as the panel shows them.
+/// The numbers of `report`, the report of `state`, as the panel shows them.
 #[must_use]
-pub fn rows(report: &Json) -> Vec<(String, String)> {
-    let get = |k: &str| report.get(k);
+pub fn rows(report: &Report, state: &State) -> Vec<(String, String)> {
     let mut rows = Rows::default();
-    rows.row("q [w x y z]", list(&nums(get("q")), DECIMALS));
-    rows.row("|q|", fixed(num(get("norm")), 6));
-    let aa = get("axis_angle");
-    rows.row("axis", list(&nums(aa.and_then(|a| a.get("axis"))), DECIMALS));
-    rows.row("angle", format!("{}°", fixed(num(aa.and_then(|a| a.get("angle_deg"))), 2)));
-    if let Some(e) = get("euler") {
-        let axes: Vec<String> = match e.get("axes") {
-            Some(Json::Arr(a)) => a.iter().map(|x| text(Some(x))).collect(),
-            _ => Vec::new(),
-        };
-        let deg = nums(e.get("deg"));
-        let labelled: Vec<String> = axes.iter().zip(&deg).map(|(a, d)| format!("{a} {}°", fixed(*d, 2))).collect();
-        rows.row(&format!("Euler {}", text(e.get("order"))), labelled.join("  "));
-        let lock = text(e.get("gimbal_lock")) == "true";
-        rows.row("degrees of freedom", format!("{}{}", num(e.get("dof")), if lock { " (gimbal lock)" } else { "" }));
+    rows.row("q [w x y z]", list(&report.q, DECIMALS));
+    rows.row("|q|", fixed(report.norm, 6));
+    rows.row("axis", list(&report.axis_angle.axis, DECIMALS));
+    rows.row("angle", format!("{}°", fixed(report.axis_angle.angle_deg, 2)));
+    let e = &report.euler;
+    let labelled: Vec<String> = e.order.axes().iter().zip(&e.deg).map(|(a, d)| format!("{} {}°", a.letter(), fixed(*d, 2))).collect();
+    rows.row(&format!("Euler {}", e.order.name()), labelled.join("  "));
+    rows.row("degrees of freedom", format!("{}{}", e.dof, if e.gimbal_lock { " (gimbal lock)" } else { "" }));
+    rows.matrix("rotation (lecture)", &report.rotation);
+    rows.matrix("view", &report.view);
+    rows.matrix("projection", &report.projection);
+    crate::lessons::matrices::rows(&mut rows, report, state);
+    rows.row("eye", list(&report.eye, DECIMALS));
+    let point = |s: Option<[f64; 3]>| s.map_or_else(|| "∞".to_owned(), |s| list(&s, DECIMALS));
+    rows.row("s of q", point(report.stereo));
+    rows.row("s of −q", point(report.stereo_antipode));
+    if report.lesson == Some(hypercam_core::lessons::polar::NAME) {
+        let p = &report.polar;
+        rows.row("polar az, el, r", format!("{}°, {}°, {}", fixed(p.azimuth_deg, 2), fixed(p.elevation_deg, 2), fixed(p.radius, DECIMALS)));
+        rows.row("view twist", format!("{}°", fixed(p.twist_deg, 2)));
     }
-    rows.matrix("rotation (lecture)", get("rotation"));
-    rows.matrix("view", get("view"));
-    rows.matrix("projection", get("projection"));
-    crate::lessons::matrices::rows(&mut rows, report);
-    rows.row("eye", list(&nums(get("eye")), DECIMALS));
-    let stereo = nums(get("stereo"));
-    rows.row("s of q", if stereo.is_empty() { "∞".to_owned() } else { list(&stereo, DECIMALS) });
-    let anti = nums(get("stereo_antipode"));
-    rows.row("s of −q", if anti.is_empty() { "∞".to_owned() } else { list(&anti, DECIMALS) });
-    if text(get("lesson")) == "polar"
-        && let Some(p) = get("polar")
-    {
-        let (az, el, r) = (num(p.get("azimuth_deg")), num(p.get("elevation_deg")), num(p.get("radius")));
-        rows.row("polar az, el, r", format!("{}°, {}°, {}", fixed(az, 2), fixed(el, 2), fixed(r, DECIMALS)));
-        rows.row("view twist", format!("{}°", fixed(num(p.get("twist_deg")), 2)));
-    }
-    if let Some(a) = get("arcball") {
+    if let Some(a) = &report.arcball {
         // Short rows: a wider one would widen the panel and move the views mid-drag.
-        rows.row("drag p₀", list(&nums(a.get("p0")), DECIMALS));
-        rows.row("drag p₁", list(&nums(a.get("p1")), DECIMALS));
-        rows.row("drag arc α", format!("{}°", fixed(num(a.get("arc_deg")), 2)));
-        let r = a.get("rotation");
-        rows.row("turn", format!("{}°", fixed(num(r.and_then(|r| r.get("angle_deg"))), 2)));
-        rows.row("turn axis (view)", list(&nums(r.and_then(|r| r.get("axis"))), DECIMALS));
+        rows.row("drag p₀", list(&a.p0, DECIMALS));
+        rows.row("drag p₁", list(&a.p1, DECIMALS));
+        rows.row("drag arc α", format!("{}°", fixed(a.arc_deg, 2)));
+        rows.row("turn", format!("{}°", fixed(a.rotation.angle_deg, 2)));
+        rows.row("turn axis (view)", list(&a.rotation.axis, DECIMALS));
     }
-    if let Some(i) = get("interp") {
-        rows.row("slerp", list(&nums(i.get("slerp")), DECIMALS));
-        rows.row("nlerp", list(&nums(i.get("nlerp")), DECIMALS));
-        rows.row("lerp", list(&nums(i.get("lerp")), DECIMALS));
-        rows.row("|lerp|", fixed(num(i.get("lerp_norm")), 6));
+    if let Some(i) = &report.interp {
+        rows.row("slerp", list(&i.slerp, DECIMALS));
+        rows.row("nlerp", list(&i.nlerp, DECIMALS));
+        rows.row("lerp", list(&i.lerp, DECIMALS));
+        rows.row("|lerp|", fixed(i.lerp_norm, 6));
     }
     rows.shown
 }
