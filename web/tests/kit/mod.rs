@@ -133,7 +133,7 @@ fn frame(ctx: &egui::Context, time: f64, controls: &mut Controls, state: &mut St
         events: event.into_iter().collect(),
         ..Default::default()
     };
-    let start = hypercam_core::report::report(state);
+    let start = hypercam_core::report::Report::new(state);
     let mut output = ctx.run_ui(input, |ui| {
         let before = state.clone();
         // Its return value (the state was replaced as a whole) clears the app's trail only.
@@ -143,7 +143,7 @@ fn frame(ctx: &egui::Context, time: f64, controls: &mut Controls, state: &mut St
             // up at the next frame.
             ui.ctx().request_repaint();
         }
-        let rows = hypercam_web::numbers::rows(&hypercam_core::report::report(state));
+        let rows = hypercam_web::numbers::rows(&hypercam_core::report::Report::new(state), state);
         hypercam_web::numbers::show(ui, &rows, state.presentation.theme.palette());
     });
     // Nothing is painted: the font atlas's updates are dropped (egui insists it be said).
