@@ -90,6 +90,21 @@ async function touchEvent(page, cdp, type, touchPoints) {
   if (type === 'touchEnd') await settle(page);
 }
 
+/**
+ * The state once `done(state)` holds, or the last one read after `ms`: CDP's touch events reach
+ * the page asynchronously, and on a loaded machine the two frames `touchEvent` waits for can be
+ * drawn before the event is handled. The assertions after it still decide.
+ */
+async function stateWhen(page, done, ms = 5000) {
+  const end = Date.now() + ms;
+  let s = await state(page);
+  while (!done(s) && Date.now() < end) {
+    await new Promise((r) => setTimeout(r, 50));
+    s = await state(page);
+  }
+  return s;
+}
+
 /** CDP touch points at page px. */
 const points = (...ps) => ps.map(([x, y], id) => ({ x, y, id, radiusX: 1, radiusY: 1, force: 1 }));
 
@@ -104,20 +119,20 @@ test('pinch changes the distance and twist rolls the camera, from the gesture\'s
   await touch('touchStart', points([cx - 50, cy], [cx + 50, cy]));
   // Spread to twice the distance: the camera comes to half the distance, and turns not.
   await touch('touchMove', points([cx - 100, cy], [cx + 100, cy]));
-  let s = await state(page);
+  let s = await stateWhen(page, (x) => Math.abs(x.distance - before.distance / 2) < 1e-6);
   assert.ok(Math.abs(s.distance - before.distance / 2) < 1e-6, `pinch: ${s.distance}`);
   assert.ok(rotationAngleDeg(s.q, before.q) < 1e-4, 'a pinch does not turn');
   // A quarter turn clockwise on the screen at the start's spread: a roll by 90° about the
   // line of sight (the camera's own z), and the distance back.
   await touch('touchMove', points([cx, cy - 50], [cx, cy + 50]));
-  s = await state(page);
+  s = await stateWhen(page, (x) => Math.abs(rotationAngleDeg(x.q, before.q) - 90) < 0.05);
   assert.ok(Math.abs(s.distance - before.distance) < 1e-6);
   const r = qmul(qconj(before.q), s.q); // the turn in the camera's own frame
   assert.ok(Math.abs(rotationAngleDeg(s.q, before.q) - 90) < 0.05, `twist: ${rotationAngleDeg(s.q, before.q)}°`);
   close(rotationAxis(r[0] < 0 ? r.map((x) => -x) : r), [0, 0, 1], 1e-3, 'the roll axis (camera frame)');
   // Back where it started: the camera is back.
   await touch('touchMove', points([cx - 50, cy], [cx + 50, cy]));
-  s = await state(page);
+  s = await stateWhen(page, (x) => rotationAngleDeg(x.q, before.q) < 1e-3);
   assert.ok(rotationAngleDeg(s.q, before.q) < 1e-3 && Math.abs(s.distance - before.distance) < 1e-6);
   await touch('touchEnd', []);
   assert.deepEqual(page.consoleErrors, []);
