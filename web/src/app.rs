@@ -41,8 +41,6 @@ pub struct HypercamApp {
     /// The recent path of q, shown on the hypersphere; ephemeral, so not part of the URL.
     trail: Vec<DQuat>,
     drag: Option<drag::Active>,
-    /// A lesson's own drag in the world view (polar orbit, arcball-lesson drag), if any.
-    lesson_drag: Option<crate::lessons::drag::Active>,
     /// The view rectangles of the last frame (points), for starting drags.
     rects: Vec<(ViewKind, egui::Rect)>,
     controls: controls::Controls,
@@ -72,7 +70,6 @@ impl HypercamApp {
             state: State::default(),
             trail: Vec::new(),
             drag: None,
-            lesson_drag: None,
             rects: Vec::new(),
             controls: controls::Controls::default(),
             touches: touch::Touches::default(),
@@ -111,13 +108,13 @@ impl HypercamApp {
         // theirs, not a drag's.
         let press = ctx.input(|i| i.pointer.press_origin());
         let over_views = press.and_then(|p| ctx.layer_id_at(p)).is_some_and(|l| l.order != egui::Order::Background);
-        if over_views && self.drag.is_none() && self.lesson_drag.is_none() {
+        if over_views && self.drag.is_none() && !self.controls.lesson_dragging() {
             return;
         }
         // A lesson's own mouse comes first (in its world view); the live trail follows it.
         if self.drag.is_none()
             && let Some(world) = world
-            && ctx.input(|i| crate::lessons::drag::handle(i, &mut self.lesson_drag, world, &mut self.state))
+            && ctx.input(|i| self.controls.lesson_pointer(i, world, &mut self.state))
         {
             self.record_trail();
             return;
@@ -163,7 +160,8 @@ impl HypercamApp {
         let pose = ctx.input(|i| self.touches.update(&i.events, area, || (q, d)));
         let Some(pose) = pose else { return self.touches.gesture() };
         // The second finger ends the first one's drag where it got to.
-        (self.drag, self.lesson_drag) = (None, None);
+        self.drag = None;
+        self.controls.end_lesson_drags();
         self.set_orientation(pose.q);
         keys::set_distance(&mut self.state, pose.distance);
         true
@@ -334,7 +332,8 @@ impl eframe::App for HypercamApp {
         let pending = self.shared.borrow_mut().pending.take();
         if let Some(text) = pending {
             // A state given mid-drag ends the drag: the drag would otherwise overwrite it at once.
-            (self.drag, self.lesson_drag) = (None, None);
+            self.drag = None;
+            self.controls.end_lesson_drags();
             self.apply(&text, "state given");
         }
         crate::visuals::apply(&ctx, self.state.presentation.theme);

@@ -53,6 +53,33 @@ impl Controls {
         }
     }
 
+    /// The panel of `state`'s lesson.
+    fn panel_of(&mut self, state: &State) -> Option<&mut Box<dyn LessonPanel>> {
+        let name = state.lesson?.info().name;
+        self.panels.iter_mut().find(|(n, _)| *n == name).map(|(_, p)| p)
+    }
+
+    /// The lesson's own mouse in the world view ([`LessonPanel::pointer`]); true when it used it.
+    pub fn lesson_pointer(&mut self, input: &egui::InputState, world: egui::Rect, state: &mut State) -> bool {
+        match self.panel_of(state) {
+            Some(panel) => panel.pointer(input, world, state),
+            None => false,
+        }
+    }
+
+    /// Whether a lesson's drag is going on.
+    #[must_use]
+    pub fn lesson_dragging(&self) -> bool {
+        self.panels.iter().any(|(_, p)| p.dragging())
+    }
+
+    /// Ends every lesson's drag where it got to.
+    pub fn end_lesson_drags(&mut self) {
+        for (_, panel) in &mut self.panels {
+            panel.end_drag();
+        }
+    }
+
     /// Shows the controls; returns true when the state was replaced as a whole (reset or a
     /// typed state string), so the caller clears the trail.
     pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report) -> bool {

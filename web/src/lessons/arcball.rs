@@ -13,15 +13,35 @@ use hypercam_core::state::{Rotation, State};
 
 use crate::drag;
 
-/// The lesson's panel: its controls are the drag in the world view ([`super::drag`]).
-pub struct Panel;
+/// The lesson's panel: its control is the drag in the world view, held in the state.
+#[derive(Default)]
+pub struct Panel {
+    drag: Option<Drag>,
+}
 
-impl super::LessonPanel for Panel {}
+impl super::LessonPanel for Panel {
+    fn pointer(&mut self, input: &egui::InputState, world: egui::Rect, state: &mut State) -> bool {
+        if self.drag.is_none() && applies(state) {
+            self.drag = begin(input, world, state);
+        }
+        let Some(d) = self.drag.as_mut() else { return false };
+        if !d.update(input, state) {
+            self.drag = None;
+        }
+        true
+    }
+    fn dragging(&self) -> bool {
+        self.drag.is_some()
+    }
+    fn end_drag(&mut self) {
+        self.drag = None;
+    }
+}
 
-/// Whether the lesson's drag applies: the arcball lesson with the quaternion model driving.
+/// Whether the lesson's drag applies: the quaternion model driving (the lesson's panel asks).
 #[must_use]
 pub fn applies(state: &State) -> bool {
-    state.lesson_is(hypercam_core::lessons::arcball::NAME) && state.interp.is_none() && matches!(state.rotation, Rotation::Quat(_))
+    state.interp.is_none() && matches!(state.rotation, Rotation::Quat(_))
 }
 
 /// An arcball-lesson drag in progress.

@@ -10,7 +10,6 @@ use hypercam_core::state::State;
 pub mod algebra;
 pub mod arcball;
 pub mod doublecover;
-pub mod drag;
 pub mod euler;
 pub mod matrices;
 pub mod polar;
@@ -19,8 +18,8 @@ pub mod slerp;
 /// Named buttons of a frame (the page's `layout()` reports them; tests click them).
 pub type Buttons = Vec<(&'static str, egui::Rect)>;
 
-/// A lesson's part of the side panel. The controls call the hooks of the state's lesson only;
-/// each defaults to nothing. `report` is the shared report of the state the frame began with;
+/// A lesson's part of the app: its side-panel sections and its own mouse in the world view. The
+/// controls call the hooks of the state's lesson only; each defaults to nothing. `report` is the shared report of the state the frame began with;
 /// a lesson's own numbers come from its core `report.rs` (`lessons::NAME::report::report`),
 /// the function its objects of the JSON are written from, called with `state` as the hook gets
 /// it (before the hook's edits: the same state).
@@ -33,6 +32,18 @@ pub trait LessonPanel {
     fn sections(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report) {
         let _ = (ui, state, report);
     }
+    /// Its own mouse in the world view (`world` is its rect), tried before the free arcball
+    /// drag: true when it used the pointer this frame (the free drag must not start then).
+    fn pointer(&mut self, input: &egui::InputState, world: egui::Rect, state: &mut State) -> bool {
+        let _ = (input, world, state);
+        false
+    }
+    /// Whether one of its drags is going on.
+    fn dragging(&self) -> bool {
+        false
+    }
+    /// Ends its drag where it got to (a state given from outside, a second finger).
+    fn end_drag(&mut self) {}
     /// The player of its animated parameter, if it has one ([`crate::animation::Motion`]): the
     /// controls pause it when the state is replaced or the camera is dragged.
     fn player(&mut self) -> Option<&mut crate::animation::Player> {
@@ -45,11 +56,11 @@ pub trait LessonPanel {
 pub fn panels() -> Vec<(&'static str, Box<dyn LessonPanel>)> {
     vec![
         (core::matrices::NAME, Box::new(matrices::Panel)),
-        (core::polar::NAME, Box::new(polar::Panel)),
+        (core::polar::NAME, Box::<polar::Panel>::default()),
         (core::euler::NAME, Box::<euler::Panel>::default()),
         (core::algebra::NAME, Box::new(algebra::Panel)),
         (core::doublecover::NAME, Box::<doublecover::Panel>::default()),
-        (core::arcball::NAME, Box::new(arcball::Panel)),
+        (core::arcball::NAME, Box::<arcball::Panel>::default()),
         (core::slerp::NAME, Box::<slerp::Panel>::default()),
     ]
 }

@@ -13,10 +13,33 @@ use glam::DVec3;
 use hypercam_core::quat;
 use hypercam_core::state::{Rotation, State};
 
-/// The lesson's panel: its controls are the drag in the world view ([`super::drag`]).
-pub struct Panel;
+/// The lesson's panel: its controls are the mouse in the world view (orbit, pan, zoom).
+#[derive(Default)]
+pub struct Panel {
+    drag: Option<Drag>,
+}
 
-impl super::LessonPanel for Panel {}
+impl super::LessonPanel for Panel {
+    fn pointer(&mut self, input: &egui::InputState, world: egui::Rect, state: &mut State) -> bool {
+        if self.drag.is_none() && applies(state) {
+            self.drag = begin(input, world, state);
+        }
+        let mut used = false;
+        if let Some(d) = self.drag.as_mut() {
+            if !d.update(input, state) {
+                self.drag = None;
+            }
+            used = true;
+        }
+        used | (applies(state) && wheel(input, world, state))
+    }
+    fn dragging(&self) -> bool {
+        self.drag.is_some()
+    }
+    fn end_drag(&mut self) {
+        self.drag = None;
+    }
+}
 
 /// Degrees of azimuth for a drag across the whole width of the world view (a full turn).
 const AZIMUTH_PER_WIDTH: f64 = 360.0;
@@ -30,10 +53,10 @@ const WHEEL_ZOOM: f64 = 0.002;
 const POINTS_PER_LINE: f64 = 40.0;
 pub const RADIUS_RANGE: (f64, f64) = (0.5, 30.0);
 
-/// Whether the lesson's mouse applies: the polar lesson with the polar model driving.
+/// Whether the lesson's mouse applies: the polar model driving (the lesson's panel asks).
 #[must_use]
 pub fn applies(state: &State) -> bool {
-    state.lesson_is(hypercam_core::lessons::polar::NAME) && state.interp.is_none() && matches!(state.rotation, Rotation::Polar { .. })
+    state.interp.is_none() && matches!(state.rotation, Rotation::Polar { .. })
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
