@@ -21,14 +21,7 @@ pub struct Panel {
 
 impl super::LessonPanel for Panel {
     fn pointer(&mut self, input: &egui::InputState, world: egui::Rect, state: &mut State) -> bool {
-        if self.drag.is_none() && applies(state) {
-            self.drag = begin(input, world, state);
-        }
-        let Some(d) = self.drag.as_mut() else { return false };
-        if !d.update(input, state) {
-            self.drag = None;
-        }
-        true
+        super::follow(&mut self.drag, input, world, state)
     }
     fn dragging(&self) -> bool {
         self.drag.is_some()
@@ -56,26 +49,25 @@ fn point(p: egui::Pos2) -> DVec2 {
     DVec2::new(f64::from(p.x), f64::from(p.y))
 }
 
-/// Starts a drag if the primary button was just pressed inside the world view: folds the
-/// previous drag into `q` and sets `p0 = p1 =` the press point.
-#[must_use]
-pub fn begin(input: &egui::InputState, world: egui::Rect, state: &mut State) -> Option<Drag> {
-    if !input.pointer.primary_pressed() {
-        return None;
+impl super::WorldDrag for Drag {
+    /// Starts a drag if the primary button was just pressed inside the world view: folds the
+    /// previous drag into `q` and sets `p0 = p1 =` the press point.
+    fn begin(input: &egui::InputState, world: egui::Rect, state: &mut State) -> Option<Drag> {
+        if !applies(state) || !input.pointer.primary_pressed() {
+            return None;
+        }
+        let press = input.pointer.press_origin().filter(|p| world.contains(*p))?;
+        let ball = drag::ball(world);
+        let p0 = BallDrag::ball_point(ball, point(press))?;
+        if state.ball_drag.is_some() {
+            state.rotation = Rotation::Quat(state.orientation());
+        }
+        state.ball_drag = Some(BallDrag { p0, p1: p0 });
+        Some(Drag { ball, last: point(press) })
     }
-    let press = input.pointer.press_origin().filter(|p| world.contains(*p))?;
-    let ball = drag::ball(world);
-    let p0 = BallDrag::ball_point(ball, point(press))?;
-    if state.ball_drag.is_some() {
-        state.rotation = Rotation::Quat(state.orientation());
-    }
-    state.ball_drag = Some(BallDrag { p0, p1: p0 });
-    Some(Drag { ball, last: point(press) })
-}
 
-impl Drag {
     /// Moves `p1` to the pointer; false once the buttons are up (`p0`, `p1` stay).
-    pub fn update(&mut self, input: &egui::InputState, state: &mut State) -> bool {
+    fn update(&mut self, input: &egui::InputState, state: &mut State) -> bool {
         if let Some(p) = input.pointer.latest_pos() {
             self.last = point(p);
         }

@@ -51,6 +51,28 @@ pub trait LessonPanel {
     }
 }
 
+/// A lesson's drag in the world view: it starts with a press there and follows the pointer
+/// until the button is up.
+pub trait WorldDrag: Sized {
+    /// The drag a press in `world` starts, if this frame has one that applies to `state`.
+    fn begin(input: &egui::InputState, world: egui::Rect, state: &mut State) -> Option<Self>;
+    /// Follows the pointer; false once the drag is over.
+    fn update(&mut self, input: &egui::InputState, state: &mut State) -> bool;
+}
+
+/// A panel's drag slot through one frame: starts a drag, follows it, ends it; true when a drag
+/// used the pointer (the one [`LessonPanel::pointer`] of every lesson with a drag).
+pub fn follow<D: WorldDrag>(slot: &mut Option<D>, input: &egui::InputState, world: egui::Rect, state: &mut State) -> bool {
+    if slot.is_none() {
+        *slot = D::begin(input, world, state);
+    }
+    let Some(drag) = slot.as_mut() else { return false };
+    if !drag.update(input, state) {
+        *slot = None;
+    }
+    true
+}
+
 /// Every lesson's panel, by the core lesson's name, in the registry's order.
 #[must_use]
 pub fn panels() -> Vec<(&'static str, Box<dyn LessonPanel>)> {

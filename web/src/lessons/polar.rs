@@ -21,17 +21,8 @@ pub struct Panel {
 
 impl super::LessonPanel for Panel {
     fn pointer(&mut self, input: &egui::InputState, world: egui::Rect, state: &mut State) -> bool {
-        if self.drag.is_none() && applies(state) {
-            self.drag = begin(input, world, state);
-        }
-        let mut used = false;
-        if let Some(d) = self.drag.as_mut() {
-            if !d.update(input, state) {
-                self.drag = None;
-            }
-            used = true;
-        }
-        used | (applies(state) && wheel(input, world, state))
+        let dragged = super::follow(&mut self.drag, input, world, state);
+        dragged | (applies(state) && wheel(input, world, state))
     }
     fn dragging(&self) -> bool {
         self.drag.is_some()
@@ -84,43 +75,45 @@ pub struct Drag {
     per_point: f64,
 }
 
-/// Starts a drag if the primary or middle button was just pressed inside the world view.
-#[must_use]
-pub fn begin(input: &egui::InputState, world: egui::Rect, state: &State) -> Option<Drag> {
-    let pointer = &input.pointer;
-    let middle = pointer.button_pressed(egui::PointerButton::Middle);
-    if !(pointer.primary_pressed() || middle) {
-        return None;
-    }
-    let press = pointer.press_origin()?;
-    let Rotation::Polar { azimuth, elevation, radius } = state.rotation else { return None };
-    if !world.contains(press) {
-        return None;
-    }
-    let q = state.orientation();
-    let s = hypercam_core::scene::camera_body::size(radius);
-    Some(Drag {
-        mode: if middle || input.modifiers.shift { Mode::Pan } else { Mode::Orbit },
-        press,
-        last: press,
-        size: world.size(),
-        start: [azimuth, elevation, radius],
-        target: state.target,
-        right: quat::rotate(q, DVec3::X),
-        up: quat::rotate(q, DVec3::Y),
-        per_point: 2.0 * (radius + 1.2 * s) / f64::from(world.width().min(world.height())),
-    })
-}
-
 /// An angle in degrees wrapped into [-180, 180), the azimuth slider's range.
 fn wrap_degrees(a: f64) -> f64 {
     (a + 180.0).rem_euclid(360.0) - 180.0
 }
 
-impl Drag {
+impl super::WorldDrag for Drag {
+    /// Starts a drag if the primary or middle button was just pressed inside the world view.
+    fn begin(input: &egui::InputState, world: egui::Rect, state: &mut State) -> Option<Drag> {
+        if !applies(state) {
+            return None;
+        }
+        let pointer = &input.pointer;
+        let middle = pointer.button_pressed(egui::PointerButton::Middle);
+        if !(pointer.primary_pressed() || middle) {
+            return None;
+        }
+        let press = pointer.press_origin()?;
+        let Rotation::Polar { azimuth, elevation, radius } = state.rotation else { return None };
+        if !world.contains(press) {
+            return None;
+        }
+        let q = state.orientation();
+        let s = hypercam_core::scene::camera_body::size(radius);
+        Some(Drag {
+            mode: if middle || input.modifiers.shift { Mode::Pan } else { Mode::Orbit },
+            press,
+            last: press,
+            size: world.size(),
+            start: [azimuth, elevation, radius],
+            target: state.target,
+            right: quat::rotate(q, DVec3::X),
+            up: quat::rotate(q, DVec3::Y),
+            per_point: 2.0 * (radius + 1.2 * s) / f64::from(world.width().min(world.height())),
+        })
+    }
+
     /// Applies the drag with the pointer where it is now; false once the buttons are up (the
     /// state of the release is the last one).
-    pub fn update(&mut self, input: &egui::InputState, state: &mut State) -> bool {
+    fn update(&mut self, input: &egui::InputState, state: &mut State) -> bool {
         if let Some(p) = input.pointer.latest_pos() {
             self.last = p;
         }
