@@ -15,8 +15,7 @@ use crate::polar::Polar;
 use crate::presentation::Presentation;
 use crate::quat::{self, AxisAngle};
 use crate::state::State;
-
-pub use crate::state::shown::{euler_angles, polar_values};
+use crate::state::shown::{euler_angles, polar_values};
 
 /// The shared part of the report: every number the demo shows whatever the lesson. The
 /// lessons' objects are typed in their own `lessons/NAME/report.rs` (each lesson's panel calls
@@ -164,12 +163,6 @@ impl Report {
             interp: state.interp.as_ref().map(InterpReport::new),
             arcball: state.ball_drag.as_ref().map(|d| crate::lessons::arcball::report::arcball(state, d)),
         }
-    }
-
-    /// The shared fields as JSON (without the lesson's objects, which [`report`] appends).
-    #[must_use]
-    pub fn to_json(&self) -> Json {
-        Json::obj(self.fields())
     }
 
     /// The shared fields, in the report's order.

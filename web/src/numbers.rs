@@ -1,6 +1,7 @@
-//! The live numbers: read straight from the frame's typed report (the structs the JSON
-//! `state()` returns is written from), so the panel, the page API and the picture cannot disagree. Returns what it showed, as JSON
-//! `[[label, text], ...]`, for `window.hypercam.numbers()`.
+//! The live numbers: read straight from the frame's typed report (the structs the JSON that
+//! `state()` returns is written from), so the panel, the page API and the picture cannot
+//! disagree. Returns what it showed, as JSON `[[label, text], ...]`, for
+//! `window.hypercam.numbers()`.
 
 use eframe::egui;
 use hypercam_core::json::Json;
@@ -9,10 +10,10 @@ use hypercam_core::report::Report;
 use hypercam_core::state::State;
 use hypercam_core::theme::Palette;
 
+use crate::rows::{DECIMALS, Rows};
+
 /// The widest usual value: four negative numbers (q, the matrices' rows).
 const WIDEST: &str = "[−0.0000, −0.0000, −0.0000, −0.0000]";
-
-use crate::rows::{DECIMALS, Rows};
 
 /// The JSON `[[label, text], ...]` of `rows` (`window.hypercam.numbers()`).
 #[must_use]

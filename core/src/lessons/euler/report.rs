@@ -32,7 +32,7 @@ pub fn report(state: &State) -> Option<Replay> {
     };
     let e = Euler { order: state.order, angles: deg.map(f64::to_radians) };
     // The angles the turned camera needs (at the replay's ends, where q is exactly q₀, the
-    // typed ones: the same as `euler.deg`, see `report::euler_angles`).
+    // typed ones: the same as `euler.deg`, see `state::shown::euler_angles`).
     let (_, needed, _) = crate::state::shown::euler_angles(state);
     Some(Replay {
         s: state.replay,

@@ -51,7 +51,7 @@ pub fn caption(state: &State) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::report::euler_angles;
+    use crate::state::shown::euler_angles;
     use crate::test_util::state;
 
     #[test]
