@@ -164,6 +164,9 @@ export function sizes(dist = DIST) {
     ['pkg/' + WASM_NAME + '_bg.wasm', 'wasm'],
     ['pkg/' + WASM_NAME + '.js', 'glue JS'],
     ['app.js', 'page JS'],
+    ['picture.js', 'page JS'],
+    ['share.js', 'page JS'],
+    ['handout.js', 'page JS'],
     ['index.html', 'html'],
     ['style.css', 'css'],
   ].map(([rel, what]) => {

@@ -18,13 +18,19 @@
 //   hypercam.firstFrameMs  ms from navigation start to the first frame (null before)
 //   hypercam.wasmBytes()  the size of the wasm instance's memory (one per page), bytes
 //   hypercam.testPanic() makes the app panic at its next frame (tests the panic display)
+//   hypercam.png({width, height, scale})  Promise of the PNG (Uint8Array) of the state last
+//                       drawn, 1920 x 1080 by default: the bytes `hypercam render` writes
 //
 // It also makes the app a good guest in a slide (README, "Hypercam in a slide deck"): it
 // never takes the keyboard focus on its own, hands the deck's keys to the embedding page,
 // answers the page's messages, ends drags whose release it cannot see, mirrors the lesson
 // and the numbers for screen readers, and pauses (instead of going blank) when the browser
-// takes its WebGL context away.
+// takes its WebGL context away. It saves the picture (S), prints a handout (Ctrl+P) and
+// shares the link as a QR code (L): picture.js, handout.js, share.js.
 import init, { WebHandle } from './pkg/hypercam_web.js';
+import { download, pictureName, pictureOptions } from './picture.js';
+import { closeShare, openShare, shareOpen, shareStates, stateUrl } from './share.js';
+import { HANDOUT_SIZE, fillHandout, handoutShows } from './handout.js';
 
 const $ = (id) => document.getElementById(id);
 /** The app's canvas; replaced by a fresh one when the renderer restarts after a lost context. */
@@ -107,6 +113,23 @@ const api = {
   paused: () => paused,
   wasmBytes: () => (wasmMemory ? wasmMemory.buffer.byteLength : 0),
   testPanic: () => needHandle().test_panic(),
+  png(options) {
+    const h = needHandle();
+    let args;
+    try {
+      args = pictureOptions(options);
+    } catch (e) {
+      return Promise.reject(e);
+    }
+    // After the current task: a 4K picture takes a moment, and the caller's code runs first.
+    return new Promise((resolve, reject) => setTimeout(() => {
+      try {
+        resolve(h.png(args.width, args.height, args.scale));
+      } catch (e) {
+        reject(new Error(`png(): ${errorText(e)}`));
+      }
+    }, 0));
+  },
   notice: () => jsNotice || (handle ? handle.notice() : ''),
   set(s) {
     const h = needHandle();
@@ -222,6 +245,30 @@ window.addEventListener('keydown', (e) => {
     e.stopImmediatePropagation(); // not to eframe: the browser moves the focus on
     return;
   }
+  if (shareOpen()) {
+    // The overlay has the keyboard: Esc closes it (it does not go to the deck), the rest is
+    // the overlay's buttons' and fields'.
+    e.stopImmediatePropagation();
+    if (e.key === 'Escape') {
+      e.preventDefault();
+      closeShare();
+    }
+    return;
+  }
+  // Ctrl+P and Ctrl+S are the browser's (eframe would swallow them: it prevents their default
+  // for apps that take them): Ctrl+P prints the handout once its picture is ready, Ctrl+S
+  // saves the page (the single offline file saves itself whole).
+  const browserKey = (e.ctrlKey || e.metaKey) && !e.altKey && !e.shiftKey;
+  if (browserKey && (e.key === 's' || e.key === 'S')) {
+    e.stopImmediatePropagation();
+    return;
+  }
+  if (browserKey && (e.key === 'p' || e.key === 'P') && handle && api.firstFrameMs !== null) {
+    e.stopImmediatePropagation();
+    e.preventDefault();
+    printHandout();
+    return;
+  }
   if (!isDeckKey(e)) return;
   e.preventDefault();
   e.stopImmediatePropagation();
@@ -230,7 +277,7 @@ window.addEventListener('keydown', (e) => {
   if (e.keyCode === 27) giveFocusBack();
 }, true);
 window.addEventListener('keyup', (e) => {
-  if (e.key === 'Tab' || isDeckKey(e)) e.stopImmediatePropagation();
+  if (e.key === 'Tab' || isDeckKey(e) || shareOpen()) e.stopImmediatePropagation();
 }, true);
 
 // --- Drags end cleanly ---------------------------------------------------------------------
@@ -549,10 +596,8 @@ function updateOpenLink() {
   if (!handle || lastCanonical === null) return;
   const show = panelMode() === 'none';
   if (show) {
-    const state = lastCanonical.split('&').filter((kv) => kv !== '' && !kv.startsWith('panel=')).join('&');
-    const url = new URL(location.pathname + location.search, location.href);
-    url.hash = state === '' ? '' : encodeURI(state);
-    if (link.href !== url.href) link.href = url.href;
+    const href = stateUrl(shareStates(lastCanonical).full);
+    if (link.href !== href) link.href = href;
   }
   if (link.hidden === show) link.hidden = !show;
 }
@@ -614,6 +659,57 @@ function updateMirror(now) {
     setText(dt, String(label));
     setText(dd, String(text));
   });
+}
+
+// --- What the app asks the page to do: save the picture, share, print -------------------
+
+/** The title and text of the lesson of a canonical state (the free camera's when none). */
+function lessonOf(canonical) {
+  if (lessonTexts === null) loadLessonTexts();
+  const name = (/(?:^|&)lesson=([a-z]+)/.exec(canonical) || [])[1];
+  const info = name && lessonTexts.get(name);
+  return info
+    ? { title: `Hypercam: ${info.title}`, text: info.text }
+    : { title: 'Hypercam: the camera and its orientation on the hypersphere', text: '' };
+}
+
+function savePicture() {
+  const canonical = handle.canonical();
+  api.png().then((bytes) => download(bytes, pictureName(canonical)), (e) => showNotice(`The picture could not be saved (${errorText(e)}).`));
+}
+
+/** The handout of the state last drawn; resolves once its picture is decoded. */
+function prepareHandout() {
+  const canonical = handle.canonical();
+  const { title, text } = lessonOf(canonical);
+  const png = handle.png(HANDOUT_SIZE.width, HANDOUT_SIZE.height, undefined);
+  return fillHandout({ canonical, link: stateUrl(shareStates(canonical).full), png, title, text, numbers: parseJson(handle.numbers()) || [] });
+}
+
+async function printHandout() {
+  try {
+    await prepareHandout();
+  } catch (e) {
+    showNotice(`The handout's picture could not be made (${errorText(e)}); printing without it.`);
+  }
+  window.print();
+}
+
+// The browser's own Print (its menu): the handout is filled now if it is out of date (its
+// picture may then still be decoding: Ctrl+P, which waits for it, is the sure way).
+window.addEventListener('beforeprint', () => {
+  if (!handle || api.firstFrameMs === null || paused || handoutShows(handle.canonical())) return;
+  try {
+    prepareHandout();
+  } catch {
+    // printed without the picture
+  }
+});
+
+function pageAction(name) {
+  if (!handle || stopped) return;
+  if (name === 'save-picture') savePicture();
+  else if (name === 'share') openShare(handle.canonical(), (text) => handle.qr(text));
 }
 
 // --- prefers-reduced-motion ------------------------------------------------------------------
@@ -870,6 +966,10 @@ async function startRenderer(initial) {
   if (hasOnChange) {
     // Called from inside the app's frame: only note the string here, touch no handle method.
     handle.on_change((canonical) => canonicalChanged(canonical));
+  }
+  if (typeof handle.on_action === 'function') {
+    // Called from inside the app's frame: the action runs after it.
+    handle.on_action((name) => setTimeout(() => pageAction(name), 0));
   }
   applyReducedMotion();
   watchContext(canvas);

@@ -18,6 +18,8 @@ interface HypercamApi {
   paused(): null | 'lost' | 'offscreen';
   wasmBytes(): number;
   testPanic(): void;
+  /** The PNG of the state last drawn (1920 x 1080 by default): `hypercam render`'s bytes. */
+  png(options?: { width?: number; height?: number; scale?: number }): Promise<Uint8Array>;
   notice(): string;
   /** Resolves with the report after the next frame has drawn state string s. */
   set(s: string): Promise<any>;

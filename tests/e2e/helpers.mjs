@@ -219,6 +219,9 @@ export function decodePng(buf) {
   return {
     width,
     height,
+    /** The pixels, row by row, `channels` bytes each (3: RGB, 4: RGBA). */
+    data: px,
+    channels,
     /** [r, g, b] at integer pixel (x, y). */
     at(x, y) {
       const i = y * stride + x * channels;

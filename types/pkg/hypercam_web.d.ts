@@ -17,6 +17,12 @@ export class WebHandle {
   layout(): string;
   numbers(): string;
   on_change(f: (canonical: string) => void): void;
+  /** Told 'save-picture' or 'share' after a frame in which the user asked for it. */
+  on_action(f: (name: string) => void): void;
+  /** The PNG of the last frame's state (the CLI's bytes); throws the reason for bad arguments. */
+  png(width: number, height: number, scale: number | undefined): Uint8Array;
+  /** The QR code of text: side x side modules, 1 dark; throws when no QR code holds it. */
+  qr(text: string): Uint8Array;
   notice(): string;
   /** The parse error, if any (the state is then left as it is). */
   set(state: string): string | undefined;

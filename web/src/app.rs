@@ -148,6 +148,7 @@ impl HypercamApp {
                     keys::set_distance(&mut self.state, State::default().dist);
                 }
                 keys::Command::Help => self.help_open = !self.help_open,
+                keys::Command::Page(action) => self.controls.requested.push(action),
             }
         }
     }
@@ -436,6 +437,13 @@ impl eframe::App for HypercamApp {
         // Called with the shared state released: the listener may call back into the handle.
         if let Some(on_change) = on_change {
             on_change(&canonical);
+        }
+        let actions = std::mem::take(&mut self.controls.requested);
+        let on_action = self.shared.borrow().on_action.clone();
+        if let Some(on_action) = on_action {
+            for action in actions {
+                on_action(action.name());
+            }
         }
     }
 }

@@ -17,6 +17,7 @@ use hypercam_core::report::Report;
 use hypercam_core::state::{State, limits};
 
 use crate::lessons::LessonPanel;
+use crate::shared::PageAction;
 
 /// What the controls remember between frames.
 pub struct Controls {
@@ -29,11 +30,14 @@ pub struct Controls {
     panels: Vec<(&'static str, Box<dyn LessonPanel>)>,
     /// Buttons of this frame by name, for the page's `layout()` (tests click them).
     pub buttons: Vec<(&'static str, egui::Rect)>,
+    /// What the user asked the page to do this frame (a button here or a key); the app hands
+    /// them to the page after the frame.
+    pub requested: Vec<PageAction>,
 }
 
 impl Default for Controls {
     fn default() -> Controls {
-        Controls { typed: None, editing: None, error: String::new(), panels: crate::lessons::panels(), buttons: Vec::new() }
+        Controls { typed: None, editing: None, error: String::new(), panels: crate::lessons::panels(), buttons: Vec::new(), requested: Vec::new() }
     }
 }
 
@@ -85,12 +89,23 @@ impl Controls {
     pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report) -> bool {
         let mut replaced = false;
         self.buttons.clear();
-        ui.horizontal(|ui| {
+        // Wrapped: a narrow panel puts the buttons on a second line rather than past its edge.
+        ui.horizontal_wrapped(|ui| {
             ui.heading("Hypercam");
             if ui.button("Reset").on_hover_text("Back to the default state").clicked() {
                 *state = State::default();
                 self.reset_from(state);
                 replaced = true;
+            }
+            let save = ui.button("Save picture").on_hover_text("The views as a PNG of 1920 × 1080, named after the lesson (S)");
+            self.buttons.push(("save-picture", save.rect));
+            if save.clicked() {
+                self.requested.push(PageAction::SavePicture);
+            }
+            let share = ui.button("Share").on_hover_text("The link to this state as a QR code for the room, to copy or embed (L)");
+            self.buttons.push(("share", share.rect));
+            if share.clicked() {
+                self.requested.push(PageAction::Share);
             }
         });
         replaced |= self.lessons(ui, state, report);

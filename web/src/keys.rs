@@ -11,6 +11,8 @@ use glam::{DQuat, DVec3};
 use hypercam_core::quat;
 use hypercam_core::state::{Rotation, State};
 
+use crate::shared::PageAction;
+
 /// One step of a turn, degrees.
 pub const STEP_DEG: f64 = 15.0;
 /// One step nearer or farther: the distance is divided or multiplied by this.
@@ -29,6 +31,8 @@ pub enum Command {
     Reset,
     /// Show or hide the list of keys.
     Help,
+    /// Something the page does outside the canvas: save the picture, share the link.
+    Page(PageAction),
 }
 
 /// The keys and what they do, for the `?` list and the README.
@@ -38,6 +42,8 @@ pub const HELP: &[(&str, &str)] = &[
     ("Q / E", "roll the camera left / right (about its line of sight)"),
     ("+ / −", "move the camera nearer / farther"),
     ("R", "put the camera back (default orientation and distance)"),
+    ("S", "save the picture (a PNG, 1920 × 1080)"),
+    ("L", "share: the link as a QR code, to copy or embed"),
     ("?", "show or hide these keys"),
     ("drag", "turn the camera (arcball); right-drag turns the hypersphere"),
     ("two fingers", "pinch: nearer / farther; twist: roll"),
@@ -49,7 +55,8 @@ pub fn command(key: egui::Key, m: egui::Modifiers) -> Option<Command> {
     use egui::Key;
     let turn = |axis: DVec3, sign: f64| Some(Command::Turn { axis, deg: sign * STEP_DEG });
     if m.ctrl || m.command || m.alt || m.mac_cmd {
-        // Ctrl and Cmd combinations are the browser's (zoom, print, save).
+        // Ctrl and Cmd combinations are the browser's (zoom, print, save): the page also keeps
+        // eframe from swallowing Ctrl+P and Ctrl+S (site/app.js).
         return None;
     }
     match key {
@@ -64,6 +71,8 @@ pub fn command(key: egui::Key, m: egui::Modifiers) -> Option<Command> {
         Key::Plus | Key::Equals => Some(Command::Nearer(true)),
         Key::Minus => Some(Command::Nearer(false)),
         Key::R if !m.shift => Some(Command::Reset),
+        Key::S if !m.shift => Some(Command::Page(PageAction::SavePicture)),
+        Key::L if !m.shift => Some(Command::Page(PageAction::Share)),
         Key::Questionmark => Some(Command::Help),
         Key::Slash if m.shift => Some(Command::Help),
         _ => None,
@@ -154,6 +163,17 @@ mod tests {
             assert_eq!(press(key, false), None, "{key:?} is a deck's key");
         }
         assert_eq!(command(Key::R, egui::Modifiers::CTRL), None, "Ctrl+R reloads the page");
+        assert_eq!(command(Key::P, egui::Modifiers::CTRL), None, "Ctrl+P prints");
+        assert_eq!(command(Key::S, egui::Modifiers::COMMAND), None, "Cmd+S saves the page");
+    }
+
+    #[test]
+    fn s_saves_the_picture_and_l_shares_the_link() {
+        assert_eq!(press(egui::Key::S, false), Some(Command::Page(PageAction::SavePicture)));
+        assert_eq!(press(egui::Key::L, false), Some(Command::Page(PageAction::Share)));
+        for (key, what) in [("S", "save the picture"), ("L", "share")] {
+            assert!(HELP.iter().any(|(k, w)| *k == key && w.starts_with(what)), "the ? list names {key}");
+        }
     }
 
     #[test]

@@ -12,8 +12,29 @@ use eframe::egui;
 /// The shared cell (the page is single-threaded).
 pub type SharedRef = Rc<RefCell<Shared>>;
 
-/// A listener for state changes (given the canonical state string).
-pub type OnChange = Rc<dyn Fn(&str)>;
+/// A listener the page gives the app: told a string (the canonical state, or an action's name).
+pub type Listener = Rc<dyn Fn(&str)>;
+
+/// What the app asks the page to do, outside the canvas: the page's JavaScript does it after
+/// the frame (a download, an overlay of HTML, the clipboard: none of it is egui's).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PageAction {
+    /// Save the picture of the current state as a PNG (the `S` key, the *Save picture* button).
+    SavePicture,
+    /// Show the *Share* overlay: the link as a QR code, *Copy link*, *Copy embed code* (`L`).
+    Share,
+}
+
+impl PageAction {
+    /// The name the page's listener is told (`site/app.js`).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            PageAction::SavePicture => "save-picture",
+            PageAction::Share => "share",
+        }
+    }
+}
 
 #[derive(Default)]
 pub struct Shared {
@@ -28,7 +49,9 @@ pub struct Shared {
     /// The canonical state string of the last frame (without the live trail).
     pub canonical: String,
     /// Told the canonical state whenever it changes (the page writes it to the URL hash).
-    pub on_change: Option<OnChange>,
+    pub on_change: Option<Listener>,
+    /// Told the name of each [`PageAction`] the app asks for, after the frame that asked.
+    pub on_action: Option<Listener>,
     /// The notice shown to the user (e.g. a bad URL hash), empty when none.
     pub notice: String,
     /// A state string to apply at the next frame (from `set()` or a hash change).

@@ -63,6 +63,29 @@ impl WebHandle {
         }));
     }
 
+    /// Calls `f(name)` for each thing the user asked the page to do (`save-picture`, `share`:
+    /// a key or a button), after the frame that asked.
+    pub fn on_action(&self, f: js_sys::Function) {
+        self.shared.borrow_mut().on_action = Some(Rc::new(move |s: &str| {
+            let _ = f.call1(&JsValue::NULL, &JsValue::from_str(s));
+        }));
+    }
+
+    /// The PNG of the state the last frame drew, at `width` x `height` device px and `scale`
+    /// device px per CSS px (the size's default when undefined): the bytes `hypercam render`
+    /// writes for the same state and arguments. Throws the reason for bad arguments.
+    pub fn png(&self, width: u32, height: u32, scale: Option<f64>) -> Result<Vec<u8>, JsValue> {
+        let canonical = self.shared.borrow().canonical.clone();
+        crate::picture::png(&canonical, width, height, scale).map_err(|e| JsValue::from_str(&e))
+    }
+
+    /// The QR code of `text`: its modules row by row, 1 dark and 0 light, `side` x `side` of
+    /// them (the length is a square); throws when a QR code cannot hold the text.
+    pub fn qr(&self, text: &str) -> Result<Vec<u8>, JsValue> {
+        let m = crate::share::qr(text).map_err(|e| JsValue::from_str(&e))?;
+        Ok(m.dark.into_iter().map(u8::from).collect())
+    }
+
     /// The notice shown to the user, empty when none.
     pub fn notice(&self) -> String {
         self.shared.borrow().notice.clone()

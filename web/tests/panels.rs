@@ -75,6 +75,22 @@ fn every_lesson_opens_from_the_menu_with_its_title_and_text() {
 }
 
 #[test]
+fn save_picture_and_share_buttons_ask_the_page_and_change_nothing() {
+    use hypercam_web::shared::PageAction;
+    let mut h = open("euler");
+    let before = h.state.clone();
+    h.get_by_label("Save picture").click();
+    h.run();
+    assert_eq!(h.take_requested(), [PageAction::SavePicture]);
+    h.get_by_label("Share").click();
+    h.run();
+    assert_eq!(h.take_requested(), [PageAction::Share]);
+    assert_eq!(h.state, before, "the state is the picture's, not changed by it");
+    assert_eq!(PageAction::SavePicture.name(), "save-picture", "the name site/app.js listens for");
+    assert_eq!(PageAction::Share.name(), "share");
+}
+
+#[test]
 fn every_lessons_start_button_brings_back_its_opening_state() {
     for l in LESSONS {
         let info = l.info();

@@ -53,6 +53,12 @@ impl Harness {
         h
     }
 
+    /// What the panel asked the page to do since the last call (the app hands these to the
+    /// page after each frame).
+    pub fn take_requested(&mut self) -> Vec<hypercam_web::shared::PageAction> {
+        std::mem::take(&mut self.controls.requested)
+    }
+
     /// One frame, its tree read.
     fn frame(&mut self, event: Option<egui::Event>) -> egui::FullOutput {
         self.time += FRAME_S;

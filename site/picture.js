@@ -1,0 +1,68 @@
+// @ts-check
+// The picture of the current state as a PNG: what `hypercam.png()` returns, the *Save
+// picture* button and the S key download, and the print handout shows. The wasm renders it
+// with the CLI's own renderer (tiny-skia, web/src/picture.rs), so its bytes are those of
+// `hypercam render STATE --size WxH [--scale S]` for the same canonical state.
+
+/** A 1080p slide, unless asked otherwise. */
+export const DEFAULT_SIZE = { width: 1920, height: 1080 };
+
+/**
+ * The arguments of `png({width, height, scale})`, checked here because the wasm takes whole
+ * numbers of pixels (JavaScript would wrap a negative or round a fraction silently). The
+ * ranges themselves are checked in the wasm, which names the bad one.
+ * @param {unknown} options
+ * @returns {{ width: number, height: number, scale: number | undefined }}
+ */
+export function pictureOptions(options) {
+  if (options === undefined || options === null) options = {};
+  if (typeof options !== 'object') throw new TypeError('png() takes an object: png({width, height, scale})');
+  const o = /** @type {Record<string, unknown>} */ (options);
+  for (const key of Object.keys(o)) {
+    if (!['width', 'height', 'scale'].includes(key)) throw new TypeError(`png(): unknown option "${key}" (width, height, scale)`);
+  }
+  /** @param {'width' | 'height'} name */
+  const side = (name) => {
+    const v = o[name] === undefined ? DEFAULT_SIZE[name] : o[name];
+    if (typeof v !== 'number' || !Number.isInteger(v)) throw new TypeError(`png(): ${name} ${String(v)} is not a whole number of pixels`);
+    if (v < 0 || v > 2 ** 32 - 1) throw new RangeError(`png(): ${name} ${v} is not a whole number of pixels from 16 to 4096`);
+    return v;
+  };
+  const width = side('width');
+  const height = side('height');
+  let scale;
+  if (o.scale !== undefined) {
+    if (typeof o.scale !== 'number') throw new TypeError(`png(): scale ${String(o.scale)} is not a number`);
+    scale = o.scale;
+  }
+  return { width, height, scale };
+}
+
+/**
+ * The file name of a saved picture: after the lesson (`hypercam-euler.png`), or
+ * `hypercam.png` for the free camera.
+ * @param {string} canonical
+ */
+export function pictureName(canonical) {
+  const lesson = (/(?:^|&)lesson=([a-z]+)/.exec(canonical) || [])[1];
+  return lesson ? `hypercam-${lesson}.png` : 'hypercam.png';
+}
+
+/**
+ * Downloads `bytes` as a file called `name` (a click on a link to a blob: URL, which the
+ * browser saves instead of opening).
+ * @param {Uint8Array} bytes
+ * @param {string} name
+ */
+export function download(bytes, name) {
+  const url = URL.createObjectURL(new Blob([/** @type {BlobPart} */ (bytes)], { type: 'image/png' }));
+  const link = document.createElement('a');
+  link.href = url;
+  link.download = name;
+  link.hidden = true;
+  document.body.append(link);
+  link.click();
+  link.remove();
+  // The download has its own copy once it started; a minute is ample for a slow disk.
+  setTimeout(() => URL.revokeObjectURL(url), 60_000);
+}

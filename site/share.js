@@ -1,0 +1,162 @@
+// @ts-check
+// The *Share* overlay: the link to the current state as a QR code large enough to scan from
+// the back of a hall (at a projector's 1280 × 720 each module is at least 8 px: a phone
+// reads it from some 10 m), the link itself, *Copy link* and *Copy embed code* (the iframe
+// snippet for a slide, with panel=none). The S key's sibling: L opens it, Esc or Close shuts
+// it. The QR code's modules come from the wasm (web/src/share.rs, the `qrcode` crate); this
+// file only draws them, each module a square of whole device pixels.
+
+const $ = (id) => document.getElementById(id);
+
+/** The QR code's margin, in modules: the standard's quiet zone. */
+const QUIET = 4;
+/** The smallest module this overlay aims for, CSS px (the back row at 1280 × 720). */
+export const MIN_MODULE_PX = 8;
+
+/**
+ * The state without its `panel=` key (what a student or a new tab should open: the app's
+ * own choice of panel for their screen), and the same with `panel=none` (for a slide).
+ * @param {string} canonical
+ */
+export function shareStates(canonical) {
+  const rest = canonical.split('&').filter((kv) => kv !== '' && !kv.startsWith('panel='));
+  return { full: rest.join('&'), embed: [...rest, 'panel=none'].join('&') };
+}
+
+/**
+ * The page's address with `state` as its hash (the state's own characters, percent-encoded
+ * only where a URL needs it, as the page writes its hash).
+ * @param {string} state
+ * @param {string} [href] the page's address (location.href)
+ */
+export function stateUrl(state, href = location.href) {
+  const url = new URL(href);
+  url.hash = state === '' ? '' : encodeURI(state);
+  return url.href;
+}
+
+/**
+ * The iframe snippet of a slide showing `url`.
+ * @param {string} url
+ */
+export function embedCode(url) {
+  const attr = url.replace(/&/g, '&amp;').replace(/"/g, '&quot;');
+  return `<iframe src="${attr}" width="960" height="540" style="border:0" allow="fullscreen" title="Hypercam"></iframe>`;
+}
+
+/** The module size in CSS px that fits a code of `side` modules (plus margins) in the window. */
+function modulePx(side) {
+  // The code takes the overlay's height less its padding, and at most 60 % of its width (the
+  // link and the buttons go beside it on a wide screen, below it on a narrow one).
+  const room = Math.min(window.innerHeight - 32, window.innerWidth > window.innerHeight ? window.innerWidth * 0.6 : window.innerWidth - 32);
+  return Math.max(1, Math.floor(room / (side + 2 * QUIET)));
+}
+
+/**
+ * Draws the QR code on the overlay's canvas: `modules` is side × side bytes, 1 dark.
+ * @param {Uint8Array} modules
+ */
+function drawCode(modules) {
+  const side = Math.round(Math.sqrt(modules.length));
+  const px = modulePx(side);
+  const ratio = window.devicePixelRatio || 1;
+  // Whole device pixels per module, so no module is blurred into its neighbours.
+  const device = Math.max(1, Math.floor(px * ratio));
+  const canvas = /** @type {HTMLCanvasElement} */ ($('share-qr'));
+  const total = (side + 2 * QUIET) * device;
+  canvas.width = total;
+  canvas.height = total;
+  canvas.style.width = `${total / ratio}px`;
+  canvas.style.height = `${total / ratio}px`;
+  const g = canvas.getContext('2d');
+  g.fillStyle = '#ffffff';
+  g.fillRect(0, 0, total, total);
+  g.fillStyle = '#000000';
+  for (let y = 0; y < side; y++) {
+    for (let x = 0; x < side; x++) {
+      if (modules[y * side + x]) g.fillRect((x + QUIET) * device, (y + QUIET) * device, device, device);
+    }
+  }
+  canvas.dataset.modules = String(side);
+  canvas.dataset.modulePx = String(device / ratio);
+  return device / ratio;
+}
+
+let opener = null; // the element that had the focus before, given it back on close
+
+/** Is the overlay shown? */
+export const shareOpen = () => !$('share').hidden;
+
+/**
+ * Opens the overlay for the state `canonical`; `qr(text)` gives the QR code's modules (it
+ * throws for a text too long for any QR code).
+ * @param {string} canonical
+ * @param {(text: string) => Uint8Array} qr
+ */
+export function openShare(canonical, qr) {
+  const { full, embed } = shareStates(canonical);
+  const link = stateUrl(full);
+  const linkField = /** @type {HTMLInputElement} */ ($('share-link'));
+  const embedField = /** @type {HTMLTextAreaElement} */ ($('share-embed'));
+  linkField.value = link;
+  embedField.value = embedCode(stateUrl(embed));
+  $('share-status').textContent = '';
+  const notes = [];
+  if (location.protocol === 'file:') {
+    notes.push('This link is a file on this computer: others cannot open it. Put the site on a web server (npm run build writes it) to share it.');
+  }
+  $('share').hidden = false;
+  try {
+    const px = drawCode(qr(link));
+    $('share-qr').hidden = false;
+    if (px < MIN_MODULE_PX) notes.push(`The code's squares are ${px} px here: too small for the back row. A larger window, or a shorter state, makes them larger.`);
+  } catch (e) {
+    $('share-qr').hidden = true;
+    notes.push(String(e && e.message ? e.message : e));
+  }
+  $('share-note').textContent = notes.join(' ');
+  $('share-note').hidden = notes.length === 0;
+  if (!opener) opener = document.activeElement;
+  $('share-close').focus();
+}
+
+export function closeShare() {
+  if (!shareOpen()) return;
+  $('share').hidden = true;
+  const back = /** @type {HTMLElement | null} */ (opener);
+  opener = null;
+  if (back && typeof back.focus === 'function') back.focus();
+}
+
+/**
+ * Copies a field's text: the Clipboard API where it is allowed (a secure page, or an iframe
+ * given `clipboard-write`), else the field selected and the browser's copy command.
+ * @param {HTMLInputElement | HTMLTextAreaElement} field
+ */
+async function copy(field) {
+  const status = $('share-status');
+  try {
+    await navigator.clipboard.writeText(field.value);
+    status.textContent = 'Copied.';
+    return;
+  } catch {
+    // not allowed here: the selection below
+  }
+  field.focus();
+  field.select();
+  let copied = false;
+  try {
+    copied = document.execCommand('copy');
+  } catch {
+    copied = false;
+  }
+  status.textContent = copied ? 'Copied.' : 'Selected: press Ctrl+C (⌘C) to copy.';
+}
+
+$('share-close').addEventListener('click', closeShare);
+$('share-copy-link').addEventListener('click', () => copy(/** @type {HTMLInputElement} */ ($('share-link'))));
+$('share-copy-embed').addEventListener('click', () => copy(/** @type {HTMLTextAreaElement} */ ($('share-embed'))));
+// A click on the dimmed backdrop (not on the card) closes it too.
+$('share').addEventListener('click', (e) => {
+  if (e.target === $('share')) closeShare();
+});

@@ -1,0 +1,61 @@
+//! The picture the page saves and prints: the CLI's own renderer (the core's tiny-skia
+//! raster, compiled into the wasm), so a saved PNG is byte for byte `hypercam render` of the
+//! same state, size and scale (ARCHITECTURE.md, decision 62; `tests/e2e/picture.test.mjs`).
+
+use hypercam_core::raster;
+use hypercam_core::state::State;
+
+/// The default size: a 1080p slide.
+pub const DEFAULT_SIZE: (u32, u32) = (1920, 1080);
+
+/// The sides a saved picture may have, device px: up to 4K (3840 × 2160) and a little more
+/// for a 4096-wide cinema frame. The pixmap lives in the wasm's memory, which never shrinks
+/// (4096 × 4096 × 4 bytes is 64 MiB): the CLI, with no such cost, goes to 8192.
+pub const SIDES: std::ops::RangeInclusive<u32> = 16..=4096;
+
+/// Device px per CSS px, as the CLI's `--scale` takes it.
+pub const SCALES: std::ops::RangeInclusive<f64> = 0.25..=16.0;
+
+/// The PNG of the state `canonical` at `width` × `height` device px, at `scale` device px per
+/// CSS px (the size's default when `None`) times the state's `scale=`. An error names the
+/// argument that is wrong (the page rejects `png()`'s Promise with it).
+pub fn png(canonical: &str, width: u32, height: u32, scale: Option<f64>) -> Result<Vec<u8>, String> {
+    for (name, side) in [("width", width), ("height", height)] {
+        if !SIDES.contains(&side) {
+            return Err(format!("{name} {side} is not a whole number of pixels from {} to {}", SIDES.start(), SIDES.end()));
+        }
+    }
+    if let Some(s) = scale
+        && !(s.is_finite() && SCALES.contains(&s))
+    {
+        return Err(format!("scale {s} is not a number from {} to {}", SCALES.start(), SCALES.end()));
+    }
+    let state = State::parse(canonical).map_err(|e| format!("the state cannot be drawn: {e}"))?.state;
+    raster::render_state(&state, width, height, scale).and_then(|p| raster::encode_png(&p)).map_err(|e| e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_picture_is_the_clis_render_of_the_same_state() {
+        let state = "lesson=euler&model=euler&euler=30,90,0";
+        let ours = png(state, 320, 180, None).unwrap();
+        let parsed = State::parse(state).unwrap().state;
+        let cli = raster::encode_png(&raster::render_state(&parsed, 320, 180, None).unwrap()).unwrap();
+        assert_eq!(ours, cli);
+        assert_eq!(&ours[..8], b"\x89PNG\r\n\x1a\n");
+        let scaled = png(state, 320, 180, Some(2.0)).unwrap();
+        assert_ne!(scaled, ours, "the scale is used");
+    }
+
+    #[test]
+    fn bad_arguments_are_named() {
+        assert!(png("", 15, 100, None).unwrap_err().starts_with("width 15 "));
+        assert!(png("", 100, 5000, None).unwrap_err().starts_with("height 5000 "));
+        assert!(png("", 100, 100, Some(f64::NAN)).unwrap_err().starts_with("scale NaN "));
+        assert!(png("", 100, 100, Some(0.1)).unwrap_err().starts_with("scale 0.1 "));
+        assert!(png("q=0,0,0,0", 100, 100, None).unwrap_err().starts_with("the state cannot be drawn: q"));
+    }
+}
