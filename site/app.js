@@ -29,7 +29,7 @@
 // shares the link as a QR code (L): picture.js, handout.js, share.js.
 import init, { WebHandle } from './pkg/hypercam_web.js';
 import { download, pictureName, pictureOptions } from './picture.js';
-import { closeShare, openShare, shareOpen, shareStates, stateUrl } from './share.js';
+import { closeShare, onShareClose, openShare, shareOpen, shareStates, stateUrl } from './share.js';
 import { HANDOUT_SIZE, fillHandout, handoutShows } from './handout.js';
 
 const $ = (id) => document.getElementById(id);
@@ -199,6 +199,10 @@ new MutationObserver((records) => {
     }
   }
 }).observe(document.body, { childList: true });
+
+// The Share overlay was opened from the app (L or its button): closing it gives the app the
+// keyboard back, which the guard above would refuse as a focus() the user did not ask for.
+onShareClose((el) => nativeFocus.call(isAppElement(el) ? canvas : el));
 
 /** Esc in a slide: the keyboard goes back to the deck. */
 function giveFocusBack() {

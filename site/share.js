@@ -83,6 +83,16 @@ function drawCode(modules) {
 }
 
 let opener = null; // the element that had the focus before, given it back on close
+/** Gives the focus back to `el` (app.js sets its own: the canvas takes it only by its leave). */
+let giveFocus = (el) => el.focus();
+
+/**
+ * How the focus goes back to the element that had it when the overlay closes.
+ * @param {(el: HTMLElement) => void} fn
+ */
+export function onShareClose(fn) {
+  giveFocus = fn;
+}
 
 /** Is the overlay shown? */
 export const shareOpen = () => !$('share').hidden;
@@ -125,7 +135,7 @@ export function closeShare() {
   $('share').hidden = true;
   const back = /** @type {HTMLElement | null} */ (opener);
   opener = null;
-  if (back && typeof back.focus === 'function') back.focus();
+  if (back && typeof back.focus === 'function') giveFocus(back);
 }
 
 /**

@@ -154,6 +154,32 @@ describe('the example deck, embedding the app from another site', () => {
     await page.close();
   });
 
+  test('on a slide, L shares the app\'s own link; while it is open the deck\'s keys stay in it, Esc closes it', async () => {
+    const page = await openDeck(b, '', `#/${slideOf('euler')}`);
+    const frame = await appFrame(page, b, 'euler');
+    const [x, y] = await worldCentre(page, frame);
+    await page.mouse.click(x, y - 60); // the focus, no turn
+    await page.keyboard.press('l');
+    await frame.waitForFunction(() => !document.getElementById('share').hidden);
+    const link = await frame.evaluate(() => /** @type {HTMLInputElement} */ (document.getElementById('share-link')).value);
+    // The deck's URL never changes: the link is the app's own, with the slide's state and its panel back.
+    const canonical = await frame.evaluate(() => window.hypercam.canonical());
+    assert.equal(link, `${b.appOrigin}/index.html#${encodeURI(canonical.replace(/&?panel=none/, ''))}`);
+    const at = await indices(page);
+    // (Not Space: on the focused Close button it is a click, as on any button.)
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('PageDown');
+    await new Promise((r) => setTimeout(r, 300));
+    assert.equal(await frame.evaluate(() => document.getElementById('share').hidden), false, 'still open');
+    assert.deepEqual(await indices(page), at, 'the overlay has the keyboard: the deck did not move');
+    await page.keyboard.press('Escape');
+    await frame.waitForFunction(() => document.getElementById('share').hidden);
+    assert.equal(await page.evaluate(() => Reveal.isOverview()), false, 'Esc closed the overlay, not opened the overview');
+    assert.deepEqual(await indices(page), at);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
   test('no focus taken on load: ArrowRight on the title slide advances, and again once the app has started', async () => {
     const page = await openDeck(b);
     assert.equal(await topFocus(page), 'BODY');

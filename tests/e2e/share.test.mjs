@@ -76,10 +76,13 @@ test('L shows a QR code of the link to the state, readable from the back row at 
   const embed = await page.evaluate(() => navigator.clipboard.readText());
   assert.equal(embed, shown.embed);
 
-  // Esc closes it; keys go to the app again.
+  // Esc closes it; keys go to the app again (R puts the camera back).
   await page.keyboard.press('Escape');
   assert.equal(await page.evaluate(() => document.getElementById('share').hidden), true);
   assert.equal(await readCode(page), null);
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'hypercam-canvas', 'the keyboard is the app\'s again');
+  await page.keyboard.press('Shift+ArrowLeft');
+  await page.waitForFunction((c) => window.hypercam.canonical() !== c, shown.canonical);
   assert.deepEqual(page.consoleErrors, []);
   await page.close();
 
