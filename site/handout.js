@@ -44,5 +44,6 @@ export function fillHandout(h) {
   pictureUrl = URL.createObjectURL(new Blob([/** @type {BlobPart} */ (h.png)], { type: 'image/png' }));
   img.src = pictureUrl;
   filledFor = h.canonical;
+  document.body.classList.add('handout'); // the print stylesheet prints it from now on
   return img.decode().catch(() => {});
 }

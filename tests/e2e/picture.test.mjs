@@ -166,6 +166,13 @@ test('Ctrl+P reaches the browser\'s print, with a handout of the picture, state,
   const pdf = await page.pdf({ format: 'A4' });
   assert.ok(pdf.length > 50_000, `a PDF with the picture in it (${pdf.length} bytes)`);
   await page.emulateMedia({ media: 'screen' });
+
+  // The browser's own Print (its menu, not Ctrl+P) gets a handout of the state of that moment.
+  await page.evaluate(() => window.hypercam.set('lesson=slerp'));
+  await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+  const menu = await page.evaluate(() => [document.getElementById('handout-state').textContent, window.hypercam.canonical(), document.getElementById('handout-title').textContent]);
+  assert.equal(menu[0], menu[1]);
+  assert.equal(menu[2], 'Hypercam: Interpolation');
   assert.deepEqual(page.consoleErrors, []);
   await page.close();
 });
