@@ -8,6 +8,8 @@
 //   dist/pkg/hypercam_web.js, hypercam_web_bg.wasm      wasm-bindgen --target web
 //   dist/fallback.png                                   the default state, by the core's CLI
 //   dist/**/*.{br,gz}                                   brotli q11 / gzip -9 copies
+//   dist/hypercam.html                                  the app in one file, for file:// and
+//                                                       a deck folder (scripts/single-file.mjs)
 //
 // It installs what a fresh clone lacks (the wasm32 target, the wasm-bindgen CLI pinned to
 // Cargo.lock, into .tools/) and skips every step whose inputs have not changed since its
@@ -20,6 +22,7 @@ import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
 import zlib from 'node:zlib';
+import { SINGLE_FILE, describe as describeSingleFile, singleFile } from './single-file.mjs';
 
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 export const DIST = join(ROOT, 'dist');
@@ -181,6 +184,25 @@ export function sizes(dist = DIST) {
   return { rows, total, text };
 }
 
+/**
+ * dist/hypercam.html from the files built above (not compressed: it is for file://). Its
+ * inputs: the page's files, every module next to app.js (it may import any), the glue, the
+ * wasm and the script itself.
+ */
+export async function buildSingleFile(dist = DIST) {
+  const out = join(dist, SINGLE_FILE);
+  const js = readdirSync(dist).filter((f) => f.endsWith('.js')).map((f) => join(dist, f));
+  const inputs = [...['index.html', 'style.css', 'favicon.svg', 'fallback.png', 'pkg/' + WASM_NAME + '_bg.wasm', 'pkg/' + WASM_NAME + '.js']
+    .map((f) => join(dist, f)), ...js, join(ROOT, 'scripts', 'single-file.mjs')];
+  let result = null;
+  if (!(await step('single file', { inputs, outputs: [out] }, async () => {
+    result = await singleFile(dist, { out });
+  }))) say(`== ${SINGLE_FILE}: up to date`);
+  const summary = result ? describeSingleFile(result)
+    : `${relative(process.cwd(), out)}: ${(statSync(out).size / 1024 / 1024).toFixed(2)} MiB in one file`;
+  return { result, summary };
+}
+
 /** Builds the site into `dist`. */
 export async function build({ release = false, keepNames = false, dist = DIST } = {}) {
   const t0 = Date.now();
@@ -231,8 +253,11 @@ export async function build({ release = false, keepNames = false, dist = DIST } 
   })));
   say(compressed ? `== compressed ${compressed} file(s) (brotli 11, gzip 9)` : '== compression: up to date');
 
+  const single = await buildSingleFile(dist);
+
   const table = sizes(dist);
   say('\n' + table.text);
+  say(single.summary);
   say(`\nbuilt ${relative(process.cwd(), dist) || '.'}/ in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
   return table;
 }
