@@ -435,21 +435,15 @@ export function bundle(entry, { root = dirname(resolve(entry)), adapt = {} } = {
       head.push(`const { ${stmt.bindings.map((b) => (b.imported === b.local ? key(b.local) : `${key(b.imported)}: ${b.local}`)).join(', ')} } = ${vars.get(dep)};`);
     }
     const body = applyEdits(m.src, m.info.edits);
+    // An inline script may not contain these (the HTML parser would end it or change its mode).
+    const bad = /<\/script|<!--/i.exec(body);
+    if (bad) throw new BundleError(`${m.rel}:${body.slice(0, bad.index).split('\n').length}: "${bad[0]}" cannot be in an inline script`);
     const exported = [...m.info.exports].map(([e, l]) => `${key(e)}: ${l}`).join(', ');
     const wrapped = `await (async () => { ${head.join(' ')}\n${body}\nreturn Object.freeze({ ${exported} });\n})()`;
     const value = adapt[m.rel] ? `(${adapt[m.rel]})(${wrapped})` : wrapped;
     parts.push(`// ==== module ${m.rel} ====\nconst ${vars.get(p)} = ${value};\n`);
   }
   const code = parts.join('');
-  const bad = /<\/script|<!--/i.exec(code);
-  if (bad) {
-    // An inline script may not contain these (the HTML parser would end or re-mode it): name where.
-    const at = code.slice(0, bad.index);
-    const header = at.lastIndexOf('// ==== module ');
-    const rel = at.slice(header + 15, at.indexOf(' ====', header));
-    const line = at.slice(at.indexOf('\n', at.indexOf('\n', header) + 1) + 1).split('\n').length;
-    throw new BundleError(`${rel}:${line}: "${bad[0]}" cannot be in an inline script`);
-  }
   return { code, modules: order.map((p) => modules.get(p).rel) };
 }
 
