@@ -245,7 +245,8 @@ export async function build({ release = false, keepNames = false, dist = DIST } 
     run(cli, renderArgs);
   }))) say('== fallback.png: up to date');
 
-  const toCompress = listFiles(dist).filter((f) => COMPRESSED.test(f));
+  // Not the single file (written below, for file://; an earlier build's may be here already).
+  const toCompress = listFiles(dist).filter((f) => COMPRESSED.test(f) && f !== join(dist, SINGLE_FILE));
   let compressed = 0;
   await Promise.all(toCompress.map((f) => step('compress ' + relative(dist, f), { inputs: [f], outputs: [f + '.br', f + '.gz'] }, async () => {
     await compress(f);
