@@ -17,8 +17,9 @@
 // bundle() is a small, strict bundler for exactly the module syntax of these files: each local
 // module runs in a function scope of its own that returns its exports, in dependency order,
 // and an importer's `import def, { a, b as c } from './x.js'` becomes a destructuring of that
-// object. What it does not understand (a dynamic import(), `import * as`, a re-export, an
-// import of a package or URL, a cycle) throws, naming the file and line. Exports are the
+// object; import.meta.url is the URL the module would have had as a file next to the page. What
+// it does not understand (a dynamic import(), `import * as`, a re-export, an import of a
+// package or URL, a cycle, import.meta other than .url) throws, naming the file and line. Exports are the
 // values a module has when it has run (a later assignment to an exported `let` is not seen
 // by its importers; these files export functions, classes and constants).
 import { createHash } from 'node:crypto';
@@ -176,9 +177,12 @@ export function tokenize(src, file = '<input>') {
  * @typedef {{ start: number, end: number, line: number, spec: string,
  *   bindings: { imported: string, local: string }[] }} ImportStatement
  * @typedef {{ imports: ImportStatement[], exports: Map<string, string>,
- *   edits: { start: number, end: number, text: string }[] }} ModuleInfo
- * exports: exported name → local name.
+ *   edits: { start: number, end: number, text: string }[], metaUrl?: boolean }} ModuleInfo
+ * exports: exported name → local name; metaUrl: it uses import.meta.url.
  */
+
+/** What import.meta.url becomes: the module's URL had it stayed a file next to the page. */
+const META_URL = '__hypercam_meta_url';
 
 const STATEMENT_START = new Set(['export', 'import', 'const', 'let', 'var', 'function', 'class', 'async', 'if', 'for',
   'while', 'do', 'return', 'switch', 'try', 'throw']);
@@ -249,7 +253,14 @@ export function parseModule(src, file = '<input>') {
     if (is(k + 1, ':', 'punct')) continue; // { import: ... }
     if (tok.value === 'import') {
       if (is(k + 1, '(', 'punct')) fail(tok, 'a dynamic import() is not supported');
-      if (is(k + 1, '.', 'punct')) continue; // import.meta
+      if (is(k + 1, '.', 'punct')) {
+        // import.meta.url: the module's own URL (where it was in the folder), see bundle().
+        if (!(is(k + 2, 'meta', 'name') && is(k + 3, '.', 'punct') && is(k + 4, 'url', 'name'))) fail(tok, 'of import.meta only import.meta.url is supported');
+        info.edits.push({ start: tok.start, end: t[k + 4].end, text: META_URL });
+        info.metaUrl = true;
+        k += 4;
+        continue;
+      }
       if (depth !== 0) fail(tok, 'import inside a block');
       /** @type {ImportStatement} */
       const stmt = { start: tok.start, end: 0, line: tok.line, spec: '', bindings: [] };
@@ -430,6 +441,8 @@ export function bundle(entry, { root = dirname(resolve(entry)), adapt = {} } = {
   for (const p of order) {
     const m = modules.get(p);
     const head = [];
+    // The page is in the folder's root: the module's path from there is its URL.
+    if (m.info.metaUrl) head.push(`const ${META_URL} = new URL(${JSON.stringify(m.rel)}, import.meta.url).href;`);
     for (const [stmt, dep] of m.deps) {
       if (!stmt.bindings.length) continue;
       head.push(`const { ${stmt.bindings.map((b) => (b.imported === b.local ? key(b.local) : `${key(b.imported)}: ${b.local}`)).join(', ')} } = ${vars.get(dep)};`);

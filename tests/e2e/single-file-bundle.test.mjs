@@ -7,6 +7,7 @@ import assert from 'node:assert/strict';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
+import { pathToFileURL } from 'node:url';
 import { after, describe, test } from 'node:test';
 import zlib from 'node:zlib';
 import { BundleError, bundle, compressWasm, parseModule, singleFileCsp, tokenize } from '../../scripts/single-file.mjs';
@@ -110,6 +111,20 @@ describe('bundle', () => {
       1,
       'string',
     ]);
+  });
+
+  test('import.meta.url is the module\'s own URL (as a file next to the page)', async () => {
+    const dir = fixture({
+      'main.js': "import { here } from './lib/x.js';\nglobalThis.out = { here, main: new URL('./y', import.meta.url).href };\n",
+      'lib/x.js': "export const here = new URL('./data.bin', import.meta.url).href;\n",
+    });
+    const { code } = bundle(join(dir, 'main.js'));
+    const page = join(dir, 'page.mjs'); // where the single file would be: the folder's root
+    writeFileSync(page, `${code}\nexport default globalThis.out;`);
+    const { default: out } = await import(page);
+    assert.equal(out.here, pathToFileURL(join(dir, 'lib', 'data.bin')).href);
+    assert.equal(out.main, pathToFileURL(join(dir, 'y')).href);
+    throwsAt({ 'main.js': '\nconst u = import.meta.resolve("./x.js");\n' }, /^main\.js:2: of import\.meta only import\.meta\.url/);
   });
 
   test('export default of a named function or class, and of an anonymous one', async () => {
