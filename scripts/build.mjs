@@ -22,7 +22,7 @@ import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
 import zlib from 'node:zlib';
-import { SINGLE_FILE, describe as describeSingleFile, singleFile } from './single-file.mjs';
+import { SINGLE_FILE, singleFile, summary as singleFileSummary } from './single-file.mjs';
 
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 export const DIST = join(ROOT, 'dist');
@@ -198,7 +198,7 @@ export async function buildSingleFile(dist = DIST) {
   if (!(await step('single file', { inputs, outputs: [out] }, async () => {
     result = await singleFile(dist, { out });
   }))) say(`== ${SINGLE_FILE}: up to date`);
-  const summary = result ? describeSingleFile(result)
+  const summary = result ? singleFileSummary(result)
     : `${relative(process.cwd(), out)}: ${(statSync(out).size / 1024 / 1024).toFixed(2)} MiB in one file`;
   return { result, summary };
 }

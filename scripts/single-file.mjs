@@ -620,7 +620,7 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
 }
 
 /** The summary line of the build's output. */
-export function describe(r) {
+export function summary(r) {
   const kib = (n) => `${(n / 1024).toFixed(1)} KiB`;
   return `${relative(process.cwd(), r.path) || r.path}: ${(r.bytes / 1024 / 1024).toFixed(2)} MiB in one file`
     + ` (wasm ${kib(r.wasm.raw)} → ${r.wasm.encoding} ${kib(r.wasm.encoding === 'gzip' ? r.wasm.gzip : r.wasm.deflateRaw)}`
@@ -639,7 +639,7 @@ if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.ur
   try {
     const t0 = Date.now();
     const r = await singleFile(dist);
-    console.log(`${describe(r)}, ${Date.now() - t0} ms`);
+    console.log(`${summary(r)}, ${Date.now() - t0} ms`);
   } catch (e) {
     console.error(`single-file: ${e.message}`);
     process.exit(1);

@@ -7,7 +7,7 @@
 // violation, and without WebGL it shows the inlined fallback picture. Each check would catch
 // a request to pkg/ or any other file (the first test proves the net catches them).
 import assert from 'node:assert/strict';
-import { copyFileSync, cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, cpSync, existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -81,6 +81,17 @@ const outside = (page, allowed) => page.requests.filter((u) => !allowed.includes
 async function drawn(target, timeout = 60_000) {
   await target.waitForFunction(() => !!window.hypercam, null, { timeout, polling: 50 });
   await target.evaluate(() => window.hypercam.ready);
+}
+
+/** The page's frame whose URL passes `test`, once it is there. */
+async function frameOf(page, test, what, timeout = 30_000) {
+  const t0 = Date.now();
+  for (;;) {
+    const frame = page.frames().find((f) => test(f.url()));
+    if (frame) return frame;
+    if (Date.now() - t0 > timeout) throw new Error(`no frame of ${what}; the frames: ${page.frames().map((f) => f.url()).join(' ')}`);
+    await page.waitForTimeout(50);
+  }
 }
 
 after(() => {
@@ -199,8 +210,7 @@ describe('hypercam.html from file://, offline', () => {
     const index = fileUrl(join(deck, 'index.html'));
     const app = fileUrl(join(deck, 'hypercam.html'));
     const page = await b.open(index);
-    let frame;
-    while (!(frame = page.frames().find((f) => f.url().startsWith(app)))) await page.waitForTimeout(50);
+    const frame = await frameOf(page, (u) => u.startsWith(app), 'hypercam.html');
     await drawn(frame);
     assert.equal(await frame.evaluate(() => window.hypercam.canonical()), cliJson('inspect', `${slerp.state}&panel=none`).state);
     assert.equal(await frame.evaluate(() => window.parent !== window && window.origin), 'null', 'file:// origins are opaque');
@@ -218,21 +228,20 @@ describe('hypercam.html from file://, offline', () => {
     await page.close();
   });
 
-  test('the reveal.js deck in a folder on file://: its slides show hypercam.html, fragments drive it (hypercam-reveal.js)', async () => {
+  test('dist/ on a stick: the reveal.js deck from file:// embeds hypercam.html, fragments drive it (hypercam-reveal.js)', async () => {
+    // The deck, its plugin and the single file as the build leaves them in dist/ (without the
+    // served app: no index.html, app.js or pkg/ beside them).
     const root = folder({ 'hypercam.html': SINGLE, 'hypercam-reveal.js': join(DIST, 'hypercam-reveal.js'), 'favicon.svg': join(DIST, 'favicon.svg') });
     cpSync(join(DIST, 'deck'), join(root, 'deck'), { recursive: true, filter: (src) => !/\.(br|gz)$/.test(src) });
-    // The deck of dist/ embeds ../index.html (the served app); on a stick it is the single file.
     const deckHtml = join(root, 'deck', 'index.html');
-    const html = readFileSync(deckHtml, 'utf8');
-    assert.ok(html.includes('data-src="../index.html#'));
-    writeFileSync(deckHtml, html.replaceAll('data-src="../index.html#', 'data-src="../hypercam.html#'));
+    // The deck names the served app; from file:// deck.js points its iframes at the single file.
+    assert.ok(readFileSync(deckHtml, 'utf8').includes('data-src="../index.html#'));
     const euler = LESSONS.find((l) => l.name === 'euler');
     const slide = 1 + LESSONS.indexOf(euler);
     const page = await b.open(`${fileUrl(deckHtml)}#/${slide}`);
     await page.waitForFunction(() => window.Reveal && Reveal.isReady());
     const app = fileUrl(join(root, 'hypercam.html'));
-    let frame;
-    while (!(frame = page.frames().find((f) => f.url().startsWith(app) && f.url().includes('lesson=euler')))) await page.waitForTimeout(50);
+    const frame = await frameOf(page, (u) => u.startsWith(app) && u.includes('lesson=euler'), 'hypercam.html#lesson=euler');
     await drawn(frame);
     assert.equal(await frame.evaluate(() => window.hypercam.canonical()), cliJson('inspect', `${euler.state}&panel=none`).state);
     // The first fragment's state reaches the app (the plugin hears its 'ready' and sends it)...
