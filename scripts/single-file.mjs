@@ -2,7 +2,7 @@
 // `dist/hypercam.html`: the whole app in ONE file, for a lecture laptop without a network or a
 // deck folder on a USB stick. Opened from file:// it needs no server and makes no request:
 //
-//   the wasm        gzip -9, base64, in a data block (<script type="application/octet-stream">),
+//   the wasm        gzip -9 (see compressWasm), base64, in a data block (<script type="application/octet-stream">),
 //                   decompressed in the page with DecompressionStream and handed to
 //                   wasm-bindgen's init({ module_or_path: bytes }) (nothing is fetched)
 //   the JS          app.js and the local modules it imports (the wasm-bindgen glue, ...),
@@ -536,15 +536,15 @@ export function singleFileCsp(source, { scripts, styles }) {
 }
 
 /**
- * The wasm compressed both ways DecompressionStream reads (zlib level 9); the smaller is used,
- * with gzip preferred on a tie within its header and trailer (18 bytes, which carry a CRC-32:
- * a truncated or damaged copy on a stick fails with an error instead of a broken module).
+ * The wasm compressed both ways DecompressionStream reads, by zlib at level 9. They are the same
+ * deflate stream: deflate-raw is 18 bytes smaller (gzip's 10-byte header and 8-byte trailer,
+ * 24 characters of base64 in 2.8 MB), and the trailer's CRC-32 and length make a truncated or
+ * damaged copy fail with an error instead of a broken module: gzip is used.
  */
 export function compressWasm(wasm) {
   const gzip = zlib.gzipSync(wasm, { level: 9 });
   const deflateRaw = zlib.deflateRawSync(wasm, { level: 9 });
-  const encoding = gzip.length <= deflateRaw.length + 18 ? 'gzip' : 'deflate-raw';
-  return { gzip, deflateRaw, encoding, data: encoding === 'gzip' ? gzip : deflateRaw };
+  return { gzip, deflateRaw, encoding: 'gzip', data: gzip };
 }
 
 /**
