@@ -582,7 +582,10 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
   const dataUrl = (rel, type) => `data:${type};base64,${read(rel).toString('base64')}`;
   html = replaceOne(html, /<link rel="icon" href="favicon\.svg" type="image\/svg\+xml">/, `<link rel="icon" href="${dataUrl('favicon.svg', 'image/svg+xml')}" type="image/svg+xml">`, 'favicon link');
   html = replaceOne(html, /<link rel="stylesheet" href="style\.css">/, () => `<style>${style}</style>`, 'style.css link');
-  html = replaceOne(html, /\n?<link rel="modulepreload" href="[^"]*">/, '', 'modulepreload link');
+  // Every module preload goes: the modules are inline now (a preload of a file would be a request).
+  const preloads = html.match(/\n?<link rel="modulepreload" href="[^"]*">/g) || [];
+  if (preloads.length === 0) throw new BundleError('index.html: no modulepreload link (the page changed: look at single-file.mjs)');
+  html = html.replace(/\n?<link rel="modulepreload" href="[^"]*">/g, '');
   html = replaceOne(html, /<script type="module" src="app\.js"><\/script>/, () => `<script type="module">${script}</script>`, 'app.js script');
   html = replaceOne(html, /data-src="fallback\.png"/, `data-src="${dataUrl('fallback.png', 'image/png')}"`, 'fallback picture');
   html = replaceOne(html, /(<a id="open-full"[^>]*?) href="\.\/"/, (m) => `${m[1]} href="${SINGLE_FILE}"`, 'open-full link');
@@ -596,13 +599,16 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
      style attributes by hash, and DOM sinks only through Trusted Types. -->\n`, 'CSP comment');
   html = replaceOne(html, cspRe, () => `<meta http-equiv="Content-Security-Policy" content="${escapeAttr(csp)}">`, 'CSP meta');
 
-  // Nothing may point out of the file: every reference left is a data: URL, a fragment, or the file itself.
-  for (const m of html.matchAll(/\s(src|href|data-src|srcset|poster|action)\s*=\s*"([^"]*)"/gi)) {
+  // Nothing may point out of the file: every reference left in the markup (the inline script's,
+  // style's and wasm's text aside: a template in the JS may well hold `src="${x}"`) is a data:
+  // URL, a fragment, or the file itself.
+  const markup = html.replace(/(<script\b[^>]*>)[\s\S]*?(<\/script>)/g, '$1$2').replace(/(<style>)[\s\S]*?(<\/style>)/g, '$1$2');
+  for (const m of markup.matchAll(/\s(src|href|data-src|srcset|poster|action)\s*=\s*"([^"]*)"/gi)) {
     const v = m[2];
     if (v === '' || v.startsWith('#') || v.startsWith('data:') || v === SINGLE_FILE) continue;
     throw new BundleError(`index.html: ${m[1]}="${v.slice(0, 60)}" would be a request: the single file only has data: URLs`);
   }
-  for (const m of html.matchAll(/<(link|script|iframe|object|embed|base)\b[^>]*>/gi)) {
+  for (const m of markup.matchAll(/<(link|script|iframe|object|embed|base)\b[^>]*>/gi)) {
     if (/^<script type="module">$|^<script id="hypercam-wasm"/.test(m[0]) || /^<link rel="icon" href="data:/.test(m[0])) continue;
     throw new BundleError(`index.html: ${m[0].slice(0, 80)} is not handled by the single file`);
   }

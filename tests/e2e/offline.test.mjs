@@ -172,6 +172,16 @@ describe('hypercam.html from file://, offline', () => {
     assert.equal(api.href, 'hypercam.html', 'the way out to the full app is the file itself');
     // A bad state is refused, as on the served site.
     await assert.rejects(page.evaluate(() => window.hypercam.set('q=nope')));
+    // The picture and the share overlay work offline too (the overlay says the link is a file).
+    const png = await page.evaluate(async () => Array.from((await window.hypercam.png({ width: 64, height: 36 })).subarray(0, 24)));
+    assert.deepEqual(png.slice(0, 4), [0x89, 0x50, 0x4e, 0x47], 'a PNG');
+    assert.deepEqual([png.slice(16, 20), png.slice(20, 24)].map((b) => b.reduce((v, x) => v * 256 + x, 0)), [64, 36]);
+    const w = api.world;
+    await page.mouse.click(w.x + w.w / 2, w.y + 30);
+    await page.keyboard.press('l');
+    await page.waitForFunction(() => !document.getElementById('share').hidden);
+    const note = await page.evaluate(() => document.getElementById('share-note').textContent);
+    assert.match(note, /a file on this computer/);
     assert.deepEqual(page.consoleErrors, []);
     assert.deepEqual(outside(page, [url]), []);
     assert.deepEqual(b.blocked, []);
