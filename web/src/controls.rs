@@ -89,8 +89,10 @@ impl Controls {
     pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report) -> bool {
         let mut replaced = false;
         self.buttons.clear();
-        // Wrapped: a narrow panel puts the buttons on a second line rather than past its edge.
-        ui.horizontal_wrapped(|ui| {
+        // One row (the panel and the drawer are wider than it). Not `horizontal_wrapped`: with
+        // it a one-finger swipe no longer scrolled the panel on a touch screen
+        // (keys-touch.test.mjs).
+        ui.horizontal(|ui| {
             ui.heading("Hypercam");
             if ui.button("Reset").on_hover_text("Back to the default state").clicked() {
                 *state = State::default();
