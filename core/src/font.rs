@@ -52,15 +52,24 @@ fn metrics() -> &'static Metrics {
     METRICS.get_or_init(|| read_metrics(SANS).expect("the bundled font has head, hhea, hmtx and a format 4 cmap"))
 }
 
-fn read_metrics(font: &[u8]) -> Option<Metrics> {
-    let u16_at = |at: usize| font.get(at..at + 2).map(|b| u16::from_be_bytes([b[0], b[1]]));
+/// The big-endian `u16` at byte `at` of a font file.
+fn u16_at(font: &[u8], at: usize) -> Option<u16> {
+    font.get(at..at + 2).map(|b| u16::from_be_bytes([b[0], b[1]]))
+}
+
+/// The byte offset of the table `tag` in a font file.
+fn table_offset(font: &[u8], tag: &[u8; 4]) -> Option<usize> {
     let u32_at = |at: usize| font.get(at..at + 4).map(|b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]));
-    let table = |tag: &[u8; 4]| -> Option<usize> {
-        (0..usize::from(u16_at(4)?)).find_map(|i| {
-            let record = 12 + 16 * i;
-            (font.get(record..record + 4)? == tag).then(|| u32_at(record + 8).map(|o| o as usize)).flatten()
-        })
-    };
+    (0..usize::from(u16_at(font, 4)?)).find_map(|i| {
+        let record = 12 + 16 * i;
+        (font.get(record..record + 4)? == tag).then(|| u32_at(record + 8).map(|o| o as usize)).flatten()
+    })
+}
+
+fn read_metrics(font: &[u8]) -> Option<Metrics> {
+    let u16_at = |at: usize| u16_at(font, at);
+    let u32_at = |at: usize| font.get(at..at + 4).map(|b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]));
+    let table = |tag: &[u8; 4]| table_offset(font, tag);
     let units_per_em = u16_at(table(b"head")? + 18)?;
     let metrics_count = usize::from(u16_at(table(b"hhea")? + 34)?);
     let hmtx = table(b"hmtx")?;
@@ -97,6 +106,41 @@ fn read_metrics(font: &[u8]) -> Option<Metrics> {
         }
     }
     Some(Metrics { units_per_em, advances, glyphs })
+}
+
+/// The vertical metrics of [`SANS`] in font units, as ab_glyph (ttf-parser) reads them: the
+/// `hhea` ascender, descender and line gap (the font does not ask for its typographic ones),
+/// and the em. The renderers' text layout (`draw::text`) places lines with them, so that the
+/// SVG backend, which has no font machinery, puts baselines where the raster does.
+#[cfg(any(feature = "raster", feature = "svg"))]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct LineMetrics {
+    pub ascent: f32,
+    pub descent: f32,
+    pub line_gap: f32,
+    pub units_per_em: f32,
+}
+
+/// [`LineMetrics`] of [`SANS`]; `None` only if the bundled font were broken.
+#[cfg(any(feature = "raster", feature = "svg"))]
+#[must_use]
+pub(crate) fn line_metrics() -> Option<LineMetrics> {
+    let hhea = table_offset(SANS, b"hhea")?;
+    let signed = |at: usize| u16_at(SANS, at).map(|v| f32::from(v.cast_signed()));
+    Some(LineMetrics {
+        ascent: signed(hhea + 4)?,
+        descent: signed(hhea + 6)?,
+        line_gap: signed(hhea + 8)?,
+        units_per_em: f32::from(metrics().units_per_em),
+    })
+}
+
+/// The advance width of `c` in font units (`.notdef`'s for a character the font lacks): what
+/// the renderers' text layout sums, as [`text_width`] does.
+#[cfg(any(feature = "raster", feature = "svg"))]
+#[must_use]
+pub(crate) fn advance_units(c: char) -> u16 {
+    metrics().advance(c)
 }
 
 #[cfg(test)]

@@ -10,7 +10,8 @@
 //! - all maths is `f64`; renderers convert to `f32` at the GPU boundary only.
 //!
 //! Nothing here knows about a GPU, egui or the browser. The tiny-skia renderer sits behind
-//! the `raster` feature so that the web build does not carry it.
+//! the `raster` feature and the SVG writer behind `svg`, so that the web build carries
+//! neither; `draw` is the walk of a picture they share.
 
 pub mod arcball;
 pub mod axis;
@@ -37,8 +38,12 @@ pub mod view;
 pub mod viewport;
 mod words;
 
+#[cfg(any(feature = "raster", feature = "svg"))]
+mod draw;
 #[cfg(feature = "raster")]
 pub mod raster;
+#[cfg(feature = "svg")]
+pub mod svg;
 
 #[cfg(test)]
 mod test_util;

@@ -28,8 +28,10 @@ const LAYERS: &[(u8, &[&str])] = &[
     // What a state shows: the numbers (the JSON report) and the pictures (display lists).
     (3, &["report", "lessons::*::report", "scene", "lessons::*::scene", "lessons::matrices::ndc"]),
     // The registry (a lesson folder's mod.rs is named after the folder, `lessons::NAME`), and
-    // the renderer, which draws the scene's panels.
-    (4, &["lessons", "lessons::*", "raster"]),
+    // the renderers, which draw the scene's panels: `draw` walks a picture (what is drawn, in
+    // which order), the raster (PNG) and `svg` paint it (the cycle check keeps `draw` from
+    // using either).
+    (4, &["lessons", "lessons::*", "draw", "raster", "svg"]),
     // The apps: the browser's and the CLI.
     (5, &["web::*", "bin"]),
 ];

@@ -232,13 +232,3 @@ fn a_floor_reaching_behind_the_camera_is_clipped_not_flipped() {
         assert!(is(p.pixel(x, 2).unwrap(), BG), "sky at ({x}, 2)");
     }
 }
-
-#[test]
-fn pixel_rect_takes_the_pixels_whose_centres_are_inside() {
-    assert_eq!(PixelRect::of(Rect::new(0.0, 0.0, 10.0, 5.0), 100, 100), Some(PixelRect { x0: 0, y0: 0, x1: 10, y1: 5 }));
-    assert_eq!(PixelRect::of(Rect::new(0.4, 0.6, 1.2, 2.0), 100, 100), Some(PixelRect { x0: 0, y0: 1, x1: 2, y1: 3 }));
-    assert_eq!(PixelRect::of(Rect::new(-5.0, 90.0, 200.0, 50.0), 100, 100), Some(PixelRect { x0: 0, y0: 90, x1: 100, y1: 100 }));
-    assert_eq!(PixelRect::of(Rect::new(0.6, 0.0, 0.2, 5.0), 100, 100), None);
-    assert_eq!(PixelRect::of(Rect::new(200.0, 0.0, 10.0, 5.0), 100, 100), None);
-    assert_eq!(PixelRect::of(Rect::new(0.0, 0.0, f64::INFINITY, 5.0), 100, 100), None);
-}

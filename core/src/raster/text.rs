@@ -1,34 +1,21 @@
 //! Labels: the demo's own font rasterized with ab_glyph and blended into the pixmap.
 //!
-//! A label's `size` is the font's em in CSS px (what CSS `font-size` means), so it matches
-//! the web app; ab_glyph's [`PxScale`] is the ascent-to-descent height instead, hence the
-//! conversion by `height / units_per_em`. Lines are vertically centred on the anchor (plus
-//! offset) by the font's ascent and descent, each line aligned on its own; the baseline and
-//! the start of each line are snapped to whole pixels so horizontal stems stay crisp.
+//! Where each line goes is the shared layout's (`crate::draw::text`); here its glyphs are
+//! outlined at their pen positions and their coverage is blended in. ab_glyph's [`PxScale`]
+//! is the ascent-to-descent height, not the em, hence the conversion by
+//! `height / units_per_em`.
 //!
-//! A halo in the view's background colour goes behind the text: the glyph coverage dilated
-//! by [`HALO_RADIUS`] with a soft edge, at [`HALO_ALPHA`]. It follows the letter shapes, so
-//! a label over a grid line keeps the line visible around it (a rounded box would hide
-//! more of the picture) while the letters stay readable. Labels are drawn last, on top of
+//! The halo, in the view's background colour behind the text, is the glyph coverage dilated
+//! by the halo radius with a soft edge, at [`HALO_ALPHA`]. Labels are drawn last, on top of
 //! everything, clipped to the panel.
 
-use ab_glyph::{Font, FontRef, GlyphId, OutlinedGlyph, PxScale, ScaleFont, point};
-use glam::DVec2;
+use ab_glyph::{Font, FontRef, OutlinedGlyph, PxScale, point};
 use tiny_skia::{Pixmap, PremultipliedColorU8};
 
-use super::PixelRect;
-use crate::display::{Align, Label, Rgba};
+use crate::display::Rgba;
+use crate::draw::text::HALO_ALPHA;
+use crate::draw::{PixelRect, Text};
 use crate::font;
-use crate::scene::{Corner, caption};
-use crate::viewport::Viewport;
-
-/// The halo's radius, CSS px.
-const HALO_RADIUS: f32 = 1.5;
-/// The halo's opacity (0 to 255) where it is fully covered.
-const HALO_ALPHA: f32 = 200.0;
-/// The largest em drawn, device px: larger labels are drawn at this size, so that an absurd
-/// size cannot make ab_glyph allocate a gigantic glyph bitmap.
-const MAX_EM_PX: f32 = 1024.0;
 
 /// The demo's font, parsed (cheap: ab_glyph reads the tables lazily). `None` only if the
 /// embedded font were broken; labels are then skipped rather than panicking.
@@ -37,102 +24,26 @@ pub(crate) fn load_font() -> Option<FontRef<'static>> {
     FontRef::try_from_slice(font::SANS).ok()
 }
 
-/// Draws every label of a view. `scale` is device px per CSS px, `halo` the view's
-/// background, `clip` the panel's pixels.
-pub(crate) fn draw_labels(pixmap: &mut Pixmap, labels: &[Label], vp: &Viewport, scale: f32, font: &FontRef<'_>, halo: Rgba, clip: PixelRect) {
-    for label in labels {
-        let em = label.size * scale;
-        let offset = DVec2::new(f64::from(label.offset[0]), f64::from(label.offset[1])) * f64::from(scale);
-        if !(em.is_finite() && em > 0.0 && offset.is_finite() && label.anchor.is_finite()) || label.color.a == 0 {
-            continue;
-        }
-        let Some(anchor) = vp.project(label.anchor) else { continue };
-        let centre = anchor.px + offset;
-        if !centre.is_finite() {
-            continue;
-        }
-        draw_text(pixmap, font, &label.text, em, label.align, centre, label.color, halo, scale, clip);
+/// One piece of text with its halo, clipped to `clip` (the panel's pixels).
+pub(crate) fn draw_text(pixmap: &mut Pixmap, font: &FontRef<'_>, text: &Text, clip: PixelRect) {
+    let glyphs = outlines(font, text);
+    if let Some(cov) = Coverage::of(&glyphs, text.halo_radius, clip) {
+        cov.blend_halo(pixmap, text.halo, text.halo_radius);
+        cov.blend(pixmap, text.color);
     }
 }
 
-/// The caption of a view: lines of text at one of its corners, in screen space (they say
-/// what the view is and the numbers it shows, for a slide). The first line is the title, in
-/// the palette's text colour, the others in its muted text colour.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn draw_caption(
-    pixmap: &mut Pixmap,
-    lines: &[String],
-    corner: Corner,
-    rect: crate::viewport::Rect,
-    scale: f32,
-    font: &FontRef<'_>,
-    palette: &crate::theme::Palette,
-    halo: Rgba,
-    clip: PixelRect,
-) {
-    let em = caption::EM * scale;
-    for (i, text) in lines.iter().enumerate() {
-        let color = if i == 0 { palette.text } else { palette.text_muted };
-        let centre = caption::line_anchor(corner, rect, lines.len(), i, f64::from(scale));
-        draw_text(pixmap, font, text, em, Align::Left, centre, color, halo, scale, clip);
-    }
-}
-
-/// One piece of text centred (vertically) on `centre`, with its halo.
-#[allow(clippy::too_many_arguments)]
-fn draw_text(
-    pixmap: &mut Pixmap,
-    font: &FontRef<'_>,
-    text: &str,
-    em: f32,
-    align: Align,
-    centre: DVec2,
-    color: Rgba,
-    halo: Rgba,
-    scale: f32,
-    clip: PixelRect,
-) {
-    let glyphs = layout(font, text, em.min(MAX_EM_PX), align, centre);
-    if let Some(cov) = Coverage::of(&glyphs, HALO_RADIUS * scale, clip) {
-        cov.blend_halo(pixmap, halo, HALO_RADIUS * scale);
-        cov.blend(pixmap, color);
-    }
-}
-
-/// The outlined glyphs of `text` at em size `em` px, placed around `centre`.
-fn layout(font: &FontRef<'_>, text: &str, em: f32, align: Align, centre: DVec2) -> Vec<OutlinedGlyph> {
+/// The outlined glyphs of `text`'s lines, at their pen positions.
+fn outlines(font: &FontRef<'_>, text: &Text) -> Vec<OutlinedGlyph> {
     let height = font.height_unscaled();
     let px_scale = match font.units_per_em() {
-        Some(upem) if upem > 0.0 && height > 0.0 => PxScale::from(em * height / upem),
-        _ => PxScale::from(em),
+        Some(upem) if upem > 0.0 && height > 0.0 => PxScale::from(text.em * height / upem),
+        _ => PxScale::from(text.em),
     };
-    let sf = font.as_scaled(px_scale);
-    let (ascent, descent, line_height) = (sf.ascent(), sf.descent(), sf.height() + sf.line_gap());
-    let lines: Vec<&str> = text.split('\n').collect();
-    // The block from the first line's ascent to the last line's descent is centred.
-    let block = (ascent - descent) + (lines.len() - 1) as f32 * line_height;
-    let top = centre.y as f32 - 0.5 * block;
     let mut out = Vec::new();
-    for (i, line) in lines.iter().enumerate() {
-        let ids: Vec<GlyphId> = line.chars().filter(|c| !c.is_control()).map(|c| sf.glyph_id(c)).collect();
-        let mut pens = Vec::with_capacity(ids.len());
-        let mut pen = 0.0f32;
-        for (k, &id) in ids.iter().enumerate() {
-            if k > 0 {
-                pen += sf.kern(ids[k - 1], id);
-            }
-            pens.push(pen);
-            pen += sf.h_advance(id);
-        }
-        let x0 = match align {
-            Align::Left => centre.x as f32,
-            Align::Center => centre.x as f32 - 0.5 * pen,
-            Align::Right => centre.x as f32 - pen,
-        }
-        .round();
-        let baseline = (top + ascent + i as f32 * line_height).round();
-        for (&id, &dx) in ids.iter().zip(&pens) {
-            let glyph = id.with_scale_and_position(px_scale, point(x0 + dx, baseline));
+    for line in &text.lines {
+        for (c, &dx) in line.text.chars().zip(&line.pens) {
+            let glyph = font.glyph_id(c).with_scale_and_position(px_scale, point(line.x + dx, line.baseline));
             // `None` for glyphs without an outline (the space).
             if let Some(outlined) = font.outline_glyph(glyph) {
                 out.push(outlined);
@@ -294,27 +205,15 @@ mod tests {
     }
 
     #[test]
-    fn layout_aligns_and_centres() {
-        let font = load_font().unwrap();
-        let bounds = |align| {
-            let glyphs = layout(&font, "Hello", 20.0, align, DVec2::new(100.0, 50.0));
-            let x0 = glyphs.iter().map(|g| g.px_bounds().min.x).fold(f32::MAX, f32::min);
-            let x1 = glyphs.iter().map(|g| g.px_bounds().max.x).fold(f32::MIN, f32::max);
-            let y0 = glyphs.iter().map(|g| g.px_bounds().min.y).fold(f32::MAX, f32::min);
-            let y1 = glyphs.iter().map(|g| g.px_bounds().max.y).fold(f32::MIN, f32::max);
-            (x0, x1, y0, y1)
-        };
-        let (l, c, r) = (bounds(Align::Left), bounds(Align::Center), bounds(Align::Right));
-        assert!(l.0 >= 99.0 && l.0 < 103.0, "left starts at the anchor: {l:?}");
-        assert!(r.1 > 96.0 && r.1 <= 101.0, "right ends at the anchor: {r:?}");
-        assert!((0.5 * (c.0 + c.1) - 100.0).abs() < 2.0, "centre: {c:?}");
-        // Capitals sit about centred on y = 50 (cap height ~0.73 em).
-        assert!((0.5 * (l.2 + l.3) - 50.0).abs() < 2.0, "{l:?}");
-        // Two lines: the block is centred, so the first line moves up.
-        let two = layout(&font, "A\nB", 20.0, Align::Left, DVec2::new(100.0, 50.0));
-        assert_eq!(two.len(), 2);
-        assert!(two[0].px_bounds().max.y < 50.0 && two[1].px_bounds().min.y > 50.0);
-        // Missing glyphs are the notdef box, not a panic; controls are skipped.
-        let _ = layout(&font, "\u{10FFFF}\t\r", 20.0, Align::Left, DVec2::ZERO);
+    fn the_shared_layout_advances_as_ab_glyph_does() {
+        // The layout sums the advances `font` reads; ab_glyph must read the same ones, for
+        // every character of the font and one it lacks.
+        let f = load_font().unwrap();
+        for c in (0..0x1_0000u32).filter_map(char::from_u32).filter(|&c| font::has_glyph(c)).chain(['\u{10FFFF}']) {
+            assert_eq!(f.h_advance_unscaled(f.glyph_id(c)), f32::from(font::advance_units(c)), "{c:?}");
+        }
+        let m = font::line_metrics().unwrap();
+        assert_eq!((m.ascent, m.descent, m.line_gap), (f.ascent_unscaled(), f.descent_unscaled(), f.line_gap_unscaled()));
+        assert_eq!(Some(m.units_per_em), f.units_per_em());
     }
 }

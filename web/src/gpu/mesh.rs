@@ -21,11 +21,11 @@ use glam::{DMat4, DVec3, DVec4};
 use hypercam_core::display::{DisplayList, Marker, Rgba};
 use hypercam_core::theme::Palette;
 
-/// A disc's outline: its colour mixed this far towards black (as `core::raster::paint`).
+/// A disc's outline: its colour mixed this far towards black (as `core::draw::markers`).
 const DISC_OUTLINE_DARKEN: f64 = 0.35;
 /// A disc's outline width, CSS px.
 const DISC_OUTLINE_WIDTH: f32 = 1.0;
-/// A ring's stroke width, CSS px (times the palette's line scale, as `core::raster::paint`).
+/// A ring's stroke width, CSS px (times the palette's line scale, as `core::draw::markers`).
 /// Its inner fill is the palette's `ring_fill`.
 const RING_WIDTH: f32 = 2.5;
 

@@ -26,11 +26,16 @@
 //!   instead. Thin and translucent lines are sorted whole, by their midpoint.
 //!
 //! Primitives with a non-finite coordinate, width or radius are skipped, never drawn as NaN.
+//!
+//! The shapes are what both backends draw, nothing left to decide: markers are already the
+//! circles they are painted as (`markers`), a zero-length segment the dot it stands for.
 
 use glam::{DVec2, DVec4};
 
 use super::clip::{self, Guard};
-use crate::display::{DisplayList, Marker, Rgba, Triangle};
+use super::markers;
+use crate::display::{DisplayList, Rgba, Triangle};
+use crate::theme::Palette;
 use crate::viewport::Viewport;
 
 /// What to paint, in device pixels.
@@ -40,8 +45,19 @@ pub(crate) enum Shape {
     Line { a: DVec2, b: DVec2, width: f32, color: Rgba },
     /// One or more convex polygons filled together as one path (non-zero winding).
     Fill { polygons: Vec<Vec<DVec2>>, color: Rgba },
-    /// A screen-space marker of `radius` device px.
-    Marker { center: DVec2, radius: f32, color: Rgba, marker: Marker },
+    /// A circle of radius `r` device px, filled, then stroked centred on its edge.
+    Circle { center: DVec2, r: f32, fill: Option<Rgba>, stroke: Option<(f32, Rgba)> },
+}
+
+impl Shape {
+    /// A stroke from `a` to `b`; a zero-length one has no direction for its caps, so it is the
+    /// round dot it stands for.
+    fn line(a: DVec2, b: DVec2, width: f32, color: Rgba) -> Shape {
+        if a.as_vec2().distance(b.as_vec2()) < 1e-3 {
+            return Shape::Circle { center: a, r: 0.5 * width, fill: Some(color), stroke: None };
+        }
+        Shape::Line { a, b, width, color }
+    }
 }
 
 /// A shape and its place in the painter's order.
@@ -66,9 +82,10 @@ const MAX_PIECES: usize = 64;
 const MIN_SPLIT_WIDTH: f32 = 1.5;
 
 /// Every drawable primitive of `list` seen through `vp`, sorted back to front. `scale` is
-/// device px per CSS px (widths and radii are multiplied by it).
+/// device px per CSS px (widths and radii are multiplied by it); `palette` is the view's (its
+/// ring fill and line scale).
 #[must_use]
-pub(crate) fn sorted_items(list: &DisplayList, vp: &Viewport, scale: f64) -> Vec<Item> {
+pub(crate) fn sorted_items(list: &DisplayList, vp: &Viewport, palette: &Palette, scale: f64) -> Vec<Item> {
     let mut items = Vec::with_capacity(list.segments.len() + list.triangles.len() + list.points.len());
 
     let mut i = 0;
@@ -119,7 +136,7 @@ pub(crate) fn sorted_items(list: &DisplayList, vp: &Viewport, scale: f64) -> Vec
             let (Some(p0), Some(p1)) = (vp.clip_to_px(c0), vp.clip_to_px(c1)) else { continue };
             let Some(depth) = ndc_depth(&[c0, c1]) else { continue };
             let Some([pa, pb]) = guard.segment(p0.px, p1.px) else { continue };
-            let shape = Shape::Line { a: pa, b: pb, width: width as f32, color: s.color };
+            let shape = Shape::line(pa, pb, width as f32, s.color);
             items.push(Item { depth, rank: 1, index, piece: piece as u8, shape });
         }
     }
@@ -138,7 +155,7 @@ pub(crate) fn sorted_items(list: &DisplayList, vp: &Viewport, scale: f64) -> Vec
         if !Guard::around(vp.rect, radius + 2.0).contains(proj.px) {
             continue;
         }
-        let shape = Shape::Marker { center: proj.px, radius: radius as f32, color: p.color, marker: p.marker };
+        let shape = markers::circle(proj.px, radius as f32, p.color, p.marker, palette, scale as f32);
         items.push(Item { depth: proj.depth, rank: 2, index, piece: 0, shape });
     }
 
@@ -196,6 +213,8 @@ fn fill_item(tris: &[Triangle], vp: &Viewport, index: usize) -> Option<Item> {
 mod tests {
     use super::*;
     use crate::camera::{Pose, perspective_gl};
+    use crate::display::Marker;
+    use crate::theme::LIGHT;
     use crate::viewport::Rect;
     use glam::{DQuat, DVec3};
 
@@ -221,7 +240,7 @@ mod tests {
                 list.triangle(far, BLUE);
                 list.triangle(near, RED);
             }
-            let items = sorted_items(&list, &vp, 1.0);
+            let items = sorted_items(&list, &vp, &LIGHT, 1.0);
             assert_eq!(items.len(), 2);
             assert!(items[0].depth > items[1].depth);
             assert!(matches!(items[1].shape, Shape::Fill { color: RED, .. }), "near is painted last");
@@ -238,7 +257,7 @@ mod tests {
         list.segment(DVec3::new(0.0, 0.0, 0.0), DVec3::new(0.01, 0.0, 0.0), 2.0, BLUE);
         list.segment(DVec3::new(-2.0, 0.0, -2.0), DVec3::new(2.0, 0.0, 2.0), 1.0, BLUE);
         list.segment(DVec3::new(-2.0, 1.5, 0.0), DVec3::new(2.0, 1.5, 0.0), 2.0, BLUE);
-        let items = sorted_items(&list, &vp, 1.0);
+        let items = sorted_items(&list, &vp, &LIGHT, 1.0);
         let fills: Vec<_> = items
             .iter()
             .filter_map(|i| match &i.shape {
@@ -263,6 +282,6 @@ mod tests {
         list.point(DVec3::new(0.0, 0.0, 6.0), 4.0, RED, Marker::Disc); // behind the camera
         list.point(DVec3::ZERO, f32::NAN, RED, Marker::Disc);
         list.point(DVec3::new(0.0, 0.0, -1000.0), 4.0, RED, Marker::Disc); // beyond far
-        assert!(sorted_items(&list, &vp, 1.0).is_empty());
+        assert!(sorted_items(&list, &vp, &LIGHT, 1.0).is_empty());
     }
 }

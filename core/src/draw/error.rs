@@ -1,15 +1,15 @@
-//! The renderer's one error type.
+//! The renderers' one error type (the raster's and the SVG's: they fail for the same reasons).
 //!
 //! tiny-skia reports an impossible pixmap (zero or too large) as `None` and PNG trouble as
 //! its `png` crate's errors; both are turned into [`RenderError`] here, so that callers (the
-//! CLI, the snapshot tests) handle one typed error and nothing in the renderer panics.
+//! CLI, the snapshot tests) handle one typed error and nothing in a renderer panics.
 
 use std::fmt;
 
 /// Why a picture could not be made, encoded or decoded.
 #[derive(Clone, Debug, PartialEq)]
 pub enum RenderError {
-    /// The pixmap size is zero or too large for tiny-skia (it needs `4 * width * height`
+    /// The picture's size is zero, or too large for tiny-skia (it needs `4 * width * height`
     /// bytes addressable by `i32` rows).
     InvalidSize { width: u32, height: u32 },
     /// The pixel scale (device pixels per CSS pixel) is not a finite positive number.
