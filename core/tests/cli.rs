@@ -109,12 +109,33 @@ fn lessons_lists_the_registry() {
 }
 
 #[test]
+fn render_writes_an_svg_of_the_asked_size() {
+    let dir = std::env::temp_dir().join(format!("hypercam-cli-svg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // The extension decides, in any case.
+    for name in ["a.svg", "b.SVG"] {
+        let out = dir.join(name);
+        let o = hypercam(&["render", "model=euler&euler=30,90,0", "-o", out.to_str().unwrap(), "--size", "320x200"]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let svg = std::fs::read_to_string(&out).unwrap();
+        assert!(svg.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg "), "{name}");
+        assert!(svg.contains(" width=\"320\" height=\"200\" viewBox=\"0 0 320 200\""), "{name}");
+        assert!(svg.ends_with("</svg>\n"), "{name}");
+    }
+    let o = hypercam(&["render", "", "-o", "/nonexistent-dir/x.svg", "--size", "64x64"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("cannot write /nonexistent-dir/x.svg"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn render_refuses_an_output_it_does_not_write() {
-    for out in ["/tmp/hypercam-test-out.svg", "/tmp/hypercam-test-out", "/tmp/hypercam-test-out.jpg"] {
+    for out in ["/tmp/hypercam-test-out.pdf", "/tmp/hypercam-test-out", "/tmp/hypercam-test-out.jpg"] {
         let o = hypercam(&["render", "", "-o", out]);
         assert_eq!(o.status.code(), Some(2), "{out}");
         let err = stderr(&o);
         assert!(err.starts_with(&format!("hypercam: -o {out}: cannot write ")), "{err}");
+        assert!(err.contains("render writes PNG or SVG (-o NAME.png, -o NAME.svg)"), "{err}");
         assert!(!std::path::Path::new(out).exists(), "{out} was written");
     }
 }

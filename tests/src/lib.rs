@@ -1,11 +1,14 @@
 //! The named states of the snapshot tests: each is rendered by the tiny-skia renderer and
-//! compared pixel for pixel with `tests/snapshots/NAME.png`.
+//! compared pixel for pixel with `tests/snapshots/NAME.png` (and a few as SVG, compared as
+//! text with `NAME.svg`: [`SVG_GOLDENS`]).
 //!
 //! The state string is exactly what a lecturer would put in the URL hash or give the CLI
 //! (`hypercam render 'STATE' -o NAME.png --size 800x450` makes the same picture); which views
 //! it shows, at which `scale=` and in which `theme=`, is part of the state.
 
 use hypercam_core::lessons::key_states;
+
+pub mod xml;
 
 /// One snapshot: a file name and a state string.
 #[derive(Clone, Debug)]
@@ -19,6 +22,11 @@ pub const SIZE: (u32, u32) = (800, 450);
 
 /// A golden may take at most this many bytes, so the repository stays small.
 pub const MAX_GOLDEN_BYTES: usize = 160 * 1024;
+
+/// The snapshots whose SVG is a golden too (`tests/tests/svg.rs`): the default, one view alone,
+/// the hypersphere alone, and a lesson in the dark theme. Few, since each is some 20 to 100 KB
+/// of text (without the embedded font, which is the same in every file and checked apart).
+pub const SVG_GOLDENS: &[&str] = &["identity", "camera-only", "hypersphere-only", "theme-dark-algebra"];
 
 /// A named state.
 #[derive(Clone, Copy, Debug)]

@@ -1,7 +1,8 @@
-//! `hypercam`: a state string to a PNG, or to the JSON of its numbers.
+//! `hypercam`: a state string to a PNG or an SVG (the same picture), or to the JSON of its
+//! numbers.
 //!
 //! ```text
-//! hypercam render STATE -o out.png [--view VIEWS] [--size WxH] [--scale S]
+//! hypercam render STATE -o out.png|out.svg [--view VIEWS] [--size WxH] [--scale S]
 //! hypercam inspect STATE
 //! hypercam lessons
 //! ```
@@ -16,15 +17,17 @@ use hypercam_core::presentation::Views;
 use hypercam_core::raster;
 use hypercam_core::report::report;
 use hypercam_core::state::State;
+use hypercam_core::svg;
 
 const USAGE: &str = "usage:
-  hypercam render STATE -o out.png [--view VIEWS] [--size WxH] [--scale S]
+  hypercam render STATE -o out.png|out.svg [--view VIEWS] [--size WxH] [--scale S]
   hypercam inspect STATE
   hypercam lessons
 STATE is the demo's state string (the page's URL hash), e.g. 'model=euler&euler=30,90,0'.
 Quote it: '&' means something to the shell. The empty string '' is the default state.
 --view VIEWS overrides the state's views=: a comma list of world, camera, hypersphere (or both).
---scale S is device px per CSS px (default: 1 per 540 px of the shorter side), times scale=.";
+--scale S is device px per CSS px (default: 1 per 540 px of the shorter side), times scale=.
+-o NAME.svg writes the same picture as vectors and text (the font embedded), for LaTeX and slides.";
 
 /// The largest picture side accepted (tiny-skia allocates width x height x 4 bytes).
 const MAX_SIDE: u32 = 8192;
@@ -166,20 +169,29 @@ fn render(args: &[String]) -> Result<(), Failure> {
         }
     }
     let state_text = state_text.ok_or_else(|| Failure::Usage("render needs a STATE ('' for the default)".to_owned()))?;
-    let out = out.ok_or_else(|| Failure::Usage("render needs -o out.png".to_owned()))?;
+    let out = out.ok_or_else(|| Failure::Usage("render needs -o out.png (or out.svg)".to_owned()))?;
     let mut state = parse_state(state_text)?;
-    // Only what it writes: a PNG in a file called .svg would open as an error in every program.
+    // The format is the extension's, and only what it writes: a PNG in a file called .jpg
+    // would open as an error in every program.
     let extension = std::path::Path::new(out).extension().and_then(|e| e.to_str()).unwrap_or("");
-    if !extension.eq_ignore_ascii_case("png") {
-        let named = if extension.is_empty() { "no extension".to_owned() } else { format!("'.{extension}'") };
-        return Err(Failure::Usage(format!("-o {out}: cannot write {named}: render writes PNG (-o NAME.png)")));
-    }
+    let svg = match extension.to_ascii_lowercase().as_str() {
+        "png" => false,
+        "svg" => true,
+        _ => {
+            let named = if extension.is_empty() { "no extension".to_owned() } else { format!("'.{extension}'") };
+            return Err(Failure::Usage(format!("-o {out}: cannot write {named}: render writes PNG or SVG (-o NAME.png, -o NAME.svg)")));
+        }
+    };
     if let Some(views) = views {
         state.presentation.views = views;
     }
-    let pixmap = raster::render_state(&state, width, height, scale).map_err(|e| Failure::Output(e.to_string()))?;
-    let png = raster::encode_png(&pixmap).map_err(|e| Failure::Output(e.to_string()))?;
-    std::fs::write(out, png).map_err(|e| Failure::Output(format!("cannot write {out}: {e}")))?;
+    let bytes = if svg {
+        svg::render_svg(&state, width, height, scale).map_err(|e| Failure::Output(e.to_string()))?.into_bytes()
+    } else {
+        let pixmap = raster::render_state(&state, width, height, scale).map_err(|e| Failure::Output(e.to_string()))?;
+        raster::encode_png(&pixmap).map_err(|e| Failure::Output(e.to_string()))?
+    };
+    std::fs::write(out, bytes).map_err(|e| Failure::Output(format!("cannot write {out}: {e}")))?;
     Ok(())
 }
 

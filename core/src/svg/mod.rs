@@ -31,6 +31,9 @@ mod base64;
 mod canvas;
 mod xml;
 
+#[cfg(test)]
+mod tests;
+
 /// The `font-family` of every text: the embedded font, then what the LaTeX tools find.
 const FONT_FAMILY: &str = "HypercamSans, 'DejaVu Sans', sans-serif";
 
