@@ -41,3 +41,20 @@ pub fn arb_dir() -> impl Strategy<Value = DVec3> {
 pub fn arb_vec3() -> impl Strategy<Value = DVec3> {
     [-100.0..100.0f64, -100.0..100.0f64, -100.0..100.0f64].prop_map(DVec3::from_array)
 }
+
+/// A world view of `list` from a camera 5 units from the origin, pitched down a little (60°
+/// vertical field of view, `aspect`), in the light palette on `background`: the renderers' tests
+/// draw their hand-made lists through it.
+pub fn view(list: crate::display::DisplayList, aspect: f64, background: crate::display::Rgba) -> crate::scene::View {
+    let pose = crate::camera::Pose::orbit(DVec3::ZERO, DQuat::from_rotation_x(-0.3), 5.0);
+    crate::scene::View {
+        kind: crate::scene::ViewKind::World,
+        list,
+        view: pose.view(),
+        projection: crate::camera::perspective_gl(60f64.to_radians(), aspect, 0.1, 100.0),
+        background,
+        palette: &crate::theme::LIGHT,
+        caption: Vec::new(),
+        caption_corner: crate::scene::Corner::TopLeft,
+    }
+}

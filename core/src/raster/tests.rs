@@ -1,12 +1,11 @@
 //! Whole-renderer tests: order, placement, text, robustness, determinism.
 
-use glam::{DQuat, DVec3};
+use glam::DVec3;
 use tiny_skia::{Pixmap, PremultipliedColorU8};
 
 use super::*;
-use crate::camera::{Pose, perspective_gl};
 use crate::display::{Align, DisplayList, Marker, Rgba};
-use crate::scene::{Panel, View, ViewKind};
+use crate::scene::{Panel, View};
 use crate::theme;
 
 const RED: Rgba = Rgba::rgb(220, 30, 30);
@@ -14,17 +13,7 @@ const BLUE: Rgba = Rgba::rgb(30, 60, 220);
 const BG: Rgba = Rgba::rgb(250, 248, 243);
 
 fn view(list: DisplayList, aspect: f64) -> View {
-    let pose = Pose::orbit(DVec3::ZERO, DQuat::from_rotation_x(-0.3), 5.0);
-    View {
-        kind: ViewKind::World,
-        list,
-        view: pose.view(),
-        projection: perspective_gl(60f64.to_radians(), aspect, 0.1, 100.0),
-        background: BG,
-        palette: &theme::LIGHT,
-        caption: Vec::new(),
-        caption_corner: crate::scene::Corner::TopLeft,
-    }
+    crate::test_util::view(list, aspect, BG)
 }
 
 fn render(list: DisplayList, w: u32, h: u32) -> (Pixmap, View) {

@@ -1,15 +1,14 @@
 //! The SVG against the walk: one element a shape or text, escaped text, errors, determinism.
 
-use glam::{DQuat, DVec3};
+use glam::DVec3;
 use proptest::prelude::*;
 
 use super::*;
-use crate::camera::{Pose, perspective_gl};
 use crate::display::{Align, DisplayList, Marker, Rgba};
 use crate::draw::Shape;
 use crate::draw::items::sorted_items;
 use crate::draw::text;
-use crate::scene::{Corner, View, ViewKind};
+use crate::scene::View;
 use crate::test_util::state;
 use crate::theme::{self, Theme};
 use crate::viewport::Rect;
@@ -62,17 +61,7 @@ fn every_shape_and_text_of_the_walk_is_one_element() {
 }
 
 fn plain_view(list: DisplayList, caption: Vec<String>) -> View {
-    let pose = Pose::orbit(DVec3::ZERO, DQuat::from_rotation_x(-0.3), 5.0);
-    View {
-        kind: ViewKind::World,
-        list,
-        view: pose.view(),
-        projection: perspective_gl(60f64.to_radians(), 2.0, 0.1, 100.0),
-        background: theme::LIGHT.background,
-        palette: &theme::LIGHT,
-        caption,
-        caption_corner: Corner::TopLeft,
-    }
+    View { caption, ..crate::test_util::view(list, 2.0, theme::LIGHT.background) }
 }
 
 #[test]
