@@ -13,9 +13,10 @@
 //   demo's contrasts, a shape drawn elsewhere or in another colour by far more;
 // - the mean absolute difference over all channels stays below MAX_MEAN.
 // Measured with Debian's Chromium: these states' SVGs differ by more than FAR on 0.19% to 0.35%
-// of the pixels, with a mean of 0.47 to 0.88 (text and the halos' edges, mostly). The bounds
-// leave room for another Chromium's anti-aliasing, yet the same state with the camera turned
-// by 2 degrees (0.94%, 1.63) and another state (3.4%, 4.9) are refused: a test checks that.
+// of the pixels, with a mean of 0.47 to 0.98 (text and the halos' edges, mostly: scale=2, with
+// the largest letters, has the largest mean). The bounds leave room for another Chromium's
+// anti-aliasing, yet the same state with the camera turned by 2 degrees (0.94%, 1.63) and
+// another state (3.4%, 4.9) are refused: a test checks that.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -29,12 +30,14 @@ import { CHROMIUM, CHROMIUM_FLAGS, CLI, ROOT, decodePng } from './helpers.mjs';
 const [W, H] = [960, 540];
 const FAR = 64;
 const MAX_FAR_SHARE = 0.006;
-const MAX_MEAN = 1.2;
+const MAX_MEAN = 1.4;
 
-/** A default state, lesson openings and key states, and the three themes. */
+/** A default state, lesson openings and key states, one view alone, scale=2, and the three themes. */
 const STATES = {
   default: '',
   'euler-lock': 'lesson=euler&model=euler&euler=30,-90,0',
+  'euler-lock-scale-2': 'lesson=euler&model=euler&euler=30,-90,0&scale=2',
+  'hypersphere-only': 'q=-0.3,0.5,0.7,0.4&views=hypersphere',
   'slerp-light': 'lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.7',
   'slerp-dark': 'lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.7&theme=dark',
   'doublecover-contrast': 'lesson=doublecover&q=0.5,0.5,0.5,0.5&theme=contrast',
@@ -71,14 +74,17 @@ function render(state, name, ext) {
   return out;
 }
 
-/** The SVG at `path` as Chromium draws it, once its embedded font is loaded. */
-async function screenshot(path) {
+/**
+ * The SVG at `path` as Chromium draws it, once its embedded font is loaded (Chromium loads it
+ * only for a text that uses it: `withText` false for an SVG without any).
+ */
+async function screenshot(path, withText = true) {
   await page.goto(pathToFileURL(path).href);
   const fonts = await page.evaluate(async () => {
     await document.fonts.ready;
     return [...document.fonts].map((f) => `${f.family} ${f.status}`);
   });
-  assert.deepEqual(fonts, ['HypercamSans loaded'], 'the embedded font is used');
+  assert.deepEqual(fonts, [`HypercamSans ${withText ? 'loaded' : 'unloaded'}`], 'the embedded font is used');
   return page.screenshot({ type: 'png' });
 }
 
@@ -118,8 +124,8 @@ for (const [name, state] of Object.entries(STATES)) {
 }
 
 test('the comparison fails for a wrong picture', async () => {
-  // Another state's SVG, and the same state with the camera turned by 2 degrees: both must
-  // be told apart from the PNG, or the tolerance would let anything through.
+  // Another state's SVG, the same state with the camera turned by 2 degrees or in another
+  // theme: each must be told apart from the PNG, or the tolerance would let anything through.
   const png = decodePng(readFileSync(render(STATES['euler-lock'], 'wrong-png', 'png')));
   for (const [name, state] of [
     ['other-state', STATES.default],
@@ -130,4 +136,11 @@ test('the comparison fails for a wrong picture', async () => {
     console.log(`wrong picture ${name}: ${show(d)}`);
     assert.ok(!within(d), `${name} passed as the euler-lock picture: ${show(d)}`);
   }
+  // The right picture without its labels and captions: the text must count too.
+  const svg = readFileSync(render(STATES['euler-lock'], 'no-text', 'svg'), 'utf8');
+  const textless = join(dir, 'no-text-stripped.svg');
+  writeFileSync(textless, svg.replace(/<text[^]*?<\/text>\n/g, ''));
+  const d = compare(png, decodePng(await screenshot(textless, false)));
+  console.log(`wrong picture no-text: ${show(d)}`);
+  assert.ok(!within(d), `the picture without its text passed: ${show(d)}`);
 });
