@@ -17,9 +17,11 @@
 //! do with the same font. The tools LaTeX uses for SVG, Inkscape (the `svg` package's
 //! `\includesvg`) and librsvg (`rsvg-convert`), do not load web fonts, as far as we know: they
 //! take the next family, DejaVu Sans, from the system, which is the font the subset was cut
-//! from, with the same outlines and advances (TeX Live and most Linux systems have it). Naming
-//! alone would save the 67 KB but leave browsers to a fallback with other widths; paths
-//! instead of text would be exact everywhere but neither searchable nor editable.
+//! from, with the same outlines and advances (TeX Live and most Linux systems have it): in
+//! Chromium, the SVG with its `@font-face` removed and DejaVu Sans installed is as close to the
+//! PNG as with it (0.002% more pixels differ). Naming alone would save the 67 KB but leave a
+//! system without DejaVu Sans (macOS, Windows) to a fallback with other widths; paths instead
+//! of text would be exact everywhere but neither searchable nor editable.
 
 use crate::draw::{self, RenderError};
 use crate::font;
