@@ -48,8 +48,8 @@ pub fn render_panels(panels: &[Panel], palette: &Palette, width: u32, height: u3
 ///
 /// [`scene::default_scale`]: crate::scene::default_scale
 pub fn render_state(state: &crate::state::State, width: u32, height: u32, base_scale: Option<f64>) -> Result<Pixmap, RenderError> {
-    let (panels, scale) = draw::state_panels(state, width, height, base_scale);
-    render_panels(&panels, state.presentation.theme.palette(), width, height, scale)
+    let (panels, palette, scale) = draw::state_panels(state, width, height, base_scale);
+    render_panels(&panels, palette, width, height, scale)
 }
 
 /// Draws `view` into `rect` (device px) of `pixmap`: its background, then its display list

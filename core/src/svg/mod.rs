@@ -54,8 +54,8 @@ pub fn render_panels(panels: &[Panel], palette: &Palette, width: u32, height: u3
 /// The SVG of `state` at `width` x `height`, `base_scale` device px per CSS px (the size's
 /// default when `None`) times the state's `scale=`: the picture `raster::render_state` draws.
 pub fn render_svg(state: &State, width: u32, height: u32, base_scale: Option<f64>) -> Result<String, RenderError> {
-    let (panels, scale) = draw::state_panels(state, width, height, base_scale);
-    render_panels(&panels, state.presentation.theme.palette(), width, height, scale)
+    let (panels, palette, scale) = draw::state_panels(state, width, height, base_scale);
+    render_panels(&panels, palette, width, height, scale)
 }
 
 /// The document up to the first shape: the root element (the family, the round caps of every

@@ -53,7 +53,7 @@ fn every_shape_and_text_of_the_walk_is_one_element() {
     for text in states {
         for theme in [Theme::Light, Theme::Dark, Theme::Contrast] {
             let s = themed(text, theme);
-            let (panels, scale) = draw::state_panels(&s, 800, 450, None);
+            let (panels, _, scale) = draw::state_panels(&s, 800, 450, None);
             let svg = render_svg(&s, 800, 450, None).unwrap();
             assert_eq!(counts(&svg), walked(&panels, 800, 450, scale), "'{text}' in {}", theme.name());
         }
