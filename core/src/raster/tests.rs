@@ -1,12 +1,11 @@
 //! Whole-renderer tests: order, placement, text, robustness, determinism.
 
-use glam::{DQuat, DVec3};
+use glam::DVec3;
 use tiny_skia::{Pixmap, PremultipliedColorU8};
 
 use super::*;
-use crate::camera::{Pose, perspective_gl};
 use crate::display::{Align, DisplayList, Marker, Rgba};
-use crate::scene::{Panel, View, ViewKind};
+use crate::scene::{Panel, View};
 use crate::theme;
 
 const RED: Rgba = Rgba::rgb(220, 30, 30);
@@ -14,17 +13,7 @@ const BLUE: Rgba = Rgba::rgb(30, 60, 220);
 const BG: Rgba = Rgba::rgb(250, 248, 243);
 
 fn view(list: DisplayList, aspect: f64) -> View {
-    let pose = Pose::orbit(DVec3::ZERO, DQuat::from_rotation_x(-0.3), 5.0);
-    View {
-        kind: ViewKind::World,
-        list,
-        view: pose.view(),
-        projection: perspective_gl(60f64.to_radians(), aspect, 0.1, 100.0),
-        background: BG,
-        palette: &theme::LIGHT,
-        caption: Vec::new(),
-        caption_corner: crate::scene::Corner::TopLeft,
-    }
+    crate::test_util::view(list, aspect, BG)
 }
 
 fn render(list: DisplayList, w: u32, h: u32) -> (Pixmap, View) {
@@ -231,14 +220,4 @@ fn a_floor_reaching_behind_the_camera_is_clipped_not_flipped() {
         assert!(is(p.pixel(x, 118).unwrap(), BLUE), "floor at ({x}, 118)");
         assert!(is(p.pixel(x, 2).unwrap(), BG), "sky at ({x}, 2)");
     }
-}
-
-#[test]
-fn pixel_rect_takes_the_pixels_whose_centres_are_inside() {
-    assert_eq!(PixelRect::of(Rect::new(0.0, 0.0, 10.0, 5.0), 100, 100), Some(PixelRect { x0: 0, y0: 0, x1: 10, y1: 5 }));
-    assert_eq!(PixelRect::of(Rect::new(0.4, 0.6, 1.2, 2.0), 100, 100), Some(PixelRect { x0: 0, y0: 1, x1: 2, y1: 3 }));
-    assert_eq!(PixelRect::of(Rect::new(-5.0, 90.0, 200.0, 50.0), 100, 100), Some(PixelRect { x0: 0, y0: 90, x1: 100, y1: 100 }));
-    assert_eq!(PixelRect::of(Rect::new(0.6, 0.0, 0.2, 5.0), 100, 100), None);
-    assert_eq!(PixelRect::of(Rect::new(200.0, 0.0, 10.0, 5.0), 100, 100), None);
-    assert_eq!(PixelRect::of(Rect::new(0.0, 0.0, f64::INFINITY, 5.0), 100, 100), None);
 }
