@@ -152,6 +152,19 @@ export async function ready(page, timeout = 60_000) {
   await page.evaluate(() => window.hypercam.ready);
 }
 
+/**
+ * A page of `browser` (from launch()) at `hash` with the keyboard on the app: a click in the
+ * world view gives the canvas the focus (and turns nothing: no movement).
+ */
+export async function focusedPage(browser, hash) {
+  const page = await browser.newPage(hash);
+  await settle(page);
+  const w = (await layout(page)).views.world;
+  await page.mouse.click(w.x + w.w / 2, w.y + 30);
+  await settle(page);
+  return page;
+}
+
 /** Waits until the app has drawn everything queued: the frame count stays put for 3 animation frames. */
 export async function settle(page, timeout = 10_000) {
   await page.evaluate((timeout) => /** @type {Promise<void>} */ (new Promise((resolve, reject) => {

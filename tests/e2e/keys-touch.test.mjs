@@ -4,7 +4,7 @@
 // one finger still turns it and still scrolls the panel.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, layout, qconj, qmul, ready, rotationAngleDeg, rotationAxis, set, settle, state } from './helpers.mjs';
+import { focusedPage, launch, layout, qconj, qmul, ready, rotationAngleDeg, rotationAxis, set, settle, state } from './helpers.mjs';
 
 let browser;
 before(async () => {
@@ -19,16 +19,6 @@ const deg = Math.PI / 180;
 /** rot(axis, angle) as [w, x, y, z]. */
 const rot = ([x, y, z], a) => [Math.cos(a / 2), x * Math.sin(a / 2), y * Math.sin(a / 2), z * Math.sin(a / 2)];
 
-async function focusedPage(hash) {
-  const page = await browser.newPage(hash);
-  await settle(page);
-  // A click in the world view gives the canvas the focus (and turns nothing: no movement).
-  const w = (await layout(page)).views.world;
-  await page.mouse.click(w.x + w.w / 2, w.y + 30);
-  await settle(page);
-  return page;
-}
-
 async function press(page, key) {
   await page.keyboard.press(key);
   await settle(page);
@@ -36,7 +26,7 @@ async function press(page, key) {
 }
 
 test('keys turn the camera about its own axes in 15° steps, move it and put it back', async () => {
-  const page = await focusedPage('');
+  const page = await focusedPage(browser, '');
   const q0 = (await state(page)).q;
   // Shift+← turns about the camera's own up axis: at the start that is world Y.
   let s = await press(page, 'Shift+ArrowLeft');
@@ -71,7 +61,7 @@ test('keys turn the camera about its own axes in 15° steps, move it and put it 
 });
 
 test('keys change the polar model\'s radius and keep its model', async () => {
-  const page = await focusedPage('model=polar&polar=30,20,6');
+  const page = await focusedPage(browser, 'model=polar&polar=30,20,6');
   const s = await press(page, '+');
   assert.equal(s.model, 'polar');
   assert.equal(s.distance, 4.8);

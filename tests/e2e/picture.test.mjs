@@ -9,7 +9,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { CLI, decodePng, launch, layout, settle } from './helpers.mjs';
+import { CLI, decodePng, focusedPage, launch, layout, settle } from './helpers.mjs';
 
 let browser;
 let tmp;
@@ -97,11 +97,7 @@ test('png() refuses bad arguments by name, and a 4K picture is made', async () =
 });
 
 test('S and the Save picture button download the PNG, named after the lesson', async () => {
-  const page = await browser.newPage('lesson=doublecover&turn=120');
-  await settle(page);
-  const w = (await layout(page)).views.world;
-  await page.mouse.click(w.x + w.w / 2, w.y + 30); // the focus, no turn
-  await settle(page);
+  const page = await focusedPage(browser, 'lesson=doublecover&turn=120');
   const [byKey] = await Promise.all([page.waitForEvent('download'), page.keyboard.press('s')]);
   assert.equal(byKey.suggestedFilename(), 'hypercam-doublecover.png');
   const saved = readFileSync(await byKey.path());
@@ -119,11 +115,7 @@ test('S and the Save picture button download the PNG, named after the lesson', a
 });
 
 test('Ctrl+P reaches the browser\'s print, with a handout of the picture, state, text and numbers', async () => {
-  const page = await browser.newPage('lesson=euler&model=euler&euler=30,90,0');
-  await settle(page);
-  const w = (await layout(page)).views.world;
-  await page.mouse.click(w.x + w.w / 2, w.y + 30);
-  await settle(page);
+  const page = await focusedPage(browser, 'lesson=euler&model=euler&euler=30,90,0');
   // Headless Chromium has no print dialog: count the calls instead, and whether the picture
   // was ready at the moment print was called.
   await page.evaluate(() => {
@@ -178,11 +170,7 @@ test('Ctrl+P reaches the browser\'s print, with a handout of the picture, state,
 });
 
 test('Ctrl+S is not swallowed by the app: it is the browser\'s', async () => {
-  const page = await browser.newPage('');
-  await settle(page);
-  const w = (await layout(page)).views.world;
-  await page.mouse.click(w.x + w.w / 2, w.y + 30);
-  await settle(page);
+  const page = await focusedPage(browser, '');
   await page.keyboard.press('Control+s');
   await page.keyboard.press('Control+o');
   await page.waitForFunction(() => window['keys'].some(([k]) => k === 'o'));

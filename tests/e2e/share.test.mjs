@@ -7,7 +7,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import jsqrModule from 'jsqr';
-import { decodePng, launch, layout, ready, settle } from './helpers.mjs';
+import { decodePng, focusedPage, launch, layout, ready, settle } from './helpers.mjs';
 
 /** @type {any} */
 const jsqr = /** @type {any} */ (jsqrModule).default || jsqrModule;
@@ -22,15 +22,6 @@ after(async () => {
 });
 
 const STATE = 'lesson=euler&model=euler&euler=30,90,0&panel=open';
-
-async function focused(hash) {
-  const page = await browser.newPage(hash);
-  await settle(page);
-  const w = (await layout(page)).views.world;
-  await page.mouse.click(w.x + w.w / 2, w.y + 30);
-  await settle(page);
-  return page;
-}
 
 /** Reads the QR code on the screen as a phone would: from a screenshot of the overlay. */
 async function readCode(page) {
@@ -47,7 +38,7 @@ async function readCode(page) {
 }
 
 test('L shows a QR code of the link to the state, readable from the back row at 1280x720', async () => {
-  const page = await focused(STATE);
+  const page = await focusedPage(browser, STATE);
   assert.equal(await page.evaluate(() => document.getElementById('share').hidden), true);
   assert.equal(await readCode(page), null, 'no code before');
   await page.keyboard.press('l');
