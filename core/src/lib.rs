@@ -12,6 +12,7 @@
 //! Nothing here knows about a GPU, egui or the browser. The tiny-skia renderer sits behind
 //! the `raster` feature so that the web build does not carry it.
 
+pub mod animate;
 pub mod arcball;
 pub mod axis;
 pub mod camera;

@@ -28,8 +28,9 @@ const LAYERS: &[(u8, &[&str])] = &[
     // What a state shows: the numbers (the JSON report) and the pictures (display lists).
     (3, &["report", "lessons::*::report", "scene", "lessons::*::scene", "lessons::matrices::ndc"]),
     // The registry (a lesson folder's mod.rs is named after the folder, `lessons::NAME`), and
-    // the renderer, which draws the scene's panels.
-    (4, &["lessons", "lessons::*", "raster"]),
+    // the renderer, which draws the scene's panels; `animate` parses each frame's state with the
+    // registry, and the renderer's animation encoders draw the frames.
+    (4, &["lessons", "lessons::*", "raster", "animate", "raster::animation", "raster::animated_gif", "raster::apng"]),
     // The apps: the browser's and the CLI.
     (5, &["web::*", "bin"]),
 ];

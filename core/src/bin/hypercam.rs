@@ -2,14 +2,19 @@
 //!
 //! ```text
 //! hypercam render STATE -o out.png [--view VIEWS] [--size WxH] [--scale S]
+//! hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
 //! hypercam inspect STATE
 //! hypercam lessons
 //! ```
+//! `--animate` sweeps one number of the state over the frames (see `hypercam_core::animate`):
+//! an animated GIF, an APNG, or a folder of `frame-0001.png`…, each frame drawn as a still.
+//!
 //! Exit status: 0 on success, 2 for a bad STATE or bad arguments (one line on stderr naming
 //! what is wrong), 1 when the picture cannot be written.
 
 use std::process::ExitCode;
 
+use hypercam_core::animate::{self, Spec};
 use hypercam_core::json::Json;
 use hypercam_core::lessons::LESSONS;
 use hypercam_core::presentation::Views;
@@ -19,12 +24,18 @@ use hypercam_core::state::State;
 
 const USAGE: &str = "usage:
   hypercam render STATE -o out.png [--view VIEWS] [--size WxH] [--scale S]
+  hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
   hypercam inspect STATE
   hypercam lessons
 STATE is the demo's state string (the page's URL hash), e.g. 'model=euler&euler=30,90,0'.
 Quote it: '&' means something to the shell. The empty string '' is the default state.
 --view VIEWS overrides the state's views=: a comma list of world, camera, hypersphere (or both).
---scale S is device px per CSS px (default: 1 per 540 px of the shorter side), times scale=.";
+--scale S is device px per CSS px (default: 1 per 540 px of the shorter side), times scale=.
+--animate sweeps one number of STATE: KEY=FROM..TO (turn=0..720, t=0..1, replay=0..1, fov=30..90),
+  KEY.C=FROM..TO for the C-th number of a tuple (euler.3=0..90, polar.el=0..90, p1.x=-0.5..0.5)
+  or KEY=F1,F2..T1,T2 for all of it (p1=0,0..0.5,0.3). FROM..TO includes TO; FROM..<TO stops a
+  step short, for a seamless loop (turn=0..<720). --frames N: 2 to 1000 (60); --fps F: 1 to 50 (30).
+  -o NAME.gif: a looping GIF; NAME.png: a looping APNG; DIR/: DIR/frame-0001.png, ... (PNGs).";
 
 /// The largest picture side accepted (tiny-skia allocates width x height x 4 bytes).
 const MAX_SIDE: u32 = 8192;
@@ -133,6 +144,7 @@ fn render(args: &[String]) -> Result<(), Failure> {
     let mut views: Option<Views> = None;
     let (mut width, mut height) = (1920u32, 1080u32);
     let mut scale: Option<f64> = None;
+    let (mut animation, mut frames, mut fps): (Option<&str>, Option<&str>, Option<&str>) = (None, None, None);
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         let mut value = |flag: &str| it.next().map(String::as_str).ok_or_else(|| Failure::Usage(format!("{flag} needs a value")));
@@ -155,6 +167,9 @@ fn render(args: &[String]) -> Result<(), Failure> {
                     .ok_or_else(|| Failure::Usage(format!("--scale '{v}' is not a number from 0.25 to 16")))?;
                 scale = Some(s);
             }
+            "--animate" => animation = Some(value("--animate")?),
+            "--frames" => frames = Some(value("--frames")?),
+            "--fps" => fps = Some(value("--fps")?),
             flag if flag.starts_with('-') && flag.len() > 1 => {
                 return Err(Failure::Usage(format!("unknown option '{flag}'")));
             }
@@ -167,6 +182,40 @@ fn render(args: &[String]) -> Result<(), Failure> {
     }
     let state_text = state_text.ok_or_else(|| Failure::Usage("render needs a STATE ('' for the default)".to_owned()))?;
     let out = out.ok_or_else(|| Failure::Usage("render needs -o out.png".to_owned()))?;
+    let Some(spec) = animation else {
+        if let Some(flag) = [("--frames", frames), ("--fps", fps)].iter().find_map(|(f, v)| v.map(|_| f)) {
+            return Err(Failure::Usage(format!("{flag} needs --animate KEY=FROM..TO")));
+        }
+        return still(state_text, out, views, (width, height), scale);
+    };
+    let usage = |e: animate::AnimateError| Failure::Usage(e.to_string());
+    let spec = Spec::parse(spec).map_err(usage)?;
+    let frames = frames.map_or(Ok(animate::DEFAULT_FRAMES), animate::parse_frames).map_err(usage)?;
+    let fps = fps.map_or(Ok(animate::DEFAULT_FPS), animate::parse_fps).map_err(usage)?;
+    let kind = raster::animation::Kind::of(out).map_err(Failure::Usage)?;
+    let base = parse_state(state_text)?;
+    let (frames, warnings) = animate::frames(&base, &spec, frames).map_err(|e| match e {
+        animate::AnimateError::Spec(m) => Failure::Usage(m),
+        other => Failure::State(other.to_string()),
+    })?;
+    for w in &warnings {
+        eprintln!("hypercam: warning: {w}");
+    }
+    let states: Vec<State> = frames
+        .into_iter()
+        .map(|f| {
+            let mut state = f.state;
+            if let Some(views) = views {
+                state.presentation.views = views;
+            }
+            state
+        })
+        .collect();
+    raster::animation::write(&states, kind, out, width, height, scale, fps).map_err(|e| Failure::Output(e.to_string()))
+}
+
+/// One picture of one state: a PNG.
+fn still(state_text: &str, out: &str, views: Option<Views>, (width, height): (u32, u32), scale: Option<f64>) -> Result<(), Failure> {
     let mut state = parse_state(state_text)?;
     // Only what it writes: a PNG in a file called .svg would open as an error in every program.
     let extension = std::path::Path::new(out).extension().and_then(|e| e.to_str()).unwrap_or("");

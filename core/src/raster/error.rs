@@ -1,8 +1,8 @@
 //! The renderer's one error type.
 //!
-//! tiny-skia reports an impossible pixmap (zero or too large) as `None` and PNG trouble as
-//! its `png` crate's errors; both are turned into [`RenderError`] here, so that callers (the
-//! CLI, the snapshot tests) handle one typed error and nothing in the renderer panics.
+//! tiny-skia reports an impossible pixmap (zero or too large) as `None`, and the PNG, APNG and
+//! GIF encoders report their crates' errors; all are turned into [`RenderError`] here, so that
+//! callers (the CLI, the snapshot tests) handle one typed error and nothing in the renderer panics.
 
 use std::fmt;
 
@@ -14,7 +14,7 @@ pub enum RenderError {
     InvalidSize { width: u32, height: u32 },
     /// The pixel scale (device pixels per CSS pixel) is not a finite positive number.
     InvalidScale(f32),
-    /// The PNG encoder failed.
+    /// An encoder failed; the text starts with the format (`PNG: `, `APNG: `, `GIF: `).
     Encode(String),
     /// The bytes are not a PNG tiny-skia can read.
     Decode(String),
@@ -27,7 +27,7 @@ impl fmt::Display for RenderError {
                 write!(f, "cannot make a {width}x{height} picture (zero or too large)")
             }
             RenderError::InvalidScale(s) => write!(f, "invalid pixel scale {s} (must be finite and > 0)"),
-            RenderError::Encode(e) => write!(f, "PNG encoding failed: {e}"),
+            RenderError::Encode(e) => write!(f, "encoding failed: {e}"),
             RenderError::Decode(e) => write!(f, "PNG decoding failed: {e}"),
         }
     }

@@ -21,6 +21,9 @@ use crate::scene::{Panel, View};
 use crate::theme::Palette;
 use crate::viewport::Rect;
 
+pub mod animated_gif;
+pub mod animation;
+pub mod apng;
 mod clip;
 mod error;
 mod paint;

@@ -11,7 +11,7 @@ use super::RenderError;
 
 /// The PNG file of a pixmap.
 pub fn encode_png(pixmap: &Pixmap) -> Result<Vec<u8>, RenderError> {
-    pixmap.encode_png().map_err(|e| RenderError::Encode(e.to_string()))
+    pixmap.encode_png().map_err(|e| RenderError::Encode(format!("PNG: {e}")))
 }
 
 /// A pixmap from PNG bytes (any colour type and depth the `png` crate reads).
