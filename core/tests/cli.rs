@@ -135,3 +135,111 @@ fn a_pasted_url_means_the_same_as_in_the_page() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(String::from_utf8_lossy(&o.stdout).starts_with("{\"state\":\"q=0,1,0,0\""));
 }
+
+/// A fresh folder for one test's files.
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("hypercam-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn animate_refuses_bad_specs_options_and_outputs_with_status_2() {
+    let dir = scratch("animate-bad");
+    let gif = dir.join("x.gif");
+    let gif = gif.to_str().unwrap();
+    let dc = "lesson=doublecover&q=0.5,0.5,0.5,0.5";
+    for (args, first_line) in [
+        (
+            &[dc, "--animate", "turn=0..800"][..],
+            "hypercam: bad state: frame 60 (lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=800): turn: 800 is out of range",
+        ),
+        (&[dc, "--animate", "turn=0..inf"], "hypercam: --animate 'turn=0..inf': TO 'inf' is not a finite number"),
+        (&[dc, "--animate", "turn=0-720"], "hypercam: --animate 'turn=0-720': '0-720' is not FROM..TO"),
+        (&[dc, "--animate", "theme=0..1"], "hypercam: --animate 'theme=0..1': theme is a word, not a number"),
+        (&[dc, "--animate", "euler.9=0..1"], "hypercam: --animate 'euler.9=0..1': euler has no number '9'"),
+        (&["lesson=euler&model=euler", "--animate", "turn=0..720"], "hypercam: bad state: --animate turn=0..720: the state ignores it"),
+        (&[dc, "--animate", "turn=0..720", "--frames", "1"], "hypercam: --frames '1' is not a whole number from 2 to 1000"),
+        (&[dc, "--animate", "turn=0..720", "--frames", "1001"], "hypercam: --frames '1001' is not"),
+        (&[dc, "--animate", "turn=0..720", "--fps", "0"], "hypercam: --fps '0' is not a whole number of frames a second from 1 to 50"),
+        (&[dc, "--animate", "turn=0..720", "--fps", "60"], "hypercam: --fps '60' is not"),
+        (&[dc, "--frames", "10"], "hypercam: --frames needs --animate KEY=FROM..TO"),
+        (&[dc, "--fps", "10"], "hypercam: --fps needs --animate KEY=FROM..TO"),
+        (&["q=0,0,0,0", "--animate", "turn=0..720"], "hypercam: bad state: q: a zero quaternion"),
+    ] {
+        let mut all = vec!["render"];
+        all.extend_from_slice(args);
+        all.extend_from_slice(&["-o", gif, "--size", "64x36"]);
+        let o = hypercam(&all);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let err = stderr(&o);
+        assert!(err.lines().next().unwrap_or("").starts_with(first_line), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+    let o = hypercam(&["render", dc, "-o", gif, "--animate"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).starts_with("hypercam: --animate needs a value"), "{}", stderr(&o));
+    // An output that cannot hold an animation, named with its extension.
+    for out in ["x.svg", "x.jpg", "x"] {
+        let path = dir.join(out);
+        let o = hypercam(&["render", dc, "--animate", "turn=0..720", "-o", path.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(2), "{out}");
+        assert!(stderr(&o).contains("as an animation: write NAME.gif, NAME.png (APNG) or a folder DIR/"), "{}", stderr(&o));
+        assert!(!path.exists());
+    }
+    assert!(!std::path::Path::new(gif).exists(), "nothing is written on a refusal");
+    // A folder that cannot be made is an output failure.
+    let o = hypercam(&["render", dc, "--animate", "turn=0..720", "--frames", "2", "--size", "64x36", "-o", "/proc/nope/"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).starts_with("hypercam: cannot write /proc/nope"), "{}", stderr(&o));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn each_frame_in_a_folder_is_the_still_of_its_state_byte_for_byte() {
+    let dir = scratch("animate-frames");
+    let frames = dir.join("frames/");
+    let eu = "lesson=euler&model=euler&euler=30,-90,0";
+    let o = hypercam(&[
+        "render",
+        eu,
+        "--animate",
+        "replay=0..1",
+        "--frames",
+        "5",
+        "--size",
+        "160x90",
+        "--view",
+        "world,camera",
+        "-o",
+        &format!("{}/", frames.display()),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let names: Vec<String> = {
+        let mut n: Vec<String> = std::fs::read_dir(&frames).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+        n.sort();
+        n
+    };
+    assert_eq!(names, ["frame-0001.png", "frame-0002.png", "frame-0003.png", "frame-0004.png", "frame-0005.png"]);
+    for (k, replay) in ["0", "0.25", "0.5", "0.75", "1"].iter().enumerate() {
+        let still = dir.join(format!("still-{k}.png"));
+        let state = if *replay == "0" { eu.to_owned() } else { format!("{eu}&replay={replay}") };
+        let o = hypercam(&["render", &state, "--size", "160x90", "--view", "world,camera", "-o", still.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert_eq!(std::fs::read(frames.join(&names[k])).unwrap(), std::fs::read(&still).unwrap(), "frame {k}: replay={replay}");
+    }
+    // The GIF and the APNG are written too, and the same run twice gives the same bytes.
+    for out in ["a.gif", "a.png"] {
+        let path = dir.join(out);
+        let run = || {
+            let o = hypercam(&["render", eu, "--animate", "replay=0..<1", "--frames", "3", "--size", "160x90", "-o", path.to_str().unwrap()]);
+            assert!(o.status.success(), "{}", stderr(&o));
+            std::fs::read(&path).unwrap()
+        };
+        let first = run();
+        assert_eq!(first, run(), "{out}: deterministic");
+        assert!(first.starts_with(if out.ends_with("gif") { b"GIF89a" } else { b"\x89PNG" }), "{out}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

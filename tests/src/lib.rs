@@ -78,3 +78,36 @@ pub fn snapshots() -> Vec<Snapshot> {
     let lessons = key_states().map(|(l, key, state)| Snapshot { name: format!("lesson-{}-{key}", l.info().name), state });
     named.chain(lessons).collect()
 }
+
+/// One lesson's animation for the goldens: its state, the `--animate` spec and the number of
+/// frames (the chosen frames are the first, the middle and the last).
+#[derive(Clone, Copy, Debug)]
+pub struct Animation {
+    pub lesson: &'static str,
+    pub state: &'static str,
+    pub spec: &'static str,
+}
+
+/// The size of the animation goldens (small: each golden holds several frames).
+pub const ANIMATION_SIZE: (u32, u32) = (320, 180);
+/// The frames of each animation golden, and their rate.
+pub const ANIMATION_FRAMES: usize = 3;
+pub const ANIMATION_FPS: u32 = 10;
+
+/// A motion per lesson, the one a lecturer would put on a slide (each lesson has one: tested).
+pub const ANIMATIONS: &[Animation] = &[
+    // The probe walks across the frustum, leaving NDC's cube at both sides.
+    Animation { lesson: "matrices", state: "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8", spec: "probe.x=-3..3" },
+    // Up to the pole, where azimuth stops meaning anything.
+    Animation { lesson: "polar", state: "lesson=polar&model=polar&polar=40,20,5", spec: "polar.el=20..90" },
+    // The smooth turn about the lost axis, out and back, while the Euler angles jump.
+    Animation { lesson: "euler", state: "lesson=euler&model=euler&euler=30,-90,0", spec: "replay=0..1" },
+    // q2 grows an i component: the two products part.
+    Animation { lesson: "algebra", state: "lesson=algebra&q=0.5,-0.6123724356957945,-0.6123724356957945,0", spec: "q2.x=0..1" },
+    // Two full turns: q to −q and back.
+    Animation { lesson: "doublecover", state: "lesson=doublecover&q=0.5,0.5,0.5,0.5", spec: "turn=0..720" },
+    // The drag from its press point to where the opening state has it.
+    Animation { lesson: "arcball", state: "lesson=arcball&q=0.9,0.1,0.3,0.1&p0=-0.45,0.25&p1=0.25,0.4", spec: "p1=-0.45,0.25..0.25,0.4" },
+    // From key a to key b.
+    Animation { lesson: "slerp", state: "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.5", spec: "t=0..1" },
+];

@@ -1,8 +1,11 @@
 //! An animated PNG (APNG) with the `png` crate's encoder, looping forever.
 //!
-//! Every frame is a whole RGBA picture (no palette: the frames are exact, the still PNG's
-//! pixels), shown for exactly `1 / fps` s (APNG writes a delay as a fraction). The first frame
-//! is the file's default image too, so a viewer that does not know APNG shows frame 1.
+//! Every frame is a whole RGB picture (no palette: the frames are exact, the still PNG's pixels;
+//! no alpha: the renderer's pictures are opaque, and a quarter less to compress), shown for
+//! exactly `1 / fps` s (APNG writes a delay as a fraction). The first frame is the file's
+//! default image too, so a viewer that does not know APNG shows frame 1. Compression is the png
+//! crate's `High`: an animation is written once and played many times (it costs a few ms a
+//! frame over `Balanced` at 1080p, see the bench, for files some 10% smaller).
 
 use std::io::Write;
 
@@ -32,7 +35,8 @@ impl<W: Write> ApngWriter<W> {
             return Err(RenderError::InvalidSize { width, height });
         }
         let mut encoder = png::Encoder::new(out, width, height);
-        encoder.set_color(png::ColorType::Rgba);
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_compression(png::Compression::High);
         encoder.set_depth(png::BitDepth::Eight);
         // 0 plays: forever.
         encoder.set_animated(frames, 0).map_err(encode_error)?;
@@ -42,7 +46,7 @@ impl<W: Write> ApngWriter<W> {
     }
 
     /// Appends one frame (the writer's size; the renderer's pictures are opaque, so their
-    /// premultiplied RGBA is the straight RGBA PNG stores).
+    /// premultiplied RGBA is straight RGBA, and the alpha is left out).
     pub fn push(&mut self, pixmap: &Pixmap) -> Result<(), RenderError> {
         if (pixmap.width(), pixmap.height()) != (self.width, self.height) {
             return Err(RenderError::InvalidSize { width: pixmap.width(), height: pixmap.height() });
@@ -50,7 +54,8 @@ impl<W: Write> ApngWriter<W> {
         if self.written == self.frames {
             return Err(RenderError::Encode(format!("APNG: more than the {} frames announced", self.frames)));
         }
-        self.writer.write_image_data(pixmap.data()).map_err(encode_error)?;
+        let rgb: Vec<u8> = pixmap.data().chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
+        self.writer.write_image_data(&rgb).map_err(encode_error)?;
         self.written += 1;
         Ok(())
     }

@@ -1,0 +1,196 @@
+//! The animations of `render --animate`: a golden per lesson (exact bytes of the APNG and the
+//! GIF of its motion, in `snapshots/animations/`; `UPDATE_SNAPSHOTS=1` rewrites them and a
+//! mismatch writes `NAME.new.png` / `NAME.new.gif` beside them), and the files decoded with the
+//! png and gif crates: frame counts, sizes, delays, looping, and each frame against the still
+//! picture of its state.
+
+use std::io::Cursor;
+use std::path::PathBuf;
+
+use hypercam_core::animate::{self, Spec};
+use hypercam_core::lessons::LESSONS;
+use hypercam_core::raster::{self, animation};
+use hypercam_core::state::State;
+use hypercam_tests::{ANIMATION_FPS, ANIMATION_FRAMES, ANIMATION_SIZE, ANIMATIONS, Animation};
+
+fn dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("snapshots").join("animations")
+}
+
+/// The frames' states of an animation with `n` frames.
+fn states(a: &Animation, n: usize) -> Vec<State> {
+    let base = State::parse(a.state).unwrap_or_else(|e| panic!("{}: {e}", a.lesson)).state;
+    let spec = Spec::parse(a.spec).unwrap_or_else(|e| panic!("{}: {e}", a.lesson));
+    let (frames, warnings) = animate::frames(&base, &spec, n).unwrap_or_else(|e| panic!("{}: {e}", a.lesson));
+    assert!(warnings.is_empty(), "{}: {warnings:?}", a.lesson);
+    frames.into_iter().map(|f| f.state).collect()
+}
+
+/// The still picture of each state, RGBA.
+fn stills(states: &[State], (w, h): (u32, u32)) -> Vec<Vec<u8>> {
+    states.iter().map(|s| raster::render_state(s, w, h, None).expect("render").data().to_vec()).collect()
+}
+
+struct Apng {
+    width: u32,
+    height: u32,
+    plays: u32,
+    /// Each frame's delay as (numerator, denominator) seconds, and its RGB.
+    frames: Vec<((u16, u16), Vec<u8>)>,
+}
+
+fn decode_apng(bytes: &[u8]) -> Apng {
+    let mut reader = png::Decoder::new(Cursor::new(bytes)).read_info().expect("APNG header");
+    let info = reader.info();
+    let (width, height) = (info.width, info.height);
+    let actl = info.animation_control.expect("an acTL chunk: animated");
+    let mut frames = Vec::new();
+    for _ in 0..actl.num_frames {
+        let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+        let out = reader.next_frame(&mut buf).expect("frame");
+        let fctl = reader.info().frame_control.expect("an fcTL chunk a frame");
+        assert_eq!((fctl.width, fctl.height, fctl.x_offset, fctl.y_offset), (width, height, 0, 0), "whole frames");
+        assert_eq!(out.color_type, png::ColorType::Rgb);
+        buf.truncate(out.buffer_size());
+        frames.push(((fctl.delay_num, fctl.delay_den), buf));
+    }
+    Apng { width, height, plays: actl.num_plays, frames }
+}
+
+struct Gif {
+    width: u16,
+    height: u16,
+    repeat: gif::Repeat,
+    /// Each frame's delay (hundredths of a second) and its RGBA.
+    frames: Vec<(u16, Vec<u8>)>,
+}
+
+fn decode_gif(bytes: &[u8]) -> Gif {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options.read_info(Cursor::new(bytes)).expect("GIF header");
+    let (width, height) = (decoder.width(), decoder.height());
+    let mut frames = Vec::new();
+    while let Some(frame) = decoder.read_next_frame().expect("frame") {
+        assert_eq!((frame.left, frame.top, frame.width, frame.height), (0, 0, width, height), "whole frames");
+        frames.push((frame.delay, frame.buffer.to_vec()));
+    }
+    Gif { width, height, repeat: decoder.repeat(), frames }
+}
+
+#[test]
+fn every_lesson_has_an_animation() {
+    for l in LESSONS {
+        let name = l.info().name;
+        let a = ANIMATIONS.iter().find(|a| a.lesson == name).unwrap_or_else(|| panic!("{name}: add its motion to ANIMATIONS"));
+        let s = State::parse(a.state).unwrap().state;
+        assert_eq!(s.lesson, Some(l), "{name}: the state is in the lesson");
+    }
+    assert_eq!(ANIMATIONS.len(), LESSONS.len(), "one a lesson");
+}
+
+#[test]
+fn animations_match_their_goldens() {
+    let update = std::env::var_os("UPDATE_SNAPSHOTS").is_some_and(|v| v == "1");
+    std::fs::create_dir_all(dir()).expect("animations dir");
+    let (w, h) = ANIMATION_SIZE;
+    let mut failures = Vec::new();
+    for a in ANIMATIONS {
+        let frames = states(a, ANIMATION_FRAMES);
+        let apng = animation::apng(&frames, w, h, None, ANIMATION_FPS).expect("APNG");
+        let gif = animation::gif(&frames, w, h, None, ANIMATION_FPS).expect("GIF");
+        for (ext, bytes) in [("png", &apng), ("gif", &gif)] {
+            let golden = dir().join(format!("{}.{ext}", a.lesson));
+            let new = dir().join(format!("{}.new.{ext}", a.lesson));
+            let _ = std::fs::remove_file(&new);
+            if update {
+                std::fs::write(&golden, bytes).expect("write golden");
+                continue;
+            }
+            match std::fs::read(&golden) {
+                Ok(g) if &g == bytes => {}
+                Ok(_) => {
+                    std::fs::write(&new, bytes).expect("write .new");
+                    failures.push(format!("{}.{ext}: the bytes differ from the golden (see {})", a.lesson, new.display()));
+                }
+                Err(_) => {
+                    std::fs::write(&new, bytes).expect("write .new");
+                    failures.push(format!("{}.{ext}: no golden (run with UPDATE_SNAPSHOTS=1 to create it)", a.lesson));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "animation golden mismatches:\n  {}", failures.join("\n  "));
+}
+
+#[test]
+fn the_goldens_are_small_and_each_belongs_to_a_lesson() {
+    for entry in std::fs::read_dir(dir()).expect("animations dir") {
+        let entry = entry.expect("entry");
+        let name = entry.file_name().into_string().expect("utf-8 name");
+        if name.contains(".new.") {
+            continue;
+        }
+        let stem = name.strip_suffix(".png").or_else(|| name.strip_suffix(".gif")).unwrap_or_else(|| panic!("{name}: not an animation golden"));
+        assert!(ANIMATIONS.iter().any(|a| a.lesson == stem), "{name} has no entry in ANIMATIONS: remove it");
+        let len = entry.metadata().expect("metadata").len();
+        assert!(len <= 120 * 1024, "{name} is {len} bytes");
+    }
+}
+
+#[test]
+fn an_apng_holds_every_frame_exactly_at_its_rate_looping() {
+    let (w, h) = (200, 120);
+    for a in ANIMATIONS {
+        let frames = states(a, 4);
+        let decoded = decode_apng(&animation::apng(&frames, w, h, None, 25).expect("APNG"));
+        assert_eq!((decoded.width, decoded.height, decoded.plays), (w, h, 0), "{}: size, forever", a.lesson);
+        assert_eq!(decoded.frames.len(), 4, "{}", a.lesson);
+        for (k, ((delay, picture), still)) in decoded.frames.iter().zip(stills(&frames, (w, h))).enumerate() {
+            assert_eq!(*delay, (1, 25), "{} frame {k}: 1/25 s", a.lesson);
+            let rgb: Vec<u8> = still.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
+            assert!(still.chunks_exact(4).all(|p| p[3] == 255), "{} frame {k}: the still is opaque", a.lesson);
+            assert!(picture == &rgb, "{} frame {k}: the APNG frame is the still of its state, pixel for pixel", a.lesson);
+        }
+    }
+}
+
+#[test]
+fn a_gif_holds_every_frame_at_its_rate_looping_close_to_the_still() {
+    let (w, h) = (320, 180);
+    let a = ANIMATIONS.iter().find(|a| a.lesson == "doublecover").unwrap();
+    let frames = states(a, 7);
+    let bytes = animation::gif(&frames, w, h, None, 30).expect("GIF");
+    let decoded = decode_gif(&bytes);
+    assert_eq!((decoded.width, decoded.height), (320, 180));
+    assert_eq!(decoded.repeat, gif::Repeat::Infinite);
+    assert_eq!(decoded.frames.len(), 7);
+    let delays: Vec<u16> = decoded.frames.iter().map(|f| f.0).collect();
+    assert_eq!(delays, [3, 4, 3, 3, 4, 3, 3], "30 fps in hundredths: 7 frames in 0.23 s");
+    // The palette: how far each frame is from the still, per channel.
+    for (k, ((_, picture), still)) in decoded.frames.iter().zip(stills(&frames, (w, h))).enumerate() {
+        let (mut exact, mut sum, mut worst) = (0usize, 0u64, 0u8);
+        for (p, s) in picture.chunks_exact(4).zip(still.chunks_exact(4)) {
+            let d = (0..3).map(|c| p[c].abs_diff(s[c])).max().unwrap_or(0);
+            exact += usize::from(d == 0);
+            sum += u64::from(d);
+            worst = worst.max(d);
+        }
+        let n = (w * h) as usize;
+        let (share, mean) = (exact as f64 / n as f64, sum as f64 / n as f64);
+        println!("GIF frame {k}: {:.1}% of pixels exact, mean error {mean:.2}, worst {worst} levels", 100.0 * share);
+        assert!(share > 0.8 && mean < 2.0, "frame {k}: {:.1}% exact, mean error {mean:.2}", 100.0 * share);
+    }
+    assert_eq!(bytes, animation::gif(&frames, w, h, None, 30).expect("GIF"), "the same frames, the same bytes");
+}
+
+#[test]
+fn a_turn_over_the_open_range_loops_without_a_repeated_frame() {
+    let a = ANIMATIONS.iter().find(|a| a.lesson == "doublecover").unwrap();
+    let open = Animation { spec: "turn=0..<720", ..*a };
+    let closed = states(a, 4);
+    let looped = states(&open, 4);
+    assert_eq!(closed[3].orientation(), closed[0].orientation(), "720° is where it started: a closed range shows it twice");
+    assert_eq!(looped.iter().map(|s| s.turn).collect::<Vec<_>>(), [0.0, 180.0, 360.0, 540.0]);
+    assert_eq!(closed.iter().map(|s| s.turn).collect::<Vec<_>>(), [0.0, 240.0, 480.0, 720.0]);
+}
