@@ -6,6 +6,7 @@
 
 use std::time::Instant;
 
+use hypercam_core::animate::{self, Spec};
 use hypercam_core::lessons::LESSONS;
 use hypercam_core::raster;
 use hypercam_core::report::report;
@@ -47,6 +48,65 @@ fn render_ms(state: &State, w: u32, h: u32, runs: usize) -> (f64, usize) {
         png_len = raster::encode_png(&p).map(|b| b.len()).unwrap_or(0);
     }
     (ms, png_len)
+}
+
+/// The 10 s 1080p animation of the double cover's two turns, `turn=0..<720` over 300 frames at
+/// 30 fps, as a GIF and as an APNG: render and encode ms a frame, the total and the file, against
+/// a still 1080p render + PNG measured in the same run. Each frame of either file is encoded on
+/// its own (a GIF frame has its own palette and LZW stream, an APNG frame its own deflate
+/// stream), so the figures of every 10th frame, times 10, are the whole file's; set
+/// `HYPERCAM_BENCH_FULL=1` to encode all 300.
+fn animation_figures() {
+    let full = std::env::var_os("HYPERCAM_BENCH_FULL").is_some_and(|v| v == "1");
+    let (w, h, n, fps) = (1920, 1080, 300, 30);
+    let base = State::parse("lesson=doublecover&q=0.5,0.5,0.5,0.5").expect("bench state").state;
+    let spec = Spec::parse("turn=0..<720").expect("bench spec");
+    let (frames, _) = animate::frames(&base, &spec, n).expect("bench frames");
+    let step = if full { 1 } else { 10 };
+    let chosen: Vec<&State> = frames.iter().step_by(step).map(|f| &f.state).collect();
+    let still = median_ms(5, || {
+        let p = raster::render_state(chosen[1], w, h, None).expect("render");
+        std::hint::black_box(raster::encode_png(&p).expect("png"));
+    });
+    let count = u32::try_from(chosen.len()).expect("frames");
+    let mut gif = raster::animated_gif::GifWriter::new(Vec::new(), w, h, fps).expect("gif");
+    let mut apng_bytes = Vec::new();
+    let mut apng = raster::apng::ApngWriter::new(&mut apng_bytes, w, h, count, fps).expect("apng");
+    let (mut render, mut gif_ms, mut apng_ms) = (0.0, 0.0, 0.0);
+    let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
+    for s in &chosen {
+        let t = Instant::now();
+        let p = raster::render_state(s, w, h, None).expect("render");
+        render += ms(t);
+        let t = Instant::now();
+        gif.push(&p).expect("gif frame");
+        gif_ms += ms(t);
+        let t = Instant::now();
+        apng.push(&p).expect("apng frame");
+        apng_ms += ms(t);
+    }
+    let gif_len = gif.finish().expect("gif").len();
+    apng.finish().expect("apng");
+    let k = f64::from(count);
+    let scale = n as f64 / k;
+    let (r, g, a) = (render / k, gif_ms / k, apng_ms / k);
+    let how = if full { "all 300 frames".to_owned() } else { format!("every {step}th frame ({count}), times {scale:.0}") };
+    println!("animation {w}x{h}, {n} frames at {fps} fps (10 s) of turn=0..<720, measured on {how}:");
+    println!("  still render + PNG (baseline): {still:.1} ms");
+    println!(
+        "  GIF:  render {r:.1} + encode {g:.1} = {:.1} ms a frame ({:.2}x the still); {:.1} s in all; {:.1} MB",
+        r + g,
+        (r + g) / still,
+        (r + g) * n as f64 / 1e3,
+        gif_len as f64 * scale / 1048576.0
+    );
+    println!(
+        "  APNG: render {r:.1} + encode {a:.1} = {:.1} ms a frame ({:.2}x the still); {:.1} s in all; {:.1} MB",
+        r + a,
+        (r + a) / still,
+        (r + a) * n as f64 / 1e3,
+        apng_bytes.len() as f64 * scale / 1048576.0
+    );
 }
 
 fn main() {
@@ -114,4 +174,6 @@ fn main() {
         let pixels = f64::from(w * h) / f64::from(960 * 540);
         println!("render {w}x{h}: {ms:.1} ms = {:.2}x the baseline for {pixels:.0}x its pixels; PNG {:.0} KB", ms / base, png as f64 / 1024.0);
     }
+
+    animation_figures();
 }

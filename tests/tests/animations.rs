@@ -61,8 +61,11 @@ struct Gif {
     width: u16,
     height: u16,
     repeat: gif::Repeat,
-    /// Each frame's delay (hundredths of a second) and its RGBA.
+    /// Each frame's delay (hundredths of a second) and its RGBA, as shown: the frame over the
+    /// ones before (disposal keep), its transparent pixels showing what was there.
     frames: Vec<(u16, Vec<u8>)>,
+    /// How many pixels each frame writes (the others are transparent: unchanged).
+    written: Vec<usize>,
 }
 
 fn decode_gif(bytes: &[u8]) -> Gif {
@@ -70,12 +73,22 @@ fn decode_gif(bytes: &[u8]) -> Gif {
     options.set_color_output(gif::ColorOutput::RGBA);
     let mut decoder = options.read_info(Cursor::new(bytes)).expect("GIF header");
     let (width, height) = (decoder.width(), decoder.height());
-    let mut frames = Vec::new();
+    let (mut frames, mut written) = (Vec::new(), Vec::new());
+    let mut canvas = vec![0u8; usize::from(width) * usize::from(height) * 4];
     while let Some(frame) = decoder.read_next_frame().expect("frame") {
         assert_eq!((frame.left, frame.top, frame.width, frame.height), (0, 0, width, height), "whole frames");
-        frames.push((frame.delay, frame.buffer.to_vec()));
+        assert_eq!(frame.dispose, gif::DisposalMethod::Keep);
+        let mut count = 0;
+        for (c, p) in canvas.chunks_exact_mut(4).zip(frame.buffer.chunks_exact(4)) {
+            if p[3] != 0 {
+                c.copy_from_slice(p);
+                count += 1;
+            }
+        }
+        frames.push((frame.delay, canvas.clone()));
+        written.push(count);
     }
-    Gif { width, height, repeat: decoder.repeat(), frames }
+    Gif { width, height, repeat: decoder.repeat(), frames, written }
 }
 
 #[test]
@@ -165,6 +178,8 @@ fn a_gif_holds_every_frame_at_its_rate_looping_close_to_the_still() {
     assert_eq!((decoded.width, decoded.height), (320, 180));
     assert_eq!(decoded.repeat, gif::Repeat::Infinite);
     assert_eq!(decoded.frames.len(), 7);
+    assert_eq!(decoded.written[0], (w * h) as usize, "the first frame is whole");
+    assert!(decoded.written[1..].iter().all(|n| *n < (w * h) as usize / 2), "then only what changed: {:?}", decoded.written);
     let delays: Vec<u16> = decoded.frames.iter().map(|f| f.0).collect();
     assert_eq!(delays, [3, 4, 3, 3, 4, 3, 3], "30 fps in hundredths: 7 frames in 0.23 s");
     // The palette: how far each frame is from the still, per channel.

@@ -10,6 +10,13 @@
 //! of the pixels (NeuQuant has no random seed), so the same frames give the same bytes, run to
 //! run, and a golden can be compared byte for byte.
 //!
+//! Only what changed: a pixel equal to the previous frame's is written transparent, and every
+//! frame is kept under the next (disposal "keep"), so it shows the colour it had. The flat
+//! backgrounds and the still parts of a view become long runs of one index, which LZW packs
+//! into almost nothing, and NeuQuant's 256 entries go to what moves. NeuQuant could in principle
+//! give a visible colour the transparent entry; a frame where it does is written whole instead
+//! (checked pixel by pixel), so no pixel is ever lost.
+//!
 //! The delays: GIF counts them in hundredths of a second, so 30 frames a second (3⅓ cs) cannot
 //! be written exactly. Frame k is shown from `round(100 k / fps)` cs to `round(100 (k+1) / fps)`
 //! cs: delays of 3, 4, 3 cs at 30 fps, and N frames last exactly `N / fps` seconds (rounded to
@@ -41,6 +48,8 @@ pub struct GifWriter<W: Write> {
     height: u16,
     fps: u32,
     count: u32,
+    /// The previous frame's RGBA, to write only what changed.
+    previous: Option<Vec<u8>>,
 }
 
 fn encode_error(e: impl std::fmt::Display) -> RenderError {
@@ -59,7 +68,7 @@ impl<W: Write> GifWriter<W> {
         // No global colour table: every frame brings its own.
         let mut encoder = gif::Encoder::new(out, w, h, &[]).map_err(encode_error)?;
         encoder.set_repeat(gif::Repeat::Infinite).map_err(encode_error)?;
-        Ok(GifWriter { encoder, width: w, height: h, fps, count: 0 })
+        Ok(GifWriter { encoder, width: w, height: h, fps, count: 0, previous: None })
     }
 
     /// Appends one frame (the writer's size; the renderer's pictures are opaque).
@@ -68,12 +77,39 @@ impl<W: Write> GifWriter<W> {
             return Err(RenderError::InvalidSize { width: pixmap.width(), height: pixmap.height() });
         }
         // Opaque pixels: premultiplied RGBA is straight RGBA.
-        let mut rgba = pixmap.data().to_vec();
-        let mut frame = gif::Frame::from_rgba_speed(self.width, self.height, &mut rgba, SPEED);
+        let current = pixmap.data();
+        let mut frame = match &self.previous {
+            Some(previous) => self.changes(current, previous).unwrap_or_else(|| self.whole(current)),
+            None => self.whole(current),
+        };
         frame.delay = delay_cs(self.count, self.fps);
         self.encoder.write_frame(&frame).map_err(encode_error)?;
         self.count += 1;
+        self.previous = Some(current.to_vec());
         Ok(())
+    }
+
+    /// Every pixel of the frame.
+    fn whole(&self, rgba: &[u8]) -> gif::Frame<'static> {
+        gif::Frame::from_rgba_speed(self.width, self.height, &mut rgba.to_vec(), SPEED)
+    }
+
+    /// The pixels that differ from `previous`, the others transparent; `None` when the palette
+    /// gave a changed pixel the transparent index (then the frame is written whole).
+    fn changes(&self, rgba: &[u8], previous: &[u8]) -> Option<gif::Frame<'static>> {
+        let mut pixels = rgba.to_vec();
+        for (p, q) in pixels.chunks_exact_mut(4).zip(previous.chunks_exact(4)) {
+            if p == q {
+                p.copy_from_slice(&[0, 0, 0, 0]);
+            }
+        }
+        let frame = gif::Frame::from_rgba_speed(self.width, self.height, &mut pixels.clone(), SPEED);
+        let Some(clear) = frame.transparent else {
+            // Nothing is unchanged: every pixel is its own.
+            return Some(frame);
+        };
+        let lost = frame.buffer.iter().zip(pixels.chunks_exact(4)).any(|(i, p)| *i == clear && p[3] != 0);
+        (!lost).then_some(frame)
     }
 
     /// The trailer written; the output back.
@@ -100,6 +136,7 @@ mod tests {
         assert!(matches!(GifWriter::new(Vec::new(), 70000, 10, 30), Err(RenderError::InvalidSize { .. })));
         let mut w = GifWriter::new(Vec::new(), 4, 4, 30).unwrap();
         assert!(w.push(&Pixmap::new(5, 4).unwrap()).is_err());
+        w.push(&Pixmap::new(4, 4).unwrap()).unwrap();
         w.push(&Pixmap::new(4, 4).unwrap()).unwrap();
         let bytes = w.finish().unwrap();
         assert_eq!(&bytes[..6], b"GIF89a");
