@@ -52,9 +52,9 @@ fn render_ms(state: &State, w: u32, h: u32, runs: usize) -> (f64, usize) {
 
 /// The 10 s 1080p animation of the double cover's two turns, `turn=0..<720` over 300 frames at
 /// 30 fps, as a GIF and as an APNG: render and encode ms a frame, the total and the file, against
-/// a still 1080p render + PNG measured in the same run. Each frame of either file is encoded on
-/// its own (a GIF frame has its own palette and LZW stream, an APNG frame its own deflate
-/// stream), so the figures of every 10th frame, times 10, are the whole file's; set
+/// a still 1080p render + PNG measured in the same run. The turn is steady, so every second of
+/// it is alike: the first second (30 frames), times 10, stands for the whole (a GIF frame holds
+/// what changed since the one before, so the frames measured must be consecutive); set
 /// `HYPERCAM_BENCH_FULL=1` to encode all 300.
 fn animation_figures() {
     let full = std::env::var_os("HYPERCAM_BENCH_FULL").is_some_and(|v| v == "1");
@@ -62,8 +62,7 @@ fn animation_figures() {
     let base = State::parse("lesson=doublecover&q=0.5,0.5,0.5,0.5").expect("bench state").state;
     let spec = Spec::parse("turn=0..<720").expect("bench spec");
     let (frames, _) = animate::frames(&base, &spec, n).expect("bench frames");
-    let step = if full { 1 } else { 10 };
-    let chosen: Vec<&State> = frames.iter().step_by(step).map(|f| &f.state).collect();
+    let chosen: Vec<&State> = frames.iter().take(if full { n } else { n / 10 }).map(|f| &f.state).collect();
     let still = median_ms(5, || {
         let p = raster::render_state(chosen[1], w, h, None).expect("render");
         std::hint::black_box(raster::encode_png(&p).expect("png"));
@@ -90,7 +89,7 @@ fn animation_figures() {
     let k = f64::from(count);
     let scale = n as f64 / k;
     let (r, g, a) = (render / k, gif_ms / k, apng_ms / k);
-    let how = if full { "all 300 frames".to_owned() } else { format!("every {step}th frame ({count}), times {scale:.0}") };
+    let how = if full { "all 300 frames".to_owned() } else { format!("the first {count} frames, times {scale:.0}") };
     println!("animation {w}x{h}, {n} frames at {fps} fps (10 s) of turn=0..<720, measured on {how}:");
     println!("  still render + PNG (baseline): {still:.1} ms");
     println!(

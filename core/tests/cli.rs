@@ -239,6 +239,12 @@ fn each_frame_in_a_folder_is_the_still_of_its_state_byte_for_byte() {
         };
         let first = run();
         assert_eq!(first, run(), "{out}: deterministic");
+        // The file is what the library makes of the same frames.
+        let base = hypercam_core::state::State::parse(eu).unwrap().state;
+        let spec = hypercam_core::animate::Spec::parse("replay=0..<1").unwrap();
+        let states: Vec<_> = hypercam_core::animate::frames(&base, &spec, 3).unwrap().0.into_iter().map(|f| f.state).collect();
+        let made = if out.ends_with("gif") { hypercam_core::raster::animation::gif } else { hypercam_core::raster::animation::apng };
+        assert_eq!(first, made(&states, 160, 90, None, 30).unwrap(), "{out}: the library's bytes");
         assert!(first.starts_with(if out.ends_with("gif") { b"GIF89a" } else { b"\x89PNG" }), "{out}");
     }
     std::fs::remove_dir_all(&dir).ok();

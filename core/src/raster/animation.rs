@@ -4,6 +4,7 @@
 //! folder byte for byte (the same PNG encoder), in the APNG pixel for pixel, in the GIF up to
 //! its palette.
 
+use std::io::{BufWriter, Write};
 use std::path::Path;
 
 use tiny_skia::Pixmap;
@@ -81,7 +82,12 @@ fn draw(state: &State, width: u32, height: u32, scale: Option<f64>) -> Result<Pi
 
 /// The GIF of `frames` at `fps` (see [`super::animated_gif`]).
 pub fn gif(frames: &[State], width: u32, height: u32, scale: Option<f64>, fps: u32) -> Result<Vec<u8>, RenderError> {
-    let mut out = GifWriter::new(Vec::new(), width, height, fps)?;
+    gif_into(Vec::new(), frames, width, height, scale, fps)
+}
+
+/// The GIF into `out`, a frame at a time (a 1000-frame 4K animation is never all in memory).
+fn gif_into<W: Write>(out: W, frames: &[State], width: u32, height: u32, scale: Option<f64>, fps: u32) -> Result<W, RenderError> {
+    let mut out = GifWriter::new(out, width, height, fps)?;
     for state in frames {
         out.push(&draw(state, width, height, scale)?)?;
     }
@@ -90,14 +96,19 @@ pub fn gif(frames: &[State], width: u32, height: u32, scale: Option<f64>, fps: u
 
 /// The APNG of `frames` at `fps` (see [`super::apng`]).
 pub fn apng(frames: &[State], width: u32, height: u32, scale: Option<f64>, fps: u32) -> Result<Vec<u8>, RenderError> {
-    let count = u32::try_from(frames.len()).map_err(|_| RenderError::Encode("APNG: too many frames".to_owned()))?;
     let mut bytes = Vec::new();
-    let mut out = ApngWriter::new(&mut bytes, width, height, count, fps)?;
+    apng_into(&mut bytes, frames, width, height, scale, fps)?;
+    Ok(bytes)
+}
+
+/// The APNG into `out`, a frame at a time.
+fn apng_into<W: Write>(out: W, frames: &[State], width: u32, height: u32, scale: Option<f64>, fps: u32) -> Result<(), RenderError> {
+    let count = u32::try_from(frames.len()).map_err(|_| RenderError::Encode("APNG: too many frames".to_owned()))?;
+    let mut out = ApngWriter::new(out, width, height, count, fps)?;
     for state in frames {
         out.push(&draw(state, width, height, scale)?)?;
     }
-    out.finish()?;
-    Ok(bytes)
+    out.finish()
 }
 
 /// Writes the animation of `frames` to `out` as `kind`: a file, or the folder (made if need be)
@@ -107,8 +118,16 @@ pub fn write(frames: &[State], kind: Kind, out: &str, width: u32, height: u32, s
     let io = |path: &Path, e: std::io::Error| WriteError::Io { path: path.display().to_string(), error: e.to_string() };
     let file = Path::new(out);
     match kind {
-        Kind::Gif => std::fs::write(file, gif(frames, width, height, scale, fps)?).map_err(|e| io(file, e)),
-        Kind::Apng => std::fs::write(file, apng(frames, width, height, scale, fps)?).map_err(|e| io(file, e)),
+        Kind::Gif => {
+            let mut created = BufWriter::new(std::fs::File::create(file).map_err(|e| io(file, e))?);
+            gif_into(&mut created, frames, width, height, scale, fps)?;
+            created.flush().map_err(|e| io(file, e))
+        }
+        Kind::Apng => {
+            let mut created = BufWriter::new(std::fs::File::create(file).map_err(|e| io(file, e))?);
+            apng_into(&mut created, frames, width, height, scale, fps)?;
+            created.flush().map_err(|e| io(file, e))
+        }
         Kind::Frames => {
             std::fs::create_dir_all(file).map_err(|e| io(file, e))?;
             for (k, state) in frames.iter().enumerate() {
