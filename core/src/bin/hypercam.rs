@@ -182,40 +182,12 @@ fn render(args: &[String]) -> Result<(), Failure> {
     }
     let state_text = state_text.ok_or_else(|| Failure::Usage("render needs a STATE ('' for the default)".to_owned()))?;
     let out = out.ok_or_else(|| Failure::Usage("render needs -o out.png".to_owned()))?;
-    let Some(spec) = animation else {
-        if let Some(flag) = [("--frames", frames), ("--fps", fps)].iter().find_map(|(f, v)| v.map(|_| f)) {
-            return Err(Failure::Usage(format!("{flag} needs --animate KEY=FROM..TO")));
-        }
-        return still(state_text, out, views, (width, height), scale);
-    };
-    let usage = |e: animate::AnimateError| Failure::Usage(e.to_string());
-    let spec = Spec::parse(spec).map_err(usage)?;
-    let frames = frames.map_or(Ok(animate::DEFAULT_FRAMES), animate::parse_frames).map_err(usage)?;
-    let fps = fps.map_or(Ok(animate::DEFAULT_FPS), animate::parse_fps).map_err(usage)?;
-    let kind = raster::animation::Kind::of(out).map_err(Failure::Usage)?;
-    let base = parse_state(state_text)?;
-    let (frames, warnings) = animate::frames(&base, &spec, frames).map_err(|e| match e {
-        animate::AnimateError::Spec(m) => Failure::Usage(m),
-        other => Failure::State(other.to_string()),
-    })?;
-    for w in &warnings {
-        eprintln!("hypercam: warning: {w}");
+    if let Some(spec) = animation {
+        return animated(state_text, out, spec, (frames, fps), views, (width, height), scale);
     }
-    let states: Vec<State> = frames
-        .into_iter()
-        .map(|f| {
-            let mut state = f.state;
-            if let Some(views) = views {
-                state.presentation.views = views;
-            }
-            state
-        })
-        .collect();
-    raster::animation::write(&states, kind, out, width, height, scale, fps).map_err(|e| Failure::Output(e.to_string()))
-}
-
-/// One picture of one state: a PNG.
-fn still(state_text: &str, out: &str, views: Option<Views>, (width, height): (u32, u32), scale: Option<f64>) -> Result<(), Failure> {
+    if let Some(flag) = [("--frames", frames), ("--fps", fps)].iter().find_map(|(f, v)| v.map(|_| f)) {
+        return Err(Failure::Usage(format!("{flag} needs --animate KEY=FROM..TO")));
+    }
     let mut state = parse_state(state_text)?;
     // Only what it writes: a PNG in a file called .svg would open as an error in every program.
     let extension = std::path::Path::new(out).extension().and_then(|e| e.to_str()).unwrap_or("");
@@ -230,6 +202,44 @@ fn still(state_text: &str, out: &str, views: Option<Views>, (width, height): (u3
     let png = raster::encode_png(&pixmap).map_err(|e| Failure::Output(e.to_string()))?;
     std::fs::write(out, png).map_err(|e| Failure::Output(format!("cannot write {out}: {e}")))?;
     Ok(())
+}
+
+/// `render --animate`: the frames' states (`hypercam_core::animate`), each drawn as a still and
+/// written as `-o` names (`raster::animation`). Options are checked before anything is drawn.
+fn animated(
+    state_text: &str,
+    out: &str,
+    spec: &str,
+    (frames, fps): (Option<&str>, Option<&str>),
+    views: Option<Views>,
+    (width, height): (u32, u32),
+    scale: Option<f64>,
+) -> Result<(), Failure> {
+    let usage = |e: animate::AnimateError| Failure::Usage(e.to_string());
+    let spec = Spec::parse(spec).map_err(usage)?;
+    let frames = frames.map_or(Ok(animate::DEFAULT_FRAMES), animate::parse_frames).map_err(usage)?;
+    let fps = fps.map_or(Ok(animate::DEFAULT_FPS), animate::parse_fps).map_err(usage)?;
+    let kind = raster::animation::Kind::of(out).map_err(Failure::Usage)?;
+    let base = parse_state(state_text)?;
+    let (frames, warnings) = animate::frames(&base, &spec, frames).map_err(|e| match e {
+        animate::AnimateError::Spec(m) => Failure::Usage(m),
+        other => Failure::State(other.to_string()),
+    })?;
+    for w in &warnings {
+        eprintln!("hypercam: warning: {w}");
+    }
+    // --view overrides every frame's views=, as it does the still's.
+    let states: Vec<State> = frames
+        .into_iter()
+        .map(|f| {
+            let mut state = f.state;
+            if let Some(views) = views {
+                state.presentation.views = views;
+            }
+            state
+        })
+        .collect();
+    raster::animation::write(&states, kind, out, width, height, scale, fps).map_err(|e| Failure::Output(e.to_string()))
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
