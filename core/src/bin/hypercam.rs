@@ -35,7 +35,7 @@ Quote it: '&' means something to the shell. The empty string '' is the default s
   KEY.C=FROM..TO for the C-th number of a tuple (euler.3=0..90, polar.el=0..90, p1.x=-0.5..0.5)
   or KEY=F1,F2..T1,T2 for all of it (p1=0,0..0.5,0.3). FROM..TO includes TO; FROM..<TO stops a
   step short, for a seamless loop (turn=0..<720). --frames N: 2 to 1000 (60); --fps F: 1 to 50 (30).
-  -o NAME.gif: a looping GIF; NAME.png: a looping APNG; DIR/: DIR/frame-0001.png, ... (PNGs).";
+  -o NAME.gif: a looping GIF; NAME.png: a looping APNG; DIR/: DIR/frame-0001.png, ... (no rate).";
 
 /// The largest picture side accepted (tiny-skia allocates width x height x 4 bytes).
 const MAX_SIDE: u32 = 8192;
