@@ -13,6 +13,7 @@
 //! the `raster` feature and the SVG writer behind `svg`, so that the web build carries
 //! neither; `draw` is the walk of a picture they share.
 
+pub mod animate;
 pub mod arcball;
 pub mod axis;
 pub mod camera;

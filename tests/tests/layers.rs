@@ -30,8 +30,9 @@ const LAYERS: &[(u8, &[&str])] = &[
     // The registry (a lesson folder's mod.rs is named after the folder, `lessons::NAME`), and
     // the renderers, which draw the scene's panels: `draw` walks a picture (what is drawn, in
     // which order), the raster (PNG) and `svg` paint it (the cycle check keeps `draw` from
-    // using either).
-    (4, &["lessons", "lessons::*", "draw", "raster", "svg"]),
+    // using either); `animate` parses each frame's state with the registry, and the raster's
+    // animation encoders draw the frames.
+    (4, &["lessons", "lessons::*", "draw", "raster", "svg", "animate", "raster::animation", "raster::animated_gif", "raster::apng"]),
     // The apps: the browser's and the CLI.
     (5, &["web::*", "bin"]),
 ];

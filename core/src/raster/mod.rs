@@ -19,6 +19,13 @@ use crate::scene::{Panel, View};
 use crate::theme::Palette;
 use crate::viewport::Rect;
 
+// The CLI's animations (`render --animate`); the web app builds the raster without them.
+#[cfg(feature = "animation")]
+pub mod animated_gif;
+#[cfg(feature = "animation")]
+pub mod animation;
+#[cfg(feature = "animation")]
+pub mod apng;
 mod paint;
 mod png;
 mod text;
