@@ -13,9 +13,6 @@ pub const DEFAULT_SIZE: (u32, u32) = (1920, 1080);
 /// (4096 × 4096 × 4 bytes is 64 MiB): the CLI, with no such cost, goes to 8192.
 pub const SIDES: std::ops::RangeInclusive<u32> = 16..=4096;
 
-/// Device px per CSS px, as the CLI's `--scale` takes it.
-pub const SCALES: std::ops::RangeInclusive<f64> = 0.25..=16.0;
-
 /// The PNG of the state `canonical` at `width` × `height` device px, at `scale` device px per
 /// CSS px (the size's default when `None`) times the state's `scale=`. An error names the
 /// argument that is wrong (the page rejects `png()`'s Promise with it).
@@ -26,9 +23,9 @@ pub fn png(canonical: &str, width: u32, height: u32, scale: Option<f64>) -> Resu
         }
     }
     if let Some(s) = scale
-        && !(s.is_finite() && SCALES.contains(&s))
+        && !raster::SCALES.contains(&s)
     {
-        return Err(format!("scale {s} is not a number from {} to {}", SCALES.start(), SCALES.end()));
+        return Err(format!("scale {s} is not a number from {} to {}", raster::SCALES.start(), raster::SCALES.end()));
     }
     let state = State::parse(canonical).map_err(|e| format!("the state cannot be drawn: {e}"))?.state;
     raster::render_state(&state, width, height, scale).and_then(|p| raster::encode_png(&p)).map_err(|e| e.to_string())

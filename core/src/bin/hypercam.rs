@@ -163,11 +163,9 @@ fn render(args: &[String]) -> Result<(), Failure> {
             "--size" => (width, height) = parse_size(value("--size")?)?,
             "--scale" => {
                 let v = value("--scale")?;
-                let s: f64 = v
-                    .parse()
-                    .ok()
-                    .filter(|s: &f64| s.is_finite() && *s >= 0.25 && *s <= 16.0)
-                    .ok_or_else(|| Failure::Usage(format!("--scale '{v}' is not a number from 0.25 to 16")))?;
+                let s: f64 = v.parse().ok().filter(|s: &f64| raster::SCALES.contains(s)).ok_or_else(|| {
+                    Failure::Usage(format!("--scale '{v}' is not a number from {} to {}", raster::SCALES.start(), raster::SCALES.end()))
+                })?;
                 scale = Some(s);
             }
             "--animate" => animation = Some(value("--animate")?),

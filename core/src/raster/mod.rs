@@ -36,6 +36,10 @@ mod demo;
 mod tests;
 
 pub use crate::draw::RenderError;
+
+/// The base scales a picture may be drawn at, device px per CSS px: the CLI's `--scale` and
+/// the page's `png({scale})` take the same (a quarter for a thumbnail, 16 for a poster).
+pub const SCALES: std::ops::RangeInclusive<f64> = 0.25..=16.0;
 pub use png::{decode_png, diff_image, encode_png};
 
 /// A `width` x `height` picture of `panels` in `palette` (the state's): the shared walk
