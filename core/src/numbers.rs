@@ -18,14 +18,18 @@ pub fn fixed(x: f64, decimals: usize) -> String {
             "−∞".to_owned()
         };
     }
+    fixed_ascii(x, decimals).replace('-', "−")
+}
+
+/// A finite `x` rounded to `decimals` places as [`fixed`] shows it, with an ASCII hyphen for
+/// the minus (what SVG's number syntax takes, `svg::xml`): `-0.00001` → `0`, `-1.50` → `-1.5`.
+#[must_use]
+pub fn fixed_ascii(x: f64, decimals: usize) -> String {
     let mut s = format!("{x:.decimals$}");
     if s.contains('.') {
-        s = s.trim_end_matches('0').trim_end_matches('.').to_owned();
+        s.truncate(s.trim_end_matches('0').trim_end_matches('.').len());
     }
-    if s == "-0" {
-        s = "0".to_owned();
-    }
-    s.replace('-', "−")
+    if s == "-0" { "0".to_owned() } else { s }
 }
 
 /// `[w, x, y, z]` to 4 decimals.
@@ -64,6 +68,9 @@ mod tests {
         assert_eq!(fixed(-0.5, 4), "−0.5");
         assert_eq!(fixed(f64::NAN, 2), "NaN");
         assert_eq!(fixed(12.0, 0), "12");
+        assert_eq!(fixed_ascii(-1.50, 2), "-1.5");
+        assert_eq!(fixed_ascii(-0.001, 2), "0");
+        assert_eq!(fixed_ascii(100.0, 2), "100", "only the decimals' zeros go");
         assert_eq!(quaternion(DQuat::IDENTITY), "[1, 0, 0, 0]");
         assert_eq!(degrees(std::f64::consts::FRAC_PI_2), "90°");
     }

@@ -27,14 +27,9 @@ impl fmt::Display for Opacity {
     }
 }
 
+/// The UI's rounding rule (`numbers::fixed_ascii`), a non-finite value written as 0.
 fn fixed(f: &mut fmt::Formatter<'_>, v: f64, decimals: usize) -> fmt::Result {
-    let mut s = String::with_capacity(12);
-    let _ = write!(s, "{:.*}", decimals, if v.is_finite() { v } else { 0.0 });
-    if s.contains('.') {
-        let trimmed = s.trim_end_matches('0').trim_end_matches('.').len();
-        s.truncate(trimmed);
-    }
-    f.write_str(if s == "-0" { "0" } else { &s })
+    f.write_str(&crate::numbers::fixed_ascii(if v.is_finite() { v } else { 0.0 }, decimals))
 }
 
 /// `#rrggbb` (the alpha goes in its own opacity attribute: `#rrggbbaa` is not SVG 1.1, which
