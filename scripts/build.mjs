@@ -170,6 +170,7 @@ export function sizes(dist = DIST) {
     ['picture.js', 'page JS'],
     ['share.js', 'page JS'],
     ['handout.js', 'page JS'],
+    ['state-string.js', 'page JS'],
     ['index.html', 'html'],
     ['style.css', 'css'],
   ].map(([rel, what]) => {

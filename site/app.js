@@ -28,9 +28,10 @@
 // takes its WebGL context away. It saves the picture (S), prints a handout (Ctrl+P) and
 // shares the link as a QR code (L): picture.js, handout.js, share.js.
 import init, { WebHandle } from './pkg/hypercam_web.js';
-import { download, pictureName, pictureOptions } from './picture.js';
-import { closeShare, onShareClose, openShare, shareOpen, shareStates, stateUrl } from './share.js';
-import { HANDOUT_SIZE, fillHandout, handoutShows } from './handout.js';
+import { DEFAULT_SIZE, download, pictureName, pictureOptions } from './picture.js';
+import { closeShare, onShareClose, openShare, shareOpen } from './share.js';
+import { fillHandout, handoutShows } from './handout.js';
+import { lessonName, shareStates, stateUrl } from './state-string.js';
 
 const $ = (id) => document.getElementById(id);
 /** The app's canvas; replaced by a fresh one when the renderer restarts after a lost context. */
@@ -512,9 +513,8 @@ function writeHash() {
   // now would undo it.
   if (userNavigations > 0 || refusedHash) return;
   lastHashWrite = performance.now();
-  const base = location.pathname + location.search;
-  const target = lastCanonical === '' ? base : base + '#' + encodeURI(lastCanonical);
-  if (target !== base + location.hash) history.replaceState(history.state, '', target);
+  const target = stateUrl(lastCanonical);
+  if (target !== location.href) history.replaceState(history.state, '', target);
   // Not before 'ready' (which carries the state): the deck hears of a change only after it.
   if (api.firstFrameMs !== null && lastCanonical !== postedCanonical) {
     postedCanonical = lastCanonical;
@@ -625,6 +625,16 @@ function loadLessonTexts() {
   }
 }
 
+/** The registry's entry ({name, title, text, …}) of a canonical state's lesson; null for none. */
+function lessonOf(canonical) {
+  if (lessonTexts === null) loadLessonTexts();
+  const name = lessonName(canonical);
+  return (name && lessonTexts.get(name)) || null;
+}
+
+/** The title of the free camera (no lesson), for the mirror and the handout. */
+const FREE_CAMERA_TITLE = 'Hypercam: the camera and its orientation on the hypersphere';
+
 /** Sets a node's text only when it changed, so a live region announces only what changed. */
 function setText(node, text) {
   if (node.textContent !== text) node.textContent = text;
@@ -633,13 +643,12 @@ function setText(node, text) {
 function updateMirror(now) {
   if (now - lastMirror < MIRROR_INTERVAL_MS || !handle || paused || resuming) return;
   lastMirror = now;
-  if (lessonTexts === null) loadLessonTexts();
   const canonical = handle.canonical();
-  const lesson = (/(?:^|&)lesson=([a-z]+)/.exec(canonical) || [])[1] || null;
+  const lesson = lessonName(canonical);
   if (lesson !== mirroredLesson) {
     mirroredLesson = lesson;
-    const info = lesson && lessonTexts.get(lesson);
-    setText($('sr-title'), info ? `Hypercam lesson: ${info.title}` : 'Hypercam: the camera and its orientation on the hypersphere');
+    const info = lessonOf(canonical);
+    setText($('sr-title'), info ? `Hypercam lesson: ${info.title}` : FREE_CAMERA_TITLE);
     setText($('sr-text'), info ? info.text : '');
   }
   const numbers = handle.numbers();
@@ -667,15 +676,6 @@ function updateMirror(now) {
 
 // --- What the app asks the page to do: save the picture, share, print -------------------
 
-/** The title and text of the lesson of a canonical state (the free camera's when none). */
-function lessonOf(canonical) {
-  if (lessonTexts === null) loadLessonTexts();
-  const name = (/(?:^|&)lesson=([a-z]+)/.exec(canonical) || [])[1];
-  const info = name && lessonTexts.get(name);
-  return info
-    ? { title: `Hypercam: ${info.title}`, text: info.text }
-    : { title: 'Hypercam: the camera and its orientation on the hypersphere', text: '' };
-}
 
 function savePicture() {
   const canonical = handle.canonical();
@@ -685,9 +685,10 @@ function savePicture() {
 /** The handout of the state last drawn; resolves once its picture is decoded. */
 function prepareHandout() {
   const canonical = handle.canonical();
-  const { title, text } = lessonOf(canonical);
-  const png = handle.png(HANDOUT_SIZE.width, HANDOUT_SIZE.height, undefined);
-  return fillHandout({ canonical, link: stateUrl(shareStates(canonical).full), png, title, text, numbers: parseJson(handle.numbers()) || [] });
+  const info = lessonOf(canonical);
+  const title = info ? `Hypercam: ${info.title}` : FREE_CAMERA_TITLE;
+  const png = handle.png(DEFAULT_SIZE.width, DEFAULT_SIZE.height, undefined);
+  return fillHandout({ canonical, link: stateUrl(shareStates(canonical).full), png, title, text: info ? info.text : '', numbers: parseJson(handle.numbers()) || [] });
 }
 
 async function printHandout() {

@@ -6,9 +6,6 @@
 
 const $ = (id) => document.getElementById(id);
 
-/** The picture on paper: 1080p at twice the pixels per CSS px of the screen's default. */
-export const HANDOUT_SIZE = { width: 1920, height: 1080 };
-
 let pictureUrl = null;
 let filledFor = null; // the canonical state the handout shows
 

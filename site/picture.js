@@ -4,7 +4,9 @@
 // with the CLI's own renderer (tiny-skia, web/src/picture.rs), so its bytes are those of
 // `hypercam render STATE --size WxH [--scale S]` for the same canonical state.
 
-/** A 1080p slide, unless asked otherwise. */
+import { lessonName } from './state-string.js';
+
+/** A 1080p slide, unless asked otherwise (also the print handout's picture). */
 export const DEFAULT_SIZE = { width: 1920, height: 1080 };
 
 /**
@@ -44,7 +46,7 @@ export function pictureOptions(options) {
  * @param {string} canonical
  */
 export function pictureName(canonical) {
-  const lesson = (/(?:^|&)lesson=([a-z]+)/.exec(canonical) || [])[1];
+  const lesson = lessonName(canonical);
   return lesson ? `hypercam-${lesson}.png` : 'hypercam.png';
 }
 

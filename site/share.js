@@ -6,34 +6,14 @@
 // it. The QR code's modules come from the wasm (web/src/share.rs, the `qrcode` crate); this
 // file only draws them, each module a square of whole device pixels.
 
+import { shareStates, stateUrl } from './state-string.js';
+
 const $ = (id) => document.getElementById(id);
 
 /** The QR code's margin, in modules: the standard's quiet zone. */
 const QUIET = 4;
 /** The smallest module this overlay aims for, CSS px (the back row at 1280 × 720). */
 export const MIN_MODULE_PX = 8;
-
-/**
- * The state without its `panel=` key (what a student or a new tab should open: the app's
- * own choice of panel for their screen), and the same with `panel=none` (for a slide).
- * @param {string} canonical
- */
-export function shareStates(canonical) {
-  const rest = canonical.split('&').filter((kv) => kv !== '' && !kv.startsWith('panel='));
-  return { full: rest.join('&'), embed: [...rest, 'panel=none'].join('&') };
-}
-
-/**
- * The page's address with `state` as its hash (the state's own characters, percent-encoded
- * only where a URL needs it, as the page writes its hash).
- * @param {string} state
- * @param {string} [href] the page's address (location.href)
- */
-export function stateUrl(state, href = location.href) {
-  const url = new URL(href);
-  url.hash = state === '' ? '' : encodeURI(state);
-  return url.href;
-}
 
 /**
  * The iframe snippet of a slide showing `url`.

@@ -5,9 +5,6 @@
 use hypercam_core::raster;
 use hypercam_core::state::State;
 
-/// The default size: a 1080p slide.
-pub const DEFAULT_SIZE: (u32, u32) = (1920, 1080);
-
 /// The sides a saved picture may have, device px: up to 4K (3840 × 2160) and a little more
 /// for a 4096-wide cinema frame. The pixmap lives in the wasm's memory, which never shrinks
 /// (4096 × 4096 × 4 bytes is 64 MiB): the CLI, with no such cost, goes to 8192.
