@@ -45,20 +45,11 @@ export const VIEWPORT = { width: 1280, height: 720 };
 export async function launch({ flags = [], hasTouch = false } = {}) {
   const server = await serve({ root: DIST, port: 0 });
   const origin = server.url.replace(/\/$/, '');
-  const userDataDir = mkdtempSync(join(tmpdir(), 'hypercam-chromium-'));
-  let context;
+  let context, userDataDir;
   try {
-    context = await chromium.launchPersistentContext(userDataDir, {
-      executablePath: CHROMIUM,
-      headless: true,
-      args: [...CHROMIUM_FLAGS, ...flags],
-      viewport: VIEWPORT,
-      deviceScaleFactor: 1,
-      hasTouch,
-    });
+    ({ context, userDataDir } = await startChromium(flags, VIEWPORT, { hasTouch }));
   } catch (e) {
     await server.close();
-    rmSync(userDataDir, { recursive: true, force: true });
     throw e;
   }
   const newPage = async (hash = '', { waitReady = true } = {}) => {
@@ -75,8 +66,11 @@ export async function launch({ flags = [], hasTouch = false } = {}) {
   return { origin, context, newPage, close };
 }
 
-/** Chromium with a fresh profile: `{ context, userDataDir }` (for launchTwoSites). */
-async function startChromium(flags = [], viewport = VIEWPORT) {
+/**
+ * Chromium with a fresh profile (the project's flags, then `flags`): `{ context, userDataDir }`
+ * (launch, launchTwoSites, the offline tests); the caller removes `userDataDir` when done.
+ */
+export async function startChromium(flags = [], viewport = VIEWPORT, { hasTouch = false } = {}) {
   const userDataDir = mkdtempSync(join(tmpdir(), 'hypercam-chromium-'));
   try {
     const context = await chromium.launchPersistentContext(userDataDir, {
@@ -85,6 +79,7 @@ async function startChromium(flags = [], viewport = VIEWPORT) {
       args: [...CHROMIUM_FLAGS, ...flags],
       viewport,
       deviceScaleFactor: 1,
+      hasTouch,
     });
     return { context, userDataDir };
   } catch (e) {

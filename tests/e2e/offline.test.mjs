@@ -12,8 +12,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { after, before, describe, test } from 'node:test';
-import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_FLAGS, DIST, NO_WEBGL_FLAGS, VIEWPORT, cliJson, lessonRegistry, settle, watch } from './helpers.mjs';
+import { DIST, NO_WEBGL_FLAGS, cliJson, lessonRegistry, settle, startChromium, watch } from './helpers.mjs';
 
 /** The file under test; HYPERCAM_SINGLE_FILE=PATH tests another (e.g. a broken one, to see the tests fail). */
 const SINGLE = process.env.HYPERCAM_SINGLE_FILE || join(DIST, 'hypercam.html');
@@ -42,15 +41,8 @@ const noHash = (url) => url.replace(/#.*$/, '');
  * violations (window.__violations).
  */
 async function offlineBrowser(flags = []) {
-  const userDataDir = mkdtempSync(join(tmpdir(), 'hypercam-chromium-'));
+  const { context, userDataDir } = await startChromium([...OFFLINE_FLAGS, ...flags]);
   dirs.push(userDataDir);
-  const context = await chromium.launchPersistentContext(userDataDir, {
-    executablePath: CHROMIUM,
-    headless: true,
-    args: [...CHROMIUM_FLAGS, ...OFFLINE_FLAGS, ...flags],
-    viewport: VIEWPORT,
-    deviceScaleFactor: 1,
-  });
   /** @type {string[]} */
   const blocked = [];
   await context.route('**', (route) => {

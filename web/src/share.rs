@@ -33,12 +33,11 @@ mod tests {
     /// a reader that knows nothing of the encoder (rqrr).
     fn decode(m: &Modules, px: usize) -> String {
         let side = (m.width + 8) * px;
-        let image = rqrr::PreparedImage::prepare_from_greyscale(side, side, |x, y| {
+        let mut image = rqrr::PreparedImage::prepare_from_greyscale(side, side, |x, y| {
             let (mx, my) = ((x / px).wrapping_sub(4), (y / px).wrapping_sub(4));
             let dark = mx < m.width && my < m.width && m.dark[my * m.width + mx];
             if dark { 0 } else { 255 }
         });
-        let mut image = image;
         let grids = image.detect_grids();
         assert_eq!(grids.len(), 1, "one code found");
         grids[0].decode().expect("decodes").1
