@@ -24,11 +24,16 @@ export function embedCode(url) {
   return `<iframe src="${attr}" width="960" height="540" style="border:0" allow="fullscreen" title="Hypercam"></iframe>`;
 }
 
+/** The narrowest the link's column beside the code gets, CSS px (it scrolls within itself). */
+const TEXT_MIN_PX = 200;
+
 /** The module size in CSS px that fits a code of `side` modules (plus margins) in the window. */
 function modulePx(side) {
-  // The code takes the overlay's height less its padding, and at most 60 % of its width (the
-  // link and the buttons go beside it on a wide screen, below it on a narrow one).
-  const room = Math.min(window.innerHeight - 32, window.innerWidth > window.innerHeight ? window.innerWidth * 0.6 : window.innerWidth - 32);
+  // The code comes first: on a landscape screen (a projector, a slide's frame) it takes the
+  // whole height, the link and the buttons the width left beside it; on a portrait one (a
+  // phone) the width, the link below it.
+  const { innerWidth: w, innerHeight: h } = window;
+  const room = w >= h ? Math.min(h - 32, w - 48 - TEXT_MIN_PX) : Math.min(w - 32, h * 0.6);
   return Math.max(1, Math.floor(room / (side + 2 * QUIET)));
 }
 
@@ -107,7 +112,8 @@ export function openShare(canonical, qr) {
   $('share-note').textContent = notes.join(' ');
   $('share-note').hidden = notes.length === 0;
   if (!opener) opener = document.activeElement;
-  $('share-close').focus();
+  // Without scrolling: in a small frame the column would scroll the code's neighbour away.
+  $('share-close').focus({ preventScroll: true });
 }
 
 export function closeShare() {

@@ -162,6 +162,12 @@ describe('the example deck, embedding the app from another site', () => {
     await page.keyboard.press('l');
     await frame.waitForFunction(() => !document.getElementById('share').hidden);
     const link = await frame.evaluate(() => /** @type {HTMLInputElement} */ (document.getElementById('share-link')).value);
+    // In the slide's small frame the code comes first: all of it is in view, beside the link.
+    const qr = await frame.evaluate(() => {
+      const r = document.getElementById('share-qr').getBoundingClientRect();
+      return { r: [r.left, r.top, r.right, r.bottom], w: innerWidth, h: innerHeight };
+    });
+    assert.ok(qr.r[0] >= 0 && qr.r[1] >= 0 && qr.r[2] <= qr.w && qr.r[3] <= qr.h, `the code is in the frame: ${JSON.stringify(qr)}`);
     // The deck's URL never changes: the link is the app's own, with the slide's state and its panel back.
     const canonical = await frame.evaluate(() => window.hypercam.canonical());
     assert.equal(link, `${b.appOrigin}/index.html#${encodeURI(canonical.replace(/&?panel=none/, ''))}`);
