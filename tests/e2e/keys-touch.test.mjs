@@ -69,15 +69,12 @@ test('keys change the polar model\'s radius and keep its model', async () => {
   await page.close();
 });
 
-/**
- * Sends a CDP touch event and waits for two frames drawn after it (eframe draws continuously
- * while a finger is down, so waiting for the app to settle would wait for the finger to lift).
- */
+/** Sends a CDP touch event and waits for the frame that draws it (one frame per input). */
 async function touchEvent(page, cdp, type, touchPoints) {
   const before = await page.evaluate(() => window.hypercam.frames());
   await cdp.send('Input.dispatchTouchEvent', { type, touchPoints });
-  await page.waitForFunction((n) => window.hypercam.frames() >= n + 2, before, { timeout: 10_000, polling: 20 });
-  if (type === 'touchEnd') await settle(page);
+  await page.waitForFunction((n) => window.hypercam.frames() >= n + 1, before, { timeout: 10_000, polling: 20 });
+  await settle(page);
 }
 
 /**

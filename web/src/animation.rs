@@ -92,6 +92,9 @@ impl Player {
                 self.stop();
             } else {
                 self.play();
+                // The first step is the next frame's (this one's advance has run): ask for it,
+                // as egui draws no frame after a click by itself (crate::repaint).
+                ui.ctx().request_repaint();
             }
         }
         if !self.playing && reduced_motion(ui.ctx()) {

@@ -51,6 +51,8 @@ pub struct HypercamApp {
     drawer_open: bool,
     /// Whether the list of keys (`?`) is shown.
     help_open: bool,
+    /// Lets a frame be drawn only when something changed (one frame per pointer move).
+    gate: crate::repaint::RepaintGate,
 }
 
 impl HypercamApp {
@@ -75,6 +77,7 @@ impl HypercamApp {
             touches: touch::Touches::default(),
             drawer_open: false,
             help_open: false,
+            gate: crate::repaint::RepaintGate::install(&cc.egui_ctx),
         };
         app.apply(initial, "URL");
         crate::visuals::apply(&cc.egui_ctx, app.state.presentation.theme);
@@ -326,7 +329,12 @@ impl HypercamApp {
 }
 
 impl eframe::App for HypercamApp {
+    fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        self.gate.admit(raw_input);
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.gate.pass_started();
         let ctx = ui.ctx().clone();
         // The page's tests check that a panic is shown to the user instead of a frozen canvas.
         assert!(!self.shared.borrow().panic_requested, "a test panic, requested by the page");

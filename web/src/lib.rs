@@ -17,6 +17,7 @@ pub mod lessons;
 pub mod numbers;
 pub mod picture;
 pub mod quat_edit;
+pub mod repaint;
 pub mod rows;
 pub mod share;
 pub mod shared;

@@ -1,0 +1,315 @@
+// @ts-check
+// `npm run bench:web`: what the app costs in the browser, side by side with a baseline, in
+// headless Chromium (WebGL2 on SwiftShader). Run after `npm run build` (the npm script does).
+//
+// The baseline is web/examples/baseline.rs: the barest eframe + wgpu app with one paint
+// callback (one triangle, turned by a drag), built here into target/bench-web/baseline/ and
+// never shipped. Every figure of the app is printed with its ratio to the baseline's, measured
+// in the same run, in the same browser.
+//
+// For each size (1280x720 and 1920x1080) and each page (the baseline, the free camera, each
+// lesson's opening state), in one page load:
+//   idle frames     frames drawn in 5 s with nothing happening (`--idle-ms`)
+//   frames / move   frames drawn per pointer move of a drag in the world view (`--moves`
+//                   moves around a circle, each waited out until the page is quiet: every
+//                   frame a move causes is counted, none is merged with the next move's)
+//   passes / move   the app's `ui()` passes per move (`frames()`; egui may run a pass that
+//                   paints nothing)
+//   script ms       main-thread script time per drag frame (CDP Performance.getMetrics
+//                   ScriptDuration over the drag / frames drawn); `task ms`: all main-thread
+//                   task time (TaskDuration), style, layout and GC included
+//   draws, upload   WebGL draw calls and bytes uploaded (buffers, textures) per drag frame
+//   JS heap         JSHeapUsedSize after the drag (the wasm memory is not in it)
+// A frame is a task that issued WebGL draw calls (tests/e2e/gl-frames.mjs), counted the same
+// way for both apps. Then, at 1280x720, the free camera again after `--history` fast moves (a
+// long lecture's drag: the trail is full and has turned over many times), to show that the
+// cost per frame does not grow with the history.
+//
+// First frame: navigation to the first frame drawn (the page's `firstFrameMs`), median of
+// `--loads` cold loads (a fresh browser and profile each: nothing cached, no shader cache),
+// the app and the baseline alternating, at each size, for the free camera (`--first-frame
+// all`: for every lesson's opening state too).
+//
+// Options: --moves N (60) --loads N (7) --idle-ms MS (5000) --history N (3000)
+//          --sizes WxH,WxH (1280x720,1920x1080) --pages free,LESSON,... (all)
+//          --first-frame free|all|none (free) --json FILE (also write the figures as JSON)
+//          --dist DIR (another build of the site to measure, e.g. an older commit's)
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { DIST, ROOT, ensureWasmBindgen, ensureWasmTarget, sizes } from './build.mjs';
+import { serve } from './serve.mjs';
+import { layout, lessonRegistry, startChromium } from '../tests/e2e/helpers.mjs';
+import { countGlFrames, dragInSteps, glCounts, untilQuiet } from '../tests/e2e/gl-frames.mjs';
+
+const BASELINE = join(ROOT, 'target', 'bench-web', 'baseline');
+/** The transfer floor of issue 12: 1.66 MB of brotli for everything the page loads. */
+const FLOOR_BYTES = 1.66e6;
+
+const opts = { moves: 60, loads: 7, idleMs: 5000, history: 3000, sizes: '1280x720,1920x1080', pages: 'all', firstFrame: 'free', json: '', dist: DIST };
+{
+  const args = process.argv.slice(2);
+  const names = { '--moves': 'moves', '--loads': 'loads', '--idle-ms': 'idleMs', '--history': 'history', '--sizes': 'sizes', '--pages': 'pages', '--first-frame': 'firstFrame', '--json': 'json', '--dist': 'dist' };
+  for (let i = 0; i < args.length; i++) {
+    const key = names[args[i]];
+    if (!key || i + 1 >= args.length) {
+      console.error(`bench-web: unknown or incomplete argument ${args[i]} (${Object.keys(names).join(', ')})`);
+      process.exit(2);
+    }
+    const value = args[++i];
+    opts[key] = typeof opts[key] === 'number' ? Number(value) : value;
+    if (typeof opts[key] === 'number' && !(Number.isInteger(opts[key]) && opts[key] >= 0)) {
+      console.error(`bench-web: ${args[i - 1]} wants a whole number, not ${value}`);
+      process.exit(2);
+    }
+  }
+  if (!['free', 'all', 'none'].includes(opts.firstFrame)) {
+    console.error(`bench-web: --first-frame is free, all or none, not ${opts.firstFrame}`);
+    process.exit(2);
+  }
+}
+const SIZES = opts.sizes.split(',').map((s) => {
+  const m = s.match(/^(\d+)x(\d+)$/);
+  if (!m) {
+    console.error(`bench-web: a size is WIDTHxHEIGHT, not ${s}`);
+    process.exit(2);
+  }
+  return { width: Number(m[1]), height: Number(m[2]) };
+});
+
+if (!existsSync(join(opts.dist, 'index.html'))) {
+  console.error(`bench-web: ${opts.dist} has no index.html; run \`npm run build\` first`);
+  process.exit(1);
+}
+
+/** The baseline's page: a full-window canvas, and the part of `window.hypercam` the bench reads. */
+const BASELINE_PAGE = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>Bench baseline: bare eframe + wgpu</title><link rel="icon" href="data:,">
+<style>html, body { margin: 0; height: 100%; overflow: hidden } canvas { position: fixed; inset: 0; width: 100%; height: 100%; display: block }</style>
+</head><body><canvas id="canvas"></canvas>
+<script type="module">
+import init, { Baseline } from './pkg/baseline.js';
+let handle = null;
+const api = { firstFrameMs: null, frames: () => (handle ? handle.frames() : 0) };
+api.ready = new Promise((resolve) => {
+  const tick = () => {
+    if (handle && handle.frames() > 0) {
+      api.firstFrameMs = performance.now();
+      resolve();
+    } else requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+});
+window.hypercam = api;
+await init();
+handle = new Baseline();
+await handle.start(document.getElementById('canvas'));
+</script></body></html>
+`;
+
+/** Builds the baseline app (the wasm-release profile and wasm-bindgen flags of the site). */
+function buildBaseline() {
+  ensureWasmTarget();
+  const bindgen = ensureWasmBindgen();
+  const quietRun = (cmd, args) => execFileSync(cmd, args, { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
+  console.log('== building the baseline (web/examples/baseline.rs)');
+  quietRun('cargo', ['build', '--quiet', '--profile', 'wasm-release', '--target', 'wasm32-unknown-unknown', '-p', 'hypercam-web', '--example', 'baseline', '--locked']);
+  const wasm = join(ROOT, 'target', 'wasm32-unknown-unknown', 'wasm-release', 'examples', 'baseline.wasm');
+  rmSync(BASELINE, { recursive: true, force: true });
+  mkdirSync(BASELINE, { recursive: true });
+  quietRun(bindgen, [wasm, '--out-dir', join(BASELINE, 'pkg'), '--target', 'web', '--no-typescript', '--remove-name-section', '--remove-producers-section']);
+  writeFileSync(join(BASELINE, 'index.html'), BASELINE_PAGE);
+}
+
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
+};
+
+/** The CDP metrics the figures use: script and task time (s), JS heap (bytes). */
+async function metrics(cdp) {
+  const { metrics: list } = await cdp.send('Performance.getMetrics');
+  const get = (name) => list.find((m) => m.name === name)?.value ?? NaN;
+  return { script: get('ScriptDuration'), task: get('TaskDuration'), heap: get('JSHeapUsedSize') };
+}
+
+/** Where a drag goes: the app's world view (or its first view), the baseline's whole canvas. */
+async function dragRect(page, isBaseline, size) {
+  if (isBaseline) return { x: 0, y: 0, w: size.width, h: size.height };
+  const views = (await layout(page)).views;
+  return views.world ?? views.camera ?? Object.values(views)[0];
+}
+
+/** A settled drag's figures: per move and per frame. */
+async function measureDrag(page, cdp, rect, moves) {
+  const snapshot = async () => ({ ...(await metrics(cdp)), passes: await page.evaluate(() => window.hypercam.frames()) });
+  const drag = await dragInSteps(page, rect, moves, { snapshot });
+  const frames = Math.max(drag.frames, 1);
+  return {
+    framesPerMove: drag.frames / moves,
+    passesPerMove: (drag.end.passes - drag.start.passes) / moves,
+    scriptMsPerFrame: ((drag.end.script - drag.start.script) * 1000) / frames,
+    taskMsPerFrame: ((drag.end.task - drag.start.task) * 1000) / frames,
+    drawsPerFrame: drag.draws / frames,
+    uploadKiBPerFrame: drag.uploadBytes / 1024 / frames,
+    heapMiB: drag.end.heap / 1024 / 1024,
+  };
+}
+
+/** One page load: idle, a drag, and (`history`) a drag again after many fast moves. */
+async function measurePage(context, target, size, { history = 0 } = {}) {
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await page.goto(target.url);
+  await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 60_000, polling: 50 });
+  await page.evaluate(() => window.hypercam.ready);
+  await untilQuiet(page);
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Performance.enable');
+
+  const idle0 = await glCounts(page);
+  await page.waitForTimeout(opts.idleMs);
+  const idleFrames = (await glCounts(page)).frames - idle0.frames;
+
+  const rect = await dragRect(page, target.baseline, size);
+  /** @type {any} */
+  const result = { idleFrames, ...(await measureDrag(page, cdp, rect, opts.moves)) };
+  if (history) {
+    // A long drag, as fast as the browser takes the moves (they merge into fewer frames).
+    const c = { x: rect.x + rect.w / 2, y: rect.y + rect.h / 2 };
+    const r = Math.min(rect.w, rect.h) / 4;
+    await page.mouse.move(c.x + r, c.y);
+    await page.mouse.down();
+    for (let i = 1; i <= history; i++) {
+      const a = (2 * Math.PI * i) / 60;
+      await page.mouse.move(c.x + r * Math.cos(a), c.y + r * Math.sin(a));
+    }
+    await page.mouse.up();
+    await untilQuiet(page);
+    result.afterHistory = await measureDrag(page, cdp, rect, opts.moves);
+  }
+  if (errors.length) console.warn(`  ${target.name}: console errors: ${errors.join(' | ')}`);
+  await page.close();
+  return result;
+}
+
+/** Navigation to first frame (ms) of `url` in a fresh browser with an empty profile. */
+async function coldFirstFrame(url, size) {
+  const { context, userDataDir } = await startChromium([], size);
+  try {
+    const page = await context.newPage();
+    await page.goto(url);
+    await page.waitForFunction(() => window.hypercam && window.hypercam.firstFrameMs !== null, null, { timeout: 60_000, polling: 20 });
+    return await page.evaluate(() => window.hypercam.firstFrameMs);
+  } finally {
+    await context.close().catch(() => {});
+    rmSync(userDataDir, { recursive: true, force: true });
+  }
+}
+
+// --- Run -------------------------------------------------------------------------------
+
+buildBaseline();
+const appServer = await serve({ root: opts.dist, port: 0 });
+const baseServer = await serve({ root: BASELINE, port: 0 });
+const lessons = lessonRegistry();
+const allPages = [
+  { name: 'free camera', key: 'free', url: `${appServer.url}` },
+  ...lessons.map((l) => ({ name: l.name, key: l.name, url: `${appServer.url}#${l.state}` })),
+];
+const wanted = opts.pages === 'all' ? null : new Set(opts.pages.split(','));
+const pages = wanted ? allPages.filter((p) => wanted.has(p.key)) : allPages;
+if (wanted && pages.length !== wanted.size) {
+  console.error(`bench-web: --pages names free or a lesson (${lessons.map((l) => l.name).join(', ')}), not ${[...wanted].filter((w) => !allPages.some((p) => p.key === w)).join(', ')}`);
+  process.exit(2);
+}
+const baseline = { name: 'baseline', key: 'baseline', url: baseServer.url, baseline: true };
+
+const f = (x, digits = 2) => (Number.isFinite(x) ? x.toFixed(digits) : '-');
+const ratio = (x, base) => (Number.isFinite(x) && base > 0 ? `${(x / base).toFixed(2)}x` : base === 0 && x === 0 ? '=' : '-');
+/** @type {Array<[string, string, number]>} a column's title, its figure, its decimals */
+const COLUMNS = [
+  ['frames/move', 'framesPerMove', 2],
+  ['passes/move', 'passesPerMove', 2],
+  ['script ms/frame', 'scriptMsPerFrame', 2],
+  ['task ms/frame', 'taskMsPerFrame', 2],
+  ['draws/frame', 'drawsPerFrame', 1],
+  ['upload KiB/frame', 'uploadKiBPerFrame', 1],
+  ['JS heap MiB', 'heapMiB', 1],
+  ['idle frames', 'idleFrames', 0],
+];
+const printTable = (title, rows, base) => {
+  console.log(`\n${title}`);
+  const head = 'page'.padEnd(16) + COLUMNS.map(([name]) => name.padStart(20)).join('');
+  console.log(head);
+  for (const [name, r] of rows) {
+    const cells = COLUMNS.map(([, key, d]) => {
+      const v = r[key];
+      const text = r === base ? f(v, d) : `${f(v, d)} (${ratio(v, base[key])})`;
+      return text.padStart(20);
+    });
+    console.log(name.padEnd(16) + cells.join(''));
+  }
+};
+
+const results = { sizes: [], firstFrame: [], transfer: null };
+const t0 = Date.now();
+try {
+  for (const size of SIZES) {
+    const label = `${size.width}x${size.height}`;
+    console.log(`== ${label}: ${pages.length + 1} pages, ${opts.moves} moves each, ${opts.idleMs} ms idle`);
+    const { context, userDataDir } = await startChromium([], size);
+    await context.addInitScript(countGlFrames);
+    try {
+      const base = await measurePage(context, baseline, size);
+      /** @type {Array<[string, any]>} */
+      const rows = [['baseline', base]];
+      for (const p of pages) {
+        const history = p.key === 'free' && size === SIZES[0] ? opts.history : 0;
+        rows.push([p.name, await measurePage(context, p, size, { history })]);
+      }
+      printTable(`${label}, per pointer move and per drag frame (ratio to the baseline):`, rows, base);
+      const free = rows.find(([name]) => name === 'free camera')?.[1];
+      if (free?.afterHistory) {
+        printTable(`${label}, the free camera after ${opts.history} more moves (ratio to its first drag):`, [['first drag', free], ['after', free.afterHistory]], free);
+      }
+      results.sizes.push({ size: label, pages: Object.fromEntries(rows) });
+    } finally {
+      await context.close().catch(() => {});
+      rmSync(userDataDir, { recursive: true, force: true });
+    }
+  }
+
+  if (opts.firstFrame !== 'none') {
+    const free = pages.filter((p) => p.key === 'free');
+    const targets = opts.firstFrame === 'all' ? pages : free.length ? free : pages.slice(0, 1);
+    for (const size of SIZES) {
+      const label = `${size.width}x${size.height}`;
+      console.log(`\n== first frame at ${label}: median of ${opts.loads} cold loads (fresh browser and profile each), alternating with the baseline`);
+      /** @type {Map<any, number[]>} */
+      const times = new Map([baseline, ...targets].map((t) => [t, []]));
+      for (let i = 0; i < opts.loads; i++) {
+        for (const t of [baseline, ...targets]) times.get(t).push(await coldFirstFrame(t.url, size));
+      }
+      const baseMedian = median(times.get(baseline));
+      for (const [t, xs] of times) {
+        const m = median(xs);
+        const spread = `(min ${f(Math.min(...xs), 0)}, max ${f(Math.max(...xs), 0)})`;
+        console.log(`  ${t.name.padEnd(14)} ${f(m, 0).padStart(6)} ms ${spread.padEnd(24)} ${t === baseline ? '' : ratio(m, baseMedian)}`);
+        results.firstFrame.push({ size: label, page: t.key, medianMs: m, loads: xs });
+      }
+    }
+  }
+} finally {
+  await appServer.close();
+  await baseServer.close();
+}
+
+const transfer = sizes(opts.dist).total.brotli;
+results.transfer = { brotliBytes: transfer, floorBytes: FLOOR_BYTES, ratio: transfer / FLOOR_BYTES };
+console.log(`\ntransfer: ${(transfer / 1024).toFixed(1)} KiB brotli (${transfer} bytes) = ${(transfer / FLOOR_BYTES).toFixed(3)}x the 1.66 MB floor`);
+console.log(`bench:web took ${((Date.now() - t0) / 1000).toFixed(0)} s`);
+if (opts.json) writeFileSync(opts.json, JSON.stringify(results, null, 2));
