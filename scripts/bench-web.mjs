@@ -21,16 +21,16 @@
 //   draws, upload   WebGL draw calls and bytes uploaded (buffers, textures) per drag frame
 //   JS heap         JSHeapUsedSize after the drag (the wasm memory is not in it)
 // A frame is a task that issued WebGL draw calls (tests/e2e/gl-frames.mjs), counted the same
-// way for both apps. Then, at 1280x720, the free camera again after `--history` fast moves (a
-// long lecture's drag: the trail is full and has turned over many times), to show that the
-// cost per frame does not grow with the history.
+// way for both apps. Then, at the first size, the free camera again after `--history-s`
+// seconds of a fast drag (moves as fast as the browser takes them; the trail is full and has
+// turned over many times), to show that the cost per frame does not grow with the history.
 //
 // First frame: navigation to the first frame drawn (the page's `firstFrameMs`), median of
 // `--loads` cold loads (a fresh browser and profile each: nothing cached, no shader cache),
 // the app and the baseline alternating, at each size, for the free camera (`--first-frame
 // all`: for every lesson's opening state too).
 //
-// Options: --moves N (60) --loads N (7) --idle-ms MS (5000) --history N (3000)
+// Options: --moves N (60) --loads N (7) --idle-ms MS (5000) --history-s S (20)
 //          --sizes WxH,WxH (1280x720,1920x1080) --pages free,LESSON,... (all)
 //          --first-frame free|all|none (free) --json FILE (also write the figures as JSON)
 //          --dist DIR (another build of the site to measure, e.g. an older commit's)
@@ -46,10 +46,10 @@ const BASELINE = join(ROOT, 'target', 'bench-web', 'baseline');
 /** The transfer floor of issue 12: 1.66 MB of brotli for everything the page loads. */
 const FLOOR_BYTES = 1.66e6;
 
-const opts = { moves: 60, loads: 7, idleMs: 5000, history: 3000, sizes: '1280x720,1920x1080', pages: 'all', firstFrame: 'free', json: '', dist: DIST };
+const opts = { moves: 60, loads: 7, idleMs: 5000, historyS: 20, sizes: '1280x720,1920x1080', pages: 'all', firstFrame: 'free', json: '', dist: DIST };
 {
   const args = process.argv.slice(2);
-  const names = { '--moves': 'moves', '--loads': 'loads', '--idle-ms': 'idleMs', '--history': 'history', '--sizes': 'sizes', '--pages': 'pages', '--first-frame': 'firstFrame', '--json': 'json', '--dist': 'dist' };
+  const names = { '--moves': 'moves', '--loads': 'loads', '--idle-ms': 'idleMs', '--history-s': 'historyS', '--sizes': 'sizes', '--pages': 'pages', '--first-frame': 'firstFrame', '--json': 'json', '--dist': 'dist' };
   for (let i = 0; i < args.length; i++) {
     const key = names[args[i]];
     if (!key || i + 1 >= args.length) {
@@ -95,6 +95,7 @@ api.ready = new Promise((resolve) => {
   const tick = () => {
     if (handle && handle.frames() > 0) {
       api.firstFrameMs = performance.now();
+      performance.mark('hypercam:first-frame');
       resolve();
     } else requestAnimationFrame(tick);
   };
@@ -102,8 +103,10 @@ api.ready = new Promise((resolve) => {
 });
 window.hypercam = api;
 await init();
+performance.mark('hypercam:wasm-ready');
 handle = new Baseline();
 await handle.start(document.getElementById('canvas'));
+performance.mark('hypercam:started');
 </script></body></html>
 `;
 
@@ -183,27 +186,47 @@ async function measurePage(context, target, size, { history = 0 } = {}) {
     const r = Math.min(rect.w, rect.h) / 4;
     await page.mouse.move(c.x + r, c.y);
     await page.mouse.down();
-    for (let i = 1; i <= history; i++) {
-      const a = (2 * Math.PI * i) / 60;
+    const frames0 = (await glCounts(page)).frames;
+    const end = Date.now() + history * 1000;
+    let moves = 0;
+    while (Date.now() < end) {
+      moves++;
+      const a = (2 * Math.PI * moves) / 60;
       await page.mouse.move(c.x + r * Math.cos(a), c.y + r * Math.sin(a));
     }
     await page.mouse.up();
     await untilQuiet(page);
-    result.afterHistory = await measureDrag(page, cdp, rect, opts.moves);
+    result.afterHistory = { ...(await measureDrag(page, cdp, rect, opts.moves)), historyMoves: moves, historyFrames: (await glCounts(page)).frames - frames0 };
   }
   if (errors.length) console.warn(`  ${target.name}: console errors: ${errors.join(' | ')}`);
   await page.close();
   return result;
 }
 
-/** Navigation to first frame (ms) of `url` in a fresh browser with an empty profile. */
+/**
+ * One cold load of `url` in a fresh browser with an empty profile: the ms from navigation to
+ * the first frame, and to the end of each phase before it (the pages' performance marks).
+ */
 async function coldFirstFrame(url, size) {
   const { context, userDataDir } = await startChromium([], size);
   try {
     const page = await context.newPage();
     await page.goto(url);
     await page.waitForFunction(() => window.hypercam && window.hypercam.firstFrameMs !== null, null, { timeout: 60_000, polling: 20 });
-    return await page.evaluate(() => window.hypercam.firstFrameMs);
+    return await page.evaluate(() => {
+      const mark = (name) => performance.getEntriesByName(name)[0]?.startTime ?? NaN;
+      const wasm = /** @type {PerformanceResourceTiming | undefined} */ (performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm')));
+      return {
+        firstFrame: window.hypercam.firstFrameMs,
+        // The phases: the page and its modules, the wasm fetched, compiled and instantiated
+        // (init), eframe started (WebGL2 device, egui's renderer, the app's pipelines and
+        // fonts), the first frame (egui's first pass, its paint, the browser presenting it).
+        domInteractive: /** @type {PerformanceNavigationTiming} */ (performance.getEntriesByType('navigation')[0]).domInteractive,
+        wasmFetched: wasm ? wasm.responseEnd : NaN,
+        wasmReady: mark('hypercam:wasm-ready'),
+        started: mark('hypercam:started'),
+      };
+    });
   } finally {
     await context.close().catch(() => {});
     rmSync(userDataDir, { recursive: true, force: true });
@@ -268,13 +291,14 @@ try {
       /** @type {Array<[string, any]>} */
       const rows = [['baseline', base]];
       for (const p of pages) {
-        const history = p.key === 'free' && size === SIZES[0] ? opts.history : 0;
+        const history = p.key === 'free' && size === SIZES[0] ? opts.historyS : 0;
         rows.push([p.name, await measurePage(context, p, size, { history })]);
       }
       printTable(`${label}, per pointer move and per drag frame (ratio to the baseline):`, rows, base);
       const free = rows.find(([name]) => name === 'free camera')?.[1];
       if (free?.afterHistory) {
-        printTable(`${label}, the free camera after ${opts.history} more moves (ratio to its first drag):`, [['first drag', free], ['after', free.afterHistory]], free);
+        const h = free.afterHistory;
+        printTable(`${label}, the free camera after ${opts.historyS} s more of a fast drag (${h.historyMoves} moves, ${h.historyFrames} frames; the trail keeps its last 48 points), ratio to its first drag:`, [['first drag', free], ['after', h]], free);
       }
       results.sizes.push({ size: label, pages: Object.fromEntries(rows) });
     } finally {
@@ -289,17 +313,20 @@ try {
     for (const size of SIZES) {
       const label = `${size.width}x${size.height}`;
       console.log(`\n== first frame at ${label}: median of ${opts.loads} cold loads (fresh browser and profile each), alternating with the baseline`);
-      /** @type {Map<any, number[]>} */
+      /** @type {Map<any, any[]>} */
       const times = new Map([baseline, ...targets].map((t) => [t, []]));
       for (let i = 0; i < opts.loads; i++) {
         for (const t of [baseline, ...targets]) times.get(t).push(await coldFirstFrame(t.url, size));
       }
-      const baseMedian = median(times.get(baseline));
-      for (const [t, xs] of times) {
+      const baseMedian = median(times.get(baseline).map((x) => x.firstFrame));
+      console.log(`  ${''.padEnd(14)} ${'first frame'.padStart(11)} ${''.padEnd(24)} ${''.padEnd(6)}  phases, medians (ms from navigation): DOM ready, wasm fetched, wasm ready, started`);
+      for (const [t, loads] of times) {
+        const xs = loads.map((x) => x.firstFrame);
         const m = median(xs);
         const spread = `(min ${f(Math.min(...xs), 0)}, max ${f(Math.max(...xs), 0)})`;
-        console.log(`  ${t.name.padEnd(14)} ${f(m, 0).padStart(6)} ms ${spread.padEnd(24)} ${t === baseline ? '' : ratio(m, baseMedian)}`);
-        results.firstFrame.push({ size: label, page: t.key, medianMs: m, loads: xs });
+        const phases = ['domInteractive', 'wasmFetched', 'wasmReady', 'started'].map((k) => f(median(loads.map((x) => x[k])), 0).padStart(6)).join('');
+        console.log(`  ${t.name.padEnd(14)} ${f(m, 0).padStart(8)} ms ${spread.padEnd(24)} ${(t === baseline ? '' : ratio(m, baseMedian)).padEnd(6)} ${phases}`);
+        results.firstFrame.push({ size: label, page: t.key, medianMs: m, loads });
       }
     }
   }

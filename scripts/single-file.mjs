@@ -586,6 +586,8 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
   const preloads = html.match(/\n?<link rel="modulepreload" href="[^"]*">/g) || [];
   if (preloads.length === 0) throw new BundleError('index.html: no modulepreload link (the page changed: look at single-file.mjs)');
   html = html.replace(/\n?<link rel="modulepreload" href="[^"]*">/g, '');
+  // So does the wasm's preload (the wasm is inline), and the comment on it.
+  html = replaceOne(html, /\n?(?:<!--(?:(?!-->)[\s\S])*-->\n)?<link rel="preload" href="pkg\/hypercam_web_bg\.wasm"[^>]*>/, '', 'wasm preload link');
   html = replaceOne(html, /<script type="module" src="app\.js"><\/script>/, () => `<script type="module">${script}</script>`, 'app.js script');
   html = replaceOne(html, /data-src="fallback\.png"/, `data-src="${dataUrl('fallback.png', 'image/png')}"`, 'fallback picture');
   html = replaceOne(html, /(<a id="open-full"[^>]*?) href="\.\/"/, (m) => `${m[1]} href="${SINGLE_FILE}"`, 'open-full link');

@@ -924,6 +924,7 @@ function onAnimationFrame(now) {
     seenFrames = frames;
     if (frames > 0 && api.firstFrameMs === null) {
       api.firstFrameMs = performance.now();
+      performance.mark('hypercam:first-frame');
       if (lastCanonical === null) lastCanonical = handle.canonical();
       postedCanonical = lastCanonical;
       hideLoading();
@@ -989,11 +990,14 @@ async function main() {
   if (!hasWebGL2()) return showNoWebGL("getContext('webgl2') returned null");
   try {
     wasmMemory = (await init()).memory;
+    // The phases of the start, for `npm run bench:web` (and the browser's performance panel).
+    performance.mark('hypercam:wasm-ready');
   } catch (e) {
     return showPanic(`The app could not be loaded: ${errorText(e)}`);
   }
   try {
     await startRenderer(hashState());
+    performance.mark('hypercam:started');
   } catch (e) {
     if (checkPanic()) return;
     const message = errorText(e);

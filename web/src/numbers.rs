@@ -22,9 +22,19 @@ pub fn to_json(rows: &[(String, String)]) -> String {
 }
 
 /// Shows `rows` (from [`rows`]) as the panel's grid of numbers, labels in `palette`'s muted text.
+///
+/// Only the rows in view are laid out: a row scrolled out of the panel takes the height it had
+/// when it was last laid out (its lines of text before that), and no text. Most rows are out of view in a 720 px panel, and
+/// laying out their text (egui shapes each changed string afresh) was the largest part of a
+/// drag frame's script time (issue 12).
 pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
     egui::CollapsingHeader::new("Numbers").default_open(true).show(ui, |ui| {
-        egui::Grid::new("numbers").num_columns(2).striped(true).spacing([12.0, 4.0]).show(ui, |ui| {
+        // The height each row had when last laid out, by label (the rows differ by lesson).
+        let heights_id = ui.scope_id().with("row heights");
+        let last: Vec<(String, f32)> = ui.data(|d| d.get_temp(heights_id)).unwrap_or_default();
+        let mut heights = Vec::with_capacity(rows.len());
+        let grid = egui::Grid::new("numbers").num_columns(2).striped(true).spacing([12.0, 4.0]);
+        grid.show(ui, |ui| {
             // The value column is at least as wide as four negative numbers, so that values
             // changing sign while dragging do not widen the panel and move the views under the
             // pointer (the drag's ball would move mid-drag).
@@ -32,15 +42,33 @@ pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
                 .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, egui::TextStyle::Monospace)
                 .size()
                 .x;
-            for (label, value) in rows {
-                ui.label(egui::RichText::new(label).color(crate::labels::color(palette.text_muted)));
-                ui.scope(|ui| {
-                    ui.set_min_width(min);
-                    ui.label(egui::RichText::new(value).monospace());
-                });
+            // A row not laid out yet (the first frame, another lesson's rows) is taken to be as
+            // many lines high as its value has (a matrix has one a row) until it comes into view.
+            let line = ui.text_style_height(&egui::TextStyle::Body).max(ui.text_style_height(&egui::TextStyle::Monospace));
+            for (i, (label, value)) in rows.iter().enumerate() {
+                let lines = value.lines().count().max(1) as f32;
+                let known = last.get(i).filter(|(l, _)| l == label).map_or(lines * line, |(_, h)| *h);
+                let top = ui.next_widget_position().y;
+                let hidden = !ui.is_rect_visible(egui::Rect::from_x_y_ranges(ui.max_rect().x_range(), top..=top + known));
+                let height = if hidden {
+                    // Out of view: the same height and no text, in both cells (so the grid's
+                    // columns and stripes stay as they are).
+                    ui.allocate_space(egui::vec2(0.0, known));
+                    ui.allocate_space(egui::vec2(min, known));
+                    known
+                } else {
+                    let l = ui.label(egui::RichText::new(label).color(crate::labels::color(palette.text_muted)));
+                    let v = ui.scope(|ui| {
+                        ui.set_min_width(min);
+                        ui.label(egui::RichText::new(value).monospace())
+                    });
+                    l.rect.height().max(v.response.rect.height())
+                };
+                heights.push((label.clone(), height));
                 ui.end_row();
             }
         });
+        ui.data_mut(|d| d.insert_temp(heights_id, heights));
     });
 }
 
@@ -84,4 +112,62 @@ pub fn rows(report: &Report, state: &State) -> Vec<(String, String)> {
         rows.row("|lerp|", fixed(i.lerp_norm, 6));
     }
     rows.shown
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The texts painted by one pass of the numbers panel in a scroll area `height` points
+    /// tall, scrolled by `offset`, and the height of the content (what the scroll bar spans).
+    fn painted(ctx: &egui::Context, rows: &[(String, String)], height: f32, offset: f32) -> (Vec<String>, f32) {
+        let mut content = 0.0;
+        let raw = egui::RawInput { screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(400.0, height))), ..Default::default() };
+        let out = ctx.run_ui(raw, |ui| {
+            let shown = egui::ScrollArea::vertical().vertical_scroll_offset(offset).show(ui, |ui| {
+                show(ui, rows, hypercam_core::theme::Theme::default().palette());
+            });
+            content = shown.content_size.y;
+        });
+        fn texts(shape: &egui::Shape, out: &mut Vec<String>) {
+            match shape {
+                egui::Shape::Text(t) => out.push(t.galley.text().to_owned()),
+                egui::Shape::Vec(v) => v.iter().for_each(|s| texts(s, out)),
+                _ => {}
+            }
+        }
+        let mut found = Vec::new();
+        for clipped in &out.shapes {
+            texts(&clipped.shape, &mut found);
+        }
+        out.drop_without_applying_deltas();
+        (found, content)
+    }
+
+    #[test]
+    fn only_the_rows_in_view_are_laid_out_and_the_rest_keep_their_height() {
+        let state = State::default();
+        let rows = rows(&Report::new(&state), &state);
+        let last = rows.last().expect("rows").1.clone();
+        let ctx = egui::Context::default();
+        ctx.set_fonts(crate::fonts::definitions());
+        // Tall enough for everything: every row is painted, and this is the content's height.
+        let (all, full) = (0..3).fold((Vec::new(), 0.0), |_, _| painted(&ctx, &rows, 3000.0, 0.0));
+        assert!(rows.iter().all(|(_, v)| all.contains(v)), "every value painted in a tall panel");
+        // A short panel: the first rows are painted, the last is not, and the content is as
+        // tall as before (the scroll bar does not change).
+        let short = egui::Context::default();
+        short.set_fonts(crate::fonts::definitions());
+        let (top, height) = (0..3).fold((Vec::new(), 0.0), |_, _| painted(&short, &rows, 150.0, 0.0));
+        assert!(top.contains(&rows[0].1) && !top.contains(&last), "{top:?}");
+        assert!((height - full).abs() < 0.5, "content height {height} in a short panel, {full} in a tall one");
+        // Not laid out either (egui would lay out a label it then does not paint): the short
+        // panel made far fewer galleys than the tall one.
+        let galleys = |ctx: &egui::Context| ctx.fonts(|f| f.num_galleys_in_cache());
+        assert!(galleys(&short) + 10 <= galleys(&ctx), "{} galleys in the short panel, {} in the tall one", galleys(&short), galleys(&ctx));
+        // Scrolled to the end: the last row is painted, the first is not.
+        let (bottom, height) = (0..3).fold((Vec::new(), 0.0), |_, _| painted(&short, &rows, 150.0, full - 150.0));
+        assert!(bottom.contains(&last) && !bottom.contains(&rows[0].1), "{bottom:?}");
+        assert!((height - full).abs() < 0.5);
+    }
 }
