@@ -29,9 +29,12 @@ async function quietPage(hash) {
   return page;
 }
 
-const slerp = lessonRegistry().find((l) => l.name === 'slerp');
+const opening = (name) => lessonRegistry().find((l) => l.name === name).state;
 
-for (const [name, hash] of [['the free camera', 'q=0.9,0.1,0.3,0.2'], ['the slerp lesson', slerp.state]]) {
+// The double cover's panel had a grid whose column widths changed with the numbers: egui then
+// asks for a second frame to lay it out again (0.6 extra frames per move before its values
+// got a fixed column width).
+for (const [name, hash] of [['the free camera', 'q=0.9,0.1,0.3,0.2'], ['the slerp lesson', opening('slerp')], ['the double-cover lesson', opening('doublecover')]]) {
   test(`${name}: a drag of ${MOVES} moves in the world view draws at most ${FRAMES_PER_MOVE} frames per move and turns the camera`, async () => {
     const page = await quietPage(hash);
     const snapshot = async () => ({ passes: await page.evaluate(() => window.hypercam.frames()), q: (await state(page)).q });

@@ -12,9 +12,6 @@ use hypercam_core::theme::Palette;
 
 use crate::rows::{DECIMALS, Rows};
 
-/// The widest usual value: four negative numbers (q, the matrices' rows).
-const WIDEST: &str = "[−0.0000, −0.0000, −0.0000, −0.0000]";
-
 /// The JSON `[[label, text], ...]` of `rows` (`window.hypercam.numbers()`).
 #[must_use]
 pub fn to_json(rows: &[(String, String)]) -> String {
@@ -35,13 +32,7 @@ pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
         let mut heights = Vec::with_capacity(rows.len());
         let grid = egui::Grid::new("numbers").num_columns(2).striped(true).spacing([12.0, 4.0]);
         grid.show(ui, |ui| {
-            // The value column is at least as wide as four negative numbers, so that values
-            // changing sign while dragging do not widen the panel and move the views under the
-            // pointer (the drag's ball would move mid-drag).
-            let min = egui::WidgetText::from(egui::RichText::new(WIDEST).monospace())
-                .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, egui::TextStyle::Monospace)
-                .size()
-                .x;
+            let min = crate::rows::value_width(ui);
             // A row not laid out yet (the first frame, another lesson's rows) is taken to be as
             // many lines high as its value has (a matrix has one a row) until it comes into view.
             let line = ui.text_style_height(&egui::TextStyle::Body).max(ui.text_style_height(&egui::TextStyle::Monospace));

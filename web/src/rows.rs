@@ -1,9 +1,26 @@
-//! The rows of the numbers panel (label, text), written from the typed report.
+//! The rows of the numbers panel (label, text), written from the typed report, and the width
+//! of their values' column.
 
+use eframe::egui;
 use hypercam_core::numbers::fixed;
 
 /// Decimals shown for every number.
 pub(crate) const DECIMALS: usize = 4;
+
+/// The widest usual value: four negative numbers (q, the matrices' rows).
+const WIDEST: &str = "[−0.0000, −0.0000, −0.0000, −0.0000]";
+
+/// The least width of a column of values: four negative numbers. Values changing sign or
+/// length while dragging then do not widen the panel and move the views under the pointer (the
+/// drag's ball would move mid-drag), and a grid's column keeps its width, so egui does not
+/// ask for another frame to lay it out again.
+#[must_use]
+pub fn value_width(ui: &egui::Ui) -> f32 {
+    egui::WidgetText::from(egui::RichText::new(WIDEST).monospace())
+        .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, egui::TextStyle::Monospace)
+        .size()
+        .x
+}
 
 /// Collects the rows of the panel (label, value text), so the panel, the page's `numbers()`
 /// and its screen-reader mirror show the same text, also while the panel is hidden.

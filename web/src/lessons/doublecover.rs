@@ -36,9 +36,13 @@ impl super::LessonPanel for Panel {
         let deg = |x: f64| format!("{}°", fixed(x, 2));
         let q = |x: glam::DQuat| list(&quat::to_wxyz(x), 4);
         egui::Grid::new("doublecover").num_columns(2).striped(true).show(ui, |ui| {
+            let min = crate::rows::value_width(ui);
             let mut row = |label: &str, value: String| {
                 ui.label(label);
-                ui.monospace(value);
+                ui.scope(|ui| {
+                    ui.set_min_width(min);
+                    ui.monospace(value);
+                });
                 ui.end_row();
             };
             row("turned the camera", deg(d.turn_deg));
