@@ -334,7 +334,7 @@ impl eframe::App for HypercamApp {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
-        self.gate.pass_started();
+        self.gate.pass_started(ui.ctx());
         let ctx = ui.ctx().clone();
         // The page's tests check that a panic is shown to the user instead of a frozen canvas.
         assert!(!self.shared.borrow().panic_requested, "a test panic, requested by the page");

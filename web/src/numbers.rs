@@ -20,8 +20,8 @@ pub fn to_json(rows: &[(String, String)]) -> String {
 
 /// Shows `rows` (from [`rows`]) as the panel's grid of numbers, labels in `palette`'s muted text.
 ///
-/// Only the rows in view are laid out: a row scrolled out of the panel takes the height it had
-/// when it was last laid out (its lines of text before that), and no text. Most rows are out of view in a 720 px panel, and
+/// Only the values in view are laid out: a value scrolled out of the panel takes the height it
+/// had when it was last laid out (its lines of text before that), and no text. Most rows are out of view in a 720 px panel, and
 /// laying out their text (egui shapes each changed string afresh) was the largest part of a
 /// drag frame's script time (issue 12).
 pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
@@ -41,20 +41,22 @@ pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
                 let known = last.get(i).filter(|(l, _)| l == label).map_or(lines * line, |(_, h)| *h);
                 let top = ui.next_widget_position().y;
                 let hidden = !ui.is_rect_visible(egui::Rect::from_x_y_ranges(ui.max_rect().x_range(), top..=top + known));
+                // The label always: it never changes, so egui lays it out once and keeps it, and
+                // the label column keeps the width of the widest label, in view or not (the panel
+                // and the views beside it do not move as the panel scrolls or zooms).
+                let l = ui.label(egui::RichText::new(label).color(crate::labels::color(palette.text_muted)));
                 let height = if hidden {
-                    // Out of view: the same height and no text, in both cells (so the grid's
-                    // columns and stripes stay as they are).
-                    ui.allocate_space(egui::vec2(0.0, known));
+                    // Out of view: the value's height and no text (it changes every drag frame).
                     ui.allocate_space(egui::vec2(min, known));
                     known
                 } else {
-                    let l = ui.label(egui::RichText::new(label).color(crate::labels::color(palette.text_muted)));
                     let v = ui.scope(|ui| {
                         ui.set_min_width(min);
                         ui.label(egui::RichText::new(value).monospace())
                     });
-                    l.rect.height().max(v.response.rect.height())
+                    v.response.rect.height()
                 };
+                let height = height.max(l.rect.height());
                 heights.push((label.clone(), height));
                 ui.end_row();
             }

@@ -6,14 +6,21 @@
 //! settle", egui's context.rs). So each pointer move of a drag drew three frames of the same
 //! state, and each is a whole GPU frame (the views, egui's pass, the canvas's composite).
 //!
-//! The gate decides, before each frame eframe is about to draw, whether anything could look
-//! different from the last frame drawn: there is new input (any event, a new canvas size or
+//! During a drag (a button or a finger down at the end of the last pass), the gate decides,
+//! before each frame eframe is about to draw, whether anything could look different from the
+//! last frame drawn: there is new input (any event, a new canvas size or
 //! pixel ratio, focus, theme, safe area), or someone asked for a repaint (the app, a widget's
 //! animation or tooltip, the page through the handle) and its time has come. Requests that
 //! egui makes for itself at the start of a pass (the blanket follow-ups after input) do not
 //! count: the pass that had the input already drew its consequences, and whatever needs
 //! another frame (an animation, a grid's first sizing, a menu's fade, the lesson panels'
 //! catch-up after the controls changed the state) asks for it during the pass.
+//!
+//! Outside a drag the gate lets every frame through, as if it were not there: after a click, a
+//! key or a focus change the page and eframe move the keyboard focus (the canvas, eframe's text
+//! input, a slide's link) over egui's follow-up passes, and a deck's Tab out of the app was
+//! seen to need them (tests/e2e/deck.test.mjs); those events are few. A drag is what comes at
+//! 60 Hz.
 //!
 //! A frame the gate refuses is marked occluded: eframe then runs no egui pass and paints
 //! nothing (its path for a hidden tab), and keeps the (empty) input for the next one.
@@ -72,6 +79,9 @@ pub struct RepaintGate {
     requests: Arc<Requests>,
     /// What the last pass saw and when it ran (egui's time, seconds); `None` before the first.
     last: Option<(Seen, f64)>,
+    /// Whether a button or a finger was down at the end of the last pass: the gate only works
+    /// during a drag (below).
+    dragging: bool,
 }
 
 /// How early a delayed request may be served (seconds): eframe wakes up at the time it was
@@ -86,7 +96,7 @@ impl RepaintGate {
         let requests = Arc::new(Requests { egui_begin_pass: AtomicBool::new(false), delay: AtomicU64::new(f64::INFINITY.to_bits()) });
         let observer = Arc::clone(&requests);
         ctx.set_repaint_observer(move |info| observer.take_note(info.delay.as_secs_f64()));
-        RepaintGate { requests, last: None }
+        RepaintGate { requests, last: None, dragging: false }
     }
 
     /// Before eframe's pass (`App::raw_input_hook`): lets the frame through when something
@@ -101,6 +111,8 @@ impl RepaintGate {
         let now = raw.time.unwrap_or(0.0);
         let delay = f64::from_bits(self.requests.delay.load(Ordering::Relaxed));
         let go = match &self.last {
+            // Not during a drag: every frame eframe asks for, as without the gate.
+            Some(_) if !self.dragging => true,
             None => true,
             Some((last, at)) => {
                 !raw.events.is_empty() || !raw.hovered_files.is_empty() || !raw.dropped_files.is_empty() || *last != seen || now + EARLY >= at + delay
@@ -116,9 +128,11 @@ impl RepaintGate {
         go
     }
 
-    /// At the start of the app's `ui()`: egui's `begin_pass` is over, requests count again.
-    pub fn pass_started(&self) {
+    /// At the start of the app's `ui()`: egui's `begin_pass` is over, requests count again;
+    /// and whether a drag goes on (a button or a finger down).
+    pub fn pass_started(&mut self, ctx: &egui::Context) {
         self.requests.egui_begin_pass.store(false, Ordering::Relaxed);
+        self.dragging = ctx.input(|i| i.pointer.any_down() || i.any_touches());
     }
 }
 
@@ -141,7 +155,7 @@ mod tests {
         let go = gate.admit(&mut raw);
         if go {
             ctx.run_ui(raw, |root| {
-                gate.pass_started();
+                gate.pass_started(root.ctx());
                 ui(root.ctx());
             })
             .drop_without_applying_deltas();
@@ -149,31 +163,37 @@ mod tests {
         go
     }
 
-    /// The first frames, until egui's start-up requests (its first sizing passes) are served.
-    fn started(ctx: &egui::Context, gate: &mut RepaintGate) -> f64 {
-        assert!(frame(ctx, gate, input(0.0, vec![]), |_| {}), "the first frame is drawn");
-        let mut t = 0.0;
-        for _ in 0..4 {
-            t += 0.016;
-            if !frame(ctx, gate, input(t, vec![]), |_| {}) {
-                return t;
-            }
-        }
-        panic!("egui kept asking for frames at the start");
+    fn button(pressed: bool) -> egui::Event {
+        egui::Event::PointerButton { pos: egui::pos2(10.0, 100.0), button: egui::PointerButton::Primary, pressed, modifiers: egui::Modifiers::NONE }
     }
 
     fn moved(x: f32) -> Vec<egui::Event> {
         vec![egui::Event::PointerMoved(egui::pos2(x, 100.0))]
     }
 
+    /// The first frames until egui's start-up requests are served, then a press (a drag
+    /// starts) and its follow-ups: the time after them.
+    fn pressed(ctx: &egui::Context, gate: &mut RepaintGate) -> f64 {
+        let mut t = 0.0;
+        let mut events = vec![egui::Event::PointerMoved(egui::pos2(10.0, 100.0)), button(true)];
+        for _ in 0..8 {
+            let drew = frame(ctx, gate, input(t, std::mem::take(&mut events)), |_| {});
+            t += 0.016;
+            if !drew && t > 0.05 {
+                return t;
+            }
+        }
+        panic!("egui kept asking for frames");
+    }
+
     #[test]
-    fn a_pointer_move_is_one_frame_and_idle_is_none() {
+    fn a_move_of_a_drag_is_one_frame_and_idle_is_none() {
         let ctx = egui::Context::default();
         let mut gate = RepaintGate::install(&ctx);
-        started(&ctx, &mut gate);
-        assert!(!frame(&ctx, &mut gate, input(0.5, vec![]), |_| {}), "nothing changed");
+        let t0 = pressed(&ctx, &mut gate);
+        assert!(!frame(&ctx, &mut gate, input(t0 + 0.5, vec![]), |_| {}), "nothing changed");
         for i in 0..5 {
-            let t = 1.0 + f64::from(i);
+            let t = t0 + 1.0 + f64::from(i);
             assert!(frame(&ctx, &mut gate, input(t, moved(10.0 * i as f32)), |_| {}), "a move is drawn");
             // egui asked for two follow-ups (the move was input): neither is drawn.
             assert!(ctx.has_requested_repaint());
@@ -183,32 +203,45 @@ mod tests {
     }
 
     #[test]
-    fn what_the_app_asks_for_is_drawn_when_it_is_due() {
+    fn outside_a_drag_every_frame_goes_through() {
         let ctx = egui::Context::default();
         let mut gate = RepaintGate::install(&ctx);
-        started(&ctx, &mut gate);
-        assert!(frame(&ctx, &mut gate, input(0.5, moved(1.0)), |ctx| ctx.request_repaint()));
-        assert!(frame(&ctx, &mut gate, input(0.516, vec![]), |_| {}), "the app asked for the next frame");
-        assert!(!frame(&ctx, &mut gate, input(0.533, vec![]), |_| {}));
-        // A delayed request (a tooltip, an animation's next step): not before its time.
-        assert!(frame(&ctx, &mut gate, input(1.0, moved(5.0)), |ctx| ctx.request_repaint_after_secs(0.5)));
-        assert!(!frame(&ctx, &mut gate, input(1.2, vec![]), |_| {}));
-        assert!(frame(&ctx, &mut gate, input(1.5, vec![]), |_| {}));
-        // The page asking between passes (a state given through the handle).
-        ctx.request_repaint();
-        assert!(frame(&ctx, &mut gate, input(3.0, vec![]), |_| {}));
-        assert!(!frame(&ctx, &mut gate, input(3.1, vec![]), |_| {}));
+        let t = pressed(&ctx, &mut gate);
+        assert!(frame(&ctx, &mut gate, input(t, vec![button(false)]), |_| {}), "the release");
+        // egui's follow-ups after the release (a click) are drawn, as without the gate.
+        assert!(frame(&ctx, &mut gate, input(t + 0.016, vec![]), |_| {}));
+        assert!(frame(&ctx, &mut gate, input(t + 0.033, vec![]), |_| {}));
+        assert!(frame(&ctx, &mut gate, input(t + 1.0, moved(3.0)), |_| {}), "a hover");
+        assert!(frame(&ctx, &mut gate, input(t + 1.016, vec![]), |_| {}), "its follow-up");
     }
 
     #[test]
-    fn a_new_size_focus_or_pixel_ratio_is_drawn() {
+    fn what_the_app_asks_for_during_a_drag_is_drawn_when_it_is_due() {
         let ctx = egui::Context::default();
         let mut gate = RepaintGate::install(&ctx);
-        started(&ctx, &mut gate);
-        let mut resized = input(1.0, vec![]);
+        let t = pressed(&ctx, &mut gate);
+        assert!(frame(&ctx, &mut gate, input(t, moved(1.0)), |ctx| ctx.request_repaint()));
+        assert!(frame(&ctx, &mut gate, input(t + 0.016, vec![]), |_| {}), "the app asked for the next frame");
+        assert!(!frame(&ctx, &mut gate, input(t + 0.033, vec![]), |_| {}));
+        // A delayed request (a tooltip, an animation's next step): not before its time.
+        assert!(frame(&ctx, &mut gate, input(t + 1.0, moved(5.0)), |ctx| ctx.request_repaint_after_secs(0.5)));
+        assert!(!frame(&ctx, &mut gate, input(t + 1.2, vec![]), |_| {}));
+        assert!(frame(&ctx, &mut gate, input(t + 1.5, vec![]), |_| {}));
+        // The page asking between passes (a state given through the handle).
+        ctx.request_repaint();
+        assert!(frame(&ctx, &mut gate, input(t + 3.0, vec![]), |_| {}));
+        assert!(!frame(&ctx, &mut gate, input(t + 3.1, vec![]), |_| {}));
+    }
+
+    #[test]
+    fn during_a_drag_a_new_size_focus_or_pixel_ratio_is_drawn() {
+        let ctx = egui::Context::default();
+        let mut gate = RepaintGate::install(&ctx);
+        let t = pressed(&ctx, &mut gate);
+        let mut resized = input(t, vec![]);
         resized.screen_rect = Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(640.0, 360.0)));
         assert!(frame(&ctx, &mut gate, resized.clone(), |_| {}));
-        resized.time = Some(1.1);
+        resized.time = Some(t + 0.5);
         assert!(!frame(&ctx, &mut gate, resized.clone(), |_| {}));
         resized.focused = !resized.focused;
         assert!(frame(&ctx, &mut gate, resized.clone(), |_| {}));
@@ -220,15 +253,15 @@ mod tests {
     fn a_refused_frame_is_marked_occluded_and_a_hidden_tab_is_left_alone() {
         let ctx = egui::Context::default();
         let mut gate = RepaintGate::install(&ctx);
-        started(&ctx, &mut gate);
-        let mut raw = input(0.5, vec![]);
+        let t = pressed(&ctx, &mut gate);
+        let mut raw = input(t + 0.5, vec![]);
         assert!(!gate.admit(&mut raw));
         assert_eq!(raw.viewports[&egui::ViewportId::ROOT].visible(), Some(false));
         // Hidden: not admitted, and a pending request stays pending for when it is shown.
         ctx.request_repaint();
-        let mut hidden = input(1.0, moved(1.0));
+        let mut hidden = input(t + 1.0, moved(1.0));
         hidden.viewports.entry(egui::ViewportId::ROOT).or_default().occluded = Some(true);
         assert!(!gate.admit(&mut hidden));
-        assert!(frame(&ctx, &mut gate, input(1.5, vec![]), |_| {}));
+        assert!(frame(&ctx, &mut gate, input(t + 1.5, vec![]), |_| {}));
     }
 }
