@@ -39,8 +39,8 @@ import { existsSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { DIST, ROOT, ensureWasmBindgen, ensureWasmTarget, sizes } from './build.mjs';
 import { serve } from './serve.mjs';
-import { layout, lessonRegistry, startChromium } from '../tests/e2e/helpers.mjs';
-import { countGlFrames, dragInSteps, glCounts, untilQuiet } from '../tests/e2e/gl-frames.mjs';
+import { layout, lessonRegistry, median, startChromium } from '../tests/e2e/helpers.mjs';
+import { circlePoint, countGlFrames, dragInSteps, glCounts, untilQuiet } from '../tests/e2e/gl-frames.mjs';
 
 const BASELINE = join(ROOT, 'target', 'bench-web', 'baseline');
 /** The transfer floor of issue 12: 1.66 MB of brotli for everything the page loads. */
@@ -124,11 +124,6 @@ function buildBaseline() {
   writeFileSync(join(BASELINE, 'index.html'), BASELINE_PAGE);
 }
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-};
 
 /** The CDP metrics the figures use: script and task time (s), JS heap (bytes). */
 async function metrics(cdp) {
@@ -184,15 +179,15 @@ async function measurePage(context, target, size, { history = 0 } = {}) {
     // A long drag, as fast as the browser takes the moves (they merge into fewer frames).
     const c = { x: rect.x + rect.w / 2, y: rect.y + rect.h / 2 };
     const r = Math.min(rect.w, rect.h) / 4;
-    await page.mouse.move(c.x + r, c.y);
+    const start = circlePoint(c, r, 0, 60);
+    await page.mouse.move(start.x, start.y);
     await page.mouse.down();
     const frames0 = (await glCounts(page)).frames;
     const end = Date.now() + history * 1000;
     let moves = 0;
     while (Date.now() < end) {
-      moves++;
-      const a = (2 * Math.PI * moves) / 60;
-      await page.mouse.move(c.x + r * Math.cos(a), c.y + r * Math.sin(a));
+      const p = circlePoint(c, r, ++moves, 60);
+      await page.mouse.move(p.x, p.y);
     }
     await page.mouse.up();
     await untilQuiet(page);

@@ -6,7 +6,7 @@
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { DIST, sizes } from './build.mjs';
-import { launch, ready } from '../tests/e2e/helpers.mjs';
+import { launch, median, ready } from '../tests/e2e/helpers.mjs';
 
 let loads = 7;
 const args = process.argv.slice(2);
@@ -19,11 +19,6 @@ if (!existsSync(join(DIST, 'index.html'))) {
   process.exit(1);
 }
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-};
 const fmt = (xs) => `median ${median(xs).toFixed(0)} ms (min ${Math.min(...xs).toFixed(0)}, max ${Math.max(...xs).toFixed(0)}; ${xs.map((x) => x.toFixed(0)).join(', ')})`;
 
 const cold = [];

@@ -3,6 +3,7 @@
 // frame is a task that issued WebGL draw calls (eframe paints a frame in one
 // requestAnimationFrame callback), whatever the app thinks it drew. Used by
 // scripts/bench-web.mjs and by the browser test of one frame per pointer move.
+import { waitStill } from './helpers.mjs';
 
 /**
  * The init script (`context.addInitScript(countGlFrames)`): wraps WebGL2's draw calls and
@@ -55,22 +56,7 @@ export const glCounts = (page) => page.evaluate(() => ({ .../** @type {any} */ (
  * Waits until the page draws nothing for `quietFrames` animation frames in a row (default 4,
  * about 67 ms at 60 Hz): everything a step asked for has been drawn, follow-ups included.
  */
-export async function untilQuiet(page, { quietFrames = 4, timeout = 20_000 } = {}) {
-  await page.evaluate(({ quietFrames, timeout }) => /** @type {Promise<void>} */ (new Promise((resolve, reject) => {
-    const t0 = performance.now();
-    let last = -1;
-    let still = 0;
-    const tick = () => {
-      const f = /** @type {any} */ (window).__gl.frames;
-      still = f === last ? still + 1 : 0;
-      last = f;
-      if (still >= quietFrames) return resolve();
-      if (performance.now() - t0 > timeout) return reject(new Error(`the page kept drawing for ${timeout} ms`));
-      requestAnimationFrame(tick);
-    };
-    requestAnimationFrame(tick);
-  })), { quietFrames, timeout });
-}
+export const untilQuiet = (page, { quietFrames = 4, timeout = 20_000 } = {}) => waitStill(page, 'gl', quietFrames, timeout);
 
 /**
  * The `i`-th of `n` points of a drag around a circle of `radius` CSS px about `center`, the

@@ -160,22 +160,37 @@ export async function focusedPage(browser, hash) {
   return page;
 }
 
-/** Waits until the app has drawn everything queued: the frame count stays put for 3 animation frames. */
-export async function settle(page, timeout = 10_000) {
-  await page.evaluate((timeout) => /** @type {Promise<void>} */ (new Promise((resolve, reject) => {
+/**
+ * Waits until a page's frame counter stays put for `quietFrames` animation frames in a row:
+ * `counter` is 'frames' (the app's `hypercam.frames()`) or 'gl' (the WebGL frames counted by
+ * gl-frames.mjs). Used by `settle` and gl-frames' `untilQuiet`.
+ */
+export async function waitStill(page, counter, quietFrames, timeout) {
+  await page.evaluate(({ counter, quietFrames, timeout }) => /** @type {Promise<void>} */ (new Promise((resolve, reject) => {
+    const read = counter === 'gl' ? () => /** @type {any} */ (window).__gl.frames : () => window.hypercam.frames();
     const t0 = performance.now();
     let last = -1;
     let still = 0;
     const tick = () => {
-      const f = window.hypercam.frames();
+      const f = read();
       still = f === last ? still + 1 : 0;
       last = f;
-      if (still >= 3) return resolve();
-      if (performance.now() - t0 > timeout) return reject(new Error('the app kept drawing'));
+      if (still >= quietFrames) return resolve();
+      if (performance.now() - t0 > timeout) return reject(new Error(`the page kept drawing for ${timeout} ms`));
       requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);
-  })), timeout);
+  })), { counter, quietFrames, timeout });
+}
+
+/** Waits until the app has drawn everything queued: the frame count stays put for 3 animation frames. */
+export const settle = (page, timeout = 10_000) => waitStill(page, 'frames', 3, timeout);
+
+/** The median of `xs`. */
+export function median(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
 }
 
 /** Decodes an 8-bit RGB or RGBA, non-interlaced PNG (what Chromium's screenshots are). */

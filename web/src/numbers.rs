@@ -21,9 +21,9 @@ pub fn to_json(rows: &[(String, String)]) -> String {
 /// Shows `rows` (from [`rows`]) as the panel's grid of numbers, labels in `palette`'s muted text.
 ///
 /// Only the values in view are laid out: a value scrolled out of the panel takes the height it
-/// had when it was last laid out (its lines of text before that), and no text. Most rows are out of view in a 720 px panel, and
-/// laying out their text (egui shapes each changed string afresh) was the largest part of a
-/// drag frame's script time (issue 12).
+/// had when it was last laid out (its lines of text before that), and no text. Most rows are
+/// out of view in a 720 px panel, and laying out their values (egui shapes each changed string
+/// afresh) was the largest part of a drag frame's script time (issue 12).
 pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
     egui::CollapsingHeader::new("Numbers").default_open(true).show(ui, |ui| {
         // The height each row had when last laid out, by label (the rows differ by lesson).
@@ -50,11 +50,7 @@ pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
                     ui.allocate_space(egui::vec2(min, known));
                     known
                 } else {
-                    let v = ui.scope(|ui| {
-                        ui.set_min_width(min);
-                        ui.label(egui::RichText::new(value).monospace())
-                    });
-                    v.response.rect.height()
+                    crate::rows::value(ui, min, value).rect.height()
                 };
                 let height = height.max(l.rect.height());
                 heights.push((label.clone(), height));
@@ -138,7 +134,7 @@ mod tests {
     }
 
     #[test]
-    fn only_the_rows_in_view_are_laid_out_and_the_rest_keep_their_height() {
+    fn only_the_values_in_view_are_laid_out_and_the_rest_keep_their_height() {
         let state = State::default();
         let rows = rows(&Report::new(&state), &state);
         let last = rows.last().expect("rows").1.clone();

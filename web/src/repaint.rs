@@ -1,4 +1,4 @@
-//! Which frames are drawn: one per change, none when nothing changed.
+//! Which frames are drawn during a drag: one per change, none when nothing changed.
 //!
 //! egui asks for two more frames after every pass that had input: `InputState::
 //! wants_repaint_after` requests an immediate repaint whenever there were events or the
@@ -110,14 +110,12 @@ impl RepaintGate {
         let seen = Seen::of(raw);
         let now = raw.time.unwrap_or(0.0);
         let delay = f64::from_bits(self.requests.delay.load(Ordering::Relaxed));
-        let go = match &self.last {
-            // Not during a drag: every frame eframe asks for, as without the gate.
-            Some(_) if !self.dragging => true,
-            None => true,
-            Some((last, at)) => {
+        // Not during a drag (nor before the first pass): every frame eframe asks for, as without
+        // the gate.
+        let go = !self.dragging
+            || self.last.as_ref().is_none_or(|(last, at)| {
                 !raw.events.is_empty() || !raw.hovered_files.is_empty() || !raw.dropped_files.is_empty() || *last != seen || now + EARLY >= at + delay
-            }
-        };
+            });
         if go {
             self.requests.delay.store(f64::INFINITY.to_bits(), Ordering::Relaxed);
             self.requests.egui_begin_pass.store(true, Ordering::Relaxed);

@@ -22,6 +22,15 @@ pub fn value_width(ui: &egui::Ui) -> f32 {
         .x
 }
 
+/// A value in monospace, at least `min` wide (from [`value_width`]).
+pub fn value(ui: &mut egui::Ui, min: f32, text: impl Into<egui::RichText>) -> egui::Response {
+    ui.scope(|ui| {
+        ui.set_min_width(min);
+        ui.label(text.into().monospace())
+    })
+    .inner
+}
+
 /// Collects the rows of the panel (label, value text), so the panel, the page's `numbers()`
 /// and its screen-reader mirror show the same text, also while the panel is hidden.
 #[derive(Default)]

@@ -39,10 +39,7 @@ impl super::LessonPanel for Panel {
             let min = crate::rows::value_width(ui);
             let mut row = |label: &str, value: String| {
                 ui.label(label);
-                ui.scope(|ui| {
-                    ui.set_min_width(min);
-                    ui.monospace(value);
-                });
+                crate::rows::value(ui, min, value);
                 ui.end_row();
             };
             row("turned the camera", deg(d.turn_deg));
