@@ -12,8 +12,8 @@ pub const SANS: &[u8] = include_bytes!("../assets/fonts/HypercamSans.ttf");
 pub const SANS_NAME: &str = "HypercamSans";
 
 /// The pixel width of `text` set in [`SANS`] at `size` px: the sum of the glyphs' advance
-/// widths (no kerning: the tiny-skia renderer sets text that way too; egui may kern a little
-/// tighter). Both renderers shorten captions to the same widths with it (`scene::caption`), so
+/// widths (no kerning: the font has no layout tables, so the tiny-skia renderer and egui both
+/// set text that way). Both renderers shorten captions to the same widths with it (`scene::caption`), so
 /// the core must measure text without either renderer's font machinery.
 #[must_use]
 pub fn text_width(text: &str, size: f64) -> f64 {

@@ -5,7 +5,7 @@
 //! hypercam-tests` rewrites them, a mismatch writes `NAME.new.svg` beside the golden and fails.
 //! That the SVG draws the PNG's picture is checked in Chromium (`tests/e2e/svg.test.mjs`).
 //!
-//! The goldens leave out the embedded font's base64 (67 KB, the same in every file): it is
+//! The goldens leave out the embedded font's base64 (56 KB, the same in every file): it is
 //! checked once, decoded, against the font itself.
 
 use std::path::PathBuf;

@@ -4,8 +4,8 @@
 //! the web app. Lines are vertically centred on the anchor (plus offset) by the font's
 //! ascent and descent, each line aligned on its own; the baseline and the start of each
 //! line are snapped to whole pixels so horizontal stems stay crisp. Glyphs follow at the
-//! font's advance widths, without kerning (the font has no `kern` table, which is all ab_glyph
-//! reads; the SVG asks the browser not to kern with the `GPOS` one either).
+//! font's advance widths, without kerning (the font has neither a `kern` nor a `GPOS` table;
+//! the SVG still asks the browser not to kern, in case it falls back to another font).
 //!
 //! The arithmetic is ab_glyph's, in `f32` and in its order (its `PxScale` is the
 //! ascent-to-descent height, hence `em * height / units_per_em`), so the raster, which

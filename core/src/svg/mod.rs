@@ -9,7 +9,7 @@
 //! byte-identical run to run.
 //!
 //! The font is embedded: an `@font-face` whose source is the TTF as a base64 `data:` URL (some
-//! 67 KB; the subset is 50 KB), and the `font-family` names it first, then `'DejaVu Sans'`,
+//! 56 KB; the subset is 42 KB), and the `font-family` names it first, then `'DejaVu Sans'`,
 //! then `sans-serif`. Embedded, the file is self-contained and every browser engine (the
 //! Chromium that checks it in `tests/e2e/svg.test.mjs`, a PDF viewer of a browser, an HTML
 //! handout) draws the demo's own glyphs at the advances the layout placed them by: lines are
@@ -19,7 +19,7 @@
 //! take the next family, DejaVu Sans, from the system, which is the font the subset was cut
 //! from, with the same outlines and advances (TeX Live and most Linux systems have it): in
 //! Chromium, the SVG with its `@font-face` removed and DejaVu Sans installed is as close to the
-//! PNG as with it (0.002% more pixels differ). Naming alone would save the 67 KB but leave a
+//! PNG as with it (0.002% more pixels differ). Naming alone would save the 56 KB but leave a
 //! system without DejaVu Sans (macOS, Windows) to a fallback with other widths; paths instead
 //! of text would be exact everywhere but neither searchable nor editable.
 
