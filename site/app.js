@@ -431,7 +431,7 @@ function checkPanic() {
 //                 {namespace: 'hypercam', method: 'state'}                asks for the report
 //                 {namespace: 'hypercam', method: 'pixelRatio', args: [n]} the slide's scale
 //   from the app: {namespace: 'hypercam', eventName: 'ready', state}      after the first frame
-//                 {namespace: 'hypercam', eventName: 'statechanged', state} (throttled, 250 ms)
+//                 {namespace: 'hypercam', eventName: 'statechanged', state} (with the URL hash)
 //                 {namespace: 'hypercam', eventName: 'callback', method, result | error}
 //                 {namespace: 'hypercam', eventName: 'key', key, code, keyCode}
 //                 {namespace: 'hypercam', eventName: 'paused' | 'resumed', reason}
@@ -504,17 +504,32 @@ window.addEventListener('message', (e) => {
 let lastCanonical = null; // the canonical state the hash was last brought in step with
 let postedCanonical = null; // the state the parent was last told of
 let hashTimer = null;
-let lastHashWrite = 0;
-const HASH_INTERVAL_MS = 250; // browsers throttle replaceState; a drag writes a few times a second
+let lastHashWrite = -Infinity;
+let unwrittenSince = null; // when the oldest change the hash does not show yet was made
+let hashDue = 0; // when the pending write (hashTimer) is due
+// A change reaches the URL at once if the hash was last written HASH_REST_MS ago or more (a
+// click), else when the state has rested HASH_REST_MS, and at the latest HASH_MAX_WAIT_MS after
+// the change (a drag, Play): about 30 writes in 30 s of dragging. Safari refuses more than 100
+// history writes in 30 s (a SecurityError), Chromium more than 200 in 10 s, and each write costs
+// the page about a millisecond, on the frame it falls on.
+const HASH_REST_MS = 250;
+const HASH_MAX_WAIT_MS = 1000;
 
 function writeHash() {
   hashTimer = null;
+  unwrittenSince = null;
   // A user's navigation is on its way, or was refused and stays as typed: writing the state
   // now would undo it.
   if (userNavigations > 0 || refusedHash) return;
   lastHashWrite = performance.now();
   const target = stateUrl(lastCanonical);
-  if (target !== location.href) history.replaceState(history.state, '', target);
+  try {
+    if (target !== location.href) history.replaceState(history.state, '', target);
+  } catch {
+    // Over the browser's limit of writes: the state is still the app's, the URL catches up.
+    hashDue = lastHashWrite + HASH_MAX_WAIT_MS;
+    hashTimer = setTimeout(writeHash, HASH_MAX_WAIT_MS);
+  }
   // Not before 'ready' (which carries the state): the deck hears of a change only after it.
   if (api.firstFrameMs !== null && lastCanonical !== postedCanonical) {
     postedCanonical = lastCanonical;
@@ -537,9 +552,23 @@ function canonicalChanged(canonical) {
 }
 
 function scheduleHashWrite() {
-  if (hashTimer !== null) return;
-  const wait = Math.max(0, HASH_INTERVAL_MS - (performance.now() - lastHashWrite));
-  hashTimer = setTimeout(writeHash, wait);
+  const now = performance.now();
+  // A write already due goes ahead (it writes the latest state): a change right after a click
+  // must not hold the click's write back.
+  if (hashTimer !== null && hashDue <= now) return;
+  if (unwrittenSince === null) {
+    unwrittenSince = now;
+    hashDue = now - lastHashWrite >= HASH_REST_MS ? now : now + HASH_REST_MS;
+  } else {
+    hashDue = Math.min(now + HASH_REST_MS, unwrittenSince + HASH_MAX_WAIT_MS);
+  }
+  cancelHashWrite();
+  hashTimer = setTimeout(writeHash, Math.max(0, hashDue - now));
+}
+
+function cancelHashWrite() {
+  if (hashTimer !== null) clearTimeout(hashTimer);
+  hashTimer = null;
 }
 
 /** The state string of a URL's hash, as typed (the hash a hashchange went to). */
@@ -563,10 +592,8 @@ window.addEventListener('hashchange', (event) => {
   }
   // The user's navigation wins over the page's pending write of an older state (during Play
   // the state changes every frame).
-  if (hashTimer !== null) {
-    clearTimeout(hashTimer);
-    hashTimer = null;
-  }
+  cancelHashWrite();
+  unwrittenSince = null;
   userNavigations++;
   api
     .set(s)

@@ -111,3 +111,78 @@ test('set() resolves with the report of the state it drew', async () => {
   assert.deepEqual(report.q, [0, 0, 1, 0]);
   await page.close();
 });
+
+/** Counts the page's `history.replaceState` calls in `window.__hashWrites` (`failFirst`: the first one throws, as Safari's does over its limit). */
+function countHashWrites({ failFirst }) {
+  const original = history.replaceState.bind(history);
+  window.__hashWrites = 0;
+  history.replaceState = (...args) => {
+    window.__hashWrites++;
+    if (failFirst && window.__hashWrites === 1) throw new DOMException('Attempt to use history.replaceState() more than 100 times per 30 seconds', 'SecurityError');
+    return original(...args);
+  };
+}
+
+/** A drag of `ms` in the world view, a move every 20 ms (as fast as a hand); returns the moves made. */
+async function dragFor(page, ms) {
+  const { world } = (await layout(page)).views;
+  const c = { x: world.x + world.w / 2, y: world.y + world.h / 2 };
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.down();
+  const end = Date.now() + ms;
+  let moves = 0;
+  while (Date.now() < end) {
+    moves++;
+    const a = moves / 15;
+    await page.mouse.move(c.x + 80 * Math.cos(a), c.y + 80 * Math.sin(a));
+    await page.waitForTimeout(20);
+  }
+  await page.mouse.up();
+  return moves;
+}
+
+test('a drag writes the hash about once a second, and its end state 250 ms after it stops', async () => {
+  const page = await browser.context.newPage();
+  await page.addInitScript(countHashWrites, { failFirst: false });
+  await page.goto(`${browser.origin}/#q=1,0,0,0`);
+  await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 30_000 });
+  await settle(page);
+  await page.waitForTimeout(400);
+  const before = await page.evaluate(() => window.__hashWrites);
+  const moves = await dragFor(page, 3000);
+  const during = (await page.evaluate(() => window.__hashWrites)) - before;
+  // 3 s of dragging: a write at its start and one a second after (a 250 ms throttle made 12).
+  assert.ok(during >= 2 && during <= 5, `${during} writes in a 3 s drag of ${moves} moves`);
+  await settle(page);
+  await page.waitForTimeout(400);
+  const { state: drawn } = await state(page);
+  assert.notEqual(drawn, 'q=1,0,0,0', 'the drag turned the camera');
+  assert.equal(decodeURIComponent(await page.evaluate(() => location.hash.slice(1))), drawn, 'the hash is the state drawn');
+  // A click-like change long after the last write reaches the URL at once.
+  // From the frame that drew it (set() resolves then), not from the call: a frame on SwiftShader takes 100 ms or more.
+  const took = await page.evaluate(async () => {
+    await window.hypercam.set('q=0,1,0,0');
+    const drawn = performance.now();
+    while (location.hash !== '#q=0,1,0,0') await new Promise((r) => setTimeout(r, 5));
+    return performance.now() - drawn;
+  });
+  assert.ok(took < 150, `the hash followed the drawn set() in ${took.toFixed(0)} ms`);
+  assert.deepEqual(page.consoleErrors ?? [], []);
+  await page.close();
+});
+
+test('a hash write the browser refuses (Safari over its limit) is made again a second later', async () => {
+  const page = await browser.context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.addInitScript(countHashWrites, { failFirst: true });
+  await page.goto(`${browser.origin}/#q=1,0,0,0`);
+  await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 30_000 });
+  await settle(page);
+  await page.waitForTimeout(400);
+  await page.evaluate(() => window.hypercam.set('q=0,0,1,0'));
+  await page.waitForFunction(() => location.hash === '#q=0,0,1,0', null, { timeout: 5_000 });
+  assert.ok((await page.evaluate(() => window.__hashWrites)) >= 2, 'the refused write was made again');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
