@@ -3,7 +3,7 @@
 // keys give finite numbers, and Play advances t.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, rotationAngleDeg, set, settle, state } from './helpers.mjs';
+import { launch, set, settle, state } from './helpers.mjs';
 
 let browser;
 before(async () => {
@@ -114,8 +114,9 @@ test('after a drag the camera can become key a again', async () => {
   await settle(page);
   const keyed = await state(page);
   assert.equal(keyed.interp.t, 0);
-  assert.ok(rotationAngleDeg(keyed.interp.a, dragged.q) < 1e-9, 'a is the dragged camera');
-  assert.ok(rotationAngleDeg(keyed.q, dragged.q) < 1e-9, 'and the camera did not move');
+  // Exactly: the state string carries every digit (an angle through acos is not 0 for q·q = 1 - ε).
+  assert.deepEqual(keyed.interp.a, dragged.q, 'a is the dragged camera');
+  assert.deepEqual(keyed.q, dragged.q, 'and the camera did not move');
   assert.deepEqual(page.consoleErrors, []);
   await page.close();
 });

@@ -8,6 +8,8 @@
 //! and the numbers panel, the views, `state()`, `numbers()` and `layout()` all come from that
 //! same state.
 
+use std::rc::Rc;
+
 use eframe::egui;
 use glam::DQuat;
 use hypercam_core::presentation::PanelMode;
@@ -224,7 +226,7 @@ impl HypercamApp {
 /// The report of one frame: of the state the frame began with (the lesson panels among the
 /// controls show it), made again if the controls changed the state, with the state it is of
 /// (the lessons' numbers and the JSON are of that state), and the numbers' rows of the latest,
-/// made once whether the panel shows them or only the page reads them.
+/// made once if the panel shows them, or when the page reads them.
 struct FrameReport {
     state: State,
     report: Report,
@@ -246,6 +248,14 @@ impl FrameReport {
             self.rows = Some(numbers::rows(&self.report, &self.state));
         }
         self.rows.as_deref().unwrap_or_default()
+    }
+
+    /// The numbers' rows, made now if the panel did not ask for them (`numbers()`).
+    fn rows_or_make(&self) -> std::borrow::Cow<'_, [(String, String)]> {
+        match &self.rows {
+            Some(rows) => std::borrow::Cow::Borrowed(rows),
+            None => std::borrow::Cow::Owned(numbers::rows(&self.report, &self.state)),
+        }
     }
 
     /// The report's JSON text (`state()`).
@@ -422,20 +432,22 @@ impl eframe::App for HypercamApp {
                 zoom,
                 panel: mode,
                 reduced_motion,
-                views: &self.rects,
+                views: self.rects.clone(),
                 ball: world.map(drag::ball),
                 q_point,
-                buttons: &self.controls.buttons,
+                buttons: self.controls.buttons.clone(),
             };
-            self.shared.borrow_mut().layout = layout.to_json().to_text();
+            self.shared.borrow_mut().layout.set(move || layout.to_json().to_text());
         });
 
         let canonical = self.state.to_string();
         let on_change = {
             let mut shared = self.shared.borrow_mut();
             shared.frames += 1;
-            shared.report = frame.json();
-            shared.numbers = numbers::to_json(frame.rows());
+            let frame = Rc::new(frame);
+            let of_report = Rc::clone(&frame);
+            shared.report.set(move || of_report.json());
+            shared.numbers.set(move || numbers::to_json(&frame.rows_or_make()));
             let changed = canonical != shared.canonical;
             if changed {
                 shared.canonical.clone_from(&canonical);

@@ -9,23 +9,23 @@ use hypercam_core::scene::ViewKind;
 use eframe::egui;
 
 /// One frame's layout, in egui points (CSS px / `zoom`, the state's `scale=`).
-pub struct Frame<'a> {
+pub struct Frame {
     /// CSS px per point.
     pub zoom: f32,
     /// How the controls are shown (the state's `panel=`, or the default for the page's size).
     pub panel: PanelMode,
     /// The user asked for reduced motion (animations wait for their Play button, which says so).
     pub reduced_motion: bool,
-    pub views: &'a [(ViewKind, egui::Rect)],
+    pub views: Vec<(ViewKind, egui::Rect)>,
     /// The camera panel's ball.
     pub ball: Option<Ball>,
     /// Where q is drawn (None at infinity or without a hypersphere).
     pub q_point: Option<[f64; 2]>,
     /// The buttons of the frame by name (Play..., the controls button), for tests to click.
-    pub buttons: &'a [(&'a str, egui::Rect)],
+    pub buttons: Vec<(&'static str, egui::Rect)>,
 }
 
-impl Frame<'_> {
+impl Frame {
     /// `{ panel, zoom, reduced_motion, views: { name: {x, y, w, h} }, arcball: { center: [x, y], radius },
     /// q_point: [x, y], buttons: { name: {x, y, w, h} } }`, all in CSS px.
     #[must_use]

@@ -1,8 +1,9 @@
 //! What the app and the page's JavaScript API share: the frame counter, the report and the
 //! layout of the last frame drawn, the notice, and a state string waiting to be applied.
 //!
-//! The app writes the report and layout after it has built the frame's display lists from
-//! the same state, so `window.hypercam.state()` returns the numbers that frame drew.
+//! The app leaves the report, the layout and the numbers after it has built the frame's
+//! display lists from the same state, so `window.hypercam.state()` returns the numbers that
+//! frame drew. They are [`Deferred`]: written out as JSON only when the page asks.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -41,11 +42,11 @@ pub struct Shared {
     /// Frames drawn so far.
     pub frames: u64,
     /// The inspection report (JSON) of the state the last frame drew.
-    pub report: String,
+    pub report: Deferred,
     /// The layout (JSON) of the last frame: view rectangles, arcball, q's position.
-    pub layout: String,
+    pub layout: Deferred,
     /// The numbers the panel showed in the last frame (JSON: `[[label, text], ...]`).
-    pub numbers: String,
+    pub numbers: Deferred,
     /// The canonical state string of the last frame (without the live trail).
     pub canonical: String,
     /// Told the canonical state whenever it changes (the page writes it to the URL hash).
@@ -72,5 +73,55 @@ impl Shared {
         if let Some(ctx) = &self.ctx {
             ctx.request_repaint();
         }
+    }
+}
+
+/// A JSON text of the last frame, written out when the page first asks for it. Most frames
+/// nobody asks (the page reads the numbers a few times a second, the tests now and then), and
+/// writing the report, the numbers and the layout every frame was about 0.4 ms of a drag frame.
+/// The closure holds what the frame drew, so the text is the frame's whenever it is asked for.
+#[derive(Default)]
+pub struct Deferred {
+    make: Option<Box<dyn FnOnce() -> String>>,
+    text: String,
+}
+
+impl Deferred {
+    /// The next frame's text, made by `make` if it is asked for.
+    pub fn set(&mut self, make: impl FnOnce() -> String + 'static) {
+        self.make = Some(Box::new(make));
+    }
+
+    /// The text (empty before the first frame).
+    pub fn text(&mut self) -> String {
+        if let Some(make) = self.make.take() {
+            self.text = make();
+        }
+        self.text.clone()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Deferred;
+    use std::cell::Cell;
+    use std::rc::Rc;
+
+    #[test]
+    fn a_deferred_text_is_made_once_when_asked_and_the_last_one_set_wins() {
+        let made = Rc::new(Cell::new(0));
+        let mut d = Deferred::default();
+        assert_eq!(d.text(), "");
+        for i in 0..3 {
+            let made = made.clone();
+            d.set(move || {
+                made.set(made.get() + 1);
+                format!("frame {i}")
+            });
+        }
+        assert_eq!(made.get(), 0, "nothing is made until asked");
+        assert_eq!(d.text(), "frame 2");
+        assert_eq!(d.text(), "frame 2");
+        assert_eq!(made.get(), 1, "made once");
     }
 }

@@ -38,7 +38,7 @@ impl WebHandle {
 
     /// The report (JSON text) of the state the last frame drew.
     pub fn state(&self) -> String {
-        self.shared.borrow().report.clone()
+        self.shared.borrow_mut().report.text()
     }
 
     /// The canonical state string of the last frame.
@@ -48,12 +48,12 @@ impl WebHandle {
 
     /// The layout (JSON text) of the last frame.
     pub fn layout(&self) -> String {
-        self.shared.borrow().layout.clone()
+        self.shared.borrow_mut().layout.text()
     }
 
     /// The numbers the panel showed in the last frame (JSON `[[label, text], ...]`).
     pub fn numbers(&self) -> String {
-        self.shared.borrow().numbers.clone()
+        self.shared.borrow_mut().numbers.text()
     }
 
     /// Calls `f(canonical)` whenever the state changes (the page mirrors it in the URL hash).
