@@ -81,3 +81,24 @@ test('a hover over a button still fades in and shows its tooltip: requests made 
   assert.ok(frames >= 2, `the hover and its delayed tooltip or fade were drawn: ${frames} frame(s)`);
   await page.close();
 });
+
+test('a frame that changes no view only copies their pictures (a hover in the panel); a drag draws them again', async () => {
+  const page = await quietPage('');
+  const { buttons, views } = await layout(page);
+  const shown = Object.keys(views).length;
+  const perFrame = (a, b) => (b.arrayDraws - a.arrayDraws) / Math.max(1, b.frames - a.frames);
+  // A hover: egui draws the button's highlight and its tooltip, the views are as they were.
+  const c0 = await glCounts(page);
+  await page.mouse.move(buttons['save-picture'].x + 5, buttons['save-picture'].y + 5);
+  await page.waitForTimeout(1500);
+  await untilQuiet(page);
+  const c1 = await glCounts(page);
+  assert.ok(c1.frames > c0.frames, 'the hover was drawn');
+  assert.equal(perFrame(c0, c1), shown, `one blit per view per frame and no scene drawn (${shown} views)`);
+  // A drag changes every view: each scene is drawn again (several draws per view) and blitted.
+  const drag = await dragInSteps(page, views.world, 5, { arc: 0.25 });
+  const c2 = await glCounts(page);
+  assert.ok(drag.frames >= 5);
+  assert.ok(perFrame(c1, c2) > 2 * shown, `${perFrame(c1, c2).toFixed(1)} of the app's draws per frame while dragging`);
+  await page.close();
+});

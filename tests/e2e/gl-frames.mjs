@@ -8,10 +8,12 @@ import { waitStill } from './helpers.mjs';
 /**
  * The init script (`context.addInitScript(countGlFrames)`): wraps WebGL2's draw calls and
  * uploads so that `window.__gl` holds `{ frames, draws, uploadBytes }`, counted from the page's
- * start. Each wrapper adds a few tens of nanoseconds per call, to the app and the baseline alike.
+ * start (and `arrayDraws`). Each wrapper adds a few tens of nanoseconds per call, to the app and the baseline alike.
  */
 export function countGlFrames() {
-  const counts = { frames: 0, draws: 0, uploadBytes: 0 };
+  // arrayDraws: the non-indexed draws, which are the app's own (its views' scenes and their
+  // blits; egui draws indexed meshes).
+  const counts = { frames: 0, draws: 0, arrayDraws: 0, uploadBytes: 0 };
   Object.defineProperty(window, '__gl', { value: counts });
   let inFrame = false;
   const drew = () => {
@@ -25,8 +27,10 @@ export function countGlFrames() {
   const proto = WebGL2RenderingContext.prototype;
   for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
     const original = proto[name];
+    const arrays = name.startsWith('drawArrays');
     proto[name] = function (...args) {
       drew();
+      if (arrays) counts.arrayDraws++;
       return original.apply(this, args);
     };
   }
@@ -49,7 +53,7 @@ export function countGlFrames() {
   }
 }
 
-/** The page's counts so far: `{ frames, draws, uploadBytes }`. */
+/** The page's counts so far: `{ frames, draws, arrayDraws, uploadBytes }`. */
 export const glCounts = (page) => page.evaluate(() => ({ .../** @type {any} */ (window).__gl }));
 
 /**

@@ -1,7 +1,8 @@
 //! The renderer's state in egui-wgpu's callback resources: the pipelines and, per view
 //! ([`ViewKind`]), its target, uniform and buffers; and the two steps of a frame:
-//! [`Renderer::prepare`] draws a view's scene into its target, [`Renderer::paint`] blits the
-//! picture into egui's pass.
+//! [`Renderer::prepare`] draws a view's scene into its target (unless the target already
+//! shows the same placement, mesh and background), [`Renderer::paint`] blits the picture into
+//! egui's pass.
 //!
 //! Errors: the scene is recorded into an encoder of our own inside a wgpu error scope. If
 //! anything in it fails validation or runs out of memory, the command buffer is dropped (an
@@ -35,6 +36,18 @@ struct ViewGpu {
     points: GrowBuffer,
     /// Whether this frame's picture is ready to blit.
     ready: bool,
+    /// What the picture in `target` shows, if it is whole: a frame that would draw the same
+    /// again (a hover, a click or a scroll in the panel, a view that did not change) only
+    /// blits it.
+    drawn: Option<Drawn>,
+}
+
+/// The input of a view's picture.
+#[derive(PartialEq)]
+struct Drawn {
+    placement: Placement,
+    mesh: Mesh,
+    background: Rgba,
 }
 
 impl ViewGpu {
@@ -58,6 +71,7 @@ impl ViewGpu {
             lines: GrowBuffer::new("hypercam_lines"),
             points: GrowBuffer::new("hypercam_points"),
             ready: false,
+            drawn: None,
         }
     }
 }
@@ -93,6 +107,12 @@ impl Renderer {
         if placement.size.iter().any(|&s| s > self.max_size) {
             return Vec::new();
         }
+        let unchanged = view.drawn.as_ref().is_some_and(|d| d.placement == placement && d.mesh == *mesh && d.background == background);
+        if unchanged && view.target.is_some() {
+            view.ready = true;
+            return Vec::new();
+        }
+        view.drawn = None;
 
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let oom = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
@@ -111,6 +131,7 @@ impl Renderer {
             return Vec::new();
         }
         view.ready = true;
+        view.drawn = Some(Drawn { placement, mesh: mesh.clone(), background });
         vec![commands]
     }
 
