@@ -43,11 +43,26 @@ struct ViewGpu {
 }
 
 /// The input of a view's picture.
-#[derive(PartialEq)]
 struct Drawn {
     placement: Placement,
     mesh: Mesh,
     background: Rgba,
+}
+
+impl Drawn {
+    /// Whether drawing `mesh` at `placement` on `background` would give this picture again.
+    /// Compared as bytes (all of it is plain data): a memcmp, smaller in the wasm than a
+    /// field-by-field comparison, and a -0.0 for a 0.0 only draws the view once more.
+    fn shows(&self, placement: &Placement, mesh: &Mesh, background: Rgba) -> bool {
+        let (a, b) = (&self.mesh, mesh);
+        self.placement.size == placement.size
+            && bytemuck::bytes_of(&self.placement.uniform) == bytemuck::bytes_of(&placement.uniform)
+            && self.background == background
+            && (a.opaque_triangles, a.opaque_lines, a.opaque_points) == (b.opaque_triangles, b.opaque_lines, b.opaque_points)
+            && bytemuck::cast_slice::<_, u8>(&a.triangles) == bytemuck::cast_slice::<_, u8>(&b.triangles)
+            && bytemuck::cast_slice::<_, u8>(&a.lines) == bytemuck::cast_slice::<_, u8>(&b.lines)
+            && bytemuck::cast_slice::<_, u8>(&a.points) == bytemuck::cast_slice::<_, u8>(&b.points)
+    }
 }
 
 impl ViewGpu {
@@ -107,7 +122,7 @@ impl Renderer {
         if placement.size.iter().any(|&s| s > self.max_size) {
             return Vec::new();
         }
-        let unchanged = view.drawn.as_ref().is_some_and(|d| d.placement == placement && d.mesh == *mesh && d.background == background);
+        let unchanged = view.drawn.as_ref().is_some_and(|d| d.shows(&placement, mesh, background));
         if unchanged && view.target.is_some() {
             view.ready = true;
             return Vec::new();
