@@ -40,7 +40,7 @@ import { join } from 'node:path';
 import { DIST, ROOT, ensureWasmBindgen, ensureWasmTarget, sizes } from './build.mjs';
 import { serve } from './serve.mjs';
 import { layout, lessonRegistry, median, startChromium } from '../tests/e2e/helpers.mjs';
-import { circlePoint, countGlFrames, dragInSteps, glCounts, untilQuiet } from '../tests/e2e/gl-frames.mjs';
+import { circleFor, circlePoint, countGlFrames, dragInSteps, glCounts, untilQuiet } from '../tests/e2e/gl-frames.mjs';
 
 const BASELINE = join(ROOT, 'target', 'bench-web', 'baseline');
 /** The transfer floor of issue 12: 1.66 MB of brotli for everything the page loads. */
@@ -124,7 +124,6 @@ function buildBaseline() {
   writeFileSync(join(BASELINE, 'index.html'), BASELINE_PAGE);
 }
 
-
 /** The CDP metrics the figures use: script and task time (s), JS heap (bytes). */
 async function metrics(cdp) {
   const { metrics: list } = await cdp.send('Performance.getMetrics');
@@ -183,12 +182,7 @@ async function measurePage(context, target, size, { history = 0 } = {}) {
     await page.mouse.move(start.x, start.y);
     await page.mouse.down();
     const frames0 = (await glCounts(page)).frames;
-    const end = Date.now() + history * 1000;
-    let moves = 0;
-    while (Date.now() < end) {
-      const p = circlePoint(c, r, ++moves, 60);
-      await page.mouse.move(p.x, p.y);
-    }
+    const moves = await circleFor(page, c, r, history * 1000);
     await page.mouse.up();
     await untilQuiet(page);
     result.afterHistory = { ...(await measureDrag(page, cdp, rect, opts.moves)), historyMoves: moves, historyFrames: (await glCounts(page)).frames - frames0 };

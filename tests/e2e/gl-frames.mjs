@@ -7,8 +7,9 @@ import { waitStill } from './helpers.mjs';
 
 /**
  * The init script (`context.addInitScript(countGlFrames)`): wraps WebGL2's draw calls and
- * uploads so that `window.__gl` holds `{ frames, draws, uploadBytes }`, counted from the page's
- * start (and `arrayDraws`). Each wrapper adds a few tens of nanoseconds per call, to the app and the baseline alike.
+ * uploads so that `window.__gl` holds `{ frames, draws, arrayDraws, uploadBytes }`, counted from
+ * the page's start. Each wrapper adds a few tens of nanoseconds per call, to the app and the
+ * baseline alike.
  */
 export function countGlFrames() {
   // arrayDraws: the non-indexed draws, which are the app's own (its views' scenes and their
@@ -104,4 +105,22 @@ export async function dragInSteps(page, rect, moves, { radius, arc = 1, snapshot
   await page.mouse.up();
   await untilQuiet(page);
   return { frames: after.frames - before.frames, draws: after.draws - before.draws, uploadBytes: after.uploadBytes - before.uploadBytes, moves, start, end };
+}
+
+/**
+ * Pointer moves around a circle of `radius` CSS px about `center` for `ms` milliseconds (the
+ * button already down), 60 to a turn, one every `pauseMs` (0: as fast as the browser takes
+ * them). Returns how many moves were made.
+ * @param {import('playwright-core').Page} page
+ * @param {{ x: number, y: number }} center
+ */
+export async function circleFor(page, center, radius, ms, { pauseMs = 0 } = {}) {
+  const end = Date.now() + ms;
+  let moves = 0;
+  while (Date.now() < end) {
+    const p = circlePoint(center, radius, ++moves, 60);
+    await page.mouse.move(p.x, p.y);
+    if (pauseMs) await page.waitForTimeout(pauseMs);
+  }
+  return moves;
 }

@@ -3,7 +3,8 @@
 // set() resolves with what was drawn.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, layout, settle, state } from './helpers.mjs';
+import { launch, layout, settle, state, watch } from './helpers.mjs';
+import { circleFor } from './gl-frames.mjs';
 
 let browser;
 before(async () => {
@@ -123,31 +124,30 @@ function countHashWrites({ failFirst }) {
   };
 }
 
+/** A page at `hash` that counts its hash writes (`countHashWrites`), drawn and settled, its errors watched. */
+async function countingPage(hash, { failFirst }) {
+  const page = watch(await browser.context.newPage());
+  await page.addInitScript(countHashWrites, { failFirst });
+  await page.goto(`${browser.origin}/#${hash}`);
+  await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 30_000 });
+  await settle(page);
+  await page.waitForTimeout(400);
+  return page;
+}
+
 /** A drag of `ms` in the world view, a move every 20 ms (as fast as a hand); returns the moves made. */
 async function dragFor(page, ms) {
   const { world } = (await layout(page)).views;
   const c = { x: world.x + world.w / 2, y: world.y + world.h / 2 };
   await page.mouse.move(c.x, c.y);
   await page.mouse.down();
-  const end = Date.now() + ms;
-  let moves = 0;
-  while (Date.now() < end) {
-    moves++;
-    const a = moves / 15;
-    await page.mouse.move(c.x + 80 * Math.cos(a), c.y + 80 * Math.sin(a));
-    await page.waitForTimeout(20);
-  }
+  const moves = await circleFor(page, c, 80, ms, { pauseMs: 20 });
   await page.mouse.up();
   return moves;
 }
 
 test('a drag writes the hash about once a second, and its end state 250 ms after it stops', async () => {
-  const page = await browser.context.newPage();
-  await page.addInitScript(countHashWrites, { failFirst: false });
-  await page.goto(`${browser.origin}/#q=1,0,0,0`);
-  await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 30_000 });
-  await settle(page);
-  await page.waitForTimeout(400);
+  const page = await countingPage('q=1,0,0,0', { failFirst: false });
   const before = await page.evaluate(() => window.__hashWrites);
   const moves = await dragFor(page, 3000);
   const during = (await page.evaluate(() => window.__hashWrites)) - before;
@@ -167,22 +167,15 @@ test('a drag writes the hash about once a second, and its end state 250 ms after
     return performance.now() - drawn;
   });
   assert.ok(took < 150, `the hash followed the drawn set() in ${took.toFixed(0)} ms`);
-  assert.deepEqual(page.consoleErrors ?? [], []);
+  assert.deepEqual(page.consoleErrors, []);
   await page.close();
 });
 
 test('a hash write the browser refuses (Safari over its limit) is made again a second later', async () => {
-  const page = await browser.context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.addInitScript(countHashWrites, { failFirst: true });
-  await page.goto(`${browser.origin}/#q=1,0,0,0`);
-  await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 30_000 });
-  await settle(page);
-  await page.waitForTimeout(400);
+  const page = await countingPage('q=1,0,0,0', { failFirst: true });
   await page.evaluate(() => window.hypercam.set('q=0,0,1,0'));
   await page.waitForFunction(() => location.hash === '#q=0,0,1,0', null, { timeout: 5_000 });
   assert.ok((await page.evaluate(() => window.__hashWrites)) >= 2, 'the refused write was made again');
-  assert.deepEqual(errors, []);
+  assert.deepEqual(page.consoleErrors, []);
   await page.close();
 });

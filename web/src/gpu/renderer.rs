@@ -122,8 +122,8 @@ impl Renderer {
         if placement.size.iter().any(|&s| s > self.max_size) {
             return Vec::new();
         }
-        let unchanged = view.drawn.as_ref().is_some_and(|d| d.shows(&placement, mesh, background));
-        if unchanged && view.target.is_some() {
+        // `drawn` is only set with a whole target (a failed frame clears both).
+        if view.drawn.as_ref().is_some_and(|d| d.shows(&placement, mesh, background)) {
             view.ready = true;
             return Vec::new();
         }
