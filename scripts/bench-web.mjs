@@ -20,7 +20,7 @@
 //                   task time (TaskDuration), style, layout and GC included
 //   draws, upload   WebGL draw calls and bytes uploaded (buffers, textures) per drag frame
 //   JS heap         JSHeapUsedSize after the drag (the wasm memory is not in it)
-// A frame is a task that issued WebGL draw calls (tests/e2e/gl-frames.mjs), counted the same
+// A frame is a task that issued WebGL draw calls (tests/e2e/support/gl-frames.mjs), counted the same
 // way for both apps. Then, at the first size, the free camera again after `--history-s`
 // seconds of a fast drag (moves as fast as the browser takes them; the trail is full and has
 // turned over many times), to show that the cost per frame does not grow with the history.
@@ -39,8 +39,8 @@ import { existsSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { DIST, ROOT, ensureWasmBindgen, ensureWasmTarget, sizes } from './build.mjs';
 import { serve } from './serve.mjs';
-import { layout, lessonRegistry, median, startChromium } from '../tests/e2e/helpers.mjs';
-import { circleFor, circlePoint, countGlFrames, dragInSteps, glCounts, untilQuiet } from '../tests/e2e/gl-frames.mjs';
+import { layout, lessonRegistry, median, startChromium } from '../tests/e2e/support/helpers.mjs';
+import { circleFor, circlePoint, countGlFrames, dragInSteps, glCounts, untilQuiet } from '../tests/e2e/support/gl-frames.mjs';
 
 const BASELINE = join(ROOT, 'target', 'bench-web', 'baseline');
 /** The transfer floor of issue 12: 1.66 MB of brotli for everything the page loads. */

@@ -6,7 +6,7 @@
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { DIST, sizes } from './build.mjs';
-import { launch, median, ready } from '../tests/e2e/helpers.mjs';
+import { launch, median, ready } from '../tests/e2e/support/helpers.mjs';
 
 let loads = 7;
 const args = process.argv.slice(2);

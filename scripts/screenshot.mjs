@@ -4,7 +4,7 @@
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { DIST, ROOT } from './build.mjs';
-import { launch, settle } from '../tests/e2e/helpers.mjs';
+import { launch, settle } from '../tests/e2e/support/helpers.mjs';
 
 if (!existsSync(join(DIST, 'index.html'))) {
   console.error('screenshot: dist/ is missing; run `npm run build` first');

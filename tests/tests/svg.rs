@@ -3,7 +3,7 @@
 //! goldens `tests/snapshots/NAME.svg`. The writer's output is deterministic (2 decimals, the
 //! shared walk's total order), so the comparison is exact: `UPDATE_SNAPSHOTS=1 cargo test -p
 //! hypercam-tests` rewrites them, a mismatch writes `NAME.new.svg` beside the golden and fails.
-//! That the SVG draws the PNG's picture is checked in Chromium (`tests/e2e/svg.test.mjs`).
+//! That the SVG draws the PNG's picture is checked in Chromium (`tests/e2e/export/svg.test.mjs`).
 //!
 //! The goldens leave out the embedded font's base64 (56 KB, the same in every file): it is
 //! checked once, decoded, against the font itself.

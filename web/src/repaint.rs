@@ -19,7 +19,7 @@
 //! Outside a drag the gate lets every frame through, as if it were not there: after a click, a
 //! key or a focus change the page and eframe move the keyboard focus (the canvas, eframe's text
 //! input, a slide's link) over egui's follow-up passes, and a deck's Tab out of the app was
-//! seen to need them (tests/e2e/deck.test.mjs); those events are few. A drag is what comes at
+//! seen to need them (tests/e2e/deck/deck.test.mjs); those events are few. A drag is what comes at
 //! 60 Hz.
 //!
 //! A frame the gate refuses is marked occluded: eframe then runs no egui pass and paints

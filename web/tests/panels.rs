@@ -7,7 +7,7 @@
 //! Every lesson of the core's registry is covered by the first two tests, so an eighth lesson is
 //! tested from its registry line. The polar and arcball lessons' own controls are drags in the
 //! world view (`web/src/lessons/{polar,arcball}.rs`, tried by `web/src/lessons/drag.rs`): they
-//! are tested in the browser (`tests/e2e/lesson-polar.test.mjs`, `lesson-arcball.test.mjs`);
+//! are tested in the browser (`tests/e2e/lessons/polar.test.mjs`, `arcball.test.mjs`);
 //! here their panels show their title and text like every lesson's.
 
 mod kit;

@@ -11,7 +11,7 @@
 //! The font is embedded: an `@font-face` whose source is the TTF as a base64 `data:` URL (some
 //! 56 KB; the subset is 42 KB), and the `font-family` names it first, then `'DejaVu Sans'`,
 //! then `sans-serif`. Embedded, the file is self-contained and every browser engine (the
-//! Chromium that checks it in `tests/e2e/svg.test.mjs`, a PDF viewer of a browser, an HTML
+//! Chromium that checks it in `tests/e2e/export/svg.test.mjs`, a PDF viewer of a browser, an HTML
 //! handout) draws the demo's own glyphs at the advances the layout placed them by: lines are
 //! positioned by their start, so right-aligned and centred labels only end where the raster's
 //! do with the same font. The tools LaTeX uses for SVG, Inkscape (the `svg` package's

@@ -4,7 +4,7 @@
 // one finger still turns it and still scrolls the panel.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { focusedPage, launch, layout, qconj, qmul, ready, rotationAngleDeg, rotationAxis, set, settle, state } from './helpers.mjs';
+import { focusedPage, launch, layout, qconj, qmul, ready, rotationAngleDeg, rotationAxis, set, settle, state } from '../support/helpers.mjs';
 
 let browser;
 before(async () => {

@@ -7,7 +7,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import jsqrModule from 'jsqr';
-import { decodePng, focusedPage, launch, layout, ready, settle } from './helpers.mjs';
+import { decodePng, focusedPage, launch, layout, ready, settle } from '../support/helpers.mjs';
 
 /** @type {any} */
 const jsqr = /** @type {any} */ (jsqrModule).default || jsqrModule;

@@ -2,7 +2,7 @@
 // `hypercam render -o out.svg` draws the picture `-o out.png` draws: for several states the
 // release CLI writes both at 960x540, Chromium opens the SVG at exactly that viewport
 // (deviceScaleFactor 1) and its screenshot is compared with the PNG. Needs only the CLI
-// (built here when missing), not the wasm: `node --test tests/e2e/svg.test.mjs`.
+// (built here when missing), not the wasm: `node --test tests/e2e/export/svg.test.mjs`.
 //
 // The two pictures cannot be equal: tiny-skia and Skia anti-alias edges differently, and the
 // letters are rasterized by ab_glyph in one and by Skia's FreeType-hinted scaler in the other
@@ -25,7 +25,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_FLAGS, CLI, ROOT, decodePng } from './helpers.mjs';
+import { CHROMIUM, CHROMIUM_FLAGS, CLI, ROOT, decodePng } from '../support/helpers.mjs';
 
 const [W, H] = [960, 540];
 const FAR = 64;

@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { after, before, test } from 'node:test';
-import { CLI, launch, settle } from './helpers.mjs';
+import { CLI, launch, settle } from '../support/helpers.mjs';
 
 
 let browser;

@@ -3,7 +3,7 @@
 // Everything is measured from layout(), in CSS px, not from widget deltas.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, pixelAt, qconj, qmul, rotationAngleDeg, rotationAxis, settle } from './helpers.mjs';
+import { launch, pixelAt, qconj, qmul, rotationAngleDeg, rotationAxis, settle } from '../support/helpers.mjs';
 
 let browser;
 before(async () => {

@@ -4,7 +4,7 @@
 // folds the drag into q; the ball overlay is drawn where layout() says the ball is.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { CLI, cliJson, launch, layout, pixelAt, settle, state } from './helpers.mjs';
+import { CLI, cliJson, launch, layout, pixelAt, settle, state } from '../support/helpers.mjs';
 
 const OPENING = 'lesson=arcball&q=0.9,0.1,0.3,0.1';
 

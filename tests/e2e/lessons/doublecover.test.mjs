@@ -3,7 +3,7 @@
 // button advances `turn` in the state by real time.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, rotationAngleDeg, set, settle, state } from './helpers.mjs';
+import { launch, rotationAngleDeg, set, settle, state } from '../support/helpers.mjs';
 
 let browser;
 before(async () => {

@@ -5,8 +5,8 @@
 // with it. Counts, not times: the test does not depend on the machine's speed.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, layout, lessonRegistry, rotationAngleDeg, settle, state } from './helpers.mjs';
-import { countGlFrames, dragInSteps, glCounts, untilQuiet } from './gl-frames.mjs';
+import { launch, layout, lessonRegistry, rotationAngleDeg, settle, state } from '../support/helpers.mjs';
+import { countGlFrames, dragInSteps, glCounts, untilQuiet } from '../support/gl-frames.mjs';
 
 /** The bound of issue 12. */
 const FRAMES_PER_MOVE = 1.1;

@@ -3,7 +3,7 @@
 // inline style attributes are the two of eframe the policy names by hash.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, settle, watch } from './helpers.mjs';
+import { launch, settle, watch } from '../support/helpers.mjs';
 
 let browser;
 before(async () => {

@@ -3,8 +3,8 @@
 // set() resolves with what was drawn.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, layout, settle, state, watch } from './helpers.mjs';
-import { circleFor } from './gl-frames.mjs';
+import { launch, layout, settle, state, watch } from '../support/helpers.mjs';
+import { circleFor } from '../support/gl-frames.mjs';
 
 let browser;
 before(async () => {

@@ -5,7 +5,7 @@
 // center, the wheel zooms.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, layout, settle, state } from './helpers.mjs';
+import { launch, layout, settle, state } from '../support/helpers.mjs';
 
 let browser;
 before(async () => {

@@ -12,7 +12,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { after, before, describe, test } from 'node:test';
-import { DIST, NO_WEBGL_FLAGS, cliJson, lessonRegistry, settle, startChromium, watch } from './helpers.mjs';
+import { DIST, NO_WEBGL_FLAGS, cliJson, lessonRegistry, settle, startChromium, watch } from '../support/helpers.mjs';
 
 /** The file under test; HYPERCAM_SINGLE_FILE=PATH tests another (e.g. a broken one, to see the tests fail). */
 const SINGLE = process.env.HYPERCAM_SINGLE_FILE || join(DIST, 'hypercam.html');

@@ -3,7 +3,7 @@
 // change of the angles can do.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, qconj, qmul, rotationAngleDeg, rotationAxis, set, settle, state } from './helpers.mjs';
+import { launch, qconj, qmul, rotationAngleDeg, rotationAxis, set, settle, state } from '../support/helpers.mjs';
 
 let browser;
 before(async () => {

@@ -3,7 +3,7 @@
 // keys give finite numbers, and Play advances t.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, set, settle, state } from './helpers.mjs';
+import { launch, set, settle, state } from '../support/helpers.mjs';
 
 let browser;
 before(async () => {

@@ -5,16 +5,13 @@
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { dirname, join, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
 import { inflateSync } from 'node:zlib';
 import { chromium } from 'playwright-core';
-import { serve } from '../../scripts/serve.mjs';
+import { serve } from '../../../scripts/serve.mjs';
+import { CLI, DIST, ROOT } from '../../paths.mjs';
 
-export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
-export const DIST = join(ROOT, 'dist');
-/** The CLI that `npm run build` makes: the tests compare the page with it. */
-export const CLI = join(ROOT, 'target', 'release', 'hypercam');
+export { CLI, DIST, ROOT };
 /** `hypercam ARGS...` printing JSON (inspect, lessons), parsed. */
 export const cliJson = (...args) => JSON.parse(execFileSync(CLI, args, { encoding: 'utf8' }));
 /** The lesson registry as `hypercam lessons` prints it: the tests walk it. */

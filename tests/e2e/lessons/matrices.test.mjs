@@ -3,7 +3,7 @@
 // WebGPU's depth is (z + 1)/2 of the lecture's; the NDC view replaces the hypersphere.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, lessonRegistry, set, settle, state } from './helpers.mjs';
+import { launch, lessonRegistry, set, settle, state } from '../support/helpers.mjs';
 
 const lesson = lessonRegistry().find((l) => l.name === 'matrices');
 

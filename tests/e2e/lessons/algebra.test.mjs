@@ -4,7 +4,7 @@
 // parallel vector parts they agree; and the page's numbers are those of `hypercam inspect`.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { cliJson, launch, lessonRegistry, qmul, settle } from './helpers.mjs';
+import { cliJson, launch, lessonRegistry, qmul, settle } from '../support/helpers.mjs';
 
 const lessons = lessonRegistry();
 const lesson = lessons.find((l) => l.name === 'algebra');

@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { existsSync } from 'node:fs';
 import { after, before, test } from 'node:test';
-import { CLI, cliJson, launch, settle } from './helpers.mjs';
+import { CLI, cliJson, launch, settle } from '../support/helpers.mjs';
 
 let browser;
 before(async () => {

@@ -2,7 +2,7 @@
 // why and shows the picture rendered at build time, instead of a blank page.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { NO_WEBGL_FLAGS, launch } from './helpers.mjs';
+import { NO_WEBGL_FLAGS, launch } from '../support/helpers.mjs';
 
 let browser;
 before(async () => {

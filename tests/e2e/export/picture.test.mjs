@@ -9,7 +9,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { CLI, decodePng, focusedPage, launch, layout, settle } from './helpers.mjs';
+import { CLI, decodePng, focusedPage, launch, layout, settle } from '../support/helpers.mjs';
 
 let browser;
 let tmp;

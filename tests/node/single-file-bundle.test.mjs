@@ -11,7 +11,7 @@ import { pathToFileURL } from 'node:url';
 import { after, describe, test } from 'node:test';
 import zlib from 'node:zlib';
 import { BundleError, bundle, compressWasm, parseModule, singleFileCsp, tokenize } from '../../scripts/single-file.mjs';
-import { DIST, ROOT } from './helpers.mjs';
+import { DIST, ROOT } from '../paths.mjs';
 
 const dirs = [];
 after(() => {

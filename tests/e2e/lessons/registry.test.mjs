@@ -2,8 +2,9 @@
 // without console errors, and the page reports the same numbers as `hypercam inspect` of that
 // state: a new lesson is tested here without touching this file.
 import assert from 'node:assert/strict';
+import { existsSync } from 'node:fs';
 import { after, before, test } from 'node:test';
-import { cliJson, launch, lessonRegistry, settle } from './helpers.mjs';
+import { cliJson, launch, lessonRegistry, settle } from '../support/helpers.mjs';
 
 const lessons = lessonRegistry();
 
@@ -20,6 +21,11 @@ test('the registry lists the lecture\'s seven lessons in order', () => {
     lessons.map((l) => l.name),
     ['matrices', 'polar', 'euler', 'algebra', 'doublecover', 'arcball', 'slerp'],
   );
+});
+
+test('every lesson of the registry has its own browser test beside this file', () => {
+  const missing = lessons.map((l) => l.name).filter((name) => !existsSync(new URL(`./${name}.test.mjs`, import.meta.url)));
+  assert.deepEqual(missing, [], 'tests/e2e/lessons/NAME.test.mjs');
 });
 
 for (const lesson of lessons) {

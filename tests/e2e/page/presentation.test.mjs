@@ -3,7 +3,7 @@
 // a resize gives the layout of a fresh load, and the drawer's controls work.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { launch, layout, lessonRegistry, ready, settle, state, watch } from './helpers.mjs';
+import { launch, layout, lessonRegistry, ready, settle, state, watch } from '../support/helpers.mjs';
 
 const lessons = lessonRegistry();
 

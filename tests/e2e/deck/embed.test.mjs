@@ -6,8 +6,8 @@ import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, describe, test } from 'node:test';
-import { serve } from '../../scripts/serve.mjs';
-import { launch, launchTwoSites, pixelAt, settle } from './helpers.mjs';
+import { serve } from '../../../scripts/serve.mjs';
+import { launch, launchTwoSites, pixelAt, settle } from '../support/helpers.mjs';
 
 /**
  * Host pages on a third server (http://localhost:P3, another site than the app's): each

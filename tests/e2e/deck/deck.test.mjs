@@ -5,7 +5,7 @@
 // released outside the iframe ends; Esc and Tab leave the app; the messages are answered.
 import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
-import { launchTwoSites, lessonRegistry, settle } from './helpers.mjs';
+import { launchTwoSites, lessonRegistry, settle } from '../support/helpers.mjs';
 
 const LESSONS = lessonRegistry();
 const slideOf = (name) => 1 + LESSONS.findIndex((l) => l.name === name); // slide 0 is the title
