@@ -271,7 +271,7 @@ impl InterpReport {
     }
 }
 
-/// The report as a JSON value (see the README for the fields): the shared [`Report`], then the
+/// The report as a JSON value (docs/cli.md, "The numbers", lists the fields): the shared [`Report`], then the
 /// state's lesson's objects.
 #[must_use]
 pub fn report(state: &State) -> Json {
