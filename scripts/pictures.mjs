@@ -1,8 +1,7 @@
 // @ts-check
-// `npm run pictures`: re-render the README's picture with the release CLI. The trail is a
+// `npm run pictures`: re-render the README's pictures with the release CLI. The trail is a
 // slerp from the identity to q, computed by the CLI itself (`inspect`), not re-derived here.
 import { execFileSync } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -21,11 +20,11 @@ const state = `q=${q}&trail=${trail.join(';')}`;
 execFileSync(cli, ['render', state, '-o', join(root, 'docs', 'hypercam.png'), '--size', '1280x640'], { stdio: 'inherit' });
 console.log('docs/hypercam.png');
 
-// One small picture per lesson, from the core's registry, for the README's list.
-mkdirSync(join(root, 'docs', 'lessons'), { recursive: true });
+// One small picture per lesson, from the core's registry, into the lesson's own folder (its
+// README shows it; the top-level README links them).
 const lessons = JSON.parse(execFileSync(cli, ['lessons'], { encoding: 'utf8' }));
 for (const l of lessons) {
-  const out = join(root, 'docs', 'lessons', `${l.name}.png`);
-  execFileSync(cli, ['render', l.state, '-o', out, '--size', '640x320', '--scale', '1'], { stdio: 'inherit' });
-  console.log(`docs/lessons/${l.name}.png`);
+  const picture = join('core', 'src', 'lessons', l.name, 'picture.png');
+  execFileSync(cli, ['render', l.state, '-o', join(root, picture), '--size', '640x320', '--scale', '1'], { stdio: 'inherit' });
+  console.log(picture);
 }

@@ -152,7 +152,7 @@ fn main() {
     };
     let (free_lists, free_report, (free_render, _)) = (lists(free), reports(free), render_ms(free, 960, 540, 9));
     println!("free camera: display lists {free_lists:.3} ms, report {:.1} µs, render 960x540 {free_render:.1} ms", free_report * 1e3);
-    for l in &LESSONS {
+    for l in LESSONS {
         let s = State::parse(l.info().state).expect("lesson state").state;
         let (d, r, (p, _)) = (lists(&s), reports(&s), render_ms(&s, 960, 540, 9));
         println!(

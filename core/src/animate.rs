@@ -25,7 +25,7 @@
 
 use crate::exact;
 use crate::state::print::list;
-use crate::state::{Rotation, State, StateError, Warning};
+use crate::state::{Form, Key, Number, State, StateError, Warning};
 
 /// The frame counts and frame rates accepted: at least two frames (one is a still), at most a
 /// thousand (33 s at 30 fps; each 1080p frame is 8 MB while it is drawn). The rate is whole
@@ -37,64 +37,11 @@ pub const FPS: std::ops::RangeInclusive<u32> = 1..=50;
 pub const DEFAULT_FRAMES: usize = 60;
 pub const DEFAULT_FPS: u32 = 30;
 
-/// A key that can be animated and how many numbers it holds, with the names of those numbers.
-struct Animatable {
-    key: &'static str,
-    names: &'static [&'static [&'static str]],
-}
-
-const WXYZ: &[&[&str]] = &[&["w"], &["x"], &["y"], &["z"]];
-const XYZ: &[&[&str]] = &[&["x"], &["y"], &["z"]];
-const XY: &[&[&str]] = &[&["x"], &["y"]];
-const ONE: &[&[&str]] = &[&[]];
-
-/// Every number of the state format, in its canonical order. Quaternions (`q`, `a`, `b`,
-/// `sphere`) are given as typed and normalized by the parser, so sweeping a component follows
-/// the normalized straight line between the ends (an nlerp, not a slerp); `q1` and `q2` are
-/// kept as typed (the algebra lesson shows their lengths).
-const ANIMATABLE: &[Animatable] = &[
-    Animatable { key: "q", names: WXYZ },
-    Animatable { key: "euler", names: &[&[], &[], &[]] },
-    Animatable { key: "polar", names: &[&["azimuth", "az"], &["elevation", "el"], &["radius", "r"]] },
-    Animatable { key: "target", names: XYZ },
-    Animatable { key: "dist", names: ONE },
-    Animatable { key: "a", names: WXYZ },
-    Animatable { key: "b", names: WXYZ },
-    Animatable { key: "t", names: ONE },
-    Animatable { key: "fov", names: ONE },
-    Animatable { key: "aspect", names: ONE },
-    Animatable { key: "near", names: ONE },
-    Animatable { key: "far", names: ONE },
-    Animatable { key: "probe", names: XYZ },
-    Animatable { key: "sphere", names: WXYZ },
-    Animatable { key: "q1", names: WXYZ },
-    Animatable { key: "q2", names: WXYZ },
-    Animatable { key: "p0", names: XY },
-    Animatable { key: "p1", names: XY },
-    Animatable { key: "replay", names: ONE },
-    Animatable { key: "turn", names: ONE },
-    Animatable { key: "scale", names: ONE },
-];
-
-/// The keys that are not numbers, and why they cannot be swept.
-const NOT_ANIMATABLE: &[(&str, &str)] = &[
-    ("lesson", "a word"),
-    ("model", "a word"),
-    ("order", "a word"),
-    ("interp", "a word"),
-    ("way", "a word"),
-    ("arcball", "a word"),
-    ("axis", "a word"),
-    ("views", "a list of words"),
-    ("panel", "a word"),
-    ("theme", "a word"),
-    ("trail", "a list of orientations"),
-];
-
-/// The keys `--animate` accepts, for the messages and the documentation.
+/// The keys `--animate` accepts (those whose records hold numbers: [`Form::Numbers`]), in
+/// canonical order, for the messages and the documentation.
 #[must_use]
 pub fn keys() -> Vec<&'static str> {
-    ANIMATABLE.iter().map(|a| a.key).collect()
+    crate::lessons::keys().into_iter().filter(|k| k.numbers().is_some()).map(|k| k.name).collect()
 }
 
 /// Whether the range includes TO.
@@ -159,20 +106,21 @@ impl Spec {
             Some((k, c)) => (k, Some(c)),
             None => (name, None),
         };
-        let Some(a) = ANIMATABLE.iter().find(|a| a.key == key) else {
-            let why = match NOT_ANIMATABLE.iter().find(|(k, _)| *k == key) {
-                Some((k, what)) => format!("{k} is {what}, not a number: it cannot be animated"),
+        let record = crate::lessons::keys().into_iter().find(|k| k.name == key);
+        let Some((a, numbers)) = record.and_then(|k| Some((k, k.numbers()?))) else {
+            let why = match record {
+                Some(k) => format!("{key} is {}, not a number: it cannot be animated", k.form.what()),
                 None => format!("'{}' is not a number of the state", shorten(key)),
             };
             return Err(bad(format!("{why}; the keys that animate are {}", keys().join(", "))));
         };
-        let count = a.names.len();
+        let count = numbers.len();
         let component = match component {
             None => None,
             Some(_) if count == 1 => return Err(bad(format!("{key} holds one number: write {key}=FROM..TO"))),
-            Some(c) => Some(component_index(a, c.trim()).ok_or_else(|| {
+            Some(c) => Some(component_index(numbers, c.trim()).ok_or_else(|| {
                 let named: Vec<String> =
-                    a.names.iter().enumerate().map(|(i, n)| n.first().map_or((i + 1).to_string(), |n| format!("{} or {n}", i + 1))).collect();
+                    numbers.iter().enumerate().map(|(i, n)| n.names.first().map_or((i + 1).to_string(), |n| format!("{} or {n}", i + 1))).collect();
                 bad(format!("{key} has no number '{}': its numbers are {}", shorten(c), named.join(", ")))
             })?),
         };
@@ -192,7 +140,7 @@ impl Spec {
         };
         let from = numbers(from, "FROM")?;
         let to = numbers(to, "TO")?;
-        Ok(Spec { key: a.key, component, from, to, end, text: text.trim().to_owned() })
+        Ok(Spec { key: a.name, component, from, to, end, text: text.trim().to_owned() })
     }
 
     /// The swept numbers at frame `k` of `n` (see the module docs for the formula).
@@ -208,11 +156,11 @@ impl Spec {
 }
 
 /// A component written as a number counted from 1 or as one of its names.
-fn component_index(a: &Animatable, c: &str) -> Option<usize> {
+fn component_index(numbers: &[Number], c: &str) -> Option<usize> {
     if let Ok(i) = c.parse::<usize>() {
-        return (1..=a.names.len()).contains(&i).then(|| i - 1);
+        return (1..=numbers.len()).contains(&i).then(|| i - 1);
     }
-    a.names.iter().position(|names| names.iter().any(|n| n.eq_ignore_ascii_case(c)))
+    numbers.iter().position(|n| n.names.iter().any(|name| name.eq_ignore_ascii_case(c)))
 }
 
 /// `FROM..TO`, `FROM..=TO` or `FROM..<TO` at the first `..`.
@@ -321,42 +269,12 @@ fn with_value(pairs: &[(String, String)], key: &str, value: &str) -> String {
 }
 
 /// The numbers the state holds for `key` (its defaults where the state does not give them),
-/// or `None` where the key is absent without a default (`a`, `b`, `t`, `p0`, `p1`).
+/// or `None` where the key is absent without a default (`a`, `b`, `t`, `p0`, `p1`): the record's.
 fn current(s: &State, key: &str) -> Option<Vec<f64>> {
-    let wxyz = |q: glam::DQuat| crate::quat::to_wxyz(q).to_vec();
-    Some(match key {
-        "q" => match s.rotation {
-            Rotation::Quat(q) if s.interp.is_none() => wxyz(q),
-            _ => vec![1.0, 0.0, 0.0, 0.0],
-        },
-        "euler" => match s.rotation {
-            Rotation::Euler { deg } => deg.to_vec(),
-            _ => vec![0.0; 3],
-        },
-        "polar" => match s.rotation {
-            Rotation::Polar { azimuth, elevation, radius } => vec![azimuth, elevation, radius],
-            _ => vec![0.0, 0.0, s.dist],
-        },
-        "target" => s.target.to_array().to_vec(),
-        "dist" => vec![s.dist],
-        "a" => wxyz(s.interp?.a),
-        "b" => wxyz(s.interp?.b),
-        "t" => vec![s.interp?.t],
-        "fov" => vec![s.lens.fov],
-        "aspect" => vec![s.lens.aspect],
-        "near" => vec![s.lens.near],
-        "far" => vec![s.lens.far],
-        "probe" => s.probe.to_array().to_vec(),
-        "sphere" => wxyz(s.sphere),
-        "q1" => wxyz(s.algebra.q1),
-        "q2" => wxyz(s.algebra.q2),
-        "p0" => s.ball_drag?.p0.to_array().to_vec(),
-        "p1" => s.ball_drag?.p1.to_array().to_vec(),
-        "turn" => vec![s.turn],
-        "replay" => vec![s.replay],
-        "scale" => vec![s.presentation.scale],
-        _ => return None,
-    })
+    match crate::lessons::keys().into_iter().find(|k| k.name == key).map(|k: &Key| k.form) {
+        Some(Form::Numbers { now, .. }) => now(s),
+        _ => None,
+    }
 }
 
 #[cfg(test)]

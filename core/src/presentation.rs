@@ -4,15 +4,17 @@
 //! picture say how they look in the same string that says what they show.
 
 use crate::theme::Theme;
+use crate::view::ViewKind;
 
-/// The views a picture shows (at least one). A lesson's own view counts as the view whose
-/// place it takes: the matrices lesson's NDC cube is its `hypersphere`, the q and −q pair of
-/// insets is its `camera`, the arcball lesson's ball lies on its `world`.
+/// The views a picture shows (at least one): a set of [`ViewKind`]s, of which `views=` names
+/// the three places of a picture ([`Views::KINDS`]). A lesson's own view counts as the view
+/// whose place it takes ([`ViewKind::place`]): the matrices lesson's NDC cube is its
+/// `hypersphere`, the q and −q pair of insets is its `camera`, the arcball lesson's ball lies
+/// on its `world`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Views {
-    pub world: bool,
-    pub camera: bool,
-    pub hypersphere: bool,
+    /// One bit a place, by its index in [`Views::KINDS`] (a set that is `Copy` and `const`).
+    bits: u8,
 }
 
 impl Default for Views {
@@ -23,9 +25,29 @@ impl Default for Views {
 }
 
 impl Views {
-    pub const ALL: Views = Views { world: true, camera: true, hypersphere: true };
-    /// The words of `views=`, in canonical order.
-    pub const NAMES: &'static [&'static str] = &["world", "camera", "hypersphere"];
+    /// The views `views=` names, in canonical order: every view kind takes one of their places.
+    pub const KINDS: [ViewKind; 3] = [ViewKind::World, ViewKind::Camera, ViewKind::Hypersphere];
+    pub const ALL: Views = Views { bits: (1 << Views::KINDS.len()) - 1 };
+    /// The words of `views=`, in canonical order (the kinds' names).
+    pub const NAMES: &'static [&'static str] = &[Views::KINDS[0].name(), Views::KINDS[1].name(), Views::KINDS[2].name()];
+
+    /// The set of `kinds` (each counted by the place it takes).
+    #[must_use]
+    pub fn of(kinds: &[ViewKind]) -> Views {
+        kinds.iter().fold(Views { bits: 0 }, |v, k| Views { bits: v.bits | Views::bit(*k) })
+    }
+
+    /// The bit of the place `kind` takes.
+    fn bit(kind: ViewKind) -> u8 {
+        Views::KINDS.iter().position(|k| *k == kind.place()).map_or(0, |i| 1 << i)
+    }
+
+    /// Whether the views include `kind`'s place (`contains(ViewKind::Ndc)` is whether the
+    /// hypersphere's place is shown).
+    #[must_use]
+    pub fn contains(self, kind: ViewKind) -> bool {
+        self.bits & Views::bit(kind) != 0
+    }
 
     /// A comma list of [`Views::NAMES`] in any order, each at most once, at least one. The
     /// CLI's `--view both` (before `views=` existed) is all three.
@@ -33,19 +55,16 @@ impl Views {
         if s.trim() == "both" {
             return Ok(Views::ALL);
         }
-        let mut v = Views { world: false, camera: false, hypersphere: false };
+        let mut v = Views { bits: 0 };
         for word in s.split(',').map(str::trim) {
-            let flag = match word {
-                "world" => &mut v.world,
-                "camera" => &mut v.camera,
-                "hypersphere" => &mut v.hypersphere,
-                "" => return Err(ViewsError::Empty),
-                other => return Err(ViewsError::Unknown(other.to_owned())),
-            };
-            if *flag {
+            if word.is_empty() {
+                return Err(ViewsError::Empty);
+            }
+            let kind = *Views::KINDS.iter().find(|k| k.name() == word).ok_or_else(|| ViewsError::Unknown(word.to_owned()))?;
+            if v.contains(kind) {
                 return Err(ViewsError::Twice(word.to_owned()));
             }
-            *flag = true;
+            v = Views { bits: v.bits | Views::bit(kind) };
         }
         Ok(v)
     }
@@ -59,13 +78,20 @@ impl Views {
     /// The views shown, in canonical order.
     #[must_use]
     pub fn names(&self) -> Vec<&'static str> {
-        [self.world, self.camera, self.hypersphere].iter().zip(Views::NAMES).filter(|(on, _)| **on).map(|(_, n)| *n).collect()
+        Views::KINDS.iter().filter(|k| self.contains(**k)).map(|k| k.name()).collect()
+    }
+
+    /// The set whose bit `i` says whether `KINDS[i]` is shown (the tests walk every set).
+    #[cfg(test)]
+    pub(crate) fn from_bits(bits: u8) -> Views {
+        let kinds: Vec<ViewKind> = Views::KINDS.iter().enumerate().filter(|(i, _)| bits & 1 << i != 0).map(|(_, k)| *k).collect();
+        Views::of(&kinds)
     }
 
     /// How many views are shown.
     #[must_use]
     pub fn count(&self) -> usize {
-        usize::from(self.world) + usize::from(self.camera) + usize::from(self.hypersphere)
+        self.bits.count_ones() as usize
     }
 }
 
@@ -128,7 +154,8 @@ mod tests {
     #[test]
     fn views_parse_in_any_order_and_print_canonically() {
         let v = Views::parse("hypersphere,world").unwrap();
-        assert_eq!(v, Views { world: true, camera: false, hypersphere: true });
+        assert_eq!(v, Views::of(&[ViewKind::World, ViewKind::Hypersphere]));
+        assert!(v.contains(ViewKind::Ndc) && v.contains(ViewKind::Ball) && !v.contains(ViewKind::CameraMinus), "a lesson's view by its place");
         assert_eq!(v.name(), "world,hypersphere");
         assert_eq!(Views::parse(&Views::ALL.name()).unwrap(), Views::ALL);
         assert_eq!(Views::parse("both").unwrap(), Views::ALL);
@@ -141,7 +168,7 @@ mod tests {
     #[test]
     fn every_nonempty_set_of_views_round_trips() {
         for bits in 1..8u8 {
-            let v = Views { world: bits & 1 != 0, camera: bits & 2 != 0, hypersphere: bits & 4 != 0 };
+            let v = Views::from_bits(bits);
             assert_eq!(Views::parse(&v.name()).unwrap(), v);
             assert_eq!(v.count(), bits.count_ones() as usize);
         }

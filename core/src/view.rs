@@ -25,6 +25,18 @@ pub enum ViewKind {
 }
 
 impl ViewKind {
+    /// The place of a picture it takes (one of `views=`'s words): a lesson's own view stands
+    /// where a shared one would (the NDC cube in the hypersphere's, the −q camera beside q's,
+    /// the ball over the world). A new view kind says here whose place it takes.
+    #[must_use]
+    pub const fn place(self) -> ViewKind {
+        match self {
+            ViewKind::World | ViewKind::Ball => ViewKind::World,
+            ViewKind::Camera | ViewKind::CameraMinus => ViewKind::Camera,
+            ViewKind::Hypersphere | ViewKind::Ndc => ViewKind::Hypersphere,
+        }
+    }
+
     #[must_use]
     pub const fn name(self) -> &'static str {
         match self {

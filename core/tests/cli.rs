@@ -108,6 +108,43 @@ fn lessons_lists_the_registry() {
     assert_eq!(hypercam(&["lessons", "x"]).status.code(), Some(2));
 }
 
+/// The table `hypercam keys ARGS` prints, checked to be what `file` holds between the markers.
+fn holds_the_table(args: &[&str], file: &std::path::Path) -> String {
+    use hypercam_core::state::keys::table;
+    let o = hypercam(&[&["keys"], args].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let printed = String::from_utf8(o.stdout).unwrap();
+    let doc = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+    assert_eq!(
+        table::between_markers(&doc),
+        Some(printed.trim_end()),
+        "{} does not hold the table of keys between the lines {} and {}: put there the output of \
+         `cargo run -p hypercam-core --bin hypercam -- keys {}`",
+        file.display(),
+        table::BEGIN,
+        table::END,
+        args.join(" "),
+    );
+    printed
+}
+
+#[test]
+fn the_docs_hold_the_tables_of_keys_that_keys_prints() {
+    use hypercam_core::lessons::LESSONS;
+    use hypercam_core::state::keys::table;
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let shared = holds_the_table(&[], &root.join("../docs/state-format.md"));
+    assert_eq!(shared, table::shared());
+    assert!(shared.contains("| `q` | `w,x,y,z`") && shared.contains("| `theme` |") && !shared.contains("`probe`"), "{shared}");
+    // A lesson's own keys, in its README.
+    for l in LESSONS.iter().filter(|l| !l.keys().keys.is_empty()) {
+        let name = l.info().name;
+        let own = holds_the_table(&[name], &root.join(format!("src/lessons/{name}/README.md")));
+        assert!(l.keys().keys.iter().all(|k| own.contains(&format!("| `{}` (after", k.name))), "{name}: {own}");
+    }
+    assert_eq!(hypercam(&["keys", "nope"]).status.code(), Some(2));
+}
+
 #[test]
 fn render_writes_an_svg_of_the_asked_size() {
     let dir = std::env::temp_dir().join(format!("hypercam-cli-svg-{}", std::process::id()));

@@ -8,22 +8,33 @@ use std::io::Cursor;
 use std::path::PathBuf;
 
 use hypercam_core::animate::{self, Spec};
-use hypercam_core::lessons::LESSONS;
+use hypercam_core::lessons::doublecover::params::Turn;
+use hypercam_core::lessons::{LESSONS, Lesson};
 use hypercam_core::raster::{self, animation};
-use hypercam_core::state::State;
-use hypercam_tests::{ANIMATION_FPS, ANIMATION_FRAMES, ANIMATION_SIZE, ANIMATIONS, Animation};
+use hypercam_core::state::{Animation, State};
+use hypercam_tests::{ANIMATION_FPS, ANIMATION_FRAMES, ANIMATION_SIZE};
 
 fn dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("snapshots").join("animations")
+    hypercam_tests::snapshots_dir().join(hypercam_tests::ANIMATIONS)
+}
+
+/// Every lesson's animation (its `Info`'s), by the lesson's name.
+fn animations() -> impl Iterator<Item = (&'static str, Animation)> {
+    LESSONS.iter().map(|l: &&dyn Lesson| (l.info().name, l.info().animation))
 }
 
 /// The frames' states of an animation with `n` frames.
 fn states(a: &Animation, n: usize) -> Vec<State> {
-    let base = State::parse(a.state).unwrap_or_else(|e| panic!("{}: {e}", a.lesson)).state;
-    let spec = Spec::parse(a.spec).unwrap_or_else(|e| panic!("{}: {e}", a.lesson));
-    let (frames, warnings) = animate::frames(&base, &spec, n).unwrap_or_else(|e| panic!("{}: {e}", a.lesson));
-    assert!(warnings.is_empty(), "{}: {warnings:?}", a.lesson);
+    let base = State::parse(a.state).unwrap_or_else(|e| panic!("{}: {e}", a.state)).state;
+    let spec = Spec::parse(a.spec).unwrap_or_else(|e| panic!("{}: {e}", a.spec));
+    let (frames, warnings) = animate::frames(&base, &spec, n).unwrap_or_else(|e| panic!("{}: {e}", a.spec));
+    assert!(warnings.is_empty(), "{}: {warnings:?}", a.spec);
     frames.into_iter().map(|f| f.state).collect()
+}
+
+/// The double cover's animation (two full turns), for the tests of the encoders.
+fn turn() -> Animation {
+    hypercam_core::lessons::find(hypercam_core::lessons::doublecover::NAME).expect("the double cover").info().animation
 }
 
 /// The still picture of each state, RGBA.
@@ -92,14 +103,12 @@ fn decode_gif(bytes: &[u8]) -> Gif {
 }
 
 #[test]
-fn every_lesson_has_an_animation() {
-    for l in LESSONS {
-        let name = l.info().name;
-        let a = ANIMATIONS.iter().find(|a| a.lesson == name).unwrap_or_else(|| panic!("{name}: add its motion to ANIMATIONS"));
-        let s = State::parse(a.state).unwrap().state;
-        assert_eq!(s.lesson, Some(l), "{name}: the state is in the lesson");
+fn every_lesson_s_animation_is_in_the_lesson_and_moves() {
+    for (name, a) in animations() {
+        let frames = states(&a, 3);
+        assert!(frames.iter().all(|s| s.lesson.is_some_and(|l| l.info().name == name)), "{name}: the frames are in the lesson");
+        assert_ne!(frames[0], frames[2], "{name}: something moves");
     }
-    assert_eq!(ANIMATIONS.len(), LESSONS.len(), "one a lesson");
 }
 
 #[test]
@@ -108,13 +117,13 @@ fn animations_match_their_goldens() {
     std::fs::create_dir_all(dir()).expect("animations dir");
     let (w, h) = ANIMATION_SIZE;
     let mut failures = Vec::new();
-    for a in ANIMATIONS {
-        let frames = states(a, ANIMATION_FRAMES);
+    for (lesson, a) in animations() {
+        let frames = states(&a, ANIMATION_FRAMES);
         let apng = animation::apng(&frames, w, h, None, ANIMATION_FPS).expect("APNG");
         let gif = animation::gif(&frames, w, h, None, ANIMATION_FPS).expect("GIF");
         for (ext, bytes) in [("png", &apng), ("gif", &gif)] {
-            let golden = dir().join(format!("{}.{ext}", a.lesson));
-            let new = dir().join(format!("{}.new.{ext}", a.lesson));
+            let golden = dir().join(format!("{lesson}.{ext}"));
+            let new = dir().join(format!("{lesson}.new.{ext}"));
             let _ = std::fs::remove_file(&new);
             if update {
                 std::fs::write(&golden, bytes).expect("write golden");
@@ -124,11 +133,11 @@ fn animations_match_their_goldens() {
                 Ok(g) if &g == bytes => {}
                 Ok(_) => {
                     std::fs::write(&new, bytes).expect("write .new");
-                    failures.push(format!("{}.{ext}: the bytes differ from the golden (see {})", a.lesson, new.display()));
+                    failures.push(format!("{lesson}.{ext}: the bytes differ from the golden (see {})", new.display()));
                 }
                 Err(_) => {
                     std::fs::write(&new, bytes).expect("write .new");
-                    failures.push(format!("{}.{ext}: no golden (run with UPDATE_SNAPSHOTS=1 to create it)", a.lesson));
+                    failures.push(format!("{lesson}.{ext}: no golden (run with UPDATE_SNAPSHOTS=1 to create it)"));
                 }
             }
         }
@@ -145,7 +154,7 @@ fn the_goldens_are_small_and_each_belongs_to_a_lesson() {
             continue;
         }
         let stem = name.strip_suffix(".png").or_else(|| name.strip_suffix(".gif")).unwrap_or_else(|| panic!("{name}: not an animation golden"));
-        assert!(ANIMATIONS.iter().any(|a| a.lesson == stem), "{name} has no entry in ANIMATIONS: remove it");
+        assert!(animations().any(|(lesson, _)| lesson == stem), "{name} is no lesson's animation: remove it");
         let len = entry.metadata().expect("metadata").len();
         assert!(len <= 120 * 1024, "{name} is {len} bytes");
     }
@@ -154,16 +163,16 @@ fn the_goldens_are_small_and_each_belongs_to_a_lesson() {
 #[test]
 fn an_apng_holds_every_frame_exactly_at_its_rate_looping() {
     let (w, h) = (200, 120);
-    for a in ANIMATIONS {
-        let frames = states(a, 4);
+    for (lesson, a) in animations() {
+        let frames = states(&a, 4);
         let decoded = decode_apng(&animation::apng(&frames, w, h, None, 25).expect("APNG"));
-        assert_eq!((decoded.width, decoded.height, decoded.plays), (w, h, 0), "{}: size, forever", a.lesson);
-        assert_eq!(decoded.frames.len(), 4, "{}", a.lesson);
+        assert_eq!((decoded.width, decoded.height, decoded.plays), (w, h, 0), "{lesson}: size, forever");
+        assert_eq!(decoded.frames.len(), 4, "{lesson}");
         for (k, ((delay, picture), still)) in decoded.frames.iter().zip(stills(&frames, (w, h))).enumerate() {
-            assert_eq!(*delay, (1, 25), "{} frame {k}: 1/25 s", a.lesson);
+            assert_eq!(*delay, (1, 25), "{lesson} frame {k}: 1/25 s");
             let rgb: Vec<u8> = still.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
-            assert!(still.chunks_exact(4).all(|p| p[3] == 255), "{} frame {k}: the still is opaque", a.lesson);
-            assert!(picture == &rgb, "{} frame {k}: the APNG frame is the still of its state, pixel for pixel", a.lesson);
+            assert!(still.chunks_exact(4).all(|p| p[3] == 255), "{lesson} frame {k}: the still is opaque");
+            assert!(picture == &rgb, "{lesson} frame {k}: the APNG frame is the still of its state, pixel for pixel");
         }
     }
 }
@@ -171,8 +180,7 @@ fn an_apng_holds_every_frame_exactly_at_its_rate_looping() {
 #[test]
 fn a_gif_holds_every_frame_at_its_rate_looping_close_to_the_still() {
     let (w, h) = (320, 180);
-    let a = ANIMATIONS.iter().find(|a| a.lesson == "doublecover").unwrap();
-    let frames = states(a, 7);
+    let frames = states(&turn(), 7);
     let bytes = animation::gif(&frames, w, h, None, 30).expect("GIF");
     let decoded = decode_gif(&bytes);
     assert_eq!((decoded.width, decoded.height), (320, 180));
@@ -201,11 +209,12 @@ fn a_gif_holds_every_frame_at_its_rate_looping_close_to_the_still() {
 
 #[test]
 fn a_turn_over_the_open_range_loops_without_a_repeated_frame() {
-    let a = ANIMATIONS.iter().find(|a| a.lesson == "doublecover").unwrap();
-    let open = Animation { spec: "turn=0..<720", ..*a };
-    let closed = states(a, 4);
+    let a = turn();
+    let open = Animation { spec: "turn=0..<720", ..a };
+    let closed = states(&a, 4);
     let looped = states(&open, 4);
+    let turns = |states: &[State]| states.iter().map(|s| s.params.get::<Turn>().0).collect::<Vec<_>>();
     assert_eq!(closed[3].orientation(), closed[0].orientation(), "720° is where it started: a closed range shows it twice");
-    assert_eq!(looped.iter().map(|s| s.turn).collect::<Vec<_>>(), [0.0, 180.0, 360.0, 540.0]);
-    assert_eq!(closed.iter().map(|s| s.turn).collect::<Vec<_>>(), [0.0, 240.0, 480.0, 720.0]);
+    assert_eq!(turns(&looped), [0.0, 180.0, 360.0, 540.0]);
+    assert_eq!(turns(&closed), [0.0, 240.0, 480.0, 720.0]);
 }

@@ -20,8 +20,8 @@ const LAYERS: &[(u8, &[&str])] = &[
     // Maths, and the plain types every layer draws and prints with.
     (0, &["arcball", "axis", "camera", "contrast", "display", "euler", "exact", "font", "hypersphere", "interp", "json"]),
     (0, &["numbers", "polar", "quat", "theme", "view", "viewport", "motion", "words"]),
-    // A lesson's own maths, before there is a state to hold it.
-    (1, &["lessons::*::model", "lessons::matrices::clip"]),
+    // A lesson's own maths and the type of its parameters, before there is a state to hold them.
+    (1, &["lessons::*::model", "lessons::*::params", "lessons::matrices::clip"]),
     // The state and its text format (`presentation` is its `views=`, `panel=`, `scale=`, `theme=`;
     // `state::lesson` declares the `Lesson` trait every lesson implements).
     (2, &["state", "presentation", "lessons::*::keys"]),

@@ -8,10 +8,10 @@ use std::path::PathBuf;
 
 use hypercam_core::raster;
 use hypercam_core::state::State;
-use hypercam_tests::{MAX_GOLDEN_BYTES, SIZE, Snapshot, snapshots};
+use hypercam_tests::{MAX_GOLDEN_BYTES, SIZE, Snapshot, golden_files, snapshots, snapshots_dir};
 
 fn dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("snapshots")
+    snapshots_dir()
 }
 
 fn render(s: &Snapshot) -> tiny_skia::Pixmap {
@@ -70,13 +70,8 @@ fn snapshot_names_are_unique_and_goldens_are_small() {
 
 #[test]
 fn every_golden_belongs_to_a_snapshot() {
-    for entry in std::fs::read_dir(dir()).expect("snapshots dir") {
-        let name = entry.expect("entry").file_name().into_string().expect("utf-8 name");
-        if let Some(stem) = name.strip_suffix(".png")
-            && !stem.ends_with(".new")
-            && !stem.ends_with(".diff")
-        {
-            assert!(snapshots().iter().any(|s| s.name == stem), "{name} has no entry in snapshots(): remove it");
-        }
+    let goldens: Vec<String> = golden_files("png").into_iter().filter(|g| !g.ends_with(".new") && !g.ends_with(".diff")).collect();
+    for g in &goldens {
+        assert!(snapshots().iter().any(|s| s.name == *g), "tests/snapshots/{g}.png has no entry in snapshots(): remove it");
     }
 }

@@ -1,6 +1,6 @@
 //! The SVG writer (`hypercam render -o out.svg`): every snapshot state makes well-formed XML
 //! whose texts are the scene's, escaped; a few are compared as text with their committed
-//! goldens `tests/snapshots/NAME.svg`. The writer's output is deterministic (2 decimals, the
+//! goldens `tests/snapshots/FOLDER/NAME.svg`. The writer's output is deterministic (2 decimals, the
 //! shared walk's total order), so the comparison is exact: `UPDATE_SNAPSHOTS=1 cargo test -p
 //! hypercam-tests` rewrites them, a mismatch writes `NAME.new.svg` beside the golden and fails.
 //! That the SVG draws the PNG's picture is checked in Chromium (`tests/e2e/export/svg.test.mjs`).
@@ -18,12 +18,12 @@ use hypercam_core::theme::{LIGHT, Theme};
 use hypercam_core::viewport::Rect;
 use hypercam_core::{font, svg};
 use hypercam_tests::xml::{self, Element};
-use hypercam_tests::{MAX_GOLDEN_BYTES, SIZE, SVG_GOLDENS, snapshots};
+use hypercam_tests::{MAX_GOLDEN_BYTES, SIZE, SVG_GOLDENS, golden_files, snapshots, snapshots_dir};
 
 const FONT_START: &str = "src:url(data:font/ttf;base64,";
 
 fn dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("snapshots")
+    snapshots_dir()
 }
 
 fn parse(text: &str) -> State {
@@ -93,13 +93,8 @@ fn svg_goldens_match() {
 #[test]
 fn every_svg_golden_belongs_to_a_snapshot() {
     assert!(SVG_GOLDENS.iter().all(|g| snapshots().iter().any(|s| s.name == *g)), "{SVG_GOLDENS:?}");
-    for entry in std::fs::read_dir(dir()).expect("snapshots dir") {
-        let name = entry.expect("entry").file_name().into_string().expect("utf-8 name");
-        if let Some(stem) = name.strip_suffix(".svg")
-            && !stem.ends_with(".new")
-        {
-            assert!(SVG_GOLDENS.contains(&stem), "{name} is not in SVG_GOLDENS: remove it");
-        }
+    for stem in golden_files("svg").into_iter().filter(|g| !g.ends_with(".new")) {
+        assert!(SVG_GOLDENS.contains(&stem.as_str()), "tests/snapshots/{stem}.svg is not in SVG_GOLDENS: remove it");
     }
 }
 

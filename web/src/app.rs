@@ -15,11 +15,12 @@ use glam::DQuat;
 use hypercam_core::presentation::PanelMode;
 use hypercam_core::report::{self, Report};
 use hypercam_core::scene::{self, ViewKind};
-use hypercam_core::state::{Rotation, State};
+use hypercam_core::state::State;
 use hypercam_core::viewport::Rect;
 use hypercam_core::{hypersphere, quat};
 
 use crate::drag::{self, Target};
+use crate::lessons::RowsFn;
 use crate::shared::SharedRef;
 use crate::{controls, keys, labels, layout_json, numbers, touch};
 
@@ -103,12 +104,11 @@ impl HypercamApp {
 
     /// Continues the drag in progress or starts one.
     fn handle_drag(&mut self, ctx: &egui::Context) {
-        let rect_of = |k: ViewKind| self.rects.iter().find(|(kind, _)| *kind == k).map(|(_, r)| *r);
-        // The camera turns in the world view, or in its own picture when the world is not shown.
-        let world = rect_of(ViewKind::World);
-        let Some(camera) = world.or_else(|| rect_of(ViewKind::Camera)) else { return };
-        // A lesson may show another view in the hypersphere's place: then there is no sphere to turn.
-        let sphere = rect_of(ViewKind::Hypersphere).unwrap_or(egui::Rect::NOTHING);
+        // What a press turns is said by the view under it (`Target::of`), among the views drawn.
+        let Some(camera) = Target::Camera.view(&self.rects) else { return };
+        let sphere = Target::Sphere.view(&self.rects).unwrap_or(egui::Rect::NOTHING);
+        // A lesson's own mouse is in the world view.
+        let world = self.rects.iter().find(|(kind, _)| *kind == ViewKind::World).map(|(_, r)| *r);
         // A press on something over the views (the drawer, the controls button, the keys) is
         // theirs, not a drag's.
         let press = ctx.input(|i| i.pointer.press_origin());
@@ -173,35 +173,15 @@ impl HypercamApp {
         true
     }
 
-    /// Sets the camera's orientation in the current model (an interpolation becomes a free
-    /// quaternion; the polar model keeps what it can, dropping the roll).
+    /// Turns the camera to `q` in the current model ([`State::with_orientation`]: a drag, a key
+    /// or a gesture); the players pause, and the live trail follows.
     fn set_orientation(&mut self, q: DQuat) {
-        // The orientation it already has changes nothing: not a press that has not moved, not
-        // a pinch without a twist, not even the last digit of a polar angle re-read from q.
-        if q == self.state.orientation() {
+        let next = self.state.with_orientation(q);
+        if next == self.state {
             return;
         }
-        // A lesson's motion (q is the turned orientation) is folded into the model's values.
-        (self.state.turn, self.state.replay) = (0.0, 0.0);
+        self.state = next;
         self.controls.stop_animations();
-        if self.state.interp.is_some() {
-            self.state = self.state.with_model("quat").0;
-        }
-        // q comes from the drag's start, self.state.orientation(), which includes a held
-        // arcball-lesson drag (p0, p1): it is folded in, not applied twice.
-        self.state.ball_drag = None;
-        self.state.rotation = match self.state.rotation {
-            Rotation::Quat(_) => Rotation::Quat(q),
-            _ => {
-                let model = self.state.rotation.model();
-                let mut s = self.state.clone();
-                // Through the quaternion model, at the same distance (the polar radius is the
-                // distance: without this a drag would put the camera back at `dist`).
-                s.dist = self.state.distance();
-                s.rotation = Rotation::Quat(q);
-                s.with_model(model).0.rotation
-            }
-        };
         self.record_trail();
     }
 
@@ -230,22 +210,24 @@ impl HypercamApp {
 struct FrameReport {
     state: State,
     report: Report,
+    /// The rows the state's lesson adds to the numbers.
+    lesson_rows: Option<RowsFn>,
     rows: Option<Vec<(String, String)>>,
 }
 
 impl FrameReport {
-    fn new(state: &State) -> FrameReport {
-        FrameReport { state: state.clone(), report: Report::new(state), rows: None }
+    fn new(state: &State, lesson_rows: Option<RowsFn>) -> FrameReport {
+        FrameReport { state: state.clone(), report: Report::new(state), lesson_rows, rows: None }
     }
 
     /// The controls changed the state: its report again (and its rows, when asked for).
-    fn remake(&mut self, state: &State) {
-        *self = FrameReport::new(state);
+    fn remake(&mut self, state: &State, lesson_rows: Option<RowsFn>) {
+        *self = FrameReport::new(state, lesson_rows);
     }
 
     fn rows(&mut self) -> &[(String, String)] {
         if self.rows.is_none() {
-            self.rows = Some(numbers::rows(&self.report, &self.state));
+            self.rows = Some(numbers::rows(&self.report, &self.state, self.lesson_rows));
         }
         self.rows.as_deref().unwrap_or_default()
     }
@@ -254,7 +236,7 @@ impl FrameReport {
     fn rows_or_make(&self) -> std::borrow::Cow<'_, [(String, String)]> {
         match &self.rows {
             Some(rows) => std::borrow::Cow::Borrowed(rows),
-            None => std::borrow::Cow::Owned(numbers::rows(&self.report, &self.state)),
+            None => std::borrow::Cow::Owned(numbers::rows(&self.report, &self.state, self.lesson_rows)),
         }
     }
 
@@ -281,7 +263,7 @@ impl HypercamApp {
                 // The lesson panels showed the numbers of the state the frame began with: they
                 // catch up at the next frame.
                 ui.ctx().request_repaint();
-                frame.remake(&self.state);
+                frame.remake(&self.state, self.controls.lesson_rows(&self.state));
             }
             numbers::show(ui, frame.rows(), self.state.presentation.theme.palette());
         });
@@ -378,7 +360,7 @@ impl eframe::App for HypercamApp {
         // The lesson panels among the controls show the numbers of the state the frame began
         // with (after the drag); if the controls change it, the report is made again from the
         // final state for the numbers, `state()` and the views.
-        let mut frame = FrameReport::new(&self.state);
+        let mut frame = FrameReport::new(&self.state, self.controls.lesson_rows(&self.state));
         self.controls.buttons.clear();
         match mode {
             PanelMode::Open if css.x < NARROW => {

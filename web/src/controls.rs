@@ -16,7 +16,7 @@ use hypercam_core::quat;
 use hypercam_core::report::Report;
 use hypercam_core::state::{State, limits};
 
-use crate::lessons::LessonPanel;
+use crate::lessons::{LessonPanel, RowsFn};
 use crate::shared::PageAction;
 
 /// What the controls remember between frames.
@@ -61,6 +61,13 @@ impl Controls {
     fn panel_of(&mut self, state: &State) -> Option<&mut Box<dyn LessonPanel>> {
         let name = state.lesson?.info().name;
         self.panels.iter_mut().find(|(n, _)| *n == name).map(|(_, p)| p)
+    }
+
+    /// The rows `state`'s lesson adds to the numbers panel ([`LessonPanel::rows`]).
+    #[must_use]
+    pub fn lesson_rows(&self, state: &State) -> Option<RowsFn> {
+        let name = state.lesson?.info().name;
+        self.panels.iter().find(|(n, _)| *n == name).and_then(|(_, p)| p.rows())
     }
 
     /// The lesson's own mouse in the world view ([`LessonPanel::pointer`]); true when it used it.
@@ -132,7 +139,7 @@ impl Controls {
             }
             for lesson in LESSONS {
                 let l = lesson.info();
-                let entry = ui.selectable_label(state.lesson == Some(lesson), format!("{} · {}", l.title, l.summary));
+                let entry = ui.selectable_label(state.lesson == Some(*lesson), format!("{} · {}", l.title, l.summary));
                 if entry.clicked() {
                     // The registry's tests guarantee that every lesson state parses.
                     chosen = State::parse(l.state).ok().map(|p| p.state);
@@ -215,8 +222,8 @@ impl Controls {
             }
         }
         if state.interp.is_some() {
-            // The interpolation lesson's panel has these controls (and more).
-            if !state.lesson_is(hypercam_core::lessons::slerp::NAME) {
+            // Unless the lesson's panel has these controls (the interpolation lesson's, and more).
+            if !self.panel_of(state).is_some_and(|p| p.has_interp_controls()) {
                 interp(ui, state);
             }
             return;

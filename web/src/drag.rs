@@ -10,6 +10,7 @@
 use eframe::egui;
 use glam::{DQuat, DVec2};
 use hypercam_core::arcball::{self, Ball};
+use hypercam_core::scene::ViewKind;
 use hypercam_core::state::ArcballSettings;
 
 /// What a drag turns.
@@ -17,6 +18,28 @@ use hypercam_core::state::ArcballSettings;
 pub enum Target {
     Camera,
     Sphere,
+}
+
+impl Target {
+    /// What a drag in a view of `kind` turns: the camera in the world and in the camera's own
+    /// picture, the hypersphere in its view; nothing in a lesson's views (the NDC cube, the −q
+    /// camera) and the ball (a lesson's own mouse drags there).
+    #[must_use]
+    pub fn of(kind: ViewKind) -> Option<Target> {
+        match kind {
+            ViewKind::World | ViewKind::Camera => Some(Target::Camera),
+            ViewKind::Hypersphere => Some(Target::Sphere),
+            ViewKind::CameraMinus | ViewKind::Ndc | ViewKind::Ball => None,
+        }
+    }
+
+    /// The view a drag of this target starts in among the frame's `views` (in drawing order):
+    /// the first that turns it, so the camera turns in the world view when it is shown (its
+    /// inset lies inside it) and in its own picture when it is not.
+    #[must_use]
+    pub fn view(self, views: &[(ViewKind, egui::Rect)]) -> Option<egui::Rect> {
+        views.iter().find(|(kind, _)| Target::of(*kind) == Some(self)).map(|(_, r)| *r)
+    }
 }
 
 /// A drag in progress.

@@ -61,9 +61,10 @@ pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
     });
 }
 
-/// The numbers of `report`, the report of `state`, as the panel shows them.
+/// The numbers of `report`, the report of `state`, as the panel shows them: the shared ones,
+/// and those of the state's lesson (`lesson`, its panel's [`crate::lessons::LessonPanel::rows`]).
 #[must_use]
-pub fn rows(report: &Report, state: &State) -> Vec<(String, String)> {
+pub fn rows(report: &Report, state: &State, lesson: Option<crate::lessons::RowsFn>) -> Vec<(String, String)> {
     let mut rows = Rows::default();
     rows.row("q [w x y z]", list(&report.q, DECIMALS));
     rows.row("|q|", fixed(report.norm, 6));
@@ -76,16 +77,10 @@ pub fn rows(report: &Report, state: &State) -> Vec<(String, String)> {
     rows.matrix("rotation (lecture)", &report.rotation);
     rows.matrix("view", &report.view);
     rows.matrix("projection", &report.projection);
-    crate::lessons::matrices::rows(&mut rows, report, state);
     rows.row("eye", list(&report.eye, DECIMALS));
     let point = |s: Option<[f64; 3]>| s.map_or_else(|| "∞".to_owned(), |s| list(&s, DECIMALS));
     rows.row("s of q", point(report.stereo));
     rows.row("s of −q", point(report.stereo_antipode));
-    if report.lesson == Some(hypercam_core::lessons::polar::NAME) {
-        let p = &report.polar;
-        rows.row("polar az, el, r", format!("{}°, {}°, {}", fixed(p.azimuth_deg, 2), fixed(p.elevation_deg, 2), fixed(p.radius, DECIMALS)));
-        rows.row("view twist", format!("{}°", fixed(p.twist_deg, 2)));
-    }
     if let Some(a) = &report.arcball {
         // Short rows: a wider one would widen the panel and move the views mid-drag.
         rows.row("drag p₀", list(&a.p0, DECIMALS));
@@ -99,6 +94,9 @@ pub fn rows(report: &Report, state: &State) -> Vec<(String, String)> {
         rows.row("nlerp", list(&i.nlerp, DECIMALS));
         rows.row("lerp", list(&i.lerp, DECIMALS));
         rows.row("|lerp|", fixed(i.lerp_norm, 6));
+    }
+    if let Some(lesson) = lesson {
+        lesson(&mut rows, report, state);
     }
     rows.shown
 }
@@ -136,7 +134,7 @@ mod tests {
     #[test]
     fn only_the_values_in_view_are_laid_out_and_the_rest_keep_their_height() {
         let state = State::default();
-        let rows = rows(&Report::new(&state), &state);
+        let rows = rows(&Report::new(&state), &state, None);
         let last = rows.last().expect("rows").1.clone();
         let ctx = egui::Context::default();
         ctx.set_fonts(crate::fonts::definitions());

@@ -34,17 +34,32 @@ pub fn value(ui: &mut egui::Ui, min: f32, text: impl Into<egui::RichText>) -> eg
 /// Collects the rows of the panel (label, value text), so the panel, the page's `numbers()`
 /// and its screen-reader mirror show the same text, also while the panel is hidden.
 #[derive(Default)]
-pub(crate) struct Rows {
+pub struct Rows {
     pub(crate) shown: Vec<(String, String)>,
+    /// Where the next row goes (after [`Rows::after`]), else at the end.
+    at: Option<usize>,
 }
 
 impl Rows {
-    pub(crate) fn row(&mut self, label: &str, value: String) {
-        self.shown.push((label.to_owned(), value));
+    pub fn row(&mut self, label: &str, value: String) {
+        let row = (label.to_owned(), value);
+        match self.at.as_mut() {
+            Some(at) => {
+                self.shown.insert(*at, row);
+                *at += 1;
+            }
+            None => self.shown.push(row),
+        }
+    }
+
+    /// The next rows go right after the row labelled `label` (a lesson's rows beside the shared
+    /// numbers they follow from), or at the end if there is none.
+    pub fn after(&mut self, label: &str) {
+        self.at = self.shown.iter().position(|(l, _)| l == label).map(|i| i + 1);
     }
 
     /// A matrix, one line per row.
-    pub(crate) fn matrix<const N: usize>(&mut self, label: &str, rows: &[[f64; N]]) {
+    pub fn matrix<const N: usize>(&mut self, label: &str, rows: &[[f64; N]]) {
         let text = rows.iter().map(|r| r.iter().map(|x| format!("{:>8}", fixed(*x, DECIMALS))).collect::<String>()).collect::<Vec<_>>().join("\n");
         self.row(label, text);
     }

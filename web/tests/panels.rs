@@ -17,6 +17,10 @@ use egui::accesskit::Role;
 use glam::{DQuat, DVec3};
 use hypercam_core::interp::{Method, Way};
 use hypercam_core::json::Json;
+use hypercam_core::lessons::algebra::model::Pair;
+use hypercam_core::lessons::doublecover::params::Turn;
+use hypercam_core::lessons::euler::params::Replay;
+use hypercam_core::lessons::matrices::params::Probe;
 use hypercam_core::lessons::{self, LESSONS, Lesson};
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::quat;
@@ -67,7 +71,7 @@ fn every_lesson_opens_from_the_menu_with_its_title_and_text() {
         assert!(!h.shows(info.text), "{}: its text is shown before it is chosen", info.name);
         h.get_by_label(&format!("{} · {}", info.title, info.summary)).click();
         h.run();
-        assert_eq!(h.state, opening(l), "{}: the menu opens the lesson's opening state", info.name);
+        assert_eq!(h.state, opening(*l), "{}: the menu opens the lesson's opening state", info.name);
         assert!(h.shows(info.title), "{}: the panel shows the title", info.name);
         assert!(h.shows(info.text), "{}: the panel shows the text", info.name);
         assert!(h.get_by_label("Start the lesson").enabled(), "{}", info.name);
@@ -94,16 +98,16 @@ fn save_picture_and_share_buttons_ask_the_page_and_change_nothing() {
 fn every_lessons_start_button_brings_back_its_opening_state() {
     for l in LESSONS {
         let info = l.info();
-        let mut h = Harness::new(opening(l));
+        let mut h = Harness::new(opening(*l));
         // Move away from the opening state through a shared control (the lens's fov).
         let fov = if (h.state.lens.fov - 90.0).abs() < 1.0 { 40.0 } else { 90.0 };
         h.get_by_role_and_label(Role::Slider, "fov (vertical)").set_value(fov);
         h.run();
         assert_eq!(h.state.lens.fov, fov, "{}: the fov slider", info.name);
-        assert_ne!(h.state, opening(l), "{}", info.name);
+        assert_ne!(h.state, opening(*l), "{}", info.name);
         h.get_by_label("Start the lesson").click();
         h.run();
-        assert_eq!(h.state, opening(l), "{}: Start the lesson", info.name);
+        assert_eq!(h.state, opening(*l), "{}: Start the lesson", info.name);
         assert!(h.shows(info.title) && h.shows(info.text), "{}", info.name);
     }
 }
@@ -111,40 +115,42 @@ fn every_lessons_start_button_brings_back_its_opening_state() {
 #[test]
 fn matrices_probe_fields_move_the_probe_and_reset_restores_it() {
     let mut h = open(lessons::matrices::NAME);
-    let start = h.state.probe;
+    let probe = |h: &Harness| h.state.params.get::<Probe>().0;
+    let start = probe(&h);
     assert_eq!(field(&h, "probe p x").number(), Some(start.x), "the field shows the probe");
     field(&h, "probe p x").set_value(1.25);
     h.run();
     field(&h, "probe p z").set_value(-3.5);
     h.run();
-    assert_eq!(h.state.probe, DVec3::new(1.25, start.y, -3.5));
+    assert_eq!(probe(&h), DVec3::new(1.25, start.y, -3.5));
     // A mouse drag to the right raises the value (0.02 per point).
     field(&h, "probe p y").drag(egui::vec2(40.0, 0.0));
     h.run();
-    assert!(h.state.probe.y > start.y + 0.3, "dragged y: {} from {}", h.state.probe.y, start.y);
-    let moved = h.state.probe;
+    assert!(probe(&h).y > start.y + 0.3, "dragged y: {} from {}", probe(&h).y, start.y);
+    let moved = probe(&h);
     // The numbers panel shows the probe where it is now (the report's `matrices.probe.world`).
     assert_eq!(h.after("probe p (world)"), list(&moved.to_array(), 4));
     assert_eq!(field(&h, "probe p y").number(), Some(moved.y));
 
     h.get_by_label("reset").click();
     h.run();
-    assert_eq!(h.state.probe, hypercam_core::lessons::matrices::model::DEFAULT_PROBE);
-    assert_eq!(h.after("probe p (world)"), list(&h.state.probe.to_array(), 4));
+    assert_eq!(probe(&h), hypercam_core::lessons::matrices::model::DEFAULT_PROBE);
+    assert_eq!(h.after("probe p (world)"), list(&probe(&h).to_array(), 4));
 }
 
 #[test]
 fn algebra_q1_fields_change_q1_and_the_products_follow() {
     let mut h = open(lessons::algebra::NAME);
-    let q2 = h.state.algebra.q2;
+    let pair = |h: &Harness| h.state.params.get::<Pair>();
+    let q2 = pair(&h).q2;
     let typed = [0.5, 1.0, -2.0, 0.25];
     for (name, v) in ["q₁ w", "q₁ x", "q₁ y", "q₁ z"].into_iter().zip(typed) {
         field(&h, name).set_value(v);
         h.run();
     }
     let q1 = quat::from_wxyz(typed);
-    assert_eq!(h.state.algebra.q1, q1, "q1 is kept as typed");
-    assert_eq!(h.state.algebra.q2, q2, "q2 is left alone");
+    assert_eq!(pair(&h).q1, q1, "q1 is kept as typed");
+    assert_eq!(pair(&h).q2, q2, "q2 is left alone");
     // The Products section shows the two Hamilton products of the new q1 (the lecture's
     // component formulas, in `quat::hamilton`).
     let r = report(&h);
@@ -166,8 +172,8 @@ fn algebra_q1_fields_change_q1_and_the_products_follow() {
     // Normalize (q₁'s, the first of the two) makes it a unit quaternion.
     h.get_all_by_label("Normalize").next().expect("q₁'s Normalize").click();
     h.run();
-    assert!((quat::length(h.state.algebra.q1) - 1.0).abs() < 1e-15);
-    assert!(apart(h.state.algebra.q1, quat::normalize(q1).expect("not zero")) < 1e-12, "the same direction");
+    assert!((quat::length(pair(&h).q1) - 1.0).abs() < 1e-15);
+    assert!(apart(pair(&h).q1, quat::normalize(q1).expect("not zero")) < 1e-12, "the same direction");
     assert!(h.shows(&format!("|q₁| = {}", fixed(1.0, 6))), "{:#?}", h.texts());
 }
 
@@ -176,7 +182,8 @@ fn doublecover_slider_and_play_turn_the_camera_and_the_panel_shows_the_angles() 
     let mut h = open(lessons::doublecover::NAME);
     h.get_by_role_and_label(Role::Slider, "turn about Y").set_value(200.0);
     h.run();
-    assert_eq!(h.state.turn, 200.0);
+    let turn = |h: &Harness| h.state.params.get::<Turn>().0;
+    assert_eq!(turn(&h), 200.0);
     let r = report(&h);
     let d = r.get("doublecover").expect("the report's doublecover object");
     for (label, key) in [
@@ -193,13 +200,13 @@ fn doublecover_slider_and_play_turn_the_camera_and_the_panel_shows_the_angles() 
     // Play turns on by itself, frame after frame; Pause stops it.
     h.get_by_label("▶ Play the turn").click();
     h.steps(6);
-    let played = h.state.turn;
+    let played = turn(&h);
     assert!(played > 200.0, "the turn plays: {played}");
     h.get_by_label("▮▮ Pause").click();
     h.run();
-    let paused = h.state.turn;
+    let paused = turn(&h);
     h.steps(4);
-    assert_eq!(h.state.turn, paused, "paused");
+    assert_eq!(turn(&h), paused, "paused");
     assert!(h.query_by_label("▶ Play the turn").is_some());
     assert_eq!(h.after("turned the camera"), format!("{}°", fixed(paused, 2)));
 }
@@ -207,10 +214,11 @@ fn doublecover_slider_and_play_turn_the_camera_and_the_panel_shows_the_angles() 
 #[test]
 fn euler_replay_slider_and_button_move_the_replay() {
     let mut h = open(lessons::euler::NAME);
-    assert_eq!(h.state.replay, 0.0);
+    let s = |h: &Harness| h.state.params.get::<Replay>().0;
+    assert_eq!(s(&h), 0.0);
     h.get_by_role_and_label(Role::Slider, "replay s").set_value(0.5);
     h.run();
-    assert_eq!(h.state.replay, 0.5);
+    assert_eq!(s(&h), 0.5);
     let r = report(&h);
     let replay = r.get("replay").expect("the report's replay object");
     // The panel says the report's turn and the Euler angles that orientation needs.
@@ -226,7 +234,7 @@ fn euler_replay_slider_and_button_move_the_replay() {
     // The button replays it from where it is, on by itself.
     h.get_by_label("▶ Replay with quaternions").click();
     h.steps(6);
-    assert!(h.state.replay > 0.5 && h.state.replay < 1.0, "replaying: {}", h.state.replay);
+    assert!(s(&h) > 0.5 && s(&h) < 1.0, "replaying: {}", s(&h));
     h.get_by_label("▮▮ Pause").click();
     h.run();
     assert!(h.query_by_label("▶ Replay with quaternions").is_some());

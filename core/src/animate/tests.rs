@@ -1,8 +1,6 @@
 use proptest::prelude::*;
 
 use super::*;
-use crate::lessons::LESSONS;
-use crate::state::keys;
 
 fn spec(s: &str) -> Spec {
     Spec::parse(s).unwrap_or_else(|e| panic!("{s}: {e}"))
@@ -142,22 +140,13 @@ fn a_key_the_state_ignores_is_refused_not_a_still() {
 }
 
 #[test]
-fn every_key_of_the_format_is_animatable_or_says_why_not() {
-    for key in keys::all(&LESSONS) {
-        let numeric = ANIMATABLE.iter().any(|a| a.key == key);
-        let not = NOT_ANIMATABLE.iter().any(|(k, _)| *k == key);
-        assert!(numeric != not, "{key}: list it in ANIMATABLE or in NOT_ANIMATABLE (exactly one)");
-    }
-    for word in keys::WORDS {
-        assert!(NOT_ANIMATABLE.iter().any(|(k, _)| k == word), "{word} is a word");
-    }
+fn every_key_that_holds_numbers_animates_from_the_numbers_a_state_holds() {
+    let all = crate::lessons::keys();
     // The order of the canonical string, so the message lists them as the format does.
-    let all = keys::all(&LESSONS);
-    let positions: Vec<usize> = keys().iter().map(|k| all.iter().position(|a| a == k).unwrap()).collect();
+    let positions: Vec<usize> = keys().iter().map(|k| all.iter().position(|a| a.name == *k).unwrap()).collect();
     assert!(positions.is_sorted(), "{:?}", keys());
-    // And every animatable key has a current value in a state that uses it.
+    // The states where a key without a default has a value.
     let uses = [
-        ("q", ""),
         ("euler", "model=euler"),
         ("polar", "model=polar"),
         ("a", "a=1,0,0,0&b=0,1,0,0&t=0"),
@@ -166,10 +155,16 @@ fn every_key_of_the_format_is_animatable_or_says_why_not() {
         ("p0", "p0=0,0&p1=0,0"),
         ("p1", "p0=0,0&p1=0,0"),
     ];
-    for a in ANIMATABLE {
-        let s = uses.iter().find(|(k, _)| *k == a.key).map_or("", |(_, s)| s);
-        let now = current(&base(s), a.key).unwrap_or_else(|| panic!("{}", a.key));
-        assert_eq!(now.len(), a.names.len(), "{}", a.key);
+    for k in all {
+        let Some(numbers) = k.numbers() else {
+            assert!(!keys().contains(&k.name), "{}", k.name);
+            assert!(Spec::parse(&format!("{}=0..1", k.name)).unwrap_err().to_string().contains("cannot be animated"), "{}", k.name);
+            continue;
+        };
+        assert!(!k.any_case, "{}: words are not numbers", k.name);
+        let s = uses.iter().find(|(key, _)| *key == k.name).map_or("", |(_, s)| s);
+        let now = current(&base(s), k.name).unwrap_or_else(|| panic!("{}", k.name));
+        assert_eq!(now.len(), numbers.len(), "{}", k.name);
     }
 }
 

@@ -6,6 +6,7 @@
 //! hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
 //! hypercam inspect STATE
 //! hypercam lessons
+//! hypercam keys [LESSON]
 //! ```
 //! `--animate` sweeps one number of the state over the frames (see `hypercam_core::animate`):
 //! an animated GIF, an APNG, or a folder of `frame-0001.png`…, each frame drawn as a still.
@@ -17,11 +18,12 @@ use std::process::ExitCode;
 
 use hypercam_core::animate::{self, Spec};
 use hypercam_core::json::Json;
-use hypercam_core::lessons::LESSONS;
+use hypercam_core::lessons::{LESSONS, find};
 use hypercam_core::presentation::Views;
 use hypercam_core::raster;
 use hypercam_core::report::report;
 use hypercam_core::state::State;
+use hypercam_core::state::keys::table;
 use hypercam_core::svg;
 
 const USAGE: &str = "usage:
@@ -29,6 +31,7 @@ const USAGE: &str = "usage:
   hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
   hypercam inspect STATE
   hypercam lessons
+  hypercam keys [LESSON]
 STATE is the demo's state string (the page's URL hash), e.g. 'model=euler&euler=30,90,0'.
 Quote it: '&' means something to the shell. The empty string '' is the default state.
 --view VIEWS overrides the state's views=: a comma list of world, camera, hypersphere (or both).
@@ -84,6 +87,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
         Some("render") => render(&args[1..]),
         Some("inspect") => inspect(&args[1..]),
         Some("lessons") => lessons(&args[1..]),
+        Some("keys") => keys(&args[1..]),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
             Ok(())
@@ -126,6 +130,7 @@ fn lessons(args: &[String]) -> Result<(), Failure> {
             ("text", Json::Str(l.text.to_owned())),
             ("state", Json::Str(l.state.to_owned())),
             ("keys", Json::Arr(lesson.keys().keys.iter().map(|k| Json::Str(k.name.to_owned())).collect())),
+            ("animation", Json::obj([("state", Json::Str(l.animation.state.to_owned())), ("spec", Json::Str(l.animation.spec.to_owned()))])),
             (
                 "key_states",
                 Json::Arr(
@@ -138,6 +143,21 @@ fn lessons(args: &[String]) -> Result<(), Failure> {
         ])
     });
     println!("{}", Json::Arr(list.collect()).to_text());
+    Ok(())
+}
+
+/// The table of the shared keys of the state format in Markdown, or of a lesson's own keys,
+/// written from the keys' records (`docs/state-format.md` and the lesson's README hold them;
+/// tests check that they are these).
+fn keys(args: &[String]) -> Result<(), Failure> {
+    match args {
+        [] => print!("{}", table::shared()),
+        [name] => {
+            let lesson = find(name).ok_or_else(|| Failure::Usage(format!("keys: '{name}' is not a lesson (hypercam lessons lists them)")))?;
+            print!("{}", table::family(lesson.keys()));
+        }
+        _ => return Err(Failure::Usage("keys takes at most one LESSON".to_owned())),
+    }
     Ok(())
 }
 

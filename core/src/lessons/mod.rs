@@ -19,10 +19,10 @@ pub mod polar;
 pub mod slerp;
 
 pub use crate::state::{Info, Lesson};
-use crate::state::{Parsed, State, StateError};
+use crate::state::{Key, Keys, Parsed, State, StateError};
 
 /// The lessons in the lecture's order.
-pub static LESSONS: [&'static dyn Lesson; 7] = [
+pub static LESSONS: &[&dyn Lesson] = &[
     &matrices::Matrices,
     &polar::PolarLesson,
     &euler::EulerLesson,
@@ -32,13 +32,24 @@ pub static LESSONS: [&'static dyn Lesson; 7] = [
     &slerp::Slerp,
 ];
 
+/// The families of keys that belong to no lesson (none yet: the exercises' will be here), read
+/// and printed like a lesson's keys, their values in the state's `params` beside a lesson's.
+pub static FAMILIES: &[&Keys] = &[];
+
 impl State {
     /// Parses a state string with the lessons of the registry; see [`crate::state::keys`] for the
     /// keys. Unknown keys become warnings. (Written here, not in `state`, because it walks the
     /// registry, which sits above the state: the state's own parser takes the lessons it knows.)
     pub fn parse(s: &str) -> Result<Parsed, StateError> {
-        crate::state::parse::parse(s, &LESSONS)
+        crate::state::parse::parse(s, LESSONS, FAMILIES)
     }
+}
+
+/// Every key of the format in canonical order: the shared ones, the lessons' and the other
+/// families' (what `split` knows, `--animate` sweeps and the table of keys lists).
+#[must_use]
+pub fn keys() -> Vec<&'static Key> {
+    crate::state::keys::all(LESSONS.iter().map(|l| l.keys()).chain(FAMILIES.iter().copied()))
 }
 
 impl std::str::FromStr for State {
@@ -58,7 +69,13 @@ pub fn key_states() -> impl Iterator<Item = (&'static dyn Lesson, &'static str, 
 /// The lesson named `name` (its `lesson=` value).
 #[must_use]
 pub fn find(name: &str) -> Option<&'static dyn Lesson> {
-    LESSONS.iter().copied().find(|l| l.info().name == name)
+    index(name).map(|i| LESSONS[i])
+}
+
+/// The place in the registry of the lesson named `name`.
+#[must_use]
+pub fn index(name: &str) -> Option<usize> {
+    LESSONS.iter().position(|l| l.info().name == name)
 }
 
 #[cfg(test)]
@@ -72,24 +89,30 @@ mod tests {
 
     #[test]
     fn the_registry_holds_each_lesson_once_under_its_folders_name() {
-        let names: Vec<&str> = LESSONS.iter().map(|l| l.info().name).collect();
-        assert_eq!(names, ["matrices", "polar", "euler", "algebra", "doublecover", "arcball", "slerp"], "the lecture's order");
-        for l in LESSONS {
-            assert_eq!(find(l.info().name), Some(l));
+        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/lessons");
+        for (i, l) in LESSONS.iter().enumerate() {
+            let name = l.info().name;
+            // Its name finds it, at its own place: not another lesson that claims the name first,
+            // not the same lesson registered twice.
+            assert_eq!(index(name), Some(i), "{name}: the registry's entry {i} is found at {:?}", index(name));
+            assert!(find(name).is_some_and(|found| found == *l), "{name}: found as another lesson");
+            assert_eq!(LESSONS.iter().filter(|m| ***m == **l).count(), 1, "{name}: registered more than once");
+            assert!(folder.join(name).join("mod.rs").is_file(), "{name}: its folder core/src/lessons/{name}/");
         }
         assert_eq!(find("nope"), None);
     }
 
     #[test]
     fn every_lesson_key_has_one_place_and_one_owner() {
-        let all = keys::all(&LESSONS);
+        let all: Vec<&str> = keys().iter().map(|k| k.name).collect();
         let mut sorted = all.clone();
         sorted.sort_unstable();
         sorted.dedup();
         assert_eq!(sorted.len(), all.len(), "a key is declared twice: {all:?}");
         for l in LESSONS {
             for k in l.keys().keys {
-                assert!(keys::SHARED.contains(&k.after), "{}: {} follows the unknown key {}", l.info().name, k.name, k.after);
+                let after = k.after.unwrap_or_else(|| panic!("{}: {} names no shared key to follow", l.info().name, k.name));
+                assert!(keys::SHARED.iter().any(|s| s.name == after), "{}: {} follows the unknown key {after}", l.info().name, k.name);
             }
         }
     }
@@ -102,7 +125,7 @@ mod tests {
             for (name, s) in info.key_states {
                 let p = State::parse(s).unwrap_or_else(|e| panic!("{} {name}: {e}", info.title));
                 assert!(p.warnings.is_empty(), "{} {name}: {:?}", info.title, p.warnings);
-                assert_eq!(p.state.lesson, Some(l), "{} {name}", info.title);
+                assert_eq!(p.state.lesson, Some(*l), "{} {name}", info.title);
                 assert_eq!(State::parse(&p.state.to_string()).unwrap().state, p.state, "{} {name}: prints and reads back", info.title);
             }
         }
@@ -115,6 +138,22 @@ mod tests {
         assert!(matches!(open("polar").rotation, Rotation::Polar { .. }));
         assert!(matches!(open("doublecover").rotation, Rotation::Quat(_)));
         assert!(open("arcball").ball_drag.is_some(), "the arcball lesson opens on a drag");
+    }
+
+    #[test]
+    fn every_lesson_has_its_readme_and_picture_and_an_animation_in_it() {
+        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/lessons");
+        for l in LESSONS {
+            let info = l.info();
+            let dir = folder.join(info.name);
+            let readme = std::fs::read_to_string(dir.join("README.md")).unwrap_or_else(|_| panic!("{}: no README.md in its folder", info.name));
+            assert!(readme.starts_with(&format!("# {}\n", info.title)), "{}: the README's title is the lesson's", info.name);
+            assert!(readme.contains("(picture.png)") && dir.join("picture.png").is_file(), "{}: the README shows its picture.png", info.name);
+            assert!(readme.contains(info.state), "{}: the README gives its opening state", info.name);
+            let a = info.animation;
+            let base = State::parse(a.state).unwrap_or_else(|e| panic!("{}: {e}", info.name));
+            assert_eq!(base.state.lesson, Some(*l), "{}: the animation's state is in the lesson", info.name);
+        }
     }
 
     #[test]

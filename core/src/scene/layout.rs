@@ -28,13 +28,14 @@ pub fn layout(w: f64, h: f64, state: &State) -> Vec<(ViewKind, Rect)> {
     let aspect = state.lens.aspect;
     // The views that take a share of the picture, left to right (top to bottom).
     let mut shares = Vec::new();
-    if views.world {
+    let world_shown = views.contains(ViewKind::World);
+    if world_shown {
         shares.push(ViewKind::World);
     }
-    if views.camera && !views.world {
+    if views.contains(ViewKind::Camera) && !world_shown {
         shares.push(ViewKind::Camera);
     }
-    if views.hypersphere {
+    if views.contains(ViewKind::Hypersphere) {
         // The camera-matrices lesson shows where the scene lands in NDC instead of S³.
         shares.push(state.lesson.map_or(ViewKind::Hypersphere, |l| l.sphere_view()));
     }
@@ -52,7 +53,7 @@ pub fn layout(w: f64, h: f64, state: &State) -> Vec<(ViewKind, Rect)> {
         }
     }
     if let Some(world) = world {
-        if views.camera {
+        if views.contains(ViewKind::Camera) {
             out.extend(cameras(world, aspect, state, true));
         }
         // The arcball lesson's ball lies on the world view, drawn last (over the inset too: the
@@ -191,7 +192,7 @@ mod tests {
     #[test]
     fn every_set_of_views_fills_the_frame() {
         for bits in 1..8u8 {
-            let v = crate::presentation::Views { world: bits & 1 != 0, camera: bits & 2 != 0, hypersphere: bits & 4 != 0 };
+            let v = crate::presentation::Views::from_bits(bits);
             for lesson in ["", "lesson=doublecover", "lesson=matrices", "lesson=arcball"] {
                 let s = with_views(lesson, &v.name());
                 for (w, h) in SIZES {
@@ -201,15 +202,15 @@ mod tests {
                         assert!(r.x >= 0.0 && r.y >= 0.0 && r.x + r.w <= w + 1e-9 && r.y + r.h <= h + 1e-9, "{kind:?} {r:?} outside {w}x{h}");
                         assert!(r.w > 0.0 && r.h > 0.0);
                     }
-                    let shown = |k: ViewKind| l.iter().any(|(kind, _)| *kind == k);
-                    assert_eq!(shown(ViewKind::World), v.world, "{}", v.name());
-                    assert_eq!(shown(ViewKind::Camera), v.camera);
-                    assert_eq!(shown(ViewKind::Hypersphere) || shown(ViewKind::Ndc), v.hypersphere);
+                    // Each place of the set is drawn (by a view of its own or a lesson's in it), no other.
+                    for place in crate::presentation::Views::KINDS {
+                        assert_eq!(l.iter().any(|(kind, _)| kind.place() == place), v.contains(place), "{} {place:?}", v.name());
+                    }
                     // The shares (the world and the hypersphere) tile the frame, unless the camera
                     // takes a share of its own, letterboxed to its lens.
                     let shares: f64 =
                         l.iter().filter(|(k, _)| matches!(k, ViewKind::World | ViewKind::Hypersphere | ViewKind::Ndc)).map(|(_, r)| r.area()).sum();
-                    if v.world || !v.camera {
+                    if v.contains(ViewKind::World) || !v.contains(ViewKind::Camera) {
                         assert!((shares - frame.area()).abs() < 1e-6, "{} at {w}x{h}: {shares}", v.name());
                     }
                     for (k, r) in &l {

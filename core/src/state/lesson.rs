@@ -3,23 +3,26 @@
 //! A lesson lives in its own folder, `core/src/lessons/NAME/`, and is one line of the registry
 //! (`crate::lessons::LESSONS`). The shared code never asks which lesson a state is in: the
 //! parser, the printer, the report, the layout and the view builders call the hooks of
-//! `state.lesson`, each of which defaults to nothing, so a lesson says only what it adds.
+//! `state.lesson`, each of which defaults to nothing, so a lesson says only what it adds. Its
+//! parameters are its own too: a value of its own type in the state's `params`, read and
+//! written by its keys.
 //!
 //! The trait is declared here, in the state layer, because the state holds its lesson
 //! (`State::lesson`) and every hook's signature uses types of this layer or below; the
 //! lessons implement it in the layers above (their `keys`, `report` and `scene` files).
 
+use std::any::Any;
+
 use glam::{DQuat, DVec2, DVec3};
 
 use super::State;
-use super::error::{StateError, Warning};
-use super::parse::Pairs;
+use super::key::Keys;
 use crate::display::DisplayList;
 use crate::json::Json;
 use crate::view::{View, ViewKind};
 use crate::viewport::Rect;
 
-/// What the menu lists, what the panel says, and the states that show the lesson.
+/// What the menu lists, what the panel says, the states that show the lesson and its motion.
 #[derive(Clone, Copy, Debug)]
 pub struct Info {
     /// The `lesson=` value, and the name of its folder, panel, tests and goldens.
@@ -33,42 +36,28 @@ pub struct Info {
     pub state: &'static str,
     /// Its key states, `(name, state)`, rendered as snapshot goldens (the first is `state`).
     pub key_states: &'static [(&'static str, &'static str)],
+    /// The motion a lecturer would put on a slide (`hypercam render --animate`): an animation
+    /// golden, and the property tests' frames.
+    pub animation: Animation,
 }
 
-/// A state key of a lesson's own, and where the canonical string writes it: right after the
-/// shared key `after` (so that adding a lesson never moves a key of a canonical string).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Key {
-    pub name: &'static str,
-    pub after: &'static str,
-}
-
-/// A lesson's own state keys and the rules that read and write them.
-#[derive(Clone, Copy)]
-pub struct Keys {
-    pub keys: &'static [Key],
-    /// Reads the keys from `pairs` into the state. Called for every lesson of the registry, after
-    /// the shared keys, with `state.lesson` already set: a lesson's key in another lesson's
-    /// state is still checked (a bad value is an error wherever it is) and then ignored with a
-    /// warning.
-    pub parse: fn(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError>,
-    /// Their canonical text, defaults left out (called for the state's own lesson only).
-    pub print: fn(state: &State, out: &mut Vec<(&'static str, String)>),
-}
-
-impl Keys {
-    /// A lesson without keys of its own.
-    pub const NONE: Keys = Keys { keys: &[], parse: |_, _, _| Ok(()), print: |_, _| {} };
+/// An animation of a state: `spec` (`KEY=FROM..TO`, see [`crate::animate`]) swept over `state`.
+#[derive(Clone, Copy, Debug)]
+pub struct Animation {
+    pub state: &'static str,
+    pub spec: &'static str,
 }
 
 /// The lesson's hooks into the shared parts, in the order a state goes through them. Only
 /// [`Lesson::info`] is required.
-pub trait Lesson: Sync {
+pub trait Lesson: Sync + Any {
     fn info(&self) -> &'static Info;
 
     // The state format.
 
-    /// Its own keys and their rules (the shared parser and printer walk them).
+    /// Its own keys and their rules (the shared parser, printer, `--animate` and table of keys
+    /// walk them); their values are its parameters, one value of a type of its own in the
+    /// state's `params` ([`super::params::Family`]).
     fn keys(&self) -> &'static Keys {
         &Keys::NONE
     }
@@ -77,6 +66,18 @@ pub trait Lesson: Sync {
     fn orientation(&self, state: &State, q: DQuat) -> DQuat {
         let _ = state;
         q
+    }
+    /// Whether its motion turns the camera away from the model's values now (the Euler replay
+    /// between its ends): the values shown are then read off the orientation.
+    fn moves(&self, state: &State) -> bool {
+        let _ = state;
+        false
+    }
+    /// Stops its motion, where the caller folds the orientation it gave into the model's values
+    /// (a new model, a drag): the turn and the replay go back to 0; parameters that are not
+    /// motions stay.
+    fn fold_motion(&self, state: &mut State) {
+        let _ = state;
     }
 
     // The report.
@@ -137,9 +138,10 @@ pub trait Lesson: Sync {
 }
 
 impl PartialEq for dyn Lesson {
-    /// Two lessons are the same when they have the same name (the registry holds each once).
+    /// Two lessons are the same when they are of the same type (not when their names are: two
+    /// lessons that claimed one name would be one lesson to the registry's check).
     fn eq(&self, other: &dyn Lesson) -> bool {
-        self.info().name == other.info().name
+        (self as &dyn Any).type_id() == (other as &dyn Any).type_id()
     }
 }
 

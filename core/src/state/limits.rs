@@ -1,4 +1,5 @@
-//! The range of every number of the state format that has one, in one table: the parser refuses
+//! The ranges of the shared keys' numbers (a lesson's are in its folder, with its keys), named by
+//! the keys' records (`Number::range`): the parser refuses
 //! a value outside (naming the key and the range, like every other bad value), and the page's
 //! controls never change a value they show (they only refuse edits outside their own, narrower,
 //! ranges), so one state string means one picture in the page, the CLI and a golden.
@@ -29,7 +30,9 @@ impl Range {
     }
 }
 
-const fn closed(min: f64, max: f64, text: &'static str) -> Range {
+/// `[min, max]`, said as `text` in the errors.
+#[must_use]
+pub const fn closed(min: f64, max: f64, text: &'static str) -> Range {
     Range { min, max, text }
 }
 
@@ -50,11 +53,6 @@ pub const TARGET: Range = closed(-1e6, 1e6, "each coordinate must be within ±10
 pub const ELEVATION: Range = closed(-90.0, 90.0, "elevation must be in [-90, 90] degrees");
 /// The interpolation parameter and the Euler replay's s.
 pub const UNIT: Range = closed(0.0, 1.0, "must be in [0, 1]");
-/// The q and −q lesson's turn, degrees: two full turns bring q back.
-pub const TURN: Range = closed(0.0, crate::motion::MAX_TURN, "must be in [0, 720] degrees");
-/// Each coordinate of the matrices lesson's probe.
-pub const PROBE: Range =
-    closed(-crate::lessons::matrices::model::PROBE_LIMIT, crate::lessons::matrices::model::PROBE_LIMIT, "each coordinate must be within ±1000");
 /// Each coordinate of an arcball drag's points, in ball units.
 pub const BALL: Range =
     closed(-crate::lessons::arcball::model::LIMIT, crate::lessons::arcball::model::LIMIT, "ball coordinates must be in [-100, 100]");
@@ -72,7 +70,7 @@ mod tests {
         assert!(DIST.contains(1e-6) && !DIST.contains(1e308));
         assert!(TARGET.contains(-1e6) && !TARGET.contains(1.7e308));
         assert!(!UNIT.contains(f64::NAN) && !FOV.contains(f64::NAN));
-        assert!(TURN.contains(720.0) && !TURN.contains(-0.5) && PROBE.contains(-1000.0) && !BALL.contains(100.5));
+        assert!(!BALL.contains(100.5) && BALL.contains(-100.0));
         assert!(SCALE.contains(0.5) && SCALE.contains(4.0) && !SCALE.contains(0.25));
     }
 

@@ -5,7 +5,7 @@
 //! [`State::parse`] validates it into a [`State`], [`State::to_string`] prints the canonical
 //! form (fixed key order, defaults left out, shortest exact numbers), and the two are inverse:
 //! `parse(s.to_string()) == s` for every state and `parse(c).to_string() == c` for every
-//! canonical string. See [`keys`] for the list of keys.
+//! canonical string. See [`keys`] for the keys (`hypercam keys` prints their table).
 
 use glam::{DQuat, DVec3};
 
@@ -18,16 +18,20 @@ use crate::lessons::arcball::model::BallDrag;
 use crate::polar::Polar;
 
 mod error;
+pub mod key;
 pub mod keys;
 pub mod lesson;
 pub mod limits;
+pub mod params;
 pub mod shown;
 pub use crate::exact::{format as format_number, parse as parse_number};
 pub mod parse;
 pub mod print;
 
 pub use error::{Problem, StateError, Warning};
-pub use lesson::{Info, Key, Keys, Lesson};
+pub use key::{Form, Key, Keys, Number};
+pub use lesson::{Animation, Info, Lesson};
+pub use params::{Family, Params};
 
 /// How the camera's orientation is given: the lecture's three spherical camera models.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -104,16 +108,12 @@ pub struct State {
     /// Recent orientations, oldest first, drawn as a fading path on the hypersphere.
     pub trail: Vec<DQuat>,
     pub arcball: ArcballSettings,
-    /// The camera-matrices lesson's probe, a world point traced to NDC (only that lesson uses it).
-    pub probe: DVec3,
-    /// The algebra lesson's q1 and q2, as typed (meaningful with `lesson=algebra`).
-    pub algebra: crate::lessons::algebra::model::Pair,
     /// An arcball drag (`p0`, `p1`, quaternion model only): the camera is `q` followed by it.
     pub ball_drag: Option<BallDrag>,
-    /// Lesson `doublecover`: degrees in [0, 720] the camera is turned about world Y (see [`crate::motion`]).
-    pub turn: f64,
-    /// Lesson `euler`: s in [0, 1] of the replay about the lost axis (see [`crate::motion`]).
-    pub replay: f64,
+    /// The values of its families of keys, one value a family: its lesson's parameters (the
+    /// probe, q1 and q2, the turn, the replay), each of a type of the lesson's own, read with
+    /// `params.get::<T>()`; and, later, a family's that belongs to no lesson.
+    pub params: Params,
     /// How it is shown: views, panel, scale, theme (no number of the report depends on it).
     pub presentation: crate::presentation::Presentation,
 }
@@ -132,17 +132,14 @@ impl Default for State {
             rotation: Rotation::Quat(DQuat::IDENTITY),
             order: EulerOrder::default(),
             target: DVec3::ZERO,
-            dist: 5.0,
+            dist: keys::DEFAULT_DIST,
             interp: None,
             lens: Lens::default(),
             sphere: default_sphere_view(),
             trail: Vec::new(),
             arcball: ArcballSettings::default(),
-            probe: crate::lessons::matrices::model::DEFAULT_PROBE,
-            algebra: crate::lessons::algebra::model::Pair::default(),
             ball_drag: None,
-            turn: 0.0,
-            replay: 0.0,
+            params: Params::default(),
             presentation: crate::presentation::Presentation::default(),
         }
     }
@@ -151,7 +148,7 @@ impl Default for State {
 impl State {
     /// The camera's orientation: the interpolant when interpolating (normalized, since the
     /// naive lerp leaves the sphere), else the rotation model's; then a lesson's motion
-    /// (`turn`, `replay`) on top. Every view, the report and the app read it here.
+    /// (the turn, the replay) on top. Every view, the report and the app read it here.
     #[must_use]
     pub fn orientation(&self) -> DQuat {
         let q = match &self.interp {
@@ -168,6 +165,21 @@ impl State {
             Some(l) => l.orientation(self, q),
             None => q,
         }
+    }
+
+    /// Its lesson's motion (the turn, the replay) stopped where it is not: the caller folds the
+    /// orientation it gave into the model's values ([`State::with_model`], [`State::with_orientation`]).
+    pub fn fold_motion(&mut self) {
+        if let Some(l) = self.lesson {
+            l.fold_motion(self);
+        }
+    }
+
+    /// Whether its lesson's motion turns the camera away from the rotation model's values now
+    /// (then the values shown are read off the orientation, not the model's own).
+    #[must_use]
+    pub fn moving(&self) -> bool {
+        self.lesson.is_some_and(|l| l.moves(self))
     }
 
     /// Whether the state is in the lesson named `name`.
@@ -202,7 +214,7 @@ impl State {
         // The drag is folded into q: keeping it would apply it twice.
         next.ball_drag = None;
         // A motion is folded into the new model's values.
-        (next.turn, next.replay) = (0.0, 0.0);
+        next.fold_motion();
         let mut dropped_roll = 0.0;
         next.rotation = match model {
             "euler" => {
@@ -220,6 +232,40 @@ impl State {
         // state has one canonical form.
         next.dist = if model == "polar" { State::default().dist } else { self.distance() };
         (next, dropped_roll)
+    }
+}
+
+impl State {
+    /// This state with the camera turned to the orientation `q` (unit) in its own model, as a
+    /// drag, a key or a gesture sets it: an interpolation becomes a free quaternion, a held
+    /// arcball drag and a lesson's motion are folded in (`q` is the orientation they gave), and
+    /// the polar model keeps what it can (the eye and the view direction; the roll is dropped),
+    /// at the same distance. The orientation it already has changes nothing: not a press that
+    /// has not moved, not a pinch without a twist, not the last digit of a polar angle re-read
+    /// from q.
+    #[must_use]
+    pub fn with_orientation(&self, q: DQuat) -> State {
+        if q == self.orientation() {
+            return self.clone();
+        }
+        let mut next = self.clone();
+        next.fold_motion();
+        if next.interp.is_some() {
+            next = next.with_model("quat").0;
+        }
+        next.ball_drag = None;
+        next.rotation = match next.rotation {
+            Rotation::Quat(_) => Rotation::Quat(q),
+            rotation => {
+                // Through the quaternion model at the same distance (the polar radius is the
+                // distance: without it the camera would go back to `dist`).
+                let mut s = next.clone();
+                s.dist = next.distance();
+                s.rotation = Rotation::Quat(q);
+                s.with_model(rotation.model()).0.rotation
+            }
+        };
+        next
     }
 }
 

@@ -13,11 +13,12 @@ use super::{Rotation, State};
 #[must_use]
 pub fn euler_angles(state: &State) -> (Euler, [f64; 3], bool) {
     match state.rotation {
-        // A replay turns the camera away from its angles: then they are read off it. At its ends
-        // (s = 0 and s = 1, where the turn is exactly 0° and q is exactly q₀) the camera is the
-        // typed angles' again, and so are the angles shown (and the lost axis, which at lock
-        // depends on the triple, not only on the orientation).
-        Rotation::Euler { deg } if state.interp.is_none() && crate::motion::replay_angle(state.replay) == 0.0 => {
+        // A lesson's motion (the replay) turns the camera away from its angles: then they are
+        // read off it. Where it does not (the replay's ends, s = 0 and s = 1, where the turn is
+        // exactly 0° and q is exactly q₀) the camera is the typed angles' again, and so are the
+        // angles shown (and the lost axis, which at lock depends on the triple, not only on the
+        // orientation).
+        Rotation::Euler { deg } if state.interp.is_none() && !state.moving() => {
             let e = Euler { order: state.order, angles: deg.map(f64::to_radians) };
             (e, deg, e.dof() < 3)
         }

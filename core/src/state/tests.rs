@@ -1,6 +1,8 @@
 use super::*;
 use crate::arcball::Constraint;
 use crate::axis::Axis;
+use crate::lessons::algebra::model::Pair;
+use crate::lessons::matrices::params::Probe;
 use crate::quat;
 use crate::test_util::arb_unit_quat;
 use proptest::prelude::*;
@@ -71,9 +73,9 @@ fn input_is_normalized_and_sign_is_kept() {
 
 #[test]
 fn the_algebra_pair_is_kept_as_typed() {
-    let s = parse("lesson=algebra&q1=2,0,0,0&q2=0,3,4,0");
-    assert_eq!(quat::to_wxyz(s.algebra.q1), [2.0, 0.0, 0.0, 0.0]);
-    assert_eq!(quat::length(s.algebra.q2), 5.0);
+    let s = parse("lesson=algebra&q1=2,0,0,0&q2=0,3,4,0").params.get::<Pair>();
+    assert_eq!(quat::to_wxyz(s.q1), [2.0, 0.0, 0.0, 0.0]);
+    assert_eq!(quat::length(s.q2), 5.0);
     // The defaults (1 + i and 1 + j: 90° about X and about Y) are left out of the canonical string.
     assert_eq!(parse("lesson=algebra&q1=1,1,0,0&q2=1,0,1,0").to_string(), "lesson=algebra");
 }
@@ -145,7 +147,6 @@ fn errors_name_the_key() {
         ("a=1,0,0,0&b=1,0,0,0", "t", "t: needs a, b and t (they come together) as well"),
         ("t=0.5", "a", "a: needs a, b and t (they come together) as well"),
         ("a=1,0,0,0&b=1,0,0,0&t=2", "t", "t: 2 is out of range (must be in [0, 1])"),
-        ("lesson=foo", "lesson", "lesson: 'foo' is not one of matrices, polar, euler, algebra, doublecover, arcball, slerp"),
         ("model=cube", "model", "model: 'cube' is not one of quat, euler, polar"),
         ("order=XYX", "order", "order: 'XYX' is not one of XYZ, XZY, YXZ, YZX, ZXY, ZYX"),
         ("model=euler&a=1,0,0,0&b=1,0,0,0&t=0", "model", "model: a, b and t drive the orientation: they need model=quat"),
@@ -188,6 +189,9 @@ fn errors_name_the_key() {
         assert_eq!(e.key, key, "{input}");
         assert_eq!(e.to_string(), message, "{input}");
     }
+    // `lesson=` lists the registry's names.
+    let names: Vec<&str> = crate::lessons::LESSONS.iter().map(|l| l.info().name).collect();
+    assert_eq!(error("lesson=foo").to_string(), format!("lesson: 'foo' is not one of {}", names.join(", ")));
 }
 
 #[test]
@@ -218,20 +222,20 @@ fn unknown_and_ignored_keys_are_warnings() {
     // The probe belongs to the matrices lesson: elsewhere it is ignored, and not kept.
     let p = State::parse("lesson=polar&probe=1,2,3").unwrap();
     assert_eq!(p.warnings[0].to_string(), "probe: ignored: only lesson=matrices has a probe");
-    assert_eq!(p.state.probe, crate::lessons::matrices::model::DEFAULT_PROBE);
+    assert_eq!(p.state.params, Params::default(), "nothing is kept");
     assert_eq!(p.state.to_string(), "lesson=polar");
     let p = State::parse("lesson=matrices&probe=1,2,3").unwrap();
     assert!(p.warnings.is_empty());
-    assert_eq!(p.state.probe, DVec3::new(1.0, 2.0, 3.0));
+    assert_eq!(p.state.params.get::<Probe>(), Probe(DVec3::new(1.0, 2.0, 3.0)));
     assert_eq!(State::parse("lesson=matrices&probe=1.2,1,0.6").unwrap().state.to_string(), "lesson=matrices", "the default is left out");
     let p = State::parse("lesson=slerp&q1=1,0,0,0").unwrap();
     assert_eq!(p.warnings[0].to_string(), "q1: ignored: it needs lesson=algebra");
-    assert_eq!(p.state.algebra, crate::lessons::algebra::model::Pair::default());
+    assert_eq!(p.state.params.get::<Pair>(), Pair::default());
     // The motions belong to their lesson and model.
     for s in ["turn=90", "lesson=doublecover&model=euler&turn=90", "lesson=doublecover&a=1,0,0,0&b=0,1,0,0&t=0&turn=90"] {
         let p = State::parse(s).unwrap();
         assert_eq!(p.warnings[0].to_string(), "turn: ignored: it needs lesson=doublecover and model=quat without a, b, t", "{s}");
-        assert_eq!(p.state.turn, 0.0);
+        assert_eq!(p.state.params, Params::default());
     }
     let p = State::parse("lesson=euler&replay=0.5").unwrap();
     assert_eq!(p.warnings[0].to_string(), "replay: ignored: it needs lesson=euler and model=euler");
@@ -262,7 +266,7 @@ fn settings_parse() {
         assert_eq!(c.name(), *name);
     }
     for l in crate::lessons::LESSONS {
-        assert_eq!(parse(&format!("lesson={}", l.info().name)).lesson, Some(l));
+        assert_eq!(parse(&format!("lesson={}", l.info().name)).lesson, Some(*l));
     }
 }
 
@@ -297,11 +301,55 @@ pub(crate) fn arb_presentation() -> impl Strategy<Value = crate::presentation::P
     use crate::presentation::{PanelMode, Presentation, Views};
     let scale = prop_oneof![Just(0.5), Just(4.0), Just(1.0), 0.5..=4.0f64];
     (1..8u8, proptest::option::of(0..3usize), scale, 0..3usize).prop_map(|(bits, panel, scale, theme)| Presentation {
-        views: Views { world: bits & 1 != 0, camera: bits & 2 != 0, hypersphere: bits & 4 != 0 },
+        views: Views::from_bits(bits),
         panel: panel.map(|i| [PanelMode::Open, PanelMode::Closed, PanelMode::None][i]),
         scale,
         theme: crate::theme::Theme::ALL[theme],
     })
+}
+
+/// The keys of every lesson, in the registry's order.
+fn lesson_keys() -> impl Iterator<Item = &'static Key> {
+    crate::lessons::LESSONS.iter().flat_map(|l| l.keys().keys)
+}
+
+/// For every lesson's key, whether it is given and a fraction of each of its numbers' ranges
+/// (drawn to reach the ends and the middle, where a symmetric range's small numbers are): the
+/// lessons' parameters, drawn from their keys' records, so a new lesson's are drawn too.
+fn arb_lesson_keys() -> impl Strategy<Value = (Vec<bool>, Vec<f64>)> {
+    let numbers: usize = lesson_keys().map(|k| k.numbers().map_or(0, <[_]>::len)).sum();
+    let fraction = prop_oneof![4 => 0.0..=1.0f64, 1 => 0.4999..=0.5001f64, 1 => Just(0.0), 1 => Just(1.0)];
+    (proptest::collection::vec(any::<bool>(), lesson_keys().count()), proptest::collection::vec(fraction, numbers))
+}
+
+/// `state` with its lesson's keys given as `given` and `fractions` say, read as the parser reads
+/// them (a key its lesson ignores in this state, a motion outside its model, is ignored here too,
+/// and a value a key refuses, a q1 too short to normalize, is left out).
+fn with_lesson_keys(mut state: State, given: &[bool], fractions: &[f64]) -> State {
+    let mut fractions = fractions.iter();
+    let mut values = Vec::new();
+    for (k, on) in lesson_keys().zip(given) {
+        let numbers = k.numbers().unwrap_or_default();
+        let xs: Vec<f64> = numbers
+            .iter()
+            .map(|n| {
+                let t = fractions.next().copied().unwrap_or(0.5);
+                let r = n.range.unwrap_or(crate::state::limits::closed(-1000.0, 1000.0, ""));
+                (r.min + t * (r.max - r.min)).clamp(r.min, r.max)
+            })
+            .collect();
+        if *on && !xs.is_empty() {
+            values.push((k.name, super::print::list(&xs)));
+        }
+    }
+    let pairs = super::parse::Pairs::of(values);
+    let mut warnings = Vec::new();
+    let own = state.lesson.map_or(&[][..], |l| l.keys().keys);
+    for key in own {
+        let mut reader = super::parse::Reader::for_key(&pairs, &mut state, &mut warnings, crate::lessons::LESSONS, key);
+        let _ = (key.read)(&mut reader, pairs.get(key.name));
+    }
+    state
 }
 
 pub(crate) fn arb_state() -> impl Strategy<Value = State> {
@@ -322,15 +370,8 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
             any::<bool>(),
             proptest::option::of(0..crate::lessons::LESSONS.len()),
         ),
-        // The lessons' own keys: the probe, q1 and q2, an arcball drag, the motions.
-        (
-            [-1000.0..=1000.0f64, -1000.0..=1000.0f64, -1000.0..=1000.0f64],
-            crate::test_util::arb_quat(),
-            crate::test_util::arb_quat(),
-            proptest::option::of(proptest::array::uniform4(-100.0..=100.0f64)),
-            proptest::option::of(0.0..=720.0f64),
-            proptest::option::of(0.0..=1.0f64),
-        ),
+        // An arcball drag, and the lessons' own keys.
+        (proptest::option::of(proptest::array::uniform4(-100.0..=100.0f64)), arb_lesson_keys()),
         arb_presentation(),
     )
         .prop_map(
@@ -342,29 +383,13 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
                 interp,
                 (fov, aspect, near, extra),
                 (sphere, trail, c, screen, lesson),
-                (probe, q1, q2, drag, turn, replay),
+                (drag, (given, fractions)),
                 presentation,
             )| {
                 let rotation = if interp.is_some() { Rotation::Quat(DQuat::IDENTITY) } else { rotation };
                 let polar = matches!(rotation, Rotation::Polar { .. });
-                let lesson = lesson.map(|i| crate::lessons::LESSONS[i]);
-                let is = |name: &str| lesson.is_some_and(|l| l.info().name == name);
-                // q1 and q2 belong to the algebra lesson (elsewhere they are ignored).
-                let algebra = if is("algebra") { crate::lessons::algebra::model::Pair { q1, q2 } } else { Default::default() };
-                // The motions exist only in their lesson and model (else parse ignores them).
-                let turn = match (rotation, &interp) {
-                    (Rotation::Quat(_), None) if is("doublecover") => turn.unwrap_or(0.0),
-                    _ => 0.0,
-                };
-                let replay = match rotation {
-                    Rotation::Euler { .. } if is("euler") => replay.unwrap_or(0.0),
-                    _ => 0.0,
-                };
-                State {
-                    lesson,
-                    algebra,
-                    turn,
-                    replay,
+                let state = State {
+                    lesson: lesson.map(|i| crate::lessons::LESSONS[i]),
                     rotation,
                     order: EulerOrder::ALL[order],
                     target: DVec3::from_array(target),
@@ -377,14 +402,14 @@ pub(crate) fn arb_state() -> impl Strategy<Value = State> {
                         mapping: if screen { crate::arcball::Mapping::Screen } else { Default::default() },
                         constraint: Constraint::WORDS[c].0,
                     },
-                    // Only the matrices lesson keeps a probe (elsewhere it is ignored, so default).
-                    probe: if is("matrices") { DVec3::from_array(probe) } else { crate::lessons::matrices::model::DEFAULT_PROBE },
                     // A drag turns the quaternion model's q only.
                     ball_drag: drag
                         .filter(|_| matches!(rotation, Rotation::Quat(_)) && interp.is_none())
                         .map(|[a, b, c, d]| crate::lessons::arcball::model::BallDrag { p0: glam::DVec2::new(a, b), p1: glam::DVec2::new(c, d) }),
+                    params: Params::default(),
                     presentation,
-                }
+                };
+                with_lesson_keys(state, &given, &fractions)
             },
         )
 }
@@ -407,7 +432,7 @@ proptest! {
     #[test]
     fn parse_never_panics_on_near_misses(
         parts in proptest::collection::vec(
-            (proptest::sample::select(keys::all(&crate::lessons::LESSONS)), "[-0-9.,;eE%a-z]{0,24}"), 0..6)
+            (proptest::sample::select(crate::lessons::keys().iter().map(|k| k.name).collect::<Vec<_>>()), "[-0-9.,;eE%a-z]{0,24}"), 0..6)
     ) {
         let s = parts.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join("&");
         if let Ok(p) = State::parse(&s) {
@@ -437,5 +462,75 @@ proptest! {
         // And back from polar to quat is exact in orientation.
         let (back, _) = polar.with_model("quat");
         prop_assert!(quat::angle_between(back.orientation(), polar.orientation()) < 1e-12);
+    }
+}
+
+/// A family of keys that belongs to no lesson, as an exercise's will: its record, and its value
+/// in the state beside a lesson's parameters.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Score(f64);
+
+const SCORE: Keys = Keys {
+    keys: &[Key {
+        name: "score",
+        after: Some("theme"),
+        doc: "a test family's number",
+        default: "`0`",
+        form: Form::Numbers { numbers: &[Number::within(limits::UNIT)], now: |s| Some(vec![s.params.get::<Score>().0]) },
+        read: |r, v| {
+            if let Some(v) = v {
+                let x = r.single(v)?;
+                r.state.params.set(Score(x));
+            }
+            Ok(())
+        },
+        print: |s| Some(s.params.get::<Score>().0).filter(|x| *x != 0.0).map(crate::exact::format),
+        ..Key::BLANK
+    }],
+};
+
+impl Family for Score {
+    const KEYS: &'static Keys = &SCORE;
+}
+
+#[test]
+fn a_family_of_keys_of_no_lesson_is_read_held_and_printed_beside_a_lesson_s() {
+    let with = |s: &str| parse::parse(s, crate::lessons::LESSONS, &[&SCORE]);
+    let text = "lesson=matrices&far=8&probe=1,2,3&theme=dark&score=0.25";
+    let p = with("score=0.25&theme=dark&probe=1,2,3&far=8&lesson=matrices").unwrap();
+    assert!(p.warnings.is_empty(), "{:?}", p.warnings);
+    assert_eq!(p.state.params.get::<Score>(), Score(0.25));
+    assert_eq!(p.state.params.get::<Probe>(), Probe(DVec3::new(1.0, 2.0, 3.0)), "and the lesson's, in the same field");
+    assert_eq!(p.state.to_string(), text, "each key in its place");
+    assert_eq!(with(text).unwrap().state, p.state);
+    assert_eq!(with("score=2").unwrap_err().to_string(), "score: 2 is out of range (must be in [0, 1])");
+    assert_eq!(with("score=0").unwrap().state, State::default(), "its default is its absence");
+    // The registry's parser does not know it: an unknown key.
+    assert_eq!(State::parse("score=0.25").unwrap().warnings[0].to_string(), "score: unknown key, ignored");
+}
+
+proptest! {
+    #[test]
+    fn with_orientation_turns_the_camera_in_its_own_model(s in arb_state(), q in arb_unit_quat()) {
+        let next = s.with_orientation(q);
+        let got = next.orientation();
+        prop_assert!(got.is_finite() && (quat::length(got) - 1.0).abs() < 1e-12, "unit: {got:?}");
+        prop_assert!(next.pose().eye.is_finite());
+        prop_assert_eq!(next.rotation.model(), if s.interp.is_some() { "quat" } else { s.rotation.model() }, "its own model");
+        prop_assert!(next.interp.is_none() && next.ball_drag.is_none() && !next.moving());
+        prop_assert!((next.distance() - s.distance()).abs() <= 1e-12 * s.distance(), "the same distance");
+        match next.rotation {
+            // Polar holds no roll: the eye goes where q puts it, and q's direction of view.
+            Rotation::Polar { .. } => {
+                let eye = Pose::orbit(s.target, q, s.distance()).eye;
+                prop_assert!((next.pose().eye - eye).length() < 1e-9 * (1.0 + eye.length()), "{} -> {}", s, next);
+                // A polar orientation round trips.
+                prop_assert!(quat::angle_between(next.with_orientation(got).orientation(), got) < 1e-9);
+            }
+            _ => prop_assert!(quat::angle_between(got, q) < 1e-9, "{} turned to {:?} is {:?}", s, q, got),
+        }
+        // The orientation it has changes nothing, and the result is a state of the format.
+        prop_assert_eq!(&s.with_orientation(s.orientation()), &s);
+        prop_assert_eq!(State::parse(&next.to_string()).unwrap().state, next);
     }
 }

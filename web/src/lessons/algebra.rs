@@ -10,7 +10,7 @@
 use eframe::egui;
 use glam::DVec3;
 use hypercam_core::lessons::algebra::keys::check;
-use hypercam_core::lessons::algebra::model::{MAX_COMPONENT, unit};
+use hypercam_core::lessons::algebra::model::{MAX_COMPONENT, Pair, unit};
 use hypercam_core::lessons::algebra::report::{AlgebraReport, One};
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::quat;
@@ -45,10 +45,10 @@ fn show(ui: &mut egui::Ui, state: &mut State) {
     let a = &a;
     let pal = state.presentation.theme.palette();
     egui::CollapsingHeader::new("q₁ and q₂").default_open(true).show(ui, |ui| {
-        let mut pair = state.algebra;
+        let mut pair = state.params.get::<Pair>();
         edit(ui, pal, "q₁", &a.q1, &mut pair.q1);
         edit(ui, pal, "q₂", &a.q2, &mut pair.q2);
-        state.algebra = pair;
+        state.params.set(pair);
     });
     egui::CollapsingHeader::new("Products").default_open(true).show(ui, |ui| products(ui, pal, a));
     egui::CollapsingHeader::new("i, j, k").default_open(true).show(ui, |ui| table(ui, pal, a));

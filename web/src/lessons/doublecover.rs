@@ -2,6 +2,7 @@
 //! Play/Pause, looping 0° → 720°) and the angles of the report's `doublecover` object.
 
 use eframe::egui;
+use hypercam_core::lessons::doublecover::params::Turn;
 use hypercam_core::motion::MAX_TURN;
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::quat;
@@ -30,7 +31,9 @@ impl super::LessonPanel for Panel {
             ui.label("The turn turns the quaternion: choose the Quaternion model.");
             return;
         }
-        self.player.row(ui, &TURN, &mut state.turn, buttons);
+        let mut turn = state.params.get::<Turn>();
+        self.player.row(ui, &TURN, &mut turn.0, buttons);
+        state.params.set(turn);
         // The numbers of the state as it is now (after the slider and the player).
         let d = hypercam_core::lessons::doublecover::report::report(state);
         let deg = |x: f64| format!("{}°", fixed(x, 2));

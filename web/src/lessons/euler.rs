@@ -4,6 +4,7 @@
 //! The replay is the state's `replay` parameter, advanced by the shared player.
 
 use eframe::egui;
+use hypercam_core::lessons::euler::params::Replay;
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::report::Report;
 use hypercam_core::state::{Rotation, State};
@@ -39,7 +40,9 @@ impl super::LessonPanel for Panel {
         } else {
             ui.label(format!("Lost: no small change of the three angles turns the camera about {} (world).", list(&axis, 3)));
         }
-        self.player.row(ui, &REPLAY, &mut state.replay, buttons);
+        let mut s = state.params.get::<Replay>();
+        self.player.row(ui, &REPLAY, &mut s.0, buttons);
+        state.params.set(s);
         let needed = replay.euler_deg;
         ui.label(format!(
             "turned {}° about that axis by q·q₀; the angles it needs: {}",

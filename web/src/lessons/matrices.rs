@@ -3,7 +3,8 @@
 //! `matrices` numbers, the ones `state()`'s `matrices` object is written from and the NDC view draws).
 
 use eframe::egui;
-use hypercam_core::lessons::matrices::model::{DEFAULT_PROBE, PROBE_LIMIT};
+use hypercam_core::lessons::matrices::model::PROBE_LIMIT;
+use hypercam_core::lessons::matrices::params::Probe;
 use hypercam_core::numbers::{fixed, list};
 use hypercam_core::report::Report;
 use hypercam_core::state::State;
@@ -21,28 +22,31 @@ impl super::LessonPanel for Panel {
     fn sections(&mut self, ui: &mut egui::Ui, state: &mut State, _report: &Report) {
         controls(ui, state);
     }
+    fn rows(&self) -> Option<super::RowsFn> {
+        Some(rows)
+    }
 }
 
 fn controls(ui: &mut egui::Ui, state: &mut State) {
+    let mut probe = state.params.get::<Probe>();
     ui.horizontal(|ui| {
         ui.label("probe p");
-        for (c, axis) in [&mut state.probe.x, &mut state.probe.y, &mut state.probe.z].into_iter().zip(["x", "y", "z"]) {
+        for (c, axis) in [&mut probe.0.x, &mut probe.0.y, &mut probe.0.z].into_iter().zip(["x", "y", "z"]) {
             ui.add(egui::DragValue::new(c).speed(0.02).range(-PROBE_LIMIT..=PROBE_LIMIT).max_decimals(3)).accessible_name(format!("probe p {axis}"));
         }
         if ui.small_button("reset").on_hover_text("Back to the default probe").clicked() {
-            state.probe = DEFAULT_PROBE;
+            probe = Probe::default();
         }
     });
+    state.params.set(probe);
     ui.label("Move p, and change fov, aspect, near and far below: the NDC view and the numbers follow.");
 }
 
-/// The rows of the lesson's `matrices` numbers (absent outside the lesson), for `state`, whose
-/// shared report is `report`.
-pub(crate) fn rows(rows: &mut Rows, report: &Report, state: &State) {
-    if report.lesson != Some(hypercam_core::lessons::matrices::NAME) {
-        return;
-    }
+/// The rows of the lesson's `matrices` numbers for `state`, whose shared report is `report`,
+/// after the shared projection matrix.
+fn rows(rows: &mut Rows, report: &Report, state: &State) {
     let m = hypercam_core::lessons::matrices::report::report(state);
+    rows.after("projection");
     let p = &m.probe;
     rows.row("probe p (world)", list(&p.world, DECIMALS));
     rows.row("view V·p", list(&p.view, DECIMALS));

@@ -7,6 +7,8 @@ use hypercam_core::lessons as core;
 use hypercam_core::report::Report;
 use hypercam_core::state::State;
 
+use crate::rows::Rows;
+
 pub mod algebra;
 pub mod arcball;
 pub mod doublecover;
@@ -17,6 +19,11 @@ pub mod slerp;
 
 /// Named buttons of a frame (the page's `layout()` reports them; tests click them).
 pub type Buttons = Vec<(&'static str, egui::Rect)>;
+
+/// A lesson's rows of the numbers panel: written from the frame's report and state alone (a
+/// function, not a method of the panel), so the page can read them after the frame
+/// (`numbers()`); [`Rows::after`] places them after the shared row they follow from.
+pub type RowsFn = fn(&mut Rows, &Report, &State);
 
 /// A lesson's part of the app: its side-panel sections and its own mouse in the world view. The
 /// controls call the hooks of the state's lesson only; each defaults to nothing. `report` is the shared report of the state the frame began with;
@@ -31,6 +38,15 @@ pub trait LessonPanel {
     /// Below the lesson's box: sections of their own (the probe, the quaternion pair).
     fn sections(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report) {
         let _ = (ui, state, report);
+    }
+    /// Its rows in the numbers panel, shown in the lesson only (the probe's trace, the polar values).
+    fn rows(&self) -> Option<RowsFn> {
+        None
+    }
+    /// Whether its own controls replace the shared ones of the interpolation (t, the method and
+    /// the way: the slerp lesson's panel has them, and more).
+    fn has_interp_controls(&self) -> bool {
+        false
     }
     /// Its own mouse in the world view (`world` is its rect), tried before the free arcball
     /// drag: true when it used the pointer this frame (the free drag must not start then).

@@ -10,8 +10,12 @@
 
 use eframe::egui;
 use glam::DVec3;
+use hypercam_core::numbers::fixed;
 use hypercam_core::quat;
+use hypercam_core::report::Report;
 use hypercam_core::state::{Rotation, State};
+
+use crate::rows::{DECIMALS, Rows};
 
 /// The lesson's panel: its controls are the mouse in the world view (orbit, pan, zoom).
 #[derive(Default)]
@@ -20,6 +24,9 @@ pub struct Panel {
 }
 
 impl super::LessonPanel for Panel {
+    fn rows(&self) -> Option<super::RowsFn> {
+        Some(rows)
+    }
     fn pointer(&mut self, input: &egui::InputState, world: egui::Rect, state: &mut State) -> bool {
         let dragged = super::follow(&mut self.drag, input, world, state);
         dragged | (applies(state) && wheel(input, world, state))
@@ -30,6 +37,14 @@ impl super::LessonPanel for Panel {
     fn end_drag(&mut self) {
         self.drag = None;
     }
+}
+
+/// The polar values and the view's twist (the report's `polar` object), after the points of S³.
+fn rows(rows: &mut Rows, report: &Report, _state: &State) {
+    let p = &report.polar;
+    rows.after("s of −q");
+    rows.row("polar az, el, r", format!("{}°, {}°, {}", fixed(p.azimuth_deg, 2), fixed(p.elevation_deg, 2), fixed(p.radius, DECIMALS)));
+    rows.row("view twist", format!("{}°", fixed(p.twist_deg, 2)));
 }
 
 /// Degrees of azimuth for a drag across the whole width of the world view (a full turn).

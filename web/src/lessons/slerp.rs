@@ -32,6 +32,9 @@ impl super::LessonPanel for Panel {
     fn player(&mut self) -> Option<&mut Player> {
         Some(&mut self.player)
     }
+    fn has_interp_controls(&self) -> bool {
+        true
+    }
 
     fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report, buttons: &mut super::Buttons) {
         let Some(mut i) = state.interp else {

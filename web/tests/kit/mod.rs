@@ -149,7 +149,7 @@ fn frame(ctx: &egui::Context, time: f64, controls: &mut Controls, state: &mut St
             // up at the next frame.
             ui.ctx().request_repaint();
         }
-        let rows = hypercam_web::numbers::rows(&hypercam_core::report::Report::new(state), state);
+        let rows = hypercam_web::numbers::rows(&hypercam_core::report::Report::new(state), state, controls.lesson_rows(state));
         hypercam_web::numbers::show(ui, &rows, state.presentation.theme.palette());
     });
     // Nothing is painted: the font atlas's updates are dropped (egui insists it be said).

@@ -5,36 +5,57 @@ use glam::DQuat;
 
 use super::model::{MAX_COMPONENT, MIN_LENGTH, Pair};
 use crate::quat;
-use crate::state::parse::{Pairs, numbers};
+use crate::state::key::wxyz;
+use crate::state::limits::{Range, closed};
+use crate::state::parse::Reader;
 use crate::state::print::quaternion;
-use crate::state::{Key, Keys, Problem, State, StateError, Warning};
+use crate::state::{Family, Form, Key, Keys, Problem, StateError};
 
 /// The lesson's `lesson=` value (its keys need it to know they are at home).
 pub const NAME: &str = "algebra";
 
-pub const KEYS: Keys = Keys { keys: &[Key { name: "q1", after: "axis" }, Key { name: "q2", after: "axis" }], parse, print };
+/// Each component of q1 and q2.
+pub const COMPONENT: Range = closed(-MAX_COMPONENT, MAX_COMPONENT, "each component must be in [-1000, 1000]");
 
-pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
-    if !state.lesson_is(NAME) {
-        pairs.ignored(warnings, "q1", "it needs lesson=algebra");
-        pairs.ignored(warnings, "q2", "it needs lesson=algebra");
-        return Ok(());
-    }
-    for (key, q) in [("q1", &mut state.algebra.q1), ("q2", &mut state.algebra.q2)] {
-        if let Some(v) = pairs.get(key) {
-            *q = check(numbers::<4>(key, v)?).map_err(|e| StateError::new(key, e))?;
+/// One of the pair's keys: `get` and `set` pick its quaternion.
+macro_rules! pair_key {
+    ($name:literal, $q:ident, $doc:literal, $default:literal) => {
+        Key {
+            name: $name,
+            after: Some("axis"),
+            doc: $doc,
+            default: $default,
+            form: Form::Numbers { numbers: &wxyz(Some(COMPONENT)), now: |s| Some(quat::to_wxyz(s.params.get::<Pair>().$q).to_vec()) },
+            read: |r, v| read(r, v, |p, q| p.$q = q),
+            print: |s| Some(s.params.get::<Pair>().$q).filter(|q| *q != Pair::default().$q).map(quaternion),
+            ..Key::BLANK
         }
-    }
-    Ok(())
+    };
 }
 
-pub fn print(state: &State, out: &mut Vec<(&'static str, String)>) {
-    let d = Pair::default();
-    for (key, q, default) in [("q1", state.algebra.q1, d.q1), ("q2", state.algebra.q2, d.q2)] {
-        if q != default {
-            out.push((key, quaternion(q)));
-        }
+pub const KEYS: Keys = Keys {
+    keys: &[
+        pair_key!("q1", q1, "`w,x,y,z` as typed (not normalized), length at least 1e-6", "`1,1,0,0`"),
+        pair_key!("q2", q2, "`w,x,y,z` as typed, the second of the pair", "`1,0,1,0`"),
+    ],
+};
+
+impl Family for Pair {
+    const KEYS: &'static Keys = &KEYS;
+}
+
+/// Reads one of the pair, checked, into the lesson's pair (elsewhere checked and ignored).
+fn read(r: &mut Reader<'_>, v: Option<&str>, set: fn(&mut Pair, DQuat)) -> Result<(), StateError> {
+    let Some(v) = v else { return Ok(()) };
+    let q = check(r.numbers::<4>(v)?).map_err(|e| r.error(e))?;
+    if r.state.lesson_is(NAME) {
+        let mut pair = r.state.params.get::<Pair>();
+        set(&mut pair, q);
+        r.state.params.set(pair);
+    } else {
+        r.ignored("it needs lesson=algebra");
     }
+    Ok(())
 }
 
 /// A typed quaternion checked against the limits: every component in
@@ -42,7 +63,7 @@ pub fn print(state: &State, out: &mut Vec<(&'static str, String)>) {
 /// numbers are), length at least [`MIN_LENGTH`].
 pub fn check(c: [f64; 4]) -> Result<DQuat, Problem> {
     if let Some(x) = c.iter().find(|x| !x.is_finite() || x.abs() > MAX_COMPONENT) {
-        return Err(Problem::OutOfRange { value: *x, allowed: "each component must be in [-1000, 1000]" });
+        return Err(Problem::OutOfRange { value: *x, allowed: COMPONENT.text });
     }
     if c.iter().all(|x| *x == 0.0) {
         return Err(Problem::ZeroQuaternion);

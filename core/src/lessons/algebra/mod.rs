@@ -10,7 +10,7 @@ use glam::DVec3;
 
 use crate::display::DisplayList;
 use crate::json::Json;
-use crate::state::{Info, Keys, Lesson, State};
+use crate::state::{Animation, Info, Keys, Lesson, State};
 
 /// The lesson (its hooks are below; the registry holds it).
 pub struct Algebra;
@@ -27,6 +27,8 @@ Only a unit quaternion gives a rotation matrix by the lecture's formula: normali
     // The default pair q1 = 1 + i, q2 = 1 + j, and the camera turned 120° about (−1, −1, 0),
     // where q1 in the world frame and in its own frame put it in two clearly different places.
     state: "lesson=algebra&q=0.5,-0.6123724356957945,-0.6123724356957945,0",
+    // q2 grows an i component: the two products part.
+    animation: Animation { state: "lesson=algebra&q=0.5,-0.6123724356957945,-0.6123724356957945,0", spec: "q2.x=0..1" },
     key_states: &[
         ("opening", "lesson=algebra&q=0.5,-0.6123724356957945,-0.6123724356957945,0"),
         // q2 = i: parallel to the vector part of q1 = 1 + i, so the two products are one point.

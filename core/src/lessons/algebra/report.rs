@@ -194,7 +194,7 @@ fn cell_json(c: &Cell) -> Json {
 /// The lesson's numbers for `state`: its pair and the camera's orientation.
 #[must_use]
 pub fn report(state: &State) -> AlgebraReport {
-    algebra(&state.algebra, state.orientation())
+    algebra(&state.params.get::<super::model::Pair>(), state.orientation())
 }
 
 /// The `algebra` numbers for the pair and the camera's orientation `camera`.

@@ -5,7 +5,7 @@
 
 use glam::DVec3;
 
-use super::model::{self as algebra, compositions, unit};
+use super::model::{self as algebra, Pair, compositions, unit};
 use crate::axis::Axis;
 use crate::camera::Pose;
 use crate::display::{Align, DisplayList, Marker, Rgba};
@@ -19,7 +19,7 @@ use crate::theme::Palette;
 /// Adds the two ghost cameras and their caption lines to the world view.
 pub fn world(state: &State, list: &mut DisplayList, caption: &mut Vec<String>) {
     let pal = state.presentation.theme.palette();
-    let (world, local) = compositions(state.orientation(), state.algebra.q1);
+    let (world, local) = compositions(state.orientation(), state.params.get::<Pair>().q1);
     let s = crate::scene::camera_body::size(state.distance());
     for (q, color, name) in [(world, pal.ghost_world, "q₁·q (world frame)"), (local, pal.ghost_local, "q·q₁ (local frame)")] {
         ghost(list, pal, &Pose::orbit(state.target, q, state.distance()), state.target, s, color, name);
@@ -55,7 +55,7 @@ fn ghost(list: &mut DisplayList, pal: &Palette, pose: &Pose, target: DVec3, s: f
 /// The hypersphere caption's lines for the lesson (before the view is framed: the caption's
 /// band depends on its length).
 pub fn sphere_caption(state: &State, caption: &mut Vec<String>) {
-    let (q1, q2) = (state.algebra.q1, state.algebra.q2);
+    let Pair { q1, q2 } = state.params.get::<Pair>();
     caption.push("q₁, q₂ and the products q₁q₂, q₂q₁ (normalized)".to_owned());
     caption.push(if algebra::commute(q1, q2) {
         "v₁ ∥ v₂: q₁q₂ = q₂q₁, the two points coincide".to_owned()
@@ -70,7 +70,7 @@ pub fn sphere_caption(state: &State, caption: &mut Vec<String>) {
 /// label goes on the side away from the middle of the group, where the others are not.
 pub fn sphere(state: &State, list: &mut DisplayList, axes: [DVec3; 3]) {
     let pal = state.presentation.theme.palette();
-    let (q1, q2) = (state.algebra.q1, state.algebra.q2);
+    let Pair { q1, q2 } = state.params.get::<Pair>();
     let p12 = unit(quat::hamilton(q1, q2));
     let p21 = unit(quat::hamilton(q2, q1));
     let mut points = vec![(unit(q1), "q₁", pal.q1), (unit(q2), "q₂", pal.q2)];
@@ -138,7 +138,7 @@ mod tests {
     #[test]
     fn the_ghosts_sit_where_the_compositions_put_the_eye() {
         let s = state("lesson=algebra&q=0.9537169507482269,0,0.3007057995042731,0");
-        let (world, local) = compositions(s.orientation(), s.algebra.q1);
+        let (world, local) = compositions(s.orientation(), s.params.get::<Pair>().q1);
         let mut list = DisplayList::new();
         world_view_extras(&s, &mut list);
         let dashes: Vec<DVec3> = list.segments.iter().map(|g| g.a).collect();

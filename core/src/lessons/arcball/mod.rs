@@ -7,7 +7,7 @@ pub mod scene;
 
 use glam::DVec2;
 
-use crate::state::{Info, Lesson, State};
+use crate::state::{Animation, Info, Lesson, State};
 use crate::view::{View, ViewKind};
 
 /// The lesson (its hooks are below; the registry holds it).
@@ -26,6 +26,8 @@ The lecture's own mapping, the screen's width and height as full turns, is the o
 Drag in the world view: p₀ and p₁ stay in the URL until the next press starts a new drag from the turned camera.",
     // It opens on a drag in progress, so the arcs show at once; the next press starts anew.
     state: "lesson=arcball&q=0.9,0.1,0.3,0.1&p0=-0.45,0.25&p1=0.25,0.4",
+    // The drag from its press point to where the opening state has it.
+    animation: Animation { state: "lesson=arcball&q=0.9,0.1,0.3,0.1&p0=-0.45,0.25&p1=0.25,0.4", spec: "p1=-0.45,0.25..0.25,0.4" },
     key_states: &[
         // A drag in progress: p₀ at the press, p₁ now; the rotation arc is twice the drag arc.
         ("drag", "lesson=arcball&q=0.9,0.1,0.3,0.1&p0=-0.45,0.25&p1=0.25,0.4"),

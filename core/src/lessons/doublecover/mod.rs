@@ -3,6 +3,7 @@
 
 pub mod keys;
 pub mod model;
+pub mod params;
 pub mod report;
 pub mod scene;
 
@@ -10,7 +11,7 @@ use glam::{DQuat, DVec2, DVec3};
 
 use crate::display::DisplayList;
 use crate::json::Json;
-use crate::state::{Info, Keys, Lesson, State};
+use crate::state::{Animation, Info, Keys, Lesson, State};
 use crate::view::{View, ViewKind};
 use crate::viewport::Rect;
 
@@ -27,6 +28,8 @@ const INFO: Info = Info {
 An arc of x radians on S³ is a rotation by 2x: a full 360° turn takes q to −q, and only 720° brings it back. \
 The angle between two orientations is 2·acos(|q₁·q₂|): without the absolute value q and −q would be 360° apart.",
     state: "lesson=doublecover&q=0.5,0.5,0.5,0.5",
+    // Two full turns: q to −q and back.
+    animation: Animation { state: "lesson=doublecover&q=0.5,0.5,0.5,0.5", spec: "turn=0..720" },
     key_states: &[
         ("q", "lesson=doublecover&q=0.5,0.5,0.5,0.5"),
         ("minus-q", "lesson=doublecover&q=-0.5,-0.5,-0.5,-0.5"),
@@ -45,7 +48,14 @@ impl Lesson for DoubleCover {
         &keys::KEYS
     }
     fn orientation(&self, state: &State, q: DQuat) -> DQuat {
-        if state.turn != 0.0 { crate::motion::turned(q, state.turn) } else { q }
+        let turn = state.params.get::<params::Turn>().0;
+        if turn != 0.0 { crate::motion::turned(q, turn) } else { q }
+    }
+    fn moves(&self, state: &State) -> bool {
+        state.params.get::<params::Turn>().0 != 0.0
+    }
+    fn fold_motion(&self, state: &mut State) {
+        state.params.set(params::Turn::default());
     }
     fn report(&self, state: &State, fields: &mut Vec<(&'static str, Json)>) {
         fields.push(("doublecover", report::report(state).to_json()));

@@ -57,7 +57,7 @@ pub fn camera_minus_view(state: &State) -> View {
     let mut minus = state.clone();
     minus.rotation = Rotation::Quat(-state.orientation());
     minus.interp = None;
-    (minus.turn, minus.replay) = (0.0, 0.0);
+    minus.fold_motion();
     // The quaternion model keeps the distance in `dist` (polar has it in its radius).
     minus.dist = state.distance();
     View { kind: ViewKind::CameraMinus, caption: vec!["Camera · −q (the same)".to_owned()], ..camera_view(&minus) }

@@ -34,9 +34,10 @@ pub fn report(state: &State) -> Option<Replay> {
     // The angles the turned camera needs (at the replay's ends, where q is exactly q₀, the
     // typed ones: the same as `euler.deg`, see `state::shown::euler_angles`).
     let (_, needed, _) = crate::state::shown::euler_angles(state);
+    let s = state.params.get::<super::params::Replay>().0;
     Some(Replay {
-        s: state.replay,
-        angle_deg: motion::replay_angle(state.replay),
+        s,
+        angle_deg: motion::replay_angle(s),
         axis: motion::replay_axis(&e).to_array(),
         axis_is_lost: e.dof() < 3,
         q0: quat::to_wxyz(e.to_quat()),

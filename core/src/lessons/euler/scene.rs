@@ -10,6 +10,13 @@ use crate::numbers::fixed;
 use crate::scene::shapes::{arrow, tip_label};
 use crate::state::{Rotation, State};
 
+use super::params::Replay;
+
+/// The replay's s of `state` (0 outside the lesson).
+fn replay(state: &State) -> f64 {
+    state.params.get::<Replay>().0
+}
+
 /// The lesson's Euler angles (as typed), when the state is the Euler lesson's Euler model.
 fn typed(state: &State) -> Option<Euler> {
     match (state.rotation, &state.interp) {
@@ -21,7 +28,7 @@ fn typed(state: &State) -> Option<Euler> {
 /// The lost axis through the eye, both ways, at lock or while replaying.
 pub fn world_extras(list: &mut DisplayList, state: &State) {
     let Some(e) = typed(state) else { return };
-    if e.dof() == 3 && state.replay == 0.0 {
+    if e.dof() == 3 && replay(state) == 0.0 {
         return;
     }
     let axis = motion::replay_axis(&e);
@@ -41,11 +48,12 @@ pub fn caption(state: &State) -> Vec<String> {
     let Some(e) = typed(state) else {
         return Vec::new();
     };
-    if state.replay == 0.0 {
+    let s = replay(state);
+    if s == 0.0 {
         return Vec::new();
     }
     let name = if e.dof() < 3 { "the lost axis" } else { "the replay axis" };
-    vec![format!("replay s = {}: q₀ turned {}° about {name}", fixed(state.replay, 3), fixed(motion::replay_angle(state.replay), 1),)]
+    vec![format!("replay s = {}: q₀ turned {}° about {name}", fixed(s, 3), fixed(motion::replay_angle(s), 1),)]
 }
 
 #[cfg(test)]

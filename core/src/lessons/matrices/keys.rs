@@ -2,32 +2,41 @@
 
 use glam::DVec3;
 
-use super::model::DEFAULT_PROBE;
-use crate::state::parse::{Pairs, numbers, within};
+use super::model::PROBE_LIMIT;
+use super::params::Probe;
+use crate::state::key::xyz;
+use crate::state::limits::{Range, closed};
 use crate::state::print::list;
-use crate::state::{Key, Keys, State, StateError, Warning, limits};
+use crate::state::{Family, Form, Key, Keys};
 
 /// The lesson's `lesson=` value (its keys need it to know they are at home).
 pub const NAME: &str = "matrices";
 
-pub const KEYS: Keys = Keys { keys: &[Key { name: "probe", after: "far" }], parse, print };
+/// Each coordinate of the probe.
+pub const PROBE: Range = closed(-PROBE_LIMIT, PROBE_LIMIT, "each coordinate must be within ±1000");
 
-pub fn parse(pairs: &Pairs, state: &mut State, warnings: &mut Vec<Warning>) -> Result<(), StateError> {
-    let Some(v) = pairs.get("probe") else { return Ok(()) };
-    let probe = numbers::<3>("probe", v)?;
-    for c in probe {
-        within("probe", c, &limits::PROBE)?;
-    }
-    if state.lesson_is(NAME) {
-        state.probe = DVec3::from_array(probe);
-    } else {
-        pairs.ignored(warnings, "probe", "only lesson=matrices has a probe");
-    }
-    Ok(())
-}
+pub const KEYS: Keys = Keys {
+    keys: &[Key {
+        after: Some("far"),
+        form: Form::Numbers { numbers: &xyz(PROBE), now: |s| Some(s.params.get::<Probe>().0.to_array().to_vec()) },
+        read: |r, v| {
+            let Some(v) = v else { return Ok(()) };
+            let probe = Probe(DVec3::from_array(r.numbers::<3>(v)?));
+            if r.state.lesson_is(NAME) {
+                r.state.params.set(probe);
+            } else {
+                r.ignored("only lesson=matrices has a probe");
+            }
+            Ok(())
+        },
+        print: |s| {
+            let p = s.params.get::<Probe>();
+            (p != Probe::default()).then(|| list(&p.0.to_array()))
+        },
+        ..Key::new("probe", "`x,y,z`, a world point traced to NDC", "`1.2,1,0.6`")
+    }],
+};
 
-pub fn print(state: &State, out: &mut Vec<(&'static str, String)>) {
-    if state.probe != DEFAULT_PROBE {
-        out.push(("probe", list(&state.probe.to_array())));
-    }
+impl Family for Probe {
+    const KEYS: &'static Keys = &KEYS;
 }

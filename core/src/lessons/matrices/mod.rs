@@ -5,6 +5,7 @@ pub mod clip;
 pub mod keys;
 pub mod model;
 pub mod ndc;
+pub mod params;
 pub mod report;
 pub mod scene;
 
@@ -12,7 +13,7 @@ use glam::DVec2;
 
 use crate::display::DisplayList;
 use crate::json::Json;
-use crate::state::{Info, Keys, Lesson, State};
+use crate::state::{Animation, Info, Keys, Lesson, State};
 use crate::view::{View, ViewKind};
 
 /// The lesson (its hooks are below; the registry holds it).
@@ -28,6 +29,8 @@ const INFO: Info = Info {
 The projection maps the frustum to the cube [−1, 1]³ (OpenGL's depth, as in the lecture); WebGPU wants depth in [0, 1], one more matrix away. \
 Move the probe p and change fov, aspect, near and far: the NDC view follows p through view space, clip space and the divide by w.",
     state: "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8",
+    // The probe walks across the frustum, leaving NDC's cube at both sides.
+    animation: Animation { state: "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8", spec: "probe.x=-3..3" },
     key_states: &[
         ("frustum", "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8"),
         ("probe-outside", "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8&probe=3,0.5,4"),

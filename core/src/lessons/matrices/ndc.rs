@@ -41,7 +41,7 @@ fn divide(c: DVec4) -> Option<DVec3> {
 /// The NDC view of a state; `size` is the view's size in CSS px.
 #[must_use]
 pub fn ndc_view(state: &State, size: DVec2) -> View {
-    let t = trace(&state.pose(), &state.lens, state.probe);
+    let t = trace(&state.pose(), &state.lens, state.params.get::<super::params::Probe>().0);
     let caption = caption(state, &t);
     let band = crate::scene::caption::band(caption.len(), size.y);
     let look = Polar { azimuth: 26f64.to_radians(), elevation: 18f64.to_radians(), radius: 1.0 }.orientation();
@@ -172,7 +172,7 @@ mod tests {
     fn the_probe_is_drawn_at_its_ndc() {
         let s = state("lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8");
         let v = ndc_view(&s, DVec2::new(480.0, 540.0));
-        let n = trace(&s.pose(), &s.lens, s.probe).ndc.unwrap();
+        let n = trace(&s.pose(), &s.lens, s.params.get::<super::super::params::Probe>().0).ndc.unwrap();
         let p = v.list.points.iter().find(|p| p.color == crate::theme::LIGHT.probe && p.marker == Marker::Disc).unwrap();
         assert_eq!(p.p, place(n));
         assert!(v.caption.iter().any(|l| l.contains("WebGPU")));

@@ -50,7 +50,7 @@ pub struct Probe {
 /// The lesson's numbers for `state`.
 #[must_use]
 pub fn report(state: &State) -> MatricesReport {
-    let t = trace(&state.pose(), &state.lens, state.probe);
+    let t = trace(&state.pose(), &state.lens, state.params.get::<super::params::Probe>().0);
     let i = inverse_check(&state.pose());
     let ndc = t.ndc.map(|n| n.to_array());
     MatricesReport {

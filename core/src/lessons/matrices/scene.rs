@@ -34,11 +34,12 @@ pub fn world_extras(state: &State) -> DisplayList {
     for i in 0..4 {
         list.segment(near[i], far[i], 1.25, pal.frustum.with_alpha(200));
     }
-    let t = trace(&state.pose(), &state.lens, state.probe);
+    let p = state.params.get::<super::params::Probe>().0;
+    let t = trace(&state.pose(), &state.lens, p);
     let eye = state.pose().eye;
     // The ray from the eye through the probe: every point on it lands on the same pixel.
-    list.segment(eye, state.probe, 2.0, pal.probe.with_alpha(220));
-    probe(&mut list, pal, state.probe, if t.inside { "p" } else { "p (outside)" });
+    list.segment(eye, p, 2.0, pal.probe.with_alpha(220));
+    probe(&mut list, pal, p, if t.inside { "p" } else { "p (outside)" });
     list
 }
 
@@ -46,7 +47,7 @@ pub fn world_extras(state: &State) -> DisplayList {
 #[must_use]
 pub fn camera_extras(state: &State) -> DisplayList {
     let mut list = DisplayList::new();
-    probe(&mut list, state.presentation.theme.palette(), state.probe, "p");
+    probe(&mut list, state.presentation.theme.palette(), state.params.get::<super::params::Probe>().0, "p");
     list
 }
 

@@ -4,7 +4,7 @@
 pub mod scene;
 
 use crate::display::DisplayList;
-use crate::state::{Info, Lesson, State};
+use crate::state::{Animation, Info, Lesson, State};
 
 /// The lesson (its hooks are below; the registry holds it).
 pub struct PolarLesson;
@@ -21,6 +21,8 @@ At the pole (elevation ±90°) the azimuth no longer moves the eye: it only twis
 Two numbers cannot hold the three degrees of freedom of an orientation. \
 Drag in the world view to orbit (shift-drag pans the center, the wheel zooms) and watch the eye's trail and its up vector.",
     state: "lesson=polar&model=polar&polar=40,90,5",
+    // Up to the pole, where azimuth stops meaning anything.
+    animation: Animation { state: "lesson=polar&model=polar&polar=40,20,5", spec: "polar.el=20..90" },
     key_states: &[
         ("pole", "lesson=polar&model=polar&polar=40,90,5"),
         ("equator", "lesson=polar&model=polar&polar=40,20,5"),

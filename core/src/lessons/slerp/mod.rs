@@ -7,7 +7,7 @@ pub mod scene;
 use glam::DVec3;
 
 use crate::display::DisplayList;
-use crate::state::{Info, Lesson, State};
+use crate::state::{Animation, Info, Lesson, State};
 
 /// The lesson (its hooks are below; the registry holds it).
 pub struct Slerp;
@@ -25,6 +25,8 @@ nlerp normalizes it back onto the sphere, but its speed still varies.",
     // Keys of 2·acos(−0.6) ≈ 254° about Y and about X (exact decimals): on the picture the arc runs outside the unit sphere
     // and the chord well inside it.
     state: "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.5",
+    // From key a to key b.
+    animation: Animation { state: "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.5", spec: "t=0..1" },
     key_states: &[
         ("midpoint", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.5"),
         ("quarter", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.25&interp=nlerp"),
