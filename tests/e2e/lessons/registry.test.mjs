@@ -3,8 +3,9 @@
 // state: a new lesson is tested here without touching this file.
 import assert from 'node:assert/strict';
 import { existsSync } from 'node:fs';
+import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { cliJson, launch, lessonRegistry, settle } from '../support/helpers.mjs';
+import { ROOT, cliJson, launch, lessonRegistry, settle } from '../support/helpers.mjs';
 
 const lessons = lessonRegistry();
 
@@ -16,11 +17,12 @@ after(async () => {
   await browser?.close();
 });
 
-test('the registry lists the lecture\'s seven lessons in order', () => {
-  assert.deepEqual(
-    lessons.map((l) => l.name),
-    ['matrices', 'polar', 'euler', 'algebra', 'doublecover', 'arcball', 'slerp'],
-  );
+test('the registry lists each lesson once, with its folder in the core and its panel in the app', () => {
+  const names = lessons.map((l) => l.name);
+  assert.ok(names.length > 0);
+  assert.deepEqual([...new Set(names)], names, 'each name once');
+  const missing = names.filter((name) => !existsSync(join(ROOT, 'core', 'src', 'lessons', name, 'mod.rs')) || !existsSync(join(ROOT, 'web', 'src', 'lessons', `${name}.rs`)));
+  assert.deepEqual(missing, [], 'core/src/lessons/NAME/ and web/src/lessons/NAME.rs');
 });
 
 test('every lesson of the registry has its own browser test beside this file', () => {
