@@ -31,6 +31,8 @@ fn snapshots_match_their_goldens() {
         let diff_path = dir().join(format!("{}.diff.png", s.name));
         let _ = std::fs::remove_file(&new_path);
         let _ = std::fs::remove_file(&diff_path);
+        // A new lesson's folder (`lesson-NAME/`) is made with its first golden.
+        std::fs::create_dir_all(golden_path.parent().expect("a folder")).expect("the golden's folder");
         let image = render(s);
         let png = raster::encode_png(&image).expect("encode");
         if update {
