@@ -119,3 +119,21 @@ impl Active {
         (self.drag.orientation_at(self.last), input.pointer.any_down())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_press_turns_what_the_view_under_it_shows_the_world_before_its_inset() {
+        let world = egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(400.0, 300.0));
+        let inset = egui::Rect::from_min_size(egui::pos2(10.0, 200.0), egui::vec2(120.0, 80.0));
+        let sphere = egui::Rect::from_min_size(egui::pos2(400.0, 0.0), egui::vec2(400.0, 300.0));
+        let frame = [(ViewKind::World, world), (ViewKind::Ndc, sphere), (ViewKind::Camera, inset), (ViewKind::Ball, world)];
+        assert_eq!(Target::Camera.view(&frame), Some(world), "the camera turns in the world view, its inset inside it");
+        assert_eq!(Target::Sphere.view(&frame), None, "the NDC cube in the hypersphere's place turns nothing");
+        let alone = [(ViewKind::Camera, inset), (ViewKind::CameraMinus, world), (ViewKind::Hypersphere, sphere)];
+        assert_eq!(Target::Camera.view(&alone), Some(inset), "without the world, in the camera's own picture");
+        assert_eq!(Target::Sphere.view(&alone), Some(sphere));
+    }
+}

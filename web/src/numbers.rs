@@ -132,6 +132,40 @@ mod tests {
     }
 
     #[test]
+    fn a_lesson_s_rows_stand_after_the_shared_row_they_name_and_the_shared_rows_stay() {
+        let panels = crate::lessons::panels();
+        let mut placed = 0;
+        for l in hypercam_core::lessons::LESSONS {
+            let state = State::parse(l.info().state).expect("a lesson state").state;
+            let report = Report::new(&state);
+            let shared = rows(&report, &state, None);
+            let hook = panels.iter().find(|(n, _)| *n == l.info().name).and_then(|(_, p)| p.rows());
+            let all = rows(&report, &state, hook);
+            // Every shared row, in its order, and the lesson's in one run among them.
+            let kept: Vec<&(String, String)> = all.iter().filter(|r| shared.contains(r)).collect();
+            assert_eq!(kept, shared.iter().collect::<Vec<_>>(), "{}", l.info().name);
+            let own: Vec<usize> = (0..all.len()).filter(|i| !shared.contains(&all[*i])).collect();
+            if let (Some(first), Some(last)) = (own.first(), own.last()) {
+                assert_eq!(last - first + 1, own.len(), "{}: its rows in one run", l.info().name);
+                assert!(*first > 0, "{}: after a shared row", l.info().name);
+                placed += 1;
+            }
+        }
+        assert!(placed >= 2, "the matrices and polar lessons add rows");
+        // A row placed after a label that is not there goes at the end.
+        let mut r = Rows::default();
+        r.row("a", "1".into());
+        r.row("b", "2".into());
+        r.after("a");
+        r.row("a1", "3".into());
+        r.row("a2", "4".into());
+        r.after("none");
+        r.row("z", "5".into());
+        let labels: Vec<&str> = r.shown.iter().map(|(l, _)| l.as_str()).collect();
+        assert_eq!(labels, ["a", "a1", "a2", "b", "z"]);
+    }
+
+    #[test]
     fn only_the_values_in_view_are_laid_out_and_the_rest_keep_their_height() {
         let state = State::default();
         let rows = rows(&Report::new(&state), &state, None);
