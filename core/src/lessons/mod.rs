@@ -4,8 +4,10 @@
 //! its text, its URL and its goldens.
 //!
 //! A lesson is a folder here (`NAME/mod.rs` holds its [`Info`] and its hooks of the
-//! [`Lesson`] trait; `keys.rs`, `model.rs`, `report.rs`, `scene.rs` the parts it has), a panel
-//! in `web/src/lessons/NAME.rs`, and one line of [`LESSONS`] (and of the web's panel list).
+//! [`Lesson`] trait; `params.rs`, `keys.rs`, `model.rs`, `report.rs`, `scene.rs` the parts it
+//! has; `README.md` and `picture.png`), a panel in `web/src/lessons/NAME.rs`, one line of
+//! [`LESSONS`] (and of the web's panel list), and its browser test
+//! `tests/e2e/lessons/NAME.test.mjs`.
 //!
 //! Each text is two to four sentences that are right where the lecture is not
 //! (`shared/lecture/ERRATA.md`).

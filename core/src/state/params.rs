@@ -31,7 +31,6 @@ pub trait Family: Clone + PartialEq + Default + Debug + Send + Sync + 'static {
 trait Value: Debug + Send + Sync {
     fn clone_box(&self) -> Box<dyn Value>;
     fn same(&self, other: &dyn Value) -> bool;
-    fn is_default(&self) -> bool;
     fn keys(&self) -> &'static Keys;
     fn as_any(&self) -> &dyn Any;
 }
@@ -43,9 +42,6 @@ impl<T: Family> Value for T {
     fn same(&self, other: &dyn Value) -> bool {
         other.as_any().downcast_ref::<T>() == Some(self)
     }
-    fn is_default(&self) -> bool {
-        *self == T::default()
-    }
     fn keys(&self) -> &'static Keys {
         T::KEYS
     }
@@ -54,7 +50,8 @@ impl<T: Family> Value for T {
     }
 }
 
-/// The families' values a state holds, at most one of each type.
+/// The families' values a state holds: at most one of each type, and none that is its type's
+/// defaults.
 #[derive(Debug, Default)]
 pub struct Params {
     values: Vec<Box<dyn Value>>,
@@ -75,19 +72,18 @@ impl Params {
         }
     }
 
-    /// The key records of the families whose values are not their defaults (the printer writes
-    /// their keys).
+    /// The key records of the families it holds (the printer writes their keys).
     pub fn families(&self) -> impl Iterator<Item = &'static Keys> + '_ {
-        self.values.iter().filter(|v| !v.is_default()).map(|v| v.keys())
+        self.values.iter().map(|v| v.keys())
     }
 
     fn find(&self, id: TypeId) -> Option<&dyn Value> {
         self.values.iter().map(|v| &**v).find(|v| v.as_any().type_id() == id)
     }
 
-    /// Whether every value of `self` that is not a default is in `other`, the same.
+    /// Whether every value of `self` is in `other`, the same.
     fn within(&self, other: &Params) -> bool {
-        self.values.iter().filter(|v| !v.is_default()).all(|v| other.find(v.as_any().type_id()).is_some_and(|o| o.same(&**v)))
+        self.values.iter().all(|v| other.find(v.as_any().type_id()).is_some_and(|o| o.same(&**v)))
     }
 }
 

@@ -3,14 +3,13 @@
 //! caption line saying how far the replay has turned the camera about it with quaternions. The
 //! gimbal rings meanwhile follow the angles read off the turned camera, so they jump.
 
+use super::params::Replay;
 use crate::display::DisplayList;
 use crate::euler::Euler;
 use crate::motion;
 use crate::numbers::fixed;
 use crate::scene::shapes::{arrow, tip_label};
 use crate::state::{Rotation, State};
-
-use super::params::Replay;
 
 /// The replay's s of `state` (0 outside the lesson).
 fn replay(state: &State) -> f64 {
