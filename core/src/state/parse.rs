@@ -8,7 +8,7 @@ use super::key::{Key, Keys};
 use super::keys;
 use super::lesson::Lesson;
 use super::limits;
-use super::{Parsed, State};
+use super::{Family, Parsed, State};
 use crate::exact as number;
 use crate::quat;
 
@@ -75,6 +75,16 @@ impl<'a> Reader<'a> {
     #[must_use]
     pub fn error(&self, problem: Problem) -> StateError {
         StateError::new(self.key.name, problem)
+    }
+
+    /// A family's values read from this key, kept where the key is at home (its lesson, its
+    /// model), else ignored with a warning saying `why` (a bad value was an error either way).
+    pub fn keep<T: Family>(&mut self, at_home: bool, value: T, why: &str) {
+        if at_home {
+            self.state.params.set(value);
+        } else {
+            self.ignored(why);
+        }
     }
 
     /// `N` comma-separated finite numbers, each within its range in the key's record.

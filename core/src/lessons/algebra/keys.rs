@@ -48,13 +48,9 @@ impl Family for Pair {
 fn read(r: &mut Reader<'_>, v: Option<&str>, set: fn(&mut Pair, DQuat)) -> Result<(), StateError> {
     let Some(v) = v else { return Ok(()) };
     let q = check(r.numbers::<4>(v)?).map_err(|e| r.error(e))?;
-    if r.state.lesson_is(NAME) {
-        let mut pair = r.state.params.get::<Pair>();
-        set(&mut pair, q);
-        r.state.params.set(pair);
-    } else {
-        r.ignored("it needs lesson=algebra");
-    }
+    let mut pair = r.state.params.get::<Pair>();
+    set(&mut pair, q);
+    r.keep(r.state.lesson_is(NAME), pair, "it needs lesson=algebra");
     Ok(())
 }
 

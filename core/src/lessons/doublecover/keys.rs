@@ -18,14 +18,10 @@ pub const KEYS: Keys = Keys {
         form: Form::Numbers { numbers: &[Number::within(TURN)], now: |s| Some(vec![s.params.get::<Turn>().0]) },
         read: |r, v| {
             let Some(v) = v else { return Ok(()) };
-            let turn = r.single(v)?;
-            let quat_model = matches!(r.state.rotation, Rotation::Quat(_)) && r.state.interp.is_none();
-            if r.state.lesson_is(NAME) && quat_model {
-                // -0 is 0: one canonical form.
-                r.state.params.set(Turn(turn + 0.0));
-            } else {
-                r.ignored("it needs lesson=doublecover and model=quat without a, b, t");
-            }
+            // -0 is 0: one canonical form.
+            let turn = Turn(r.single(v)? + 0.0);
+            let home = r.state.lesson_is(NAME) && matches!(r.state.rotation, Rotation::Quat(_)) && r.state.interp.is_none();
+            r.keep(home, turn, "it needs lesson=doublecover and model=quat without a, b, t");
             Ok(())
         },
         print: |s| Some(s.params.get::<Turn>().0).filter(|t| *t != 0.0).map(format),

@@ -15,13 +15,10 @@ pub const KEYS: Keys = Keys {
         form: Form::Numbers { numbers: &[Number::within(UNIT)], now: |s| Some(vec![s.params.get::<Replay>().0]) },
         read: |r, v| {
             let Some(v) = v else { return Ok(()) };
-            let replay = r.single(v)?;
-            if r.state.lesson_is(NAME) && matches!(r.state.rotation, Rotation::Euler { .. }) {
-                // -0 is 0: one canonical form.
-                r.state.params.set(Replay(replay + 0.0));
-            } else {
-                r.ignored("it needs lesson=euler and model=euler");
-            }
+            // -0 is 0: one canonical form.
+            let replay = Replay(r.single(v)? + 0.0);
+            let home = r.state.lesson_is(NAME) && matches!(r.state.rotation, Rotation::Euler { .. });
+            r.keep(home, replay, "it needs lesson=euler and model=euler");
             Ok(())
         },
         print: |s| Some(s.params.get::<Replay>().0).filter(|t| *t != 0.0).map(format),

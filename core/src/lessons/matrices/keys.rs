@@ -22,11 +22,7 @@ pub const KEYS: Keys = Keys {
         read: |r, v| {
             let Some(v) = v else { return Ok(()) };
             let probe = Probe(DVec3::from_array(r.numbers::<3>(v)?));
-            if r.state.lesson_is(NAME) {
-                r.state.params.set(probe);
-            } else {
-                r.ignored("only lesson=matrices has a probe");
-            }
+            r.keep(r.state.lesson_is(NAME), probe, "only lesson=matrices has a probe");
             Ok(())
         },
         print: |s| {
