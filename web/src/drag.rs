@@ -10,6 +10,7 @@
 use eframe::egui;
 use glam::{DQuat, DVec2};
 use hypercam_core::arcball::{self, Ball};
+use hypercam_core::scene::ViewKind;
 use hypercam_core::state::ArcballSettings;
 
 /// What a drag turns.
@@ -17,6 +18,28 @@ use hypercam_core::state::ArcballSettings;
 pub enum Target {
     Camera,
     Sphere,
+}
+
+impl Target {
+    /// What a drag in a view of `kind` turns: the camera in the world and in the camera's own
+    /// picture, the hypersphere in its view; nothing in a lesson's views (the NDC cube, the −q
+    /// camera) and the ball (a lesson's own mouse drags there).
+    #[must_use]
+    pub fn of(kind: ViewKind) -> Option<Target> {
+        match kind {
+            ViewKind::World | ViewKind::Camera => Some(Target::Camera),
+            ViewKind::Hypersphere => Some(Target::Sphere),
+            ViewKind::CameraMinus | ViewKind::Ndc | ViewKind::Ball => None,
+        }
+    }
+
+    /// The view a drag of this target starts in among the frame's `views` (in drawing order):
+    /// the first that turns it, so the camera turns in the world view when it is shown (its
+    /// inset lies inside it) and in its own picture when it is not.
+    #[must_use]
+    pub fn view(self, views: &[(ViewKind, egui::Rect)]) -> Option<egui::Rect> {
+        views.iter().find(|(kind, _)| Target::of(*kind) == Some(self)).map(|(_, r)| *r)
+    }
 }
 
 /// A drag in progress.
@@ -94,5 +117,23 @@ impl Active {
             self.last = DVec2::new(f64::from(p.x), f64::from(p.y));
         }
         (self.drag.orientation_at(self.last), input.pointer.any_down())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_press_turns_what_the_view_under_it_shows_the_world_before_its_inset() {
+        let world = egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(400.0, 300.0));
+        let inset = egui::Rect::from_min_size(egui::pos2(10.0, 200.0), egui::vec2(120.0, 80.0));
+        let sphere = egui::Rect::from_min_size(egui::pos2(400.0, 0.0), egui::vec2(400.0, 300.0));
+        let frame = [(ViewKind::World, world), (ViewKind::Ndc, sphere), (ViewKind::Camera, inset), (ViewKind::Ball, world)];
+        assert_eq!(Target::Camera.view(&frame), Some(world), "the camera turns in the world view, its inset inside it");
+        assert_eq!(Target::Sphere.view(&frame), None, "the NDC cube in the hypersphere's place turns nothing");
+        let alone = [(ViewKind::Camera, inset), (ViewKind::CameraMinus, world), (ViewKind::Hypersphere, sphere)];
+        assert_eq!(Target::Camera.view(&alone), Some(inset), "without the world, in the camera's own picture");
+        assert_eq!(Target::Sphere.view(&alone), Some(sphere));
     }
 }

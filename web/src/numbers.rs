@@ -61,9 +61,10 @@ pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
     });
 }
 
-/// The numbers of `report`, the report of `state`, as the panel shows them.
+/// The numbers of `report`, the report of `state`, as the panel shows them: the shared ones,
+/// and those of the state's lesson (`lesson`, its panel's [`crate::lessons::LessonPanel::rows`]).
 #[must_use]
-pub fn rows(report: &Report, state: &State) -> Vec<(String, String)> {
+pub fn rows(report: &Report, state: &State, lesson: Option<crate::lessons::RowsFn>) -> Vec<(String, String)> {
     let mut rows = Rows::default();
     rows.row("q [w x y z]", list(&report.q, DECIMALS));
     rows.row("|q|", fixed(report.norm, 6));
@@ -76,16 +77,10 @@ pub fn rows(report: &Report, state: &State) -> Vec<(String, String)> {
     rows.matrix("rotation (lecture)", &report.rotation);
     rows.matrix("view", &report.view);
     rows.matrix("projection", &report.projection);
-    crate::lessons::matrices::rows(&mut rows, report, state);
     rows.row("eye", list(&report.eye, DECIMALS));
     let point = |s: Option<[f64; 3]>| s.map_or_else(|| "∞".to_owned(), |s| list(&s, DECIMALS));
     rows.row("s of q", point(report.stereo));
     rows.row("s of −q", point(report.stereo_antipode));
-    if report.lesson == Some(hypercam_core::lessons::polar::NAME) {
-        let p = &report.polar;
-        rows.row("polar az, el, r", format!("{}°, {}°, {}", fixed(p.azimuth_deg, 2), fixed(p.elevation_deg, 2), fixed(p.radius, DECIMALS)));
-        rows.row("view twist", format!("{}°", fixed(p.twist_deg, 2)));
-    }
     if let Some(a) = &report.arcball {
         // Short rows: a wider one would widen the panel and move the views mid-drag.
         rows.row("drag p₀", list(&a.p0, DECIMALS));
@@ -99,6 +94,9 @@ pub fn rows(report: &Report, state: &State) -> Vec<(String, String)> {
         rows.row("nlerp", list(&i.nlerp, DECIMALS));
         rows.row("lerp", list(&i.lerp, DECIMALS));
         rows.row("|lerp|", fixed(i.lerp_norm, 6));
+    }
+    if let Some(lesson) = lesson {
+        lesson(&mut rows, report, state);
     }
     rows.shown
 }
@@ -134,9 +132,43 @@ mod tests {
     }
 
     #[test]
+    fn a_lesson_s_rows_stand_after_the_shared_row_they_name_and_the_shared_rows_stay() {
+        let panels = crate::lessons::panels();
+        let mut placed = 0;
+        for l in hypercam_core::lessons::LESSONS {
+            let state = State::parse(l.info().state).expect("a lesson state").state;
+            let report = Report::new(&state);
+            let shared = rows(&report, &state, None);
+            let hook = panels.iter().find(|(n, _)| *n == l.info().name).and_then(|(_, p)| p.rows());
+            let all = rows(&report, &state, hook);
+            // Every shared row, in its order, and the lesson's in one run among them.
+            let kept: Vec<&(String, String)> = all.iter().filter(|r| shared.contains(r)).collect();
+            assert_eq!(kept, shared.iter().collect::<Vec<_>>(), "{}", l.info().name);
+            let own: Vec<usize> = (0..all.len()).filter(|i| !shared.contains(&all[*i])).collect();
+            if let (Some(first), Some(last)) = (own.first(), own.last()) {
+                assert_eq!(last - first + 1, own.len(), "{}: its rows in one run", l.info().name);
+                assert!(*first > 0, "{}: after a shared row", l.info().name);
+                placed += 1;
+            }
+        }
+        assert!(placed >= 2, "the matrices and polar lessons add rows");
+        // A row placed after a label that is not there goes at the end.
+        let mut r = Rows::default();
+        r.row("a", "1".into());
+        r.row("b", "2".into());
+        r.after("a");
+        r.row("a1", "3".into());
+        r.row("a2", "4".into());
+        r.after("none");
+        r.row("z", "5".into());
+        let labels: Vec<&str> = r.shown.iter().map(|(l, _)| l.as_str()).collect();
+        assert_eq!(labels, ["a", "a1", "a2", "b", "z"]);
+    }
+
+    #[test]
     fn only_the_values_in_view_are_laid_out_and_the_rest_keep_their_height() {
         let state = State::default();
-        let rows = rows(&Report::new(&state), &state);
+        let rows = rows(&Report::new(&state), &state, None);
         let last = rows.last().expect("rows").1.clone();
         let ctx = egui::Context::default();
         ctx.set_fonts(crate::fonts::definitions());

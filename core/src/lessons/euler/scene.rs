@@ -3,12 +3,18 @@
 //! caption line saying how far the replay has turned the camera about it with quaternions. The
 //! gimbal rings meanwhile follow the angles read off the turned camera, so they jump.
 
+use super::params::Replay;
 use crate::display::DisplayList;
 use crate::euler::Euler;
 use crate::motion;
 use crate::numbers::fixed;
 use crate::scene::shapes::{arrow, tip_label};
 use crate::state::{Rotation, State};
+
+/// The replay's s of `state` (0 outside the lesson).
+fn replay(state: &State) -> f64 {
+    state.params.get::<Replay>().0
+}
 
 /// The lesson's Euler angles (as typed), when the state is the Euler lesson's Euler model.
 fn typed(state: &State) -> Option<Euler> {
@@ -21,7 +27,7 @@ fn typed(state: &State) -> Option<Euler> {
 /// The lost axis through the eye, both ways, at lock or while replaying.
 pub fn world_extras(list: &mut DisplayList, state: &State) {
     let Some(e) = typed(state) else { return };
-    if e.dof() == 3 && state.replay == 0.0 {
+    if e.dof() == 3 && replay(state) == 0.0 {
         return;
     }
     let axis = motion::replay_axis(&e);
@@ -41,11 +47,12 @@ pub fn caption(state: &State) -> Vec<String> {
     let Some(e) = typed(state) else {
         return Vec::new();
     };
-    if state.replay == 0.0 {
+    let s = replay(state);
+    if s == 0.0 {
         return Vec::new();
     }
     let name = if e.dof() < 3 { "the lost axis" } else { "the replay axis" };
-    vec![format!("replay s = {}: q₀ turned {}° about {name}", fixed(state.replay, 3), fixed(motion::replay_angle(state.replay), 1),)]
+    vec![format!("replay s = {}: q₀ turned {}° about {name}", fixed(s, 3), fixed(motion::replay_angle(s), 1),)]
 }
 
 #[cfg(test)]
