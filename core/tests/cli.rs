@@ -108,21 +108,21 @@ fn lessons_lists_the_registry() {
     assert_eq!(hypercam(&["lessons", "x"]).status.code(), Some(2));
 }
 
-/// The table `hypercam keys ARGS` prints, checked to be what `file` holds between the markers.
-fn holds_the_table(args: &[&str], file: &std::path::Path) -> String {
+/// The table `hypercam ARGS` prints, checked to be what `file` holds between the lines `markers`.
+fn holds_the_table(args: &[&str], file: &std::path::Path, markers: (&str, &str)) -> String {
     use hypercam_core::state::keys::table;
-    let o = hypercam(&[&["keys"], args].concat());
+    let o = hypercam(args);
     assert!(o.status.success(), "{}", stderr(&o));
     let printed = String::from_utf8(o.stdout).unwrap();
     let doc = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
     assert_eq!(
-        table::between_markers(&doc),
+        table::between_markers(&doc, markers.0, markers.1),
         Some(printed.trim_end()),
-        "{} does not hold the table of keys between the lines {} and {}: put there the output of \
-         `cargo run -p hypercam-core --bin hypercam -- keys {}`",
+        "{} does not hold the table between the lines {} and {}: put there the output of \
+         `cargo run -p hypercam-core --bin hypercam -- {}`",
         file.display(),
-        table::BEGIN,
-        table::END,
+        markers.0,
+        markers.1,
         args.join(" "),
     );
     printed
@@ -133,16 +133,32 @@ fn the_docs_hold_the_tables_of_keys_that_keys_prints() {
     use hypercam_core::lessons::LESSONS;
     use hypercam_core::state::keys::table;
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let shared = holds_the_table(&[], &root.join("../docs/state-format.md"));
+    let markers = (table::BEGIN, table::END);
+    let shared = holds_the_table(&["keys"], &root.join("../docs/state-format.md"), markers);
     assert_eq!(shared, table::shared());
     assert!(shared.contains("| `q` | `w,x,y,z`") && shared.contains("| `theme` |") && !shared.contains("`probe`"), "{shared}");
     // A lesson's own keys, in its README.
     for l in LESSONS.iter().filter(|l| !l.keys().keys.is_empty()) {
         let name = l.info().name;
-        let own = holds_the_table(&[name], &root.join(format!("src/lessons/{name}/README.md")));
+        let own = holds_the_table(&["keys", name], &root.join(format!("src/lessons/{name}/README.md")), markers);
         assert!(l.keys().keys.iter().all(|k| own.contains(&format!("| `{}` (after", k.name))), "{name}: {own}");
     }
     assert_eq!(hypercam(&["keys", "nope"]).status.code(), Some(2));
+}
+
+#[test]
+fn the_readme_holds_the_table_of_lessons_that_lessons_table_prints() {
+    use hypercam_core::lessons::table;
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let printed = holds_the_table(&["lessons", "--table"], &root.join("../README.md"), (table::BEGIN, table::END));
+    assert_eq!(printed, table::readme(hypercam_core::lessons::LESSONS));
+    // Every picture and README the table links to is there.
+    for l in hypercam_core::lessons::LESSONS {
+        for file in ["picture.png", "README.md"] {
+            let path = root.join(format!("src/lessons/{}/{file}", l.info().name));
+            assert!(path.is_file(), "{} is missing", path.display());
+        }
+    }
 }
 
 #[test]

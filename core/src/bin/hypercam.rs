@@ -5,7 +5,7 @@
 //! hypercam render STATE -o out.png|out.svg [--view VIEWS] [--size WxH] [--scale S]
 //! hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
 //! hypercam inspect STATE
-//! hypercam lessons
+//! hypercam lessons [--table]
 //! hypercam keys [LESSON]
 //! ```
 //! `--animate` sweeps one number of the state over the frames (see `hypercam_core::animate`):
@@ -30,7 +30,7 @@ const USAGE: &str = "usage:
   hypercam render STATE -o out.png|out.svg [--view VIEWS] [--size WxH] [--scale S]
   hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
   hypercam inspect STATE
-  hypercam lessons
+  hypercam lessons [--table]
   hypercam keys [LESSON]
 STATE is the demo's state string (the page's URL hash), e.g. 'model=euler&euler=30,90,0'.
 Quote it: '&' means something to the shell. The empty string '' is the default state.
@@ -116,10 +116,16 @@ fn inspect(args: &[String]) -> Result<(), Failure> {
 }
 
 /// The lesson registry as one JSON array: name, title, summary, text, opening state, its own
-/// state keys and key states (the page's tests walk it).
+/// state keys and key states (the page's tests walk it); with `--table`, the README's Markdown
+/// table of the lessons.
 fn lessons(args: &[String]) -> Result<(), Failure> {
-    if !args.is_empty() {
-        return Err(Failure::Usage("lessons takes no arguments".to_owned()));
+    match args {
+        [] => {}
+        [flag] if flag == "--table" => {
+            print!("{}", hypercam_core::lessons::table::readme(LESSONS));
+            return Ok(());
+        }
+        _ => return Err(Failure::Usage("lessons takes no arguments but --table".to_owned())),
     }
     let list = LESSONS.iter().map(|lesson| {
         let l = lesson.info();

@@ -19,6 +19,7 @@ pub mod euler;
 pub mod matrices;
 pub mod polar;
 pub mod slerp;
+pub mod table;
 
 pub use crate::state::{Info, Lesson};
 use crate::state::{Key, Keys, Parsed, State, StateError};

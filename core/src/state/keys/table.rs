@@ -68,10 +68,11 @@ fn animate(k: &Key) -> String {
     }
 }
 
-/// The part of `text` between the lines [`BEGIN`] and [`END`], if it has them.
+/// The part of `text` between the lines `begin` and `end` ([`BEGIN`] and [`END`] for a table of
+/// keys), if it has them: where a generated table sits in a Markdown file.
 #[must_use]
-pub fn between_markers(text: &str) -> Option<&str> {
-    let start = text.find(BEGIN)? + BEGIN.len();
-    let len = text[start..].find(END)?;
+pub fn between_markers<'t>(text: &'t str, begin: &str, end: &str) -> Option<&'t str> {
+    let start = text.find(begin)? + begin.len();
+    let len = text[start..].find(end)?;
     Some(text[start..start + len].trim_matches('\n'))
 }
