@@ -1,7 +1,7 @@
 // @ts-check
 // `npm run build`: the static site in `dist/`, ready for any static host.
 //
-//   dist/index.html, app.js, style.css, favicon.svg   copied from site/
+//   dist/index.html, app/*.js, style.css, favicon.svg copied from site/ (app/: the page's modules)
 //   dist/hypercam-reveal.js, dist/deck/index.html       the reveal.js plugin and the example deck
 //   dist/deck/reveal/                                   reveal.js's dist/ files the deck uses,
 //                                                       from node_modules (npm, pinned; no CDN)
@@ -163,14 +163,11 @@ const kb = (n) => `${(n / 1024).toFixed(1)} KiB`.padStart(12);
 
 /** Raw, gzip and brotli sizes of the wasm and the JS (table text and numbers). */
 export function sizes(dist = DIST) {
+  const modules = existsSync(join(dist, 'app')) ? readdirSync(join(dist, 'app')).filter((f) => f.endsWith('.js')).sort() : [];
   const rows = [
     ['pkg/' + WASM_NAME + '_bg.wasm', 'wasm'],
     ['pkg/' + WASM_NAME + '.js', 'glue JS'],
-    ['app.js', 'page JS'],
-    ['picture.js', 'page JS'],
-    ['share.js', 'page JS'],
-    ['handout.js', 'page JS'],
-    ['state-string.js', 'page JS'],
+    ...modules.map((f) => ['app/' + f, 'page JS']),
     ['index.html', 'html'],
     ['style.css', 'css'],
   ].map(([rel, what]) => {
@@ -190,12 +187,12 @@ export function sizes(dist = DIST) {
 
 /**
  * dist/hypercam.html from the files built above (not compressed: it is for file://). Its
- * inputs: the page's files, every module next to app.js (it may import any), the glue, the
+ * inputs: the page's files, every module of app/ (main.js may import any), the glue, the
  * wasm and the script itself.
  */
 export async function buildSingleFile(dist = DIST) {
   const out = join(dist, SINGLE_FILE);
-  const js = readdirSync(dist).filter((f) => f.endsWith('.js')).map((f) => join(dist, f));
+  const js = readdirSync(join(dist, 'app')).filter((f) => f.endsWith('.js')).map((f) => join(dist, 'app', f));
   const inputs = [...['index.html', 'style.css', 'favicon.svg', 'fallback.png', 'pkg/' + WASM_NAME + '_bg.wasm', 'pkg/' + WASM_NAME + '.js']
     .map((f) => join(dist, f)), ...js, join(ROOT, 'scripts', 'single-file.mjs')];
   let result = null;

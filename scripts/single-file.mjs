@@ -5,7 +5,7 @@
 //   the wasm        gzip -9 (see compressWasm), base64, in a data block (<script type="application/octet-stream">),
 //                   decompressed in the page with DecompressionStream and handed to
 //                   wasm-bindgen's init({ module_or_path: bytes }) (nothing is fetched)
-//   the JS          app.js and the local modules it imports (the wasm-bindgen glue, ...),
+//   the JS          app/main.js and the local modules it imports (site/app/, the glue),
 //                   bundled by bundle() below into one inline <script type="module">
 //   the CSS         style.css in an inline <style>
 //   favicon.svg, fallback.png   data: URLs
@@ -33,6 +33,8 @@ const DEFAULT_DIST = join(HERE, '..', 'dist');
 export const SINGLE_FILE = 'hypercam.html';
 const GLUE = 'pkg/hypercam_web.js';
 const WASM = 'pkg/hypercam_web_bg.wasm';
+/** The page's module, from the folder's root (site/index.html's script). */
+const ENTRY = 'app/main.js';
 
 // --- The tokenizer: enough of JavaScript's lexical grammar to find the module statements ---
 
@@ -548,7 +550,7 @@ export function compressWasm(wasm) {
 }
 
 /**
- * Writes `dist/hypercam.html` from the built files in `dist` (index.html, app.js and the
+ * Writes `dist/hypercam.html` from the built files in `dist` (index.html, app/main.js and the
  * modules it imports, style.css, favicon.svg, fallback.png, pkg/).
  * @param {string} [dist]
  * @param {{ out?: string }} [options]
@@ -571,8 +573,8 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
   const packed = compressWasm(wasm);
   const base64 = packed.data.toString('base64');
 
-  const { code, modules } = bundle(join(dist, 'app.js'), { root: dist, adapt: { [GLUE]: ADAPT_GLUE } });
-  if (!modules.includes(GLUE)) throw new BundleError(`app.js does not import ${GLUE}`);
+  const { code, modules } = bundle(join(dist, ENTRY), { root: dist, adapt: { [GLUE]: ADAPT_GLUE } });
+  if (!modules.includes(GLUE)) throw new BundleError(`${ENTRY} does not import ${GLUE}`);
   // The exact text between the tags: the hashes are of it.
   const script = `\n// Hypercam in one file (scripts/single-file.mjs): the bundled modules, the wasm from #hypercam-wasm.\n`
     + `${hypercamWasmBytes.toString()}\n${code}`;
@@ -583,12 +585,18 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
   html = replaceOne(html, /<link rel="icon" href="favicon\.svg" type="image\/svg\+xml">/, `<link rel="icon" href="${dataUrl('favicon.svg', 'image/svg+xml')}" type="image/svg+xml">`, 'favicon link');
   html = replaceOne(html, /<link rel="stylesheet" href="style\.css">/, () => `<style>${style}</style>`, 'style.css link');
   // Every module preload goes: the modules are inline now (a preload of a file would be a request).
-  const preloads = html.match(/\n?<link rel="modulepreload" href="[^"]*">/g) || [];
+  const preloads = [...html.matchAll(/\n?<link rel="modulepreload" href="([^"]*)">/g)].map((m) => m[1]);
   if (preloads.length === 0) throw new BundleError('index.html: no modulepreload link (the page changed: look at single-file.mjs)');
+  // The site's page preloads every module it imports (none is found late, after its importer).
+  const missing = modules.filter((m) => m !== ENTRY && !preloads.includes(m));
+  const extra = preloads.filter((m) => !modules.includes(m));
+  if (missing.length || extra.length) {
+    throw new BundleError(`index.html: its modulepreload links are not the page's modules (${[...missing.map((m) => `missing ${m}`), ...extra.map((m) => `not a module: ${m}`)].join(', ')})`);
+  }
   html = html.replace(/\n?<link rel="modulepreload" href="[^"]*">/g, '');
   // So does the wasm's preload (the wasm is inline), and the comment on it.
   html = replaceOne(html, /\n?(?:<!--(?:(?!-->)[\s\S])*-->\n)?<link rel="preload" href="pkg\/hypercam_web_bg\.wasm"[^>]*>/, '', 'wasm preload link');
-  html = replaceOne(html, /<script type="module" src="app\.js"><\/script>/, () => `<script type="module">${script}</script>`, 'app.js script');
+  html = replaceOne(html, /<script type="module" src="app\/main\.js"><\/script>/, () => `<script type="module">${script}</script>`, 'app/main.js script');
   html = replaceOne(html, /data-src="fallback\.png"/, `data-src="${dataUrl('fallback.png', 'image/png')}"`, 'fallback picture');
   html = replaceOne(html, /(<a id="open-full"[^>]*?) href="\.\/"/, (m) => `${m[1]} href="${SINGLE_FILE}"`, 'open-full link');
   html = replaceOne(html, /<\/body>/, () => `<script id="hypercam-wasm" type="application/octet-stream" data-encoding="${packed.encoding}">\n${base64.replace(/.{1,120}/g, '$&\n')}</script>\n</body>`, '</body>');

@@ -1,12 +1,12 @@
 // Types for the JavaScript type check (`npm run lint:js`, see jsconfig.json): the page's
-// `window.hypercam` API (site/app.js makes it; the browser tests and scripts read it in
+// `window.hypercam` API (site/app/api.js makes it; the browser tests and scripts read it in
 // page.evaluate). The reports are the CLI's JSON, left untyped here.
 
 interface HypercamApi {
   /** Resolves after the first frame has been drawn. */
   ready: Promise<void>;
   /** ms from navigation start to the first frame (null before). */
-  firstFrameMs: number | null;
+  readonly firstFrameMs: number | null;
   frames(): number;
   /** The report (same JSON as `hypercam inspect`) of the state last drawn. */
   state(): any;

@@ -4,7 +4,7 @@
 // throws at build time with the file and line. (A unit test; it sits with the browser tests
 // so that `npm test` runs it.)
 import assert from 'node:assert/strict';
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -190,15 +190,26 @@ describe('the lexer', () => {
     assert.deepEqual(values('x = /[/]"/'), ['name:x', 'punct:=', 'regex:/[/]"/']);
   });
 
-  test('the statements it finds in the wasm-bindgen glue and the page', { skip: !existsSync(join(DIST, 'app.js')) && 'no dist/: run npm run build' }, () => {
+  test('the statements it finds in the wasm-bindgen glue and the page\'s folder of modules', { skip: !existsSync(join(DIST, 'app', 'main.js')) && 'no dist/: run npm run build' }, () => {
     const glue = parseModule(readFileSync(join(DIST, 'pkg', 'hypercam_web.js'), 'utf8'), 'glue');
     assert.deepEqual([...glue.exports.keys()].sort(), ['WebHandle', 'default', 'initSync']);
     assert.equal(glue.imports.length, 0);
-    const app = parseModule(readFileSync(join(ROOT, 'site', 'app.js'), 'utf8'), 'app.js');
-    assert.ok(app.imports.some((i) => i.spec === './pkg/hypercam_web.js' && i.bindings.some((b) => b.imported === 'default')));
-    const { modules } = bundle(join(DIST, 'app.js'), { root: DIST });
-    assert.equal(modules[modules.length - 1], 'app.js');
+    const main = parseModule(readFileSync(join(ROOT, 'site', 'app', 'main.js'), 'utf8'), 'app/main.js');
+    assert.ok(main.imports.some((i) => i.spec === '../pkg/hypercam_web.js' && i.bindings.some((b) => b.imported === 'default')));
+    const { modules } = bundle(join(DIST, 'app', 'main.js'), { root: DIST });
+    assert.equal(modules[modules.length - 1], 'app/main.js');
     assert.ok(modules.includes('pkg/hypercam_web.js'));
+    // Every module of the folder is the page's, bundled once, and each runs after what it imports.
+    const folder = readdirSync(join(ROOT, 'site', 'app')).filter((f) => f.endsWith('.js')).map((f) => `app/${f}`).sort();
+    assert.deepEqual(modules.filter((m) => m.startsWith('app/')).sort(), folder);
+    assert.equal(new Set(modules).size, modules.length);
+    for (const m of modules.filter((x) => x.startsWith('app/'))) {
+      const info = parseModule(readFileSync(join(ROOT, 'site', m), 'utf8'), m);
+      for (const i of info.imports) {
+        const dep = join('app', i.spec).split('\\').join('/').replace(/^app\/\.\.\//, '');
+        assert.ok(modules.indexOf(dep) < modules.indexOf(m), `${m} runs after ${dep}`);
+      }
+    }
   });
 });
 

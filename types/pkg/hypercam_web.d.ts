@@ -1,5 +1,5 @@
-// Types for the JavaScript type check (jsconfig.site.json): site/app.js imports
-// './pkg/hypercam_web.js', which `npm run build` writes into dist/pkg/ with wasm-bindgen
+// Types for the JavaScript type check (jsconfig.site.json): site/app/host.js imports
+// '../pkg/hypercam_web.js', which `npm run build` writes into dist/pkg/ with wasm-bindgen
 // (--target web, --no-typescript). This is what wasm-bindgen would declare for
 // web/src/web_entry.rs (`WebHandle`), less the wasm's internal exports: keep it in step with
 // that file (wasm-bindgen without --no-typescript writes the full one, to compare with).
@@ -15,20 +15,33 @@ export class WebHandle {
   state(): string;
   canonical(): string;
   layout(): string;
+  /** How the last frame showed the controls: 'open', 'closed' or 'none' (undefined before the first frame). */
+  panel_mode(): string | undefined;
+  /** The last frame's lesson (its lesson= name), undefined for the free camera. */
+  lesson(): string | undefined;
+  /** The canonical state to share as a link: without panel=. */
+  link_state(): string;
+  /** The canonical state for an embed: with panel=none. */
+  embed_state(): string;
+  /** The corner (CSS px) the page's link covers at the top right with panel=none; throws for a bad size. */
+  set_corner(width: number, height: number): void;
   numbers(): string;
+  /** Told the canonical state during the pass that changed it (touch no handle method there). */
   on_change(f: (canonical: string) => void): void;
   /** Told 'save-picture' or 'share' after a frame in which the user asked for it. */
   on_action(f: (name: string) => void): void;
+  /** Called after each frame (a microtask after its pass): any method of the handle may be called. */
+  on_frame(f: () => void): void;
+  /** Called with the message when the app panics (from the panic hook: call no handle method before the task ends). */
+  on_panic(f: (message: string) => void): void;
   /** The PNG of the last frame's state (the CLI's bytes); throws the reason for bad arguments. */
   png(width: number, height: number, scale: number | undefined): Uint8Array;
   /** The QR code of text: side x side modules, 1 dark; throws when no QR code holds it. */
   qr(text: string): Uint8Array;
   notice(): string;
-  /** The parse error, if any (the state is then left as it is). */
+  /** Parses and queues a state; the parse error, if any (the state is then left as it is). */
   set(state: string): string | undefined;
   test_panic(): void;
-  has_panicked(): boolean;
-  panic_message(): string | undefined;
   destroy(): void;
   set_reduced_motion(on: boolean): void;
   lessons(): string;

@@ -15,7 +15,7 @@ use glam::DQuat;
 use hypercam_core::presentation::PanelMode;
 use hypercam_core::report::{self, Report};
 use hypercam_core::scene::{self, ViewKind};
-use hypercam_core::state::{Rotation, State};
+use hypercam_core::state::{Parsed, Rotation, State, StateError};
 use hypercam_core::viewport::Rect;
 use hypercam_core::{hypersphere, quat};
 
@@ -29,9 +29,6 @@ const TRAIL_LEN: usize = 48;
 const TRAIL_STEP: f64 = 0.02;
 /// Below this width (CSS px) an open panel goes under the views instead of beside them.
 const NARROW: f32 = 760.0;
-/// The corner the page keeps for its own link with `panel=none` ("Open in Hypercam ↗", at the
-/// top right, site/app.js), CSS px: captions are shortened to clear it.
-const LINK_CORNER: (f32, f32) = (170.0, 34.0);
 /// The corner the controls button takes with `panel=closed`, points.
 const BUTTON_CORNER: (f32, f32) = (120.0, 40.0);
 /// The widest the controls drawer gets, points (at most 90% of the page).
@@ -39,8 +36,10 @@ const DRAWER_WIDTH: f32 = 340.0;
 
 pub struct HypercamApp {
     shared: SharedRef,
+    /// The state, whole as given (a given `trail=` is part of it, drawn and printed).
     state: State,
-    /// The recent path of q, shown on the hypersphere; ephemeral, so not part of the URL.
+    /// The live trail: the recent path of q while the user turns the camera, drawn after the
+    /// state's own trail; ephemeral, so not part of the URL (decision 20).
     trail: Vec<DQuat>,
     drag: Option<drag::Active>,
     /// The view rectangles of the last frame (points), for starting drags.
@@ -81,17 +80,18 @@ impl HypercamApp {
             help_open: false,
             gate: crate::repaint::RepaintGate::install(&cc.egui_ctx),
         };
-        app.apply(initial, "URL");
+        app.apply(State::parse(initial), "URL");
         crate::visuals::apply(&cc.egui_ctx, app.state.presentation.theme);
         app
     }
 
-    /// Applies a state string; on error keeps the current state and says why, naming the key.
-    fn apply(&mut self, text: &str, source: &str) {
-        let notice = match State::parse(text) {
+    /// Applies a parsed state string (parsed once, where it was given); on error keeps the
+    /// current state and says why, naming the key.
+    fn apply(&mut self, parsed: Result<Parsed, StateError>, source: &str) {
+        let notice = match parsed {
             Ok(parsed) => {
                 self.state = parsed.state;
-                self.trail = std::mem::take(&mut self.state.trail);
+                self.trail.clear();
                 self.controls.reset_from(&self.state);
                 let warnings: Vec<String> = parsed.warnings.iter().map(ToString::to_string).collect();
                 if warnings.is_empty() { String::new() } else { format!("Ignored in the {source}: {}", warnings.join("; ")) }
@@ -215,10 +215,10 @@ impl HypercamApp {
         }
     }
 
-    /// The state as drawn: with the live trail.
+    /// The state as drawn: its own trail, then the live trail.
     fn drawn_state(&self) -> State {
         let mut s = self.state.clone();
-        s.trail.clone_from(&self.trail);
+        s.trail.extend_from_slice(&self.trail);
         s
     }
 }
@@ -349,11 +349,11 @@ impl eframe::App for HypercamApp {
         // The page's tests check that a panic is shown to the user instead of a frozen canvas.
         assert!(!self.shared.borrow().panic_requested, "a test panic, requested by the page");
         let pending = self.shared.borrow_mut().pending.take();
-        if let Some(text) = pending {
+        if let Some(parsed) = pending {
             // A state given mid-drag ends the drag: the drag would otherwise overwrite it at once.
             self.drag = None;
             self.controls.end_lesson_drags();
-            self.apply(&text, "state given");
+            self.apply(Ok(parsed), "state given");
         }
         crate::visuals::apply(&ctx, self.state.presentation.theme);
         let reduced_motion = self.shared.borrow().reduced_motion;
@@ -395,12 +395,12 @@ impl eframe::App for HypercamApp {
             self.record_trail();
         }
 
-        // What the page and the controls button cover at the top right: captions clear it.
+        // What the page's link and the controls button cover at the top right: captions clear it.
         let zoom = ctx.zoom_factor();
         let corner = match mode {
             PanelMode::Open => None,
             PanelMode::Closed => Some(BUTTON_CORNER),
-            PanelMode::None => Some((LINK_CORNER.0 / zoom, LINK_CORNER.1 / zoom)),
+            PanelMode::None => self.shared.borrow().corner.map(|(w, h)| (w / zoom, h / zoom)),
         };
         let state = self.drawn_state();
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
@@ -441,9 +441,10 @@ impl eframe::App for HypercamApp {
         });
 
         let canonical = self.state.to_string();
-        let on_change = {
+        let (on_change, on_action, on_frame) = {
             let mut shared = self.shared.borrow_mut();
             shared.frames += 1;
+            shared.panel = Some(mode);
             let frame = Rc::new(frame);
             let of_report = Rc::clone(&frame);
             shared.report.set(move || of_report.json());
@@ -451,19 +452,22 @@ impl eframe::App for HypercamApp {
             let changed = canonical != shared.canonical;
             if changed {
                 shared.canonical.clone_from(&canonical);
+                shared.state.clone_from(&self.state);
             }
-            changed.then(|| shared.on_change.clone()).flatten()
+            (changed.then(|| shared.on_change.clone()).flatten(), shared.on_action.clone(), shared.on_frame.clone())
         };
-        // Called with the shared state released: the listener may call back into the handle.
+        // Called with the shared state released: the listeners may call back into the handle.
         if let Some(on_change) = on_change {
             on_change(&canonical);
         }
         let actions = std::mem::take(&mut self.controls.requested);
-        let on_action = self.shared.borrow().on_action.clone();
         if let Some(on_action) = on_action {
             for action in actions {
                 on_action(action.name());
             }
+        }
+        if let Some(on_frame) = on_frame {
+            on_frame();
         }
     }
 }

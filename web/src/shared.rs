@@ -1,5 +1,6 @@
-//! What the app and the page's JavaScript API share: the frame counter, the report and the
-//! layout of the last frame drawn, the notice, and a state string waiting to be applied.
+//! What the app and the page's JavaScript API share: the frame counter, the state, report and
+//! layout of the last frame drawn, the notice, a parsed state waiting to be applied, and what
+//! the page tells the app (the corner its link covers, reduced motion).
 //!
 //! The app leaves the report, the layout and the numbers after it has built the frame's
 //! display lists from the same state, so `window.hypercam.state()` returns the numbers that
@@ -9,12 +10,17 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use eframe::egui;
+use hypercam_core::presentation::PanelMode;
+use hypercam_core::state::{Parsed, State};
 
 /// The shared cell (the page is single-threaded).
 pub type SharedRef = Rc<RefCell<Shared>>;
 
 /// A listener the page gives the app: told a string (the canonical state, or an action's name).
 pub type Listener = Rc<dyn Fn(&str)>;
+
+/// Told after each frame (the page's frame callback).
+pub type FrameListener = Rc<dyn Fn()>;
 
 /// What the app asks the page to do, outside the canvas: the page's JavaScript does it after
 /// the frame (a download, an overlay of HTML, the clipboard: none of it is egui's).
@@ -49,14 +55,26 @@ pub struct Shared {
     pub numbers: Deferred,
     /// The canonical state string of the last frame (without the live trail).
     pub canonical: String,
+    /// The state of the last frame (without the live trail): `canonical` parsed, for what the
+    /// page asks of it (its lesson, its share links) without parsing it again.
+    pub state: State,
+    /// How the controls were shown in the last frame (`panel=`, or the page size's default).
+    pub panel: Option<PanelMode>,
+    /// The corner at the top right that the page covers with its own link when `panel=none`
+    /// ("Open in Hypercam ↗"), CSS px `(width, height)`: captions are shortened to clear it.
+    /// Told by the page (`set_corner`), which measures its link; none until then.
+    pub corner: Option<(f32, f32)>,
     /// Told the canonical state whenever it changes (the page writes it to the URL hash).
     pub on_change: Option<Listener>,
     /// Told the name of each [`PageAction`] the app asks for, after the frame that asked.
     pub on_action: Option<Listener>,
+    /// Told after each frame, once the frame's state, report and layout are final.
+    pub on_frame: Option<FrameListener>,
     /// The notice shown to the user (e.g. a bad URL hash), empty when none.
     pub notice: String,
-    /// A state string to apply at the next frame (from `set()` or a hash change).
-    pub pending: Option<String>,
+    /// A state to apply at the next frame (from `set()` or a hash change), parsed once, when
+    /// it was given.
+    pub pending: Option<Parsed>,
     /// Asks the app to panic at its next frame (tests of the page's panic display).
     pub panic_requested: bool,
     /// Set by the app at start so the API can wake it up.
@@ -67,8 +85,8 @@ pub struct Shared {
 }
 
 impl Shared {
-    /// Queues a state string and asks for a frame.
-    pub fn request(&mut self, state: String) {
+    /// Queues a parsed state and asks for a frame.
+    pub fn request(&mut self, state: Parsed) {
         self.pending = Some(state);
         if let Some(ctx) = &self.ctx {
             ctx.request_repaint();

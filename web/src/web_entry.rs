@@ -1,15 +1,64 @@
 //! The wasm entry: a handle the page's JavaScript starts the app with and reads from.
 //! (Compiled for wasm32 only.)
+//!
+//! The page never takes the state string apart: it asks the handle (the lesson, the panel
+//! mode, the share links), and gives states to `set()`, which parses them once.
 
 use std::cell::RefCell;
 use std::rc::Rc;
 
+use hypercam_core::presentation::PanelMode;
+use hypercam_core::state::State;
 use wasm_bindgen::prelude::*;
 
 use crate::app::HypercamApp;
 use crate::shared::{Shared, SharedRef};
 
-/// The page's handle on the app (`window.hypercam` wraps it, see `site/app.js`).
+thread_local! {
+    /// The page's panic listener (`on_panic`): one for the wasm instance, whose panic hook is
+    /// process-wide; the latest handle's listener replaces the one before.
+    static PANIC_LISTENER: RefCell<Option<js_sys::Function>> = const { RefCell::new(None) };
+}
+
+/// Installs, once, the panic hook that tells the page's listener (after the hooks before it:
+/// eframe's, which logs the panic and stops its runner).
+fn install_panic_hook() {
+    static INSTALLED: std::sync::Once = std::sync::Once::new();
+    INSTALLED.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            previous(info);
+            let message = JsValue::from_str(&info.to_string());
+            // `try_with`/`try_borrow`: a panic while the listener is being replaced, or during
+            // teardown, tells no one rather than panicking in the hook.
+            let _ = PANIC_LISTENER.try_with(|l| {
+                if let Ok(l) = l.try_borrow()
+                    && let Some(f) = l.as_ref()
+                {
+                    let _ = f.call1(&JsValue::NULL, &message);
+                }
+            });
+        }));
+    });
+}
+
+/// Calls `f` in a microtask: after the frame's pass, once eframe is done with it (its focus
+/// moves included) and the handle is free to be called, even to be destroyed.
+fn later(f: &js_sys::Function) {
+    let f = f.clone();
+    wasm_bindgen_futures::spawn_local(async move {
+        let _ = f.call0(&JsValue::NULL);
+    });
+}
+
+/// The state string of `state` with its `panel=` set to `panel` (`None`: left out).
+fn with_panel(state: &State, panel: Option<PanelMode>) -> String {
+    let mut s = state.clone();
+    s.presentation.panel = panel;
+    s.to_string()
+}
+
+/// The page's handle on the app (`window.hypercam` wraps it, see `site/app/`).
 #[wasm_bindgen]
 pub struct WebHandle {
     runner: eframe::WebRunner,
@@ -51,6 +100,47 @@ impl WebHandle {
         self.shared.borrow_mut().layout.text()
     }
 
+    /// How the last frame showed the controls: `open`, `closed` or `none` (the state's
+    /// `panel=`, or the default for the page's size); undefined before the first frame.
+    pub fn panel_mode(&self) -> Option<String> {
+        self.shared.borrow().panel.map(|p| p.name().to_owned())
+    }
+
+    /// The lesson of the last frame's state (its `lesson=` name), undefined for the free camera.
+    pub fn lesson(&self) -> Option<String> {
+        self.shared.borrow().state.lesson.map(|l| l.info().name.to_owned())
+    }
+
+    /// The state to share as a link: the last frame's canonical state without its `panel=`
+    /// (a student's screen picks its own).
+    pub fn link_state(&self) -> String {
+        with_panel(&self.shared.borrow().state, None)
+    }
+
+    /// The state for an embed (a slide): the last frame's canonical state with `panel=none`.
+    pub fn embed_state(&self) -> String {
+        with_panel(&self.shared.borrow().state, Some(PanelMode::None))
+    }
+
+    /// The corner at the top right that the page covers with its own link while `panel=none`,
+    /// in CSS px: the views' captions are shortened to clear it. Throws for a size that is not
+    /// a finite number of CSS px from 0 to 10000.
+    pub fn set_corner(&self, width: f64, height: f64) -> Result<(), JsValue> {
+        let ok = |v: f64| v.is_finite() && (0.0..=10_000.0).contains(&v);
+        if !ok(width) || !ok(height) {
+            return Err(JsValue::from_str(&format!("set_corner: {width} x {height} is not a size in CSS px from 0 to 10000")));
+        }
+        let mut shared = self.shared.borrow_mut();
+        let corner = Some((width as f32, height as f32));
+        if shared.corner != corner {
+            shared.corner = corner;
+            if let Some(ctx) = &shared.ctx {
+                ctx.request_repaint();
+            }
+        }
+        Ok(())
+    }
+
     /// The numbers the panel showed in the last frame (JSON `[[label, text], ...]`).
     pub fn numbers(&self) -> String {
         self.shared.borrow_mut().numbers.text()
@@ -69,6 +159,20 @@ impl WebHandle {
         self.shared.borrow_mut().on_action = Some(Rc::new(move |s: &str| {
             let _ = f.call1(&JsValue::NULL, &JsValue::from_str(s));
         }));
+    }
+
+    /// Calls `f()` after each frame, once its state, report and layout are final (in a
+    /// microtask after the pass: the page may call any method of the handle from it).
+    pub fn on_frame(&self, f: js_sys::Function) {
+        self.shared.borrow_mut().on_frame = Some(Rc::new(move || later(&f)));
+    }
+
+    /// Calls `f(message)` when the app panics (from the panic hook: the wasm instance is
+    /// stopping, so `f` must not call the handle back before its own task ends). The latest
+    /// handle's listener is the one told.
+    pub fn on_panic(&self, f: js_sys::Function) {
+        install_panic_hook();
+        PANIC_LISTENER.with(|l| *l.borrow_mut() = Some(f));
     }
 
     /// The PNG of the state the last frame drew, at `width` x `height` device px and `scale`
@@ -91,14 +195,16 @@ impl WebHandle {
         self.shared.borrow().notice.clone()
     }
 
-    /// Queues a state string for the next frame; returns the parse error, if any, at once
-    /// (the state is then left as it is).
-    pub fn set(&self, state: String) -> Option<String> {
-        if let Err(e) = hypercam_core::state::State::parse(&state) {
-            return Some(e.to_string());
+    /// Parses a state string and queues it for the next frame (which applies it as parsed);
+    /// returns the parse error, if any, at once (the state is then left as it is).
+    pub fn set(&self, state: &str) -> Option<String> {
+        match State::parse(state) {
+            Ok(parsed) => {
+                self.shared.borrow_mut().request(parsed);
+                None
+            }
+            Err(e) => Some(e.to_string()),
         }
-        self.shared.borrow_mut().request(state);
-        None
     }
 
     /// Makes the app panic at its next frame, so the page's panic display can be tested.
@@ -110,14 +216,7 @@ impl WebHandle {
         }
     }
 
-    pub fn has_panicked(&self) -> bool {
-        self.runner.has_panicked()
-    }
-
-    pub fn panic_message(&self) -> Option<String> {
-        self.runner.panic_summary().map(|s| s.message())
-    }
-
+    /// Stops the renderer (its frames and listeners); the handle's reads still answer.
     pub fn destroy(&self) {
         self.runner.destroy();
     }

@@ -2,9 +2,9 @@
 // an animation changes the state every frame), the notice is about the latest navigation, and
 // set() resolves with what was drawn.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
+import { after, before, describe, test } from 'node:test';
 import { launch, layout, settle, state, watch } from '../support/helpers.mjs';
-import { circleFor } from '../support/gl-frames.mjs';
+import { circlePoint } from '../support/gl-frames.mjs';
 
 let browser;
 before(async () => {
@@ -113,69 +113,116 @@ test('set() resolves with the report of the state it drew', async () => {
   await page.close();
 });
 
-/** Counts the page's `history.replaceState` calls in `window.__hashWrites` (`failFirst`: the first one throws, as Safari's does over its limit). */
+/**
+ * Records the page's `history.replaceState` calls in `window.__hashWrites`, each with the page's
+ * time (`failFirst`: the first one throws, as Safari's does over its limit).
+ */
 function countHashWrites({ failFirst }) {
   const original = history.replaceState.bind(history);
-  window.__hashWrites = 0;
+  window.__hashWrites = [];
   history.replaceState = (...args) => {
-    window.__hashWrites++;
-    if (failFirst && window.__hashWrites === 1) throw new DOMException('Attempt to use history.replaceState() more than 100 times per 30 seconds', 'SecurityError');
+    window.__hashWrites.push(performance.now());
+    if (failFirst && window.__hashWrites.length === 1) throw new DOMException('Attempt to use history.replaceState() more than 100 times per 30 seconds', 'SecurityError');
     return original(...args);
   };
 }
 
-/** A page at `hash` that counts its hash writes (`countHashWrites`), drawn and settled, its errors watched. */
-async function countingPage(hash, { failFirst }) {
-  const page = watch(await browser.context.newPage());
-  await page.addInitScript(countHashWrites, { failFirst });
-  await page.goto(`${browser.origin}/#${hash}`);
-  await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 30_000 });
-  await settle(page);
-  await page.waitForTimeout(400);
-  return page;
-}
-
-/** A drag of `ms` in the world view, a move every 20 ms (as fast as a hand); returns the moves made. */
-async function dragFor(page, ms) {
-  const { world } = (await layout(page)).views;
-  const c = { x: world.x + world.w / 2, y: world.y + world.h / 2 };
-  await page.mouse.move(c.x, c.y);
-  await page.mouse.down();
-  const moves = await circleFor(page, c, 80, ms, { pauseMs: 20 });
-  await page.mouse.up();
-  return moves;
-}
-
-test('a drag writes the hash about once a second, and its end state 250 ms after it stops', async () => {
-  const page = await countingPage('q=1,0,0,0', { failFirst: false });
-  const before = await page.evaluate(() => window.__hashWrites);
-  const moves = await dragFor(page, 3000);
-  const during = (await page.evaluate(() => window.__hashWrites)) - before;
-  // 3 s of dragging: a write at its start and one a second after (a 250 ms throttle made 12).
-  assert.ok(during >= 2 && during <= 5, `${during} writes in a 3 s drag of ${moves} moves`);
-  await settle(page);
-  await page.waitForTimeout(400);
-  const { state: drawn } = await state(page);
-  assert.notEqual(drawn, 'q=1,0,0,0', 'the drag turned the camera');
-  assert.equal(decodeURIComponent(await page.evaluate(() => location.hash.slice(1))), drawn, 'the hash is the state drawn');
-  // A click-like change long after the last write reaches the URL at once.
-  // From the frame that drew it (set() resolves then), not from the call: a frame on SwiftShader takes 100 ms or more.
-  const took = await page.evaluate(async () => {
-    await window.hypercam.set('q=0,1,0,0');
-    const drawn = performance.now();
-    while (location.hash !== '#q=0,1,0,0') await new Promise((r) => setTimeout(r, 5));
-    return performance.now() - drawn;
+// Time is the subject here: these pages run on a clock the test drives (Playwright's, for the
+// whole page: its timers, its animation frames and so eframe's frames, performance.now()), so
+// what is asserted is what the page decides at each moment of its own time, however slow the
+// machine. The rule itself, to the millisecond: tests/node/hash-schedule.test.mjs.
+describe('the hash write schedule, on a clock the test drives', () => {
+  let clocked;
+  before(async () => {
+    clocked = await launch();
+    await clocked.context.clock.install();
   });
-  assert.ok(took < 150, `the hash followed the drawn set() in ${took.toFixed(0)} ms`);
-  assert.deepEqual(page.consoleErrors, []);
-  await page.close();
-});
+  after(async () => {
+    await clocked?.close();
+  });
 
-test('a hash write the browser refuses (Safari over its limit) is made again a second later', async () => {
-  const page = await countingPage('q=1,0,0,0', { failFirst: true });
-  await page.evaluate(() => window.hypercam.set('q=0,0,1,0'));
-  await page.waitForFunction(() => location.hash === '#q=0,0,1,0', null, { timeout: 5_000 });
-  assert.ok((await page.evaluate(() => window.__hashWrites)) >= 2, 'the refused write was made again');
-  assert.deepEqual(page.consoleErrors, []);
-  await page.close();
+  /** Lets `ms` of the page's time pass: its timers and frames run in order. */
+  const pass = (ms) => clocked.context.clock.runFor(ms);
+  const now = (page) => page.evaluate(() => performance.now());
+  const writes = (page) => page.evaluate(() => window.__hashWrites);
+
+  /** A page at `hash`, drawn, that records its hash writes (`countHashWrites`); its time then stops and moves only by pass(). */
+  async function clockedPage(hash, { failFirst }) {
+    await clocked.context.clock.resume(); // time flows while the page loads
+    const page = watch(await clocked.context.newPage());
+    await page.addInitScript(countHashWrites, { failFirst });
+    await page.goto(`${clocked.origin}/#${hash}`);
+    await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 60_000 });
+    await settle(page);
+    await clocked.context.clock.pauseAt(await page.evaluate(() => Date.now() + 1000));
+    await pass(1000); // the state at rest, its last write long ago
+    return page;
+  }
+
+  test('a drag writes the hash at once, then once a second, and its end state when it has rested 250 ms', async () => {
+    const page = await clockedPage('q=1,0,0,0', { failFirst: false });
+    const before = (await writes(page)).length;
+    const { world } = (await layout(page)).views;
+    const c = { x: world.x + world.w / 2, y: world.y + world.h / 2 };
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.down();
+    await pass(20);
+    // 125 moves, one every 20 ms of the page's time: a drag of 2.5 s.
+    let firstMove = 0;
+    let lastMove = 0;
+    for (let i = 1; i <= 125; i++) {
+      const p = circlePoint(c, 80, i, 60);
+      await page.mouse.move(p.x, p.y);
+      if (i === 1) firstMove = await now(page);
+      lastMove = await now(page);
+      await pass(20);
+    }
+    await page.mouse.up();
+    await pass(3000);
+    const all = (await writes(page)).slice(before);
+    const during = all.filter((t) => t <= lastMove + 20);
+    // A frame (16.7 ms) and a move (20 ms) are the page's steps: a change is seen within them.
+    const STEP = 40;
+    assert.equal(during.length, 3, `during the drag: at its start and a second and two seconds later (${all.map((t) => (t - firstMove).toFixed(0))})`);
+    assert.ok(during[0] - firstMove >= 0 && during[0] - firstMove <= STEP, 'the first change after a rest at once');
+    for (const i of [1, 2]) {
+      const gap = during[i] - during[i - 1];
+      assert.ok(gap >= 1000 && gap <= 1000 + STEP, `a second after the change after the last write (${gap.toFixed(0)} ms)`);
+    }
+    assert.equal(all.length, 4, 'and once more, when it stops');
+    const rested = all[3] - lastMove;
+    assert.ok(rested >= 250 && rested <= 250 + STEP, `the end state 250 ms after the last change (${rested.toFixed(0)} ms)`);
+    const { state: drawn } = await state(page);
+    assert.notEqual(drawn, 'q=1,0,0,0', 'the drag turned the camera');
+    assert.equal(decodeURIComponent(await page.evaluate(() => location.hash.slice(1))), drawn, 'the hash is the state drawn');
+
+    // A click-like change long after the last write reaches the URL at once: in the same
+    // moment of the page's time as the frame that drew it (set() resolves then).
+    await page.evaluate(() => {
+      window.hypercam.set('q=0,1,0,0').then(() => { window.__drawnAt = performance.now(); });
+    });
+    await pass(40);
+    const [drawnAt, hash, last] = await page.evaluate(() => [window.__drawnAt, location.hash, window.__hashWrites.at(-1)]);
+    assert.equal(hash, '#q=0,1,0,0');
+    assert.equal(last, drawnAt, 'written at the time of the frame that drew it');
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('a hash write the browser refuses (Safari over its limit) is made again a second later', async () => {
+    // A hash in canonical form: the page has nothing to write at the start.
+    const page = await clockedPage('q=0,0,1,0', { failFirst: true });
+    assert.deepEqual(await writes(page), []);
+    await page.evaluate(() => { window.hypercam.set('q=0,1,0,0'); });
+    await pass(40);
+    assert.equal((await writes(page)).length, 1, 'written at once');
+    assert.equal(await page.evaluate(() => location.hash), '#q=0,0,1,0', 'and refused');
+    await pass(1000);
+    const all = await writes(page);
+    assert.equal(all.length, 2, 'made again');
+    assert.equal(all[1] - all[0], 1000, 'a second later');
+    assert.equal(await page.evaluate(() => location.hash), '#q=0,1,0,0');
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
 });

@@ -4,8 +4,6 @@
 // with the CLI's own renderer (tiny-skia, web/src/picture.rs), so its bytes are those of
 // `hypercam render STATE --size WxH [--scale S]` for the same canonical state.
 
-import { lessonName } from './state-string.js';
-
 /** A 1080p slide, unless asked otherwise (also the print handout's picture). */
 export const DEFAULT_SIZE = { width: 1920, height: 1080 };
 
@@ -43,10 +41,9 @@ export function pictureOptions(options) {
 /**
  * The file name of a saved picture: after the lesson (`hypercam-euler.png`), or
  * `hypercam.png` for the free camera.
- * @param {string} canonical
+ * @param {string | undefined} lesson  the lesson's name (the handle's lesson())
  */
-export function pictureName(canonical) {
-  const lesson = lessonName(canonical);
+export function pictureName(lesson) {
   return lesson ? `hypercam-${lesson}.png` : 'hypercam.png';
 }
 

@@ -4,9 +4,10 @@
 // reads it from some 10 m), the link itself, *Copy link* and *Copy embed code* (the iframe
 // snippet for a slide, with panel=none). The S key's sibling: L opens it, Esc or Close shuts
 // it. The QR code's modules come from the wasm (web/src/share.rs, the `qrcode` crate); this
-// file only draws them, each module a square of whole device pixels.
-
-import { shareStates, stateUrl } from './state-string.js';
+// file only draws them, each module a square of whole device pixels. The states to share come
+// from the app too (the link without panel=, the embed with panel=none: decision 61).
+import { Bindings } from './events.js';
+import { stateUrl } from './location.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -67,61 +68,79 @@ function drawCode(modules) {
   return device / ratio;
 }
 
-let opener = null; // the element that had the focus before, given it back on close
-/** Gives the focus back to `el` (app.js sets its own: the canvas takes it only by its leave). */
-let giveFocus = (el) => el.focus();
+export class Share {
+  #bindings = new Bindings();
+  /** @type {Element | null} The element that had the focus before, given it back on close. */
+  #opener = null;
 
-/**
- * How the focus goes back to the element that had it when the overlay closes.
- * @param {(el: HTMLElement) => void} fn
- */
-export function onShareClose(fn) {
-  giveFocus = fn;
-}
-
-/** Is the overlay shown? */
-export const shareOpen = () => !$('share').hidden;
-
-/**
- * Opens the overlay for the state `canonical`; `qr(text)` gives the QR code's modules (it
- * throws for a text too long for any QR code).
- * @param {string} canonical
- * @param {(text: string) => Uint8Array} qr
- */
-export function openShare(canonical, qr) {
-  const { full, embed } = shareStates(canonical);
-  const link = stateUrl(full);
-  const linkField = /** @type {HTMLInputElement} */ ($('share-link'));
-  const embedField = /** @type {HTMLTextAreaElement} */ ($('share-embed'));
-  linkField.value = link;
-  embedField.value = embedCode(stateUrl(embed));
-  $('share-status').textContent = '';
-  const notes = [];
-  if (location.protocol === 'file:') {
-    notes.push('This link is a file on this computer: others cannot open it. Put the site on a web server (npm run build writes it) to share it.');
+  /**
+   * @param {(el: HTMLElement) => void} giveFocus  gives the focus back to `el` when the overlay
+   *   closes (focus.js: the canvas takes it only from the guard's own door)
+   */
+  constructor(giveFocus) {
+    this.giveFocus = giveFocus;
   }
-  $('share').hidden = false;
-  try {
-    const px = drawCode(qr(link));
-    $('share-qr').hidden = false;
-    if (px < MIN_MODULE_PX) notes.push(`The code's squares are ${px} px here: too small for the back row. A larger window, or a shorter state, makes them larger.`);
-  } catch (e) {
-    $('share-qr').hidden = true;
-    notes.push(String(e && e.message ? e.message : e));
-  }
-  $('share-note').textContent = notes.join(' ');
-  $('share-note').hidden = notes.length === 0;
-  if (!opener) opener = document.activeElement;
-  // Without scrolling: in a small frame the column would scroll the code's neighbour away.
-  $('share-close').focus({ preventScroll: true });
-}
 
-export function closeShare() {
-  if (!shareOpen()) return;
-  $('share').hidden = true;
-  const back = /** @type {HTMLElement | null} */ (opener);
-  opener = null;
-  if (back && typeof back.focus === 'function') giveFocus(back);
+  bind() {
+    const b = this.#bindings;
+    b.listen($('share-close'), 'click', () => this.close());
+    b.listen($('share-copy-link'), 'click', () => copy(/** @type {HTMLInputElement} */ ($('share-link'))));
+    b.listen($('share-copy-embed'), 'click', () => copy(/** @type {HTMLTextAreaElement} */ ($('share-embed'))));
+    // A click on the dimmed backdrop (not on the card) closes it too.
+    b.listen($('share'), 'click', (e) => {
+      if (e.target === $('share')) this.close();
+    });
+  }
+
+  unbind() {
+    this.#bindings.release();
+  }
+
+  /** Is the overlay shown? */
+  get open() {
+    return !$('share').hidden;
+  }
+
+  /**
+   * Opens the overlay for the states `link` (to open in a tab) and `embed` (for a slide);
+   * `qr(text)` gives the QR code's modules (it throws for a text too long for any QR code).
+   * @param {{ link: string, embed: string }} states
+   * @param {(text: string) => Uint8Array} qr
+   */
+  show({ link: linkState, embed }, qr) {
+    const link = stateUrl(linkState);
+    const linkField = /** @type {HTMLInputElement} */ ($('share-link'));
+    const embedField = /** @type {HTMLTextAreaElement} */ ($('share-embed'));
+    linkField.value = link;
+    embedField.value = embedCode(stateUrl(embed));
+    $('share-status').textContent = '';
+    const notes = [];
+    if (location.protocol === 'file:') {
+      notes.push('This link is a file on this computer: others cannot open it. Put the site on a web server (npm run build writes it) to share it.');
+    }
+    $('share').hidden = false;
+    try {
+      const px = drawCode(qr(link));
+      $('share-qr').hidden = false;
+      if (px < MIN_MODULE_PX) notes.push(`The code's squares are ${px} px here: too small for the back row. A larger window, or a shorter state, makes them larger.`);
+    } catch (e) {
+      $('share-qr').hidden = true;
+      notes.push(String(e && e.message ? e.message : e));
+    }
+    $('share-note').textContent = notes.join(' ');
+    $('share-note').hidden = notes.length === 0;
+    if (!this.#opener) this.#opener = document.activeElement;
+    // Without scrolling: in a small frame the column would scroll the code's neighbour away.
+    $('share-close').focus({ preventScroll: true });
+  }
+
+  close() {
+    if (!this.open) return;
+    $('share').hidden = true;
+    const back = /** @type {HTMLElement | null} */ (this.#opener);
+    this.#opener = null;
+    if (back && typeof back.focus === 'function') this.giveFocus(back);
+  }
 }
 
 /**
@@ -148,11 +167,3 @@ async function copy(field) {
   }
   status.textContent = copied ? 'Copied.' : 'Selected: press Ctrl+C (⌘C) to copy.';
 }
-
-$('share-close').addEventListener('click', closeShare);
-$('share-copy-link').addEventListener('click', () => copy(/** @type {HTMLInputElement} */ ($('share-link'))));
-$('share-copy-embed').addEventListener('click', () => copy(/** @type {HTMLTextAreaElement} */ ($('share-embed'))));
-// A click on the dimmed backdrop (not on the card) closes it too.
-$('share').addEventListener('click', (e) => {
-  if (e.target === $('share')) closeShare();
-});

@@ -1,0 +1,89 @@
+// @ts-check
+// What the app asks the page to do, and printing (decisions 59-61): save the picture (S, the
+// panel's button: the CLI's own PNG, picture.js), share the state (L, the button: share.js),
+// and print a handout instead of the canvas (Ctrl+P, keyboard.js, or the browser's own Print:
+// handout.js).
+import { Bindings } from './events.js';
+import { errorText } from './host.js';
+import { Handout } from './handout.js';
+import { stateUrl } from './location.js';
+import { FREE_CAMERA_TITLE, lessonInfo } from './mirror.js';
+import { DEFAULT_SIZE, download, pictureName } from './picture.js';
+
+export class Actions {
+  #bindings = new Bindings();
+  #handout = new Handout();
+  /** @type {Map<string, any>} the lessons' texts, by name */
+  #texts = new Map();
+
+  /**
+   * @param {import('./host.js').Host} host
+   * @param {{ notice: import('./notice.js').Notice, share: import('./share.js').Share,
+   *   png: (options?: object) => Promise<Uint8Array> }} page  png: the API's png()
+   */
+  constructor(host, { notice, share, png }) {
+    this.host = host;
+    this.notice = notice;
+    this.share = share;
+    this.png = png;
+  }
+
+  bind() {
+    const b = this.#bindings;
+    b.add(this.host.on('action', (name) => {
+      if (name === 'save-picture') this.savePicture();
+      else if (name === 'share') this.openShare();
+    }));
+    // The browser's own Print (its menu): the handout is filled now if it is out of date (its
+    // picture may then still be decoding: Ctrl+P, which waits for it, is the sure way).
+    b.listen(window, 'beforeprint', () => {
+      const h = this.host;
+      if (!h.live || h.firstFrameMs === null || this.#handout.shows(h.handle.canonical())) return;
+      try {
+        this.#prepare();
+      } catch {
+        // printed without the picture
+      }
+    });
+  }
+
+  unbind() {
+    this.#bindings.release();
+  }
+
+  savePicture() {
+    const name = pictureName(this.host.handle.lesson());
+    this.png().then((bytes) => download(bytes, name), (e) => this.notice.show(`The picture could not be saved (${errorText(e)}).`));
+  }
+
+  openShare() {
+    const h = this.host.handle;
+    this.share.show({ link: h.link_state(), embed: h.embed_state() }, (text) => h.qr(text));
+  }
+
+  /** Prints the handout once its picture is ready. */
+  async print() {
+    try {
+      await this.#prepare();
+    } catch (e) {
+      this.notice.show(`The handout's picture could not be made (${errorText(e)}); printing without it.`);
+    }
+    window.print();
+  }
+
+  /** The handout of the state last drawn; resolves once its picture is decoded. */
+  #prepare() {
+    const h = this.host.handle;
+    const info = lessonInfo(h, this.#texts);
+    const title = info ? `Hypercam: ${info.title}` : FREE_CAMERA_TITLE;
+    const png = h.png(DEFAULT_SIZE.width, DEFAULT_SIZE.height, undefined);
+    return this.#handout.fill({
+      canonical: h.canonical(),
+      link: stateUrl(h.link_state()),
+      png,
+      title,
+      text: info ? info.text : '',
+      numbers: JSON.parse(h.numbers() || 'null') || [],
+    });
+  }
+}

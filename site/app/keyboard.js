@@ -1,0 +1,97 @@
+// @ts-check
+// Keys: the deck's go to the deck (decisions 45, 48).
+//
+// In a slide, the keys a deck navigates with go to the parent (messages.js posts them as
+// reveal.js's own `triggerKey(keyCode)`: reveal then does exactly what it does for that key in
+// the deck, its fragments, navigationMode and rtl, the overview on Esc/O, pause on B and period,
+// fullscreen on F, the deck's own key bindings; and as {namespace: 'hypercam', eventName: 'key'}
+// for other deck tools). Only unmodified keys go: Shift+arrows and the app's own keys stay in
+// the app, and nothing typed into a text field (eframe's input while an egui text field is
+// edited) is forwarded. Tab always goes to the browser (eframe would preventDefault it to move
+// its own focus), so it leaves the canvas. While the Share overlay is open it has the keyboard;
+// Ctrl+P prints the handout, Ctrl+S is left to the browser.
+import { Bindings } from './events.js';
+
+/** reveal.js's key codes (js/controllers/keyboard.js) of the keys forwarded to the deck. */
+const DECK_KEY_CODES = new Set([
+  37, 38, 39, 40, // ArrowLeft, ArrowUp, ArrowRight, ArrowDown
+  33, 34, // PageUp, PageDown
+  32, 36, 35, // Space, Home, End
+  78, 80, // N, P
+  27, 79, // Esc, O: the overview
+  70, // F: fullscreen
+  66, 190, // B, period: pause (black screen)
+]);
+
+const TEXT_INPUTS = ['button', 'checkbox', 'radio', 'range', 'submit', 'reset'];
+const isTextEntry = (el) => !!el && (el.isContentEditable || el instanceof HTMLTextAreaElement || el instanceof HTMLSelectElement
+  || (el instanceof HTMLInputElement && !TEXT_INPUTS.includes(el.type)));
+
+export class Keyboard {
+  #bindings = new Bindings();
+
+  /**
+   * @param {import('./host.js').Host} host
+   * @param {{ share: import('./share.js').Share, print: () => void }} page
+   *   the Share overlay (it has the keyboard while open), and printing the handout
+   */
+  constructor(host, { share, print }) {
+    this.host = host;
+    this.share = share;
+    this.print = print;
+  }
+
+  /** A key for the deck: in a slide, unmodified, not typed into a text field. @param {KeyboardEvent} e */
+  isDeckKey(e) {
+    return this.host.embedded && DECK_KEY_CODES.has(e.keyCode) && !e.shiftKey && !e.ctrlKey && !e.altKey && !e.metaKey
+      && !e.isComposing && !isTextEntry(e.target);
+  }
+
+  bind() {
+    const b = this.#bindings;
+    b.listen(window, 'keydown', (e) => this.#keydown(e), true);
+    b.listen(window, 'keyup', (e) => {
+      if (e.key === 'Tab' || this.isDeckKey(e) || this.share.open) e.stopImmediatePropagation();
+    }, true);
+  }
+
+  unbind() {
+    this.#bindings.release();
+  }
+
+  /** @param {KeyboardEvent} e */
+  #keydown(e) {
+    if (e.key === 'Tab') {
+      e.stopImmediatePropagation(); // not to eframe: the browser moves the focus on
+      return;
+    }
+    if (this.share.open) {
+      // The overlay has the keyboard: Esc closes it (it does not go to the deck), the rest is
+      // the overlay's buttons' and fields'.
+      e.stopImmediatePropagation();
+      if (e.key === 'Escape') {
+        e.preventDefault();
+        this.share.close();
+      }
+      return;
+    }
+    // Ctrl+P and Ctrl+S are the browser's (eframe would swallow them: it prevents their default
+    // for apps that take them): Ctrl+P prints the handout once its picture is ready, Ctrl+S
+    // saves the page (the single offline file saves itself whole).
+    const browserKey = (e.ctrlKey || e.metaKey) && !e.altKey && !e.shiftKey;
+    if (browserKey && (e.key === 's' || e.key === 'S')) {
+      e.stopImmediatePropagation();
+      return;
+    }
+    if (browserKey && (e.key === 'p' || e.key === 'P') && this.host.handle && this.host.firstFrameMs !== null) {
+      e.stopImmediatePropagation();
+      e.preventDefault();
+      this.print();
+      return;
+    }
+    if (!this.isDeckKey(e)) return;
+    e.preventDefault();
+    e.stopImmediatePropagation();
+    this.host.emit('deck-key', { key: e.key, code: e.code, keyCode: e.keyCode });
+  }
+}
