@@ -5,7 +5,8 @@
 // history.replaceState (no history entries), at the pace WriteSchedule decides. A hash the
 // user goes to always wins: the page writes none of its own until that state is drawn, and a
 // refused one stays in the address bar as typed until the next navigation or a change made in
-// the app. Each write is `published` on the host (the deck hears of it, the corner link follows).
+// the app, and a navigation whose hashchange has not arrived yet is not written over. Each write
+// is `published` on the host (the deck hears of it, the corner link follows).
 import { Bindings } from './events.js';
 import { WriteSchedule } from './schedule.js';
 
@@ -36,6 +37,12 @@ export class Location {
   #navigations = 0;
   /** The user's latest hash was refused: it stays as typed. */
   #refused = false;
+  /**
+   * The hash as the page last saw it: written, or gone to (a hashchange handled). Another one in
+   * the address bar is a navigation whose hashchange is still on its way (a busy page may run a
+   * timer first): the page writes nothing over it.
+   */
+  #seen = hashState();
 
   /**
    * @param {import('./host.js').Host} host
@@ -55,7 +62,10 @@ export class Location {
       if (byUser) this.#refused = false;
       this.schedule.changed();
     }));
-    b.listen(window, 'hashchange', (e) => this.#navigated(hashOfUrl(e.newURL)));
+    b.listen(window, 'hashchange', (e) => {
+      this.#seen = hashOfUrl(e.newURL);
+      this.#navigated(this.#seen);
+    });
     b.add(() => this.schedule.cancel());
   }
 
@@ -67,12 +77,13 @@ export class Location {
   #write() {
     // A user's navigation is on its way, or was refused and stays as typed: writing the state
     // now would undo it.
-    if (this.#navigations > 0 || this.#refused) return 'skipped';
+    if (this.#navigations > 0 || this.#refused || hashState() !== this.#seen) return 'skipped';
     const canonical = this.host.canonical;
     const target = stateUrl(canonical);
     let outcome = /** @type {import('./schedule.js').Outcome} */ ('written');
     try {
       if (target !== location.href) history.replaceState(history.state, '', target);
+      this.#seen = hashState();
     } catch {
       outcome = 'refused'; // over the browser's limit of writes (Safari): again a second later
     }

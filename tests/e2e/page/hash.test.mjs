@@ -174,7 +174,7 @@ describe('the hash write schedule, on a clock the test drives', () => {
       const p = circlePoint(c, 80, i, 60);
       await page.mouse.move(p.x, p.y);
       if (i === 1) firstMove = await now(page);
-      lastMove = await now(page);
+      if (i === 125) lastMove = await now(page);
       await pass(20);
     }
     await page.mouse.up();
@@ -196,15 +196,49 @@ describe('the hash write schedule, on a clock the test drives', () => {
     assert.notEqual(drawn, 'q=1,0,0,0', 'the drag turned the camera');
     assert.equal(decodeURIComponent(await page.evaluate(() => location.hash.slice(1))), drawn, 'the hash is the state drawn');
 
-    // A click-like change long after the last write reaches the URL at once: in the same
-    // moment of the page's time as the frame that drew it (set() resolves then).
+    // A click-like change long after the last write reaches the URL at once: by a timer of
+    // 0 ms after the frame that drew it (set() resolves then; the fake clock, as browsers do,
+    // runs a 0 ms timer 1 ms later).
     await page.evaluate(() => {
       window.hypercam.set('q=0,1,0,0').then(() => { window.__drawnAt = performance.now(); });
     });
     await pass(40);
     const [drawnAt, hash, last] = await page.evaluate(() => [window.__drawnAt, location.hash, window.__hashWrites.at(-1)]);
     assert.equal(hash, '#q=0,1,0,0');
-    assert.equal(last, drawnAt, 'written at the time of the frame that drew it');
+    assert.ok(last - drawnAt >= 0 && last - drawnAt <= 1, `written at the time of the frame that drew it (${last - drawnAt} ms after)`);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('a navigation whose hashchange is late (a busy page) is not written over, and a bad one stays as typed', async () => {
+    const page = await clockedPage('q=0,0,1,0', { failFirst: false });
+    // The page's hashchange listener hears of the next navigation only when the test says so:
+    // meanwhile a state set from a script changes the state, and the page would write it.
+    await page.evaluate(() => {
+      window.__held = [];
+      window.addEventListener('hashchange', (e) => {
+        if (!window.__holding) return;
+        e.stopImmediatePropagation();
+        window.__held.push([e.oldURL, e.newURL]);
+      }, { capture: true });
+      window.__holding = true;
+      location.hash = 'q=0,0,0,0';
+    });
+    await page.waitForFunction(() => window.__held.length === 1);
+    await page.evaluate(() => { window.hypercam.set('q=0,1,0,0&fov=50'); });
+    await pass(2000);
+    assert.equal(await page.evaluate(() => window.hypercam.canonical()), 'q=0,1,0,0&fov=50', 'the set() state is drawn');
+    assert.equal(await page.evaluate(() => location.hash), '#q=0,0,0,0', 'the user\'s navigation, not yet heard of, is not written over');
+    // Its hashchange arrives: the bad state is refused, and stays in the address bar as typed.
+    await page.evaluate(() => {
+      window.__holding = false;
+      const [oldURL, newURL] = window.__held[0];
+      window.dispatchEvent(new HashChangeEvent('hashchange', { oldURL, newURL }));
+    });
+    await pass(2000);
+    assert.match(await page.evaluate(() => window.hypercam.notice()), /Bad state in the URL \(q: a zero quaternion/);
+    assert.equal(await page.evaluate(() => location.hash), '#q=0,0,0,0', 'as typed, to be fixed');
+    assert.equal(await page.evaluate(() => window.hypercam.canonical()), 'q=0,1,0,0&fov=50');
     assert.deepEqual(page.consoleErrors, []);
     await page.close();
   });
