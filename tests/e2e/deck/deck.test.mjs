@@ -72,6 +72,26 @@ async function toDeck(page, [x, y]) {
   }, [x, y]);
 }
 
+/**
+ * Moves the pointer to `[x, y]` of the deck's page once the app's frame hears the pointer
+ * there. After reveal.js animates a slide back into place (the overview), Chromium routes input
+ * to a cross-site iframe by its compositor's hit test, which learns the iframe's new place a
+ * moment after the layout has it: a click before that goes to the deck's page (to the iframe
+ * element, which then has the deck's focus while the app has none), and a Tab then leaves the
+ * iframe at once. So: moves (a pixel to and fro, no button) until the app's page sees one.
+ */
+async function pointAtApp(page, frame, [x, y]) {
+  await frame.evaluate(() => {
+    window['__heard'] = 0;
+    window.addEventListener('pointermove', () => { window['__heard']++; }, true);
+  });
+  for (let i = 0; !(await frame.evaluate(() => window['__heard'] > 0)); i++) {
+    if (i === 500) throw new Error(`the app's frame heard none of 500 pointer moves at ${x}, ${y}`);
+    await page.mouse.move(x + ((i + 1) % 2), y);
+  }
+  await page.mouse.move(x, y);
+}
+
 /** The centre of the app's world view, in the deck's page coordinates. */
 async function worldCentre(page, frame) {
   const v = (await frame.evaluate(() => window.hypercam.layout())).views.world;
@@ -319,8 +339,11 @@ describe('the example deck, embedding the app from another site', () => {
       return Math.abs(r.x - box.x) < 0.5 && Math.abs(r.y - box.y) < 0.5 && Math.abs(r.width - box.width) < 0.5;
     }, box);
 
+    // The click must reach the app, not the deck's page (see pointAtApp).
+    await pointAtApp(page, frame, [x, y]);
     await page.mouse.click(x, y);
     assert.equal(await topFocus(page), 'IFRAME');
+    assert.deepEqual(await frameFocus(frame), { focused: true, active: 'CANVAS' }, 'the click gave the app the keyboard');
     // Tab moves on: to the corner link when the app shows it, then out of the iframe.
     const linkShown = await frame.evaluate(() => !document.getElementById('open-full').hidden);
     await page.keyboard.press('Tab');
