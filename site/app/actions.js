@@ -1,8 +1,6 @@
 // @ts-check
-// What the app asks the page to do, and printing (decisions 59-61): save the picture (S, the
-// panel's button: the CLI's own PNG, picture.js), share the state (L, the button: share.js),
-// and print a handout instead of the canvas (Ctrl+P, keyboard.js, or the browser's own Print:
-// handout.js).
+// What the app asks the page to do (decisions 59-61): save the picture (picture.js), share
+// (share.js), and print a handout (handout.js) on Ctrl+P or the browser's own Print.
 import { Bindings } from './events.js';
 import { errorText } from './host.js';
 import { Handout } from './handout.js';

@@ -1,24 +1,6 @@
 // @ts-check
-// `window.hypercam`, the page's API for scripts and tests (README, "The site"; types in
-// types/hypercam.d.ts):
-//
-//   ready               Promise, resolves after the first frame has been drawn
-//   state()             the report (same JSON as `hypercam inspect`) of the state last drawn
-//   set(s)              Promise, resolves with the report after the next frame has drawn state
-//                       string s; rejects with the parse error (and leaves the state as it is),
-//                       and while the view is paused (no WebGL context; nothing is queued)
-//   layout()            views, arcball and q's point, in CSS px of the page (null until known)
-//   notice()            the notice shown to the user ("" when none)
-//   numbers()           the numbers panel's rows of the last frame, [[label, text], ...]
-//   frames()            frames drawn so far (counting on across a restart of the renderer)
-//   canonical()         the canonical state string of the last frame
-//   paused()            why the view is paused: null, 'lost' (the browser took the WebGL
-//                       context) or 'offscreen' (an embed gave it back while out of view)
-//   firstFrameMs        ms from navigation start to the first frame (null before)
-//   wasmBytes()         the size of the wasm instance's memory (one per page), bytes
-//   testPanic()         makes the app panic at its next frame (tests the panic display)
-//   png({width, height, scale})  Promise of the PNG (Uint8Array) of the state last drawn,
-//                       1920 x 1080 by default: the bytes `hypercam render` writes
+// `window.hypercam`, the page's API for scripts and tests: README's table, typed in
+// types/hypercam.d.ts.
 import { errorText } from './host.js';
 import { pictureOptions } from './picture.js';
 

@@ -1,18 +1,9 @@
 // @ts-check
-// A lost WebGL context pauses the view, it does not break it (decision 51).
-//
-// Chromium keeps about 16 WebGL contexts per renderer process and takes the oldest away from
-// the 17th on ("Too many active WebGL contexts"); a GPU reset does the same. eframe has no way
-// back from that, so the page stops its renderer (host.pause), says so over the canvas, and on
-// a click (or when the browser restores the context) starts a new renderer on a fresh canvas
-// with the last state (host.resume).
-//
-// Off-screen embeds give their context back: in a slide, a view that has been out of the
-// top-level viewport for a while (reveal hides slides far from the current one with display:
-// none and moves the others off-screen) releases its WebGL context, so a deck with many views
-// stays under the browser's limit; when it is in view again, it resumes by itself (~0.1-0.3 s),
-// as does a view whose context the browser took while it was out of view.
-// ?offscreen-release=MS sets the delay (0 never; 30 s by default).
+// A lost WebGL context pauses the view, it does not break it (decision 51): the browser takes
+// the oldest context away beyond about 16, and eframe has no way back, so the view is paused
+// (host.pause) and a click, or the context restored, starts a new renderer on the last state
+// (host.resume). An embed out of view gives its context back after ?offscreen-release=MS
+// (30 s by default, 0 never) and resumes by itself when seen again.
 import { Bindings } from './events.js';
 import { errorText } from './host.js';
 

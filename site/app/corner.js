@@ -1,12 +1,10 @@
 // @ts-check
 // "Open in Hypercam ↗": with the panel hidden (panel=none, in a slide) a link in the top right
 // corner to the full app in the current state, its panel back (the handle's link_state). The
-// app is told the corner the link covers (set_corner, CSS px), so the views' captions clear it.
+// app is told the corner the link takes (set_corner, CSS px), so the views' captions clear it:
+// its margin box, the link and the room a caption keeps from it (style.css, .corner-link).
 import { Bindings } from './events.js';
 import { stateUrl } from './location.js';
-
-/** The room left between the link and a caption, CSS px (the link's own inset from the edge). */
-const GAP = 6;
 
 export class Corner {
   #bindings = new Bindings();
@@ -48,8 +46,8 @@ export class Corner {
   }
 
   /**
-   * The corner the link covers, from the canvas's top right to the link's far corner and a gap
-   * beyond, CSS px (measured while hidden too: shown for a moment without being seen).
+   * The corner the link takes, from the canvas's top right to the far corner of the link's
+   * margin box, CSS px (measured while hidden too: shown for a moment without being seen).
    */
   measure() {
     const link = this.link;
@@ -60,12 +58,13 @@ export class Corner {
     }
     const r = link.getBoundingClientRect();
     const c = this.host.canvas.getBoundingClientRect();
+    const style = getComputedStyle(link);
+    const width = c.right - r.left + (parseFloat(style.marginLeft) || 0);
+    const height = r.bottom - c.top + (parseFloat(style.marginBottom) || 0);
     if (hidden) {
       link.hidden = true;
       link.style.visibility = '';
     }
-    const width = c.right - r.left + GAP;
-    const height = r.bottom - c.top + GAP;
     return { width: Math.max(0, width), height: Math.max(0, height) };
   }
 

@@ -1,6 +1,5 @@
 // @ts-check
-// A small event emitter: the host tells the page's controllers what happened through it
-// (site/app/host.js lists the events).
+// The host's events (host.js lists them), and what a controller's bind() adds.
 
 export class Emitter {
   /** @type {Map<string, Set<(...args: any[]) => void>>} */

@@ -1,21 +1,11 @@
 // @ts-check
-// The app takes the keyboard only when the user gives it (decision 48).
-//
-// eframe focuses its hidden text input when it starts (eframe 0.38, web/text_agent.rs,
-// `TextAgent::attach`), and after every pass it focuses the canvas again while the canvas or
-// that input is the document's activeElement (web/app_runner.rs, `handle_platform_output`).
-// In a slide that takes the deck's keys on load, and, since an iframe's activeElement stays
-// the canvas after the user clicked into the deck, it pulls the keyboard back at the next
-// repaint. Both are plain `element.focus()` calls (wasm-bindgen calls the method on the
-// element), so this guard lets a focus() of the canvas or of eframe's input through only during
-// a pointer press on the canvas, or while the app has the focus already (eframe moving it
-// between the canvas and its input for a text field). Tab into the canvas is the browser's own
-// focusing, not a focus() call: keyboard users still get in.
-//
-// eframe's text input is focusable, and right after the canvas: Tab from the canvas would land
-// on it and eframe would put the focus straight back on the canvas (a Tab trap). It is only
-// ever focused by eframe itself, for a text field, so it leaves the tab order. Tab itself is the
-// browser's (keyboard.js). Esc in a slide gives the keyboard back to the deck.
+// The app takes the keyboard only when the user gives it (decision 48). eframe 0.38 focuses
+// its text input at start and the canvas after every pass while either has the focus: in a
+// slide that would take the deck's keys, and pull them back after the audience clicked away.
+// Both are element.focus() calls, so a guard lets them through only during a press on the
+// canvas or while the app has the focus already (Tab in is the browser's own focusing). The
+// text input leaves the tab order (Tab from the canvas would land on it and eframe would put
+// the focus straight back). Esc in a slide gives the keyboard back to the deck.
 import { Bindings } from './events.js';
 
 export class Focus {

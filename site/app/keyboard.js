@@ -1,15 +1,9 @@
 // @ts-check
-// Keys: the deck's go to the deck (decisions 45, 48).
-//
-// In a slide, the keys a deck navigates with go to the parent (messages.js posts them as
-// reveal.js's own `triggerKey(keyCode)`: reveal then does exactly what it does for that key in
-// the deck, its fragments, navigationMode and rtl, the overview on Esc/O, pause on B and period,
-// fullscreen on F, the deck's own key bindings; and as {namespace: 'hypercam', eventName: 'key'}
-// for other deck tools). Only unmodified keys go: Shift+arrows and the app's own keys stay in
-// the app, and nothing typed into a text field (eframe's input while an egui text field is
-// edited) is forwarded. Tab always goes to the browser (eframe would preventDefault it to move
-// its own focus), so it leaves the canvas. While the Share overlay is open it has the keyboard;
-// Ctrl+P prints the handout, Ctrl+S is left to the browser.
+// Keys (decisions 45, 48): in a slide the deck's keys (reveal.js's navigation keys, unmodified,
+// not typed into a text field) are handed to the deck (`deck-key`: messages.js posts them, Esc
+// also gives the focus back: focus.js); Tab always goes to the browser (eframe would keep it);
+// while the Share overlay is open it has the keyboard; Ctrl+P prints the handout, Ctrl+S is the
+// browser's.
 import { Bindings } from './events.js';
 
 /** reveal.js's key codes (js/controllers/keyboard.js) of the keys forwarded to the deck. */

@@ -1,11 +1,9 @@
 // @ts-check
-// The URL hash <-> the state (decisions 24, 53, 69; reveal.js's controllers/location.js does
-// the same for its slides). The hash the page opens with is the app's first state (main.js);
-// a hash the user goes to is set(); the app's changes go back into the hash with
-// history.replaceState (no history entries), at the pace WriteSchedule decides. A hash the
-// user goes to always wins: the page writes none of its own until that state is drawn, and a
-// refused one stays in the address bar as typed until the next navigation or a change made in
-// the app, and a navigation whose hashchange has not arrived yet is not written over. Each write
+// The URL hash <-> the state (decisions 24, 53, 69; reveal.js's location.js). The hash at
+// load is the first state (main.js), a hash the user goes to is set(), and the app's changes go
+// back with history.replaceState (no history entries) when WriteSchedule says. The user's hash
+// wins: no write until it is drawn, none over one whose hashchange has not arrived yet, and a
+// refused one stays as typed until the next navigation or a change made in the app. Each write
 // is `published` on the host (the deck hears of it, the corner link follows).
 import { Bindings } from './events.js';
 import { WriteSchedule } from './schedule.js';

@@ -1,22 +1,10 @@
 // @ts-check
-// The page around the wasm app (site/index.html loads this module): it starts the app on the
-// canvas from the URL hash and makes it a good guest in a slide (README, "Hypercam in a slide
-// deck"). One host (host.js: the wasm handle, the canvas, the paused state, the app's events)
-// and one controller per concern, each bound to it (reveal.js's js/controllers/ are the model):
-//
-//   location.js  the URL hash <-> the state (schedule.js: when a change is written)
-//   messages.js  postMessage with the embedding page (a deck)
-//   keyboard.js  the deck's keys go to the deck; Tab, Ctrl+P, Ctrl+S are the browser's
-//   focus.js     the app takes the keyboard only when given it; Esc gives it back
-//   pointer.js   drags end when their release cannot be seen
-//   context.js   a lost WebGL context pauses the view; an off-screen embed gives it back
-//   scale.js     the slide's scale and the backing store
-//   notice.js    loading, a panic, no WebGL2, the notices
-//   corner.js    "Open in Hypercam ↗" with panel=none, and the corner it takes from the captions
-//   mirror.js    the lesson and the numbers for screen readers
-//   actions.js   save the picture, share (share.js), print a handout (handout.js)
-//   motion.js    prefers-reduced-motion
-//   api.js       window.hypercam
+// The page around the wasm app (site/index.html loads this module): one host (host.js: the
+// wasm handle, the canvas, the paused state, the app's events) and one controller per concern
+// bound to it, as reveal.js's js/controllers/ are: location (the URL hash; schedule.js says
+// when), messages (the deck), keyboard, focus, pointer (drags that end), context (a lost WebGL
+// context), scale (the slide's scale), notice, corner (the corner link), mirror (screen
+// readers), actions (save, share, print), motion (reduced motion) and api (window.hypercam).
 import init from '../pkg/hypercam_web.js';
 import { Actions } from './actions.js';
 import { api } from './api.js';

@@ -1,19 +1,9 @@
 // @ts-check
-// The embedding page: messages (decision 49). In an iframe the page talks with its parent in
-// JSON strings, like reveal.js does:
-//   to the app:   {namespace: 'hypercam', method: 'set', args: [STATE]}   sets the state
-//                 {namespace: 'hypercam', method: 'state'}                asks for the report
-//                 {namespace: 'hypercam', method: 'pixelRatio', args: [n]} the slide's scale
-//   from the app: {namespace: 'hypercam', eventName: 'ready', state}      after the first frame
-//                 {namespace: 'hypercam', eventName: 'statechanged', state} (with the URL hash)
-//                 {namespace: 'hypercam', eventName: 'callback', method, result | error}
-//                 {namespace: 'hypercam', eventName: 'key', key, code, keyCode}
-//                 {namespace: 'hypercam', eventName: 'paused' | 'resumed', reason, state}
-//                 {method: 'triggerKey', args: [keyCode]}                 reveal.js's own call
-// A request's `id`, if any, comes back in its callback. Anything else is ignored. None of the
-// app's own messages has a `method` that is a reveal.js API name but triggerKey, so a deck's
-// reveal (which calls any method it is sent) leaves them alone. The page compares no origins:
-// it posts to '*' and listens to its parent window only (file:// decks have null origins).
+// The embedding page (decision 49; README, "Messages"): JSON strings with the parent window,
+// like reveal.js's. Requests `set`, `state`, `pixelRatio` are answered with a `callback` (with
+// the request's `id`); the app posts `ready`, `statechanged` (with each hash write), `key` and
+// reveal's own `triggerKey` for a deck key, `paused` and `resumed`. Anything else is ignored.
+// The page posts to '*' and listens to its parent only, comparing no origins (file:// decks).
 import { Bindings } from './events.js';
 import { errorText } from './host.js';
 

@@ -1,8 +1,7 @@
 // @ts-check
-// The screen-reader mirror: the canvas is pixels only, so the page mirrors the lesson's title
-// and text and the numbers panel in a visually hidden, polite live region (#sr-mirror), at most
-// twice a second and only what changed (a node's text is set only when it differs, so the
-// region announces only that). The lesson's texts come from the app's registry (lessons()).
+// The screen-reader mirror: the lesson's title and text and the numbers panel in a visually
+// hidden polite live region (#sr-mirror), at most twice a second, a node's text set only when
+// it changed (so only that is announced).
 import { Bindings } from './events.js';
 
 const $ = (id) => document.getElementById(id);

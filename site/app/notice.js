@@ -1,9 +1,8 @@
 // @ts-check
-// What the page says over the canvas: the loading indicator until the first frame, a panic's
-// message, the explanation and the pre-rendered picture when WebGL2 is missing, and the
-// notices: the page's own (a bad hash after start, which the app never saw, or a bad state from
-// the embedding page) until the state changes, else the app's when its panel (where the app
-// shows it) is not open, so an embed with panel=none still says what was wrong with its state.
+// What the page says over the canvas: loading until the first frame, a panic's message, no
+// WebGL2 (with the picture rendered at build time), and the notices: the page's own (a bad
+// hash or a bad state from the deck) until the state changes, else the app's while its panel,
+// where the app shows it, is not open.
 import { Bindings } from './events.js';
 
 const $ = (id) => document.getElementById(id);

@@ -1,10 +1,8 @@
 // @ts-check
-// Drags end cleanly (decision 50). eframe ends a drag at a `pointerup` on the document
-// (web/events.rs). In an iframe a release outside the frame may never arrive there, and egui
-// goes on believing the button is down: the camera would turn on mere hovering. So a drag also
-// ends at a mouse move with no button held, a blur of the window, the page being hidden or the
-// view being paused: a synthetic `pointerup` at the last position seen goes to eframe's
-// document listener, which releases the button in egui.
+// Drags end cleanly (decision 50): a release outside a cross-site iframe never reaches eframe,
+// which would go on turning the camera on mere hovering. So a drag also ends at a move with no
+// button held, a blur, the page hidden or the view paused: a synthetic pointerup at the last
+// position seen goes to eframe's document listener.
 import { Bindings } from './events.js';
 
 export class Pointer {

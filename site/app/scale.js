@@ -1,15 +1,9 @@
 // @ts-check
-// Crisp when scaled: the slide's scale and the backing store (decision 52).
-//
-// reveal.js scales a slide with a CSS transform (`translate(-50%, -50%) scale(s)` on its
-// .slides), which the iframe's document cannot see: eframe sizes the canvas's backing store
-// from the ResizeObserver's device-pixel-content-box (the layout size times devicePixelRatio,
-// before transforms), so at s = 2 the picture is drawn at half the pixels it covers and
-// blurred up. The plugin tells the app s ({method: 'pixelRatio', args: [s]}); the app then lays
-// the canvas out s times larger and scales it back down by the same transform (the backing
-// store gets the on-screen pixel count), and reports devicePixelRatio × s to eframe, so egui's
-// points stay the iframe's CSS pixels (pointer positions come from the canvas's on-screen
-// rectangle, unchanged) while it draws with s times the pixels per point.
+// Crisp when scaled (decision 52): reveal.js scales a slide with a CSS transform, which the
+// canvas's ResizeObserver ignores, so eframe would draw at the untransformed size and blur it
+// up. Told the slide's scale s (messages.js), the page lays the canvas out s times larger,
+// scales it back by the same transform and reports devicePixelRatio × s to eframe: egui's
+// points stay the iframe's CSS px, the backing store has the pixels shown.
 import { Bindings } from './events.js';
 
 export class Scale {

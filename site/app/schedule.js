@@ -1,12 +1,9 @@
 // @ts-check
-// When a change of the state reaches the URL (decision 69), decided apart from the browser: the
-// clock and the timers are given, so a test drives time itself (tests/node/hash-schedule.test.mjs).
-//
-// A change is written at once if the last write is REST_MS old or more (a click), else when the
-// state has rested REST_MS, and at the latest MAX_WAIT_MS after the change (a drag, Play): about
-// 30 writes in 30 s of dragging. Safari refuses more than 100 history writes in 30 s (a
-// SecurityError), Chromium more than 200 in 10 s, and each write costs the page about a
-// millisecond, on the frame it falls on. A refused write is made again MAX_WAIT_MS later.
+// When a change of the state reaches the URL (decision 69), with the clock and timers given, so
+// a test drives time (tests/node/hash-schedule.test.mjs): at once if the last write is REST_MS
+// old or more (a click), else when the state has rested REST_MS, and at the latest MAX_WAIT_MS
+// after the change (a drag: ~30 writes in 30 s, under Safari's 100). A refused write is made
+// again MAX_WAIT_MS later.
 
 export const REST_MS = 250;
 export const MAX_WAIT_MS = 1000;

@@ -4,15 +4,11 @@
 // after the lesson; Ctrl+P reaches the browser's print with a handout of the picture, the
 // state, the lesson's text and the numbers; Ctrl+S is left to the browser.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { readFileSync } from 'node:fs';
 import { after, before, test } from 'node:test';
-import { CLI, decodePng, focusedPage, launch, layout, settle } from '../support/helpers.mjs';
+import { cliPng, decodePng, focusedPage, launch, layout, settle } from '../support/helpers.mjs';
 
 let browser;
-let tmp;
 before(async () => {
   browser = await launch();
   // Before the page's own scripts: a keydown listener that runs first and reads, once the
@@ -21,19 +17,10 @@ before(async () => {
     window['keys'] = [];
     window.addEventListener('keydown', (e) => setTimeout(() => window['keys'].push([e.key, e.defaultPrevented]), 0), true);
   });
-  tmp = mkdtempSync(join(tmpdir(), 'hypercam-picture-'));
 });
 after(async () => {
   await browser?.close();
-  if (tmp) rmSync(tmp, { recursive: true, force: true });
 });
-
-/** `hypercam render STATE` with these arguments, as bytes. */
-function cliPng(state, args) {
-  const out = join(tmp, `cli-${Math.random().toString(36).slice(2)}.png`);
-  execFileSync(CLI, ['render', state, '-o', out, ...args]);
-  return readFileSync(out);
-}
 
 /** png() in the page, as a Buffer (and the canonical state it drew). */
 async function pagePng(page, options) {

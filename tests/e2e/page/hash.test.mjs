@@ -146,11 +146,26 @@ describe('the hash write schedule, on a clock the test drives', () => {
   const now = (page) => page.evaluate(() => performance.now());
   const writes = (page) => page.evaluate(() => window.__hashWrites);
 
-  /** A page at `hash`, drawn, that records its hash writes (`countHashWrites`); its time then stops and moves only by pass(). */
-  async function clockedPage(hash, { failFirst }) {
+  /**
+   * A page at `hash`, drawn, that records its hash writes (`countHashWrites`); its time then
+   * stops and moves only by pass(). With `holdNavigations`, a hashchange listener that runs
+   * before the page's (registered first) holds back each navigation while `__holding` is set:
+   * the page hears of it when the test dispatches it again.
+   */
+  async function clockedPage(hash, { failFirst, holdNavigations = false }) {
     await clocked.context.clock.resume(); // time flows while the page loads
     const page = watch(await clocked.context.newPage());
     await page.addInitScript(countHashWrites, { failFirst });
+    if (holdNavigations) {
+      await page.addInitScript(() => {
+        window.__held = [];
+        window.addEventListener('hashchange', (e) => {
+          if (!window.__holding) return;
+          e.stopImmediatePropagation();
+          window.__held.push([e.oldURL, e.newURL]);
+        });
+      });
+    }
     await page.goto(`${clocked.origin}/#${hash}`);
     await page.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 60_000 });
     await settle(page);
@@ -211,16 +226,10 @@ describe('the hash write schedule, on a clock the test drives', () => {
   });
 
   test('a navigation whose hashchange is late (a busy page) is not written over, and a bad one stays as typed', async () => {
-    const page = await clockedPage('q=0,0,1,0', { failFirst: false });
-    // The page's hashchange listener hears of the next navigation only when the test says so:
-    // meanwhile a state set from a script changes the state, and the page would write it.
+    const page = await clockedPage('q=0,0,1,0', { failFirst: false, holdNavigations: true });
+    // The page hears of the next navigation only when the test says so: meanwhile a state set
+    // from a script changes the state, and the page would write it.
     await page.evaluate(() => {
-      window.__held = [];
-      window.addEventListener('hashchange', (e) => {
-        if (!window.__holding) return;
-        e.stopImmediatePropagation();
-        window.__held.push([e.oldURL, e.newURL]);
-      }, { capture: true });
       window.__holding = true;
       location.hash = 'q=0,0,0,0';
     });

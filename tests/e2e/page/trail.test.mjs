@@ -4,22 +4,15 @@
 // string, while the page's own live trail (the path of a drag) stays out of the hash
 // (decision 20).
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { CLI, cliJson, decodePng, launch, layout, settle, state } from '../support/helpers.mjs';
+import { cliJson, cliPng as render, decodePng, launch, layout, settle, state } from '../support/helpers.mjs';
 
 let browser;
-let tmp;
 before(async () => {
   browser = await launch();
-  tmp = mkdtempSync(join(tmpdir(), 'hypercam-trail-'));
 });
 after(async () => {
   await browser?.close();
-  if (tmp) rmSync(tmp, { recursive: true, force: true });
 });
 
 /**
@@ -42,11 +35,7 @@ const BARE = `q=${Q}&fov=50`;
 const CANONICAL = cliJson('inspect', GIVEN).state;
 
 /** `hypercam render STATE --size 1280x720`, as bytes. */
-function cliPng(s) {
-  const out = join(tmp, `cli-${Math.random().toString(36).slice(2)}.png`);
-  execFileSync(CLI, ['render', s, '-o', out, '--size', '1280x720']);
-  return readFileSync(out);
-}
+const cliPng = (s) => render(s, ['--size', '1280x720']);
 
 /** The page's png() at 1280x720, as a Buffer. */
 async function pagePng(page) {
@@ -96,7 +85,6 @@ test('a trail in the URL stays in the state and the hash, and is drawn as the CL
 
 test('a trail given to set() is kept and drawn; a drag keeps it, and its own live trail stays out of the hash', async () => {
   const page = await browser.newPage(BARE);
-  await settle(page);
   const before = await sphereView(page);
   const report = await page.evaluate((s) => window.hypercam.set(s), GIVEN);
   assert.equal(report.state, CANONICAL, 'set() resolves with the report of the state given, trail and all');

@@ -3,7 +3,7 @@
 // port, Debian's Chromium through playwright-core, page helpers, and a small PNG decoder for
 // screenshots.
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { inflateSync } from 'node:zlib';
@@ -14,6 +14,18 @@ import { CLI, DIST, ROOT } from '../../paths.mjs';
 export { CLI, DIST, ROOT };
 /** `hypercam ARGS...` printing JSON (inspect, lessons), parsed. */
 export const cliJson = (...args) => JSON.parse(execFileSync(CLI, args, { encoding: 'utf8' }));
+
+/** The bytes `hypercam render STATE -o FILE.png ARGS...` writes (the page's png() must be them). */
+export function cliPng(state, args = []) {
+  const dir = mkdtempSync(join(tmpdir(), 'hypercam-render-'));
+  try {
+    const out = join(dir, 'out.png');
+    execFileSync(CLI, ['render', state, '-o', out, ...args]);
+    return readFileSync(out);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
 /** The lesson registry as `hypercam lessons` prints it: the tests walk it. */
 export const lessonRegistry = () => cliJson('lessons');
 export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
