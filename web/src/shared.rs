@@ -85,6 +85,19 @@ pub struct Shared {
 }
 
 impl Shared {
+    /// The last frame's state to share as a link: without its `panel=` (a student's screen
+    /// picks its own).
+    #[must_use]
+    pub fn link_state(&self) -> String {
+        with_panel(&self.state, None)
+    }
+
+    /// The last frame's state for an embed (a slide): with `panel=none`.
+    #[must_use]
+    pub fn embed_state(&self) -> String {
+        with_panel(&self.state, Some(PanelMode::None))
+    }
+
     /// Queues a parsed state and asks for a frame.
     pub fn request(&mut self, state: Parsed) {
         self.pending = Some(state);
@@ -92,6 +105,13 @@ impl Shared {
             ctx.request_repaint();
         }
     }
+}
+
+/// The canonical string of `state` with its `panel=` set to `panel` (`None`: left out).
+fn with_panel(state: &State, panel: Option<PanelMode>) -> String {
+    let mut s = state.clone();
+    s.presentation.panel = panel;
+    s.to_string()
 }
 
 /// A JSON text of the last frame, written out when the page first asks for it. Most frames
@@ -121,9 +141,28 @@ impl Deferred {
 
 #[cfg(test)]
 mod tests {
-    use super::Deferred;
+    use super::{Deferred, Shared};
+    use hypercam_core::state::State;
     use std::cell::Cell;
     use std::rc::Rc;
+
+    #[test]
+    fn the_share_states_drop_the_panel_or_make_it_none_and_keep_the_rest() {
+        let mut shared = Shared::default();
+        for (given, link, embed) in [
+            ("", "", "panel=none"),
+            (
+                "lesson=euler&model=euler&euler=30,-90,0&panel=closed&theme=dark",
+                "lesson=euler&model=euler&euler=30,-90,0&theme=dark",
+                "lesson=euler&model=euler&euler=30,-90,0&panel=none&theme=dark",
+            ),
+            ("q=0,1,0,0&trail=1,0,0,0;0,1,0,0&panel=none", "q=0,1,0,0&trail=1,0,0,0;0,1,0,0", "q=0,1,0,0&trail=1,0,0,0;0,1,0,0&panel=none"),
+        ] {
+            shared.state = State::parse(given).unwrap().state;
+            assert_eq!(shared.link_state(), link, "{given}");
+            assert_eq!(shared.embed_state(), embed, "{given}");
+        }
+    }
 
     #[test]
     fn a_deferred_text_is_made_once_when_asked_and_the_last_one_set_wins() {

@@ -7,7 +7,6 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use hypercam_core::presentation::PanelMode;
 use hypercam_core::state::State;
 use wasm_bindgen::prelude::*;
 
@@ -49,13 +48,6 @@ fn later(f: &js_sys::Function) {
     wasm_bindgen_futures::spawn_local(async move {
         let _ = f.call0(&JsValue::NULL);
     });
-}
-
-/// The state string of `state` with its `panel=` set to `panel` (`None`: left out).
-fn with_panel(state: &State, panel: Option<PanelMode>) -> String {
-    let mut s = state.clone();
-    s.presentation.panel = panel;
-    s.to_string()
 }
 
 /// The page's handle on the app (`window.hypercam` wraps it, see `site/app/`).
@@ -114,12 +106,12 @@ impl WebHandle {
     /// The state to share as a link: the last frame's canonical state without its `panel=`
     /// (a student's screen picks its own).
     pub fn link_state(&self) -> String {
-        with_panel(&self.shared.borrow().state, None)
+        self.shared.borrow().link_state()
     }
 
     /// The state for an embed (a slide): the last frame's canonical state with `panel=none`.
     pub fn embed_state(&self) -> String {
-        with_panel(&self.shared.borrow().state, Some(PanelMode::None))
+        self.shared.borrow().embed_state()
     }
 
     /// The corner at the top right that the page covers with its own link while `panel=none`,
