@@ -65,8 +65,10 @@ test('the Replay button animates replay and returns to the start', async () => {
   assert.ok(b);
   await page.mouse.click(b.x + b.w / 2, b.y + b.h / 2);
   await page.waitForFunction(() => window.hypercam.state().replay.s > 0.05, null, { timeout: 10_000, polling: 50 });
-  // A single run: back at s = 0 (and the state of the lock) after about 4 s.
-  await page.waitForFunction(() => window.hypercam.state().replay.s === 0, null, { timeout: 15_000, polling: 100 });
+  // A single run: back at s = 0 (and the state of the lock) after about 4 s of the page's time.
+  // The player steps at most 0.1 s a frame, so that is 40 frames or more, however long a frame
+  // takes on a busy machine: the wait is for the run's end, the bound only against a hang.
+  await page.waitForFunction(() => window.hypercam.state().replay.s === 0, null, { timeout: 120_000, polling: 100 });
   assert.equal((await state(page)).state, LOCK);
   assert.deepEqual(page.consoleErrors, []);
   await page.close();
