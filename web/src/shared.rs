@@ -1,5 +1,6 @@
-//! What the app and the page's JavaScript API share: the frame counter, the report and the
-//! layout of the last frame drawn, the notice, and a state string waiting to be applied.
+//! What the app and the page's JavaScript API share: the frame counter, the state, report and
+//! layout of the last frame drawn, the notice, a parsed state waiting to be applied, and what
+//! the page tells the app (the corner its link covers, reduced motion).
 //!
 //! The app leaves the report, the layout and the numbers after it has built the frame's
 //! display lists from the same state, so `window.hypercam.state()` returns the numbers that
@@ -9,12 +10,17 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use eframe::egui;
+use hypercam_core::presentation::PanelMode;
+use hypercam_core::state::{Parsed, State};
 
 /// The shared cell (the page is single-threaded).
 pub type SharedRef = Rc<RefCell<Shared>>;
 
 /// A listener the page gives the app: told a string (the canonical state, or an action's name).
 pub type Listener = Rc<dyn Fn(&str)>;
+
+/// Told after each frame (the page's frame callback).
+pub type FrameListener = Rc<dyn Fn()>;
 
 /// What the app asks the page to do, outside the canvas: the page's JavaScript does it after
 /// the frame (a download, an overlay of HTML, the clipboard: none of it is egui's).
@@ -49,14 +55,26 @@ pub struct Shared {
     pub numbers: Deferred,
     /// The canonical state string of the last frame (without the live trail).
     pub canonical: String,
+    /// The state of the last frame (without the live trail): `canonical` parsed, for what the
+    /// page asks of it (its lesson, its share links) without parsing it again.
+    pub state: State,
+    /// How the controls were shown in the last frame (`panel=`, or the page size's default).
+    pub panel: Option<PanelMode>,
+    /// The corner at the top right that the page covers with its own link when `panel=none`
+    /// ("Open in Hypercam ↗"), CSS px `(width, height)`: captions are shortened to clear it.
+    /// Told by the page (`set_corner`), which measures its link; none until then.
+    pub corner: Option<(f32, f32)>,
     /// Told the canonical state whenever it changes (the page writes it to the URL hash).
     pub on_change: Option<Listener>,
     /// Told the name of each [`PageAction`] the app asks for, after the frame that asked.
     pub on_action: Option<Listener>,
+    /// Told after each frame, once the frame's state, report and layout are final.
+    pub on_frame: Option<FrameListener>,
     /// The notice shown to the user (e.g. a bad URL hash), empty when none.
     pub notice: String,
-    /// A state string to apply at the next frame (from `set()` or a hash change).
-    pub pending: Option<String>,
+    /// A state to apply at the next frame (from `set()` or a hash change), parsed once, when
+    /// it was given.
+    pub pending: Option<Parsed>,
     /// Asks the app to panic at its next frame (tests of the page's panic display).
     pub panic_requested: bool,
     /// Set by the app at start so the API can wake it up.
@@ -67,13 +85,33 @@ pub struct Shared {
 }
 
 impl Shared {
-    /// Queues a state string and asks for a frame.
-    pub fn request(&mut self, state: String) {
+    /// The last frame's state to share as a link: without its `panel=` (a student's screen
+    /// picks its own).
+    #[must_use]
+    pub fn link_state(&self) -> String {
+        with_panel(&self.state, None)
+    }
+
+    /// The last frame's state for an embed (a slide): with `panel=none`.
+    #[must_use]
+    pub fn embed_state(&self) -> String {
+        with_panel(&self.state, Some(PanelMode::None))
+    }
+
+    /// Queues a parsed state and asks for a frame.
+    pub fn request(&mut self, state: Parsed) {
         self.pending = Some(state);
         if let Some(ctx) = &self.ctx {
             ctx.request_repaint();
         }
     }
+}
+
+/// The canonical string of `state` with its `panel=` set to `panel` (`None`: left out).
+fn with_panel(state: &State, panel: Option<PanelMode>) -> String {
+    let mut s = state.clone();
+    s.presentation.panel = panel;
+    s.to_string()
 }
 
 /// A JSON text of the last frame, written out when the page first asks for it. Most frames
@@ -103,9 +141,28 @@ impl Deferred {
 
 #[cfg(test)]
 mod tests {
-    use super::Deferred;
+    use super::{Deferred, Shared};
+    use hypercam_core::state::State;
     use std::cell::Cell;
     use std::rc::Rc;
+
+    #[test]
+    fn the_share_states_drop_the_panel_or_make_it_none_and_keep_the_rest() {
+        let mut shared = Shared::default();
+        for (given, link, embed) in [
+            ("", "", "panel=none"),
+            (
+                "lesson=euler&model=euler&euler=30,-90,0&panel=closed&theme=dark",
+                "lesson=euler&model=euler&euler=30,-90,0&theme=dark",
+                "lesson=euler&model=euler&euler=30,-90,0&panel=none&theme=dark",
+            ),
+            ("q=0,1,0,0&trail=1,0,0,0;0,1,0,0&panel=none", "q=0,1,0,0&trail=1,0,0,0;0,1,0,0", "q=0,1,0,0&trail=1,0,0,0;0,1,0,0&panel=none"),
+        ] {
+            shared.state = State::parse(given).unwrap().state;
+            assert_eq!(shared.link_state(), link, "{given}");
+            assert_eq!(shared.embed_state(), embed, "{given}");
+        }
+    }
 
     #[test]
     fn a_deferred_text_is_made_once_when_asked_and_the_last_one_set_wins() {
