@@ -1,7 +1,7 @@
 // @ts-check
 // The picture of the current state as a PNG: what `hypercam.png()` returns, the *Save
 // picture* button and the S key download, and the print handout shows. The wasm renders it
-// with the CLI's own renderer (tiny-skia, web/src/picture.rs), so its bytes are those of
+// with the CLI's own renderer (tiny-skia, web/src/host/picture.rs), so its bytes are those of
 // `hypercam render STATE --size WxH [--scale S]` for the same canonical state.
 
 /** A 1080p slide, unless asked otherwise (also the print handout's picture). */

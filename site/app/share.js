@@ -3,7 +3,7 @@
 // the back of a hall (at a projector's 1280 × 720 each module is at least 8 px: a phone
 // reads it from some 10 m), the link itself, *Copy link* and *Copy embed code* (the iframe
 // snippet for a slide, with panel=none). The S key's sibling: L opens it, Esc or Close shuts
-// it. The QR code's modules come from the wasm (web/src/share.rs, the `qrcode` crate); this
+// it. The QR code's modules come from the wasm (web/src/host/share.rs, the `qrcode` crate); this
 // file only draws them, each module a square of whole device pixels. The states to share come
 // from the app too (the link without panel=, the embed with panel=none: decision 61).
 import { Bindings } from './events.js';

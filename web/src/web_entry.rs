@@ -11,7 +11,7 @@ use hypercam_core::state::State;
 use wasm_bindgen::prelude::*;
 
 use crate::app::HypercamApp;
-use crate::shared::{Shared, SharedRef};
+use crate::host::shared::{Shared, SharedRef};
 
 thread_local! {
     /// The page's panic listener (`on_panic`): one for the wasm instance, whose panic hook is
@@ -172,13 +172,13 @@ impl WebHandle {
     /// writes for the same state and arguments. Throws the reason for bad arguments.
     pub fn png(&self, width: u32, height: u32, scale: Option<f64>) -> Result<Vec<u8>, JsValue> {
         let canonical = self.shared.borrow().canonical.clone();
-        crate::picture::png(&canonical, width, height, scale).map_err(|e| JsValue::from_str(&e))
+        crate::host::picture::png(&canonical, width, height, scale).map_err(|e| JsValue::from_str(&e))
     }
 
     /// The QR code of `text`: its modules row by row, 1 dark and 0 light, `side` x `side` of
     /// them (the length is a square); throws when a QR code cannot hold the text.
     pub fn qr(&self, text: &str) -> Result<Vec<u8>, JsValue> {
-        let m = crate::share::qr(text).map_err(|e| JsValue::from_str(&e))?;
+        let m = crate::host::share::qr(text).map_err(|e| JsValue::from_str(&e))?;
         Ok(m.dark.into_iter().map(u8::from).collect())
     }
 

@@ -80,7 +80,7 @@ fn every_lesson_opens_from_the_menu_with_its_title_and_text() {
 
 #[test]
 fn save_picture_and_share_buttons_ask_the_page_and_change_nothing() {
-    use hypercam_web::shared::PageAction;
+    use hypercam_web::host::shared::PageAction;
     let mut h = open("euler");
     let before = h.state.clone();
     h.get_by_label("Save picture").click();

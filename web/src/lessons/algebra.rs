@@ -26,7 +26,7 @@ fn mono(ui: &mut egui::Ui, s: impl Into<String>) {
 
 /// Secondary text, in the muted text colour of the state's palette.
 fn muted(ui: &mut egui::Ui, palette: &Palette, s: impl Into<String>) {
-    ui.label(egui::RichText::new(s.into()).color(crate::labels::color(palette.text_muted)));
+    ui.label(egui::RichText::new(s.into()).color(crate::ui::labels::color(palette.text_muted)));
 }
 
 /// Shows the lesson's panel when the state is in the algebra lesson; edits q1 and q2. The
@@ -62,7 +62,7 @@ fn edit(ui: &mut egui::Ui, pal: &Palette, name: &str, j: &One, q: &mut glam::DQu
     let mut c = quat::to_wxyz(*q);
     let length = j.length;
     let mut problem = None;
-    if crate::quat_edit::row(ui, egui::RichText::new(name).strong(), &mut c, -MAX_COMPONENT..=MAX_COMPONENT) {
+    if crate::ui::quat_edit::row(ui, egui::RichText::new(name).strong(), &mut c, -MAX_COMPONENT..=MAX_COMPONENT) {
         match check(c) {
             Ok(next) => *q = next,
             Err(e) => problem = Some(hypercam_core::state::StateError::new(&name.replace('₁', "1").replace('₂', "2"), e).to_string()),
@@ -93,7 +93,7 @@ fn edit(ui: &mut egui::Ui, pal: &Palette, name: &str, j: &One, q: &mut glam::DQu
     });
     muted(ui, pal, format!("{name}* = {}   normalized {}", list(&j.conjugate, DECIMALS), list(&j.normalized, DECIMALS)));
     if let Some(p) = problem {
-        ui.colored_label(crate::labels::color(pal.alert), p);
+        ui.colored_label(crate::ui::labels::color(pal.alert), p);
     }
     ui.add_space(4.0);
 }
@@ -132,7 +132,7 @@ fn table(ui: &mut egui::Ui, pal: &Palette, a: &AlgebraReport) {
             }
             if c.corrected {
                 let s = format!("{} (the lecture says {})", c.value, c.slide.unwrap_or_default());
-                ui.label(egui::RichText::new(s).monospace().strong().color(crate::labels::color(pal.alert)));
+                ui.label(egui::RichText::new(s).monospace().strong().color(crate::ui::labels::color(pal.alert)));
             } else {
                 mono(ui, c.value.as_str());
             }

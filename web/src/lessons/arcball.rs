@@ -11,7 +11,7 @@ use hypercam_core::arcball::Ball;
 use hypercam_core::lessons::arcball::model::BallDrag;
 use hypercam_core::state::{Rotation, State};
 
-use crate::drag;
+use crate::input::drag;
 
 /// The lesson's panel: its control is the drag in the world view, held in the state.
 #[derive(Default)]

@@ -9,7 +9,7 @@ use hypercam_core::quat;
 use hypercam_core::report::Report;
 use hypercam_core::state::{Rotation, State};
 
-use crate::animation::{End, Motion, Player};
+use crate::ui::animation::{End, Motion, Player};
 
 /// The turn: the two full turns in 8 s, looping.
 const TURN: Motion =
@@ -39,10 +39,10 @@ impl super::LessonPanel for Panel {
         let deg = |x: f64| format!("{}°", fixed(x, 2));
         let q = |x: glam::DQuat| list(&quat::to_wxyz(x), 4);
         egui::Grid::new("doublecover").num_columns(2).striped(true).show(ui, |ui| {
-            let min = crate::rows::value_width(ui);
+            let min = crate::ui::rows::value_width(ui);
             let mut row = |label: &str, value: String| {
                 ui.label(label);
-                crate::rows::value(ui, min, value);
+                crate::ui::rows::value(ui, min, value);
                 ui.end_row();
             };
             row("turned the camera", deg(d.turn_deg));

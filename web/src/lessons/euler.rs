@@ -9,7 +9,7 @@ use hypercam_core::numbers::{fixed, list};
 use hypercam_core::report::Report;
 use hypercam_core::state::{Rotation, State};
 
-use crate::animation::{End, Motion, Player};
+use crate::ui::animation::{End, Motion, Player};
 
 /// The replay: s out and back in 4 s, once.
 const REPLAY: Motion =

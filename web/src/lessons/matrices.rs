@@ -9,7 +9,7 @@ use hypercam_core::numbers::{fixed, list};
 use hypercam_core::report::Report;
 use hypercam_core::state::State;
 
-use crate::rows::Rows;
+use crate::ui::rows::Rows;
 
 /// Decimals of the trace's numbers.
 const DECIMALS: usize = 4;

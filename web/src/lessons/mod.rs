@@ -1,5 +1,5 @@
 //! The lessons' panels, one file each (`NAME.rs`, named as the core's `lessons/NAME/`), and
-//! their registry: [`panels`] has one line per lesson, and a test checks it against the core's
+//! their registry: [`registry`] has one line per lesson, and a test checks it against the core's
 //! registry, so a lesson cannot go without its panel.
 
 use eframe::egui;
@@ -7,7 +7,7 @@ use hypercam_core::lessons as core;
 use hypercam_core::report::Report;
 use hypercam_core::state::State;
 
-use crate::rows::Rows;
+use crate::ui::rows::Rows;
 
 pub mod algebra;
 pub mod arcball;
@@ -60,9 +60,9 @@ pub trait LessonPanel {
     }
     /// Ends its drag where it got to (a state given from outside, a second finger).
     fn end_drag(&mut self) {}
-    /// The player of its animated parameter, if it has one ([`crate::animation::Motion`]): the
+    /// The player of its animated parameter, if it has one ([`crate::ui::animation::Motion`]): the
     /// controls pause it when the state is replaced or the camera is dragged.
-    fn player(&mut self) -> Option<&mut crate::animation::Player> {
+    fn player(&mut self) -> Option<&mut crate::ui::animation::Player> {
         None
     }
 }
@@ -89,9 +89,9 @@ pub fn follow<D: WorldDrag>(slot: &mut Option<D>, input: &egui::InputState, worl
     true
 }
 
-/// Every lesson's panel, by the core lesson's name, in the registry's order.
-#[must_use]
-pub fn panels() -> Vec<(&'static str, Box<dyn LessonPanel>)> {
+/// Every lesson's panel, by the core lesson's name, in the registry's order: the one line a
+/// lesson adds here.
+fn registry() -> Vec<(&'static str, Box<dyn LessonPanel>)> {
     vec![
         (core::matrices::NAME, Box::new(matrices::Panel)),
         (core::polar::NAME, Box::<polar::Panel>::default()),
@@ -103,11 +103,62 @@ pub fn panels() -> Vec<(&'static str, Box<dyn LessonPanel>)> {
     ]
 }
 
+/// The lessons' panels the app keeps between frames (a player's time, a drag in progress),
+/// asked for the state's lesson's hooks.
+pub struct Panels(Vec<(&'static str, Box<dyn LessonPanel>)>);
+
+impl Default for Panels {
+    fn default() -> Panels {
+        Panels(registry())
+    }
+}
+
+impl Panels {
+    /// The panel of `state`'s lesson (none for the free camera).
+    pub fn of(&mut self, state: &State) -> Option<&mut dyn LessonPanel> {
+        let name = state.lesson?.info().name;
+        let (_, panel) = self.0.iter_mut().find(|(n, _)| *n == name)?;
+        Some(panel.as_mut())
+    }
+
+    /// The rows `state`'s lesson adds to the numbers panel ([`LessonPanel::rows`]).
+    #[must_use]
+    pub fn rows(&self, state: &State) -> Option<RowsFn> {
+        let name = state.lesson?.info().name;
+        self.0.iter().find(|(n, _)| *n == name).and_then(|(_, p)| p.rows())
+    }
+
+    /// The lesson's own mouse in the world view ([`LessonPanel::pointer`]); true when it used it.
+    pub fn pointer(&mut self, input: &egui::InputState, world: egui::Rect, state: &mut State) -> bool {
+        self.of(state).is_some_and(|panel| panel.pointer(input, world, state))
+    }
+
+    /// Whether a lesson's drag is going on.
+    #[must_use]
+    pub fn dragging(&self) -> bool {
+        self.0.iter().any(|(_, p)| p.dragging())
+    }
+
+    /// Ends every lesson's drag where it got to.
+    pub fn end_drags(&mut self) {
+        for (_, panel) in &mut self.0 {
+            panel.end_drag();
+        }
+    }
+
+    /// Pauses every player (the state was replaced, or the camera is being turned).
+    pub fn stop_players(&mut self) {
+        for player in self.0.iter_mut().filter_map(|(_, panel)| panel.player()) {
+            player.stop();
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
     fn every_lesson_of_the_core_has_its_panel_in_the_same_order() {
-        let names: Vec<&str> = super::panels().iter().map(|(n, _)| *n).collect();
+        let names: Vec<&str> = super::registry().iter().map(|(n, _)| *n).collect();
         let core: Vec<&str> = hypercam_core::lessons::LESSONS.iter().map(|l| l.info().name).collect();
         assert_eq!(names, core);
     }

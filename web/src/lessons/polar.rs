@@ -15,7 +15,7 @@ use hypercam_core::quat;
 use hypercam_core::report::Report;
 use hypercam_core::state::{Rotation, State};
 
-use crate::rows::{DECIMALS, Rows};
+use crate::ui::rows::{DECIMALS, Rows};
 
 /// The lesson's panel: its controls are the mouse in the world view (orbit, pan, zoom).
 #[derive(Default)]

@@ -14,8 +14,8 @@ use hypercam_core::report::Report;
 use hypercam_core::state::{Interp, Rotation, State};
 use hypercam_core::theme::Palette;
 
-use crate::animation::{End, Motion, Player};
-use crate::labels;
+use crate::ui::animation::{End, Motion, Player};
+use crate::ui::labels;
 
 /// t: a to b in 4 s, looping.
 const T: Motion = Motion { id: "play-t", play: "Play t", slider: "t", suffix: "", range: 0.0..=1.0, per_second: 0.25, end: End::Loop };
@@ -114,7 +114,7 @@ impl Panel {
 /// A key's four components, typed; normalized when changed (a zero key is refused).
 fn key(ui: &mut egui::Ui, name: &str, q: &mut DQuat) {
     let mut c = quat::to_wxyz(*q);
-    let changed = crate::quat_edit::row(ui, format!("{name} ="), &mut c, f64::NEG_INFINITY..=f64::INFINITY);
+    let changed = crate::ui::quat_edit::row(ui, format!("{name} ="), &mut c, f64::NEG_INFINITY..=f64::INFINITY);
     if changed && let Some(n) = quat::normalize(quat::from_wxyz(c)) {
         *q = n;
     }

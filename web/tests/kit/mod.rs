@@ -13,7 +13,8 @@ use std::fmt;
 use eframe::egui;
 use egui::accesskit;
 use hypercam_core::state::State;
-use hypercam_web::controls::Controls;
+use hypercam_web::lessons::Panels;
+use hypercam_web::panel::controls::Controls;
 use kittest::{AccessKitNode, NodeT, Queryable};
 
 /// Events queued by nodes, given to egui one frame each (as `egui_kittest` does).
@@ -33,6 +34,7 @@ pub struct Harness {
     queue: Queue,
     time: f64,
     controls: Controls,
+    lessons: Panels,
     pub state: State,
 }
 
@@ -42,27 +44,27 @@ impl Harness {
         let ctx = egui::Context::default();
         // The app's one font (the default fonts are not in this build): without it egui
         // would have no glyphs to lay out.
-        ctx.set_fonts(hypercam_web::fonts::definitions());
+        ctx.set_fonts(hypercam_web::ui::fonts::definitions());
         ctx.enable_accesskit();
         ctx.all_styles_mut(|style| style.animation_time = 0.0);
-        let (mut controls, mut state) = (Controls::default(), state);
-        let mut output = frame(&ctx, FRAME_S, &mut controls, &mut state, None);
+        let (mut controls, mut lessons, mut state) = (Controls::default(), Panels::default(), state);
+        let mut output = frame(&ctx, FRAME_S, &mut controls, &mut lessons, &mut state, None);
         let tree = kittest::State::new(output.platform_output.accesskit_update.take().expect("AccessKit is on"));
-        let mut h = Harness { ctx, tree, queue: RefCell::default(), time: FRAME_S, controls, state };
+        let mut h = Harness { ctx, tree, queue: RefCell::default(), time: FRAME_S, controls, lessons, state };
         h.run();
         h
     }
 
     /// What the panel asked the page to do since the last call (the app hands these to the
     /// page after each frame).
-    pub fn take_requested(&mut self) -> Vec<hypercam_web::shared::PageAction> {
+    pub fn take_requested(&mut self) -> Vec<hypercam_web::host::shared::PageAction> {
         std::mem::take(&mut self.controls.requested)
     }
 
     /// One frame, its tree read.
     fn frame(&mut self, event: Option<egui::Event>) -> egui::FullOutput {
         self.time += FRAME_S;
-        let mut output = frame(&self.ctx, self.time, &mut self.controls, &mut self.state, event);
+        let mut output = frame(&self.ctx, self.time, &mut self.controls, &mut self.lessons, &mut self.state, event);
         self.tree.update(output.platform_output.accesskit_update.take().expect("AccessKit is on"));
         output
     }
@@ -128,10 +130,17 @@ impl Harness {
     }
 }
 
-/// One frame of the side panel at `time` (seconds), as `App::panel` draws it (without its scroll
+/// One frame of the side panel at `time` (seconds), as the app's controls step draws it (`app/controls.rs`) (without its scroll
 /// area: the screen is tall enough): the controls, given the report of the state as the frame
 /// begins, then the numbers of the state after them.
-fn frame(ctx: &egui::Context, time: f64, controls: &mut Controls, state: &mut State, event: Option<egui::Event>) -> egui::FullOutput {
+fn frame(
+    ctx: &egui::Context,
+    time: f64,
+    controls: &mut Controls,
+    lessons: &mut Panels,
+    state: &mut State,
+    event: Option<egui::Event>,
+) -> egui::FullOutput {
     let input = egui::RawInput {
         screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, SIZE)),
         time: Some(time),
@@ -143,14 +152,14 @@ fn frame(ctx: &egui::Context, time: f64, controls: &mut Controls, state: &mut St
     let mut output = ctx.run_ui(input, |ui| {
         let before = state.clone();
         // Its return value (the state was replaced as a whole) clears the app's trail only.
-        let _ = controls.show(ui, state, &start);
+        let _ = controls.show(ui, state, &start, lessons);
         if *state != before {
             // As the app: the lesson panels showed the state the frame began with; they catch
             // up at the next frame.
             ui.ctx().request_repaint();
         }
-        let rows = hypercam_web::numbers::rows(&hypercam_core::report::Report::new(state), state, controls.lesson_rows(state));
-        hypercam_web::numbers::show(ui, &rows, state.presentation.theme.palette());
+        let rows = hypercam_web::panel::numbers::rows(&hypercam_core::report::Report::new(state), state, lessons.rows(state));
+        hypercam_web::panel::numbers::show(ui, &rows, state.presentation.theme.palette());
     });
     // Nothing is painted: the font atlas's updates are dropped (egui insists it be said).
     output.textures_delta.clear();

@@ -6,7 +6,7 @@
 use eframe::egui;
 use hypercam_core::theme::Theme;
 
-use crate::labels::color;
+use crate::ui::labels::color;
 
 /// The egui theme (which of its two styles is used) and the visuals of `theme`.
 #[must_use]

@@ -16,18 +16,17 @@ use hypercam_core::quat;
 use hypercam_core::report::Report;
 use hypercam_core::state::{State, limits};
 
-use crate::lessons::{LessonPanel, RowsFn};
-use crate::shared::PageAction;
+use crate::host::shared::PageAction;
+use crate::lessons::Panels;
 
 /// What the controls remember between frames.
+#[derive(Default)]
 pub struct Controls {
     /// The quaternion as typed (before normalization), so its length can be shown.
     typed: Option<[f64; 4]>,
     /// The state string being edited, and the error of the last attempt to apply it.
     editing: Option<String>,
     error: String,
-    /// Every lesson's panel, by name ([`crate::lessons::panels`]); an animated one holds its player.
-    panels: Vec<(&'static str, Box<dyn LessonPanel>)>,
     /// Buttons of this frame by name, for the page's `layout()` (tests click them).
     pub buttons: Vec<(&'static str, egui::Rect)>,
     /// What the user asked the page to do this frame (a button here or a key); the app hands
@@ -35,65 +34,18 @@ pub struct Controls {
     pub requested: Vec<PageAction>,
 }
 
-impl Default for Controls {
-    fn default() -> Controls {
-        Controls { typed: None, editing: None, error: String::new(), panels: crate::lessons::panels(), buttons: Vec::new(), requested: Vec::new() }
-    }
-}
-
 impl Controls {
-    /// Forgets what was being typed (the state was replaced from outside).
-    pub fn reset_from(&mut self, _state: &State) {
+    /// Forgets what was being typed (the state was replaced as a whole); the caller pauses
+    /// the lessons' players ([`Panels::stop_players`]).
+    pub fn forget_typing(&mut self) {
         self.typed = None;
         self.editing = None;
         self.error.clear();
-        self.stop_animations();
-    }
-
-    /// Pauses every animation (the state was replaced, or the camera is being dragged).
-    pub fn stop_animations(&mut self) {
-        for player in self.panels.iter_mut().filter_map(|(_, panel)| panel.player()) {
-            player.stop();
-        }
-    }
-
-    /// The panel of `state`'s lesson.
-    fn panel_of(&mut self, state: &State) -> Option<&mut Box<dyn LessonPanel>> {
-        let name = state.lesson?.info().name;
-        self.panels.iter_mut().find(|(n, _)| *n == name).map(|(_, p)| p)
-    }
-
-    /// The rows `state`'s lesson adds to the numbers panel ([`LessonPanel::rows`]).
-    #[must_use]
-    pub fn lesson_rows(&self, state: &State) -> Option<RowsFn> {
-        let name = state.lesson?.info().name;
-        self.panels.iter().find(|(n, _)| *n == name).and_then(|(_, p)| p.rows())
-    }
-
-    /// The lesson's own mouse in the world view ([`LessonPanel::pointer`]); true when it used it.
-    pub fn lesson_pointer(&mut self, input: &egui::InputState, world: egui::Rect, state: &mut State) -> bool {
-        match self.panel_of(state) {
-            Some(panel) => panel.pointer(input, world, state),
-            None => false,
-        }
-    }
-
-    /// Whether a lesson's drag is going on.
-    #[must_use]
-    pub fn lesson_dragging(&self) -> bool {
-        self.panels.iter().any(|(_, p)| p.dragging())
-    }
-
-    /// Ends every lesson's drag where it got to.
-    pub fn end_lesson_drags(&mut self) {
-        for (_, panel) in &mut self.panels {
-            panel.end_drag();
-        }
     }
 
     /// Shows the controls; returns true when the state was replaced as a whole (reset or a
     /// typed state string), so the caller clears the trail.
-    pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report) -> bool {
+    pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report, lessons: &mut Panels) -> bool {
         let mut replaced = false;
         self.buttons.clear();
         // One row (the panel and the drawer are wider than it). Not `horizontal_wrapped`: with
@@ -103,7 +55,8 @@ impl Controls {
             ui.heading("Hypercam");
             if ui.button("Reset").on_hover_text("Back to the default state").clicked() {
                 *state = State::default();
-                self.reset_from(state);
+                self.forget_typing();
+                lessons.stop_players();
                 replaced = true;
             }
             let save = ui.button("Save picture").on_hover_text("The views as a PNG of 1920 × 1080, named after the lesson (S)");
@@ -117,10 +70,10 @@ impl Controls {
                 self.requested.push(PageAction::Share);
             }
         });
-        replaced |= self.lessons(ui, state, report);
+        replaced |= self.lessons(ui, state, report, lessons);
         replaced |= self.state_string(ui, state);
         ui.separator();
-        self.model(ui, state);
+        self.model(ui, state, lessons);
         ui.separator();
         lens(ui, state);
         ui.separator();
@@ -131,7 +84,7 @@ impl Controls {
 
     /// The lessons in the lecture's order (from the core's registry) and the free camera;
     /// the active lesson's text below them.
-    fn lessons(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report) -> bool {
+    fn lessons(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report, lessons: &mut Panels) -> bool {
         let mut chosen: Option<State> = None;
         egui::CollapsingHeader::new("Lessons").default_open(state.lesson.is_none()).show(ui, |ui| {
             if ui.selectable_label(state.lesson.is_none(), "Free camera · turn it any way you like").clicked() {
@@ -146,8 +99,7 @@ impl Controls {
                 }
             }
         });
-        let name = state.lesson.map(|l| l.info().name);
-        let mut panel = self.panels.iter_mut().find(|(n, _)| Some(*n) == name).map(|(_, p)| p);
+        let mut panel = lessons.of(state);
         if let Some(l) = state.lesson.map(|l| l.info()) {
             egui::Frame::group(ui.style()).show(ui, |ui| {
                 ui.horizontal(|ui| {
@@ -172,7 +124,8 @@ impl Controls {
         let replaced = chosen.is_some();
         if let Some(next) = chosen {
             *state = next;
-            self.reset_from(state);
+            self.forget_typing();
+            lessons.stop_players();
         }
         replaced
     }
@@ -199,12 +152,12 @@ impl Controls {
             self.editing = Some(state.to_string());
         }
         if !self.error.is_empty() {
-            ui.colored_label(crate::labels::color(state.presentation.theme.palette().alert), &self.error);
+            ui.colored_label(crate::ui::labels::color(state.presentation.theme.palette().alert), &self.error);
         }
         replaced
     }
 
-    fn model(&mut self, ui: &mut egui::Ui, state: &mut State) {
+    fn model(&mut self, ui: &mut egui::Ui, state: &mut State, lessons: &mut Panels) {
         let current = state.rotation.model();
         let mut chosen = current;
         ui.horizontal(|ui| {
@@ -223,7 +176,7 @@ impl Controls {
         }
         if state.interp.is_some() {
             // Unless the lesson's panel has these controls (the interpolation lesson's, and more).
-            if !self.panel_of(state).is_some_and(|p| p.has_interp_controls()) {
+            if !lessons.of(state).is_some_and(|p| p.has_interp_controls()) {
                 interp(ui, state);
             }
             return;
@@ -241,7 +194,7 @@ impl Controls {
     /// Four typed components, normalized visibly: the typed length is shown next to them.
     fn quaternion(&mut self, ui: &mut egui::Ui, state: &mut State, q: DQuat) {
         let mut c = self.typed.unwrap_or(quat::to_wxyz(q));
-        if crate::quat_edit::row(ui, "", &mut c, f64::NEG_INFINITY..=f64::INFINITY) {
+        if crate::ui::quat_edit::row(ui, "", &mut c, f64::NEG_INFINITY..=f64::INFINITY) {
             match quat::normalize(quat::from_wxyz(c)) {
                 Some(n) => {
                     state.rotation = hypercam_core::state::Rotation::Quat(n);

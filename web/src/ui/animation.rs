@@ -93,7 +93,7 @@ impl Player {
             } else {
                 self.play();
                 // The first step is the next frame's (this one's advance has run): ask for it,
-                // as egui draws no frame after a click by itself (crate::repaint).
+                // as egui draws no frame after a click by itself (crate::host::repaint).
                 ui.ctx().request_repaint();
             }
         }

@@ -10,7 +10,7 @@ use hypercam_core::report::Report;
 use hypercam_core::state::State;
 use hypercam_core::theme::Palette;
 
-use crate::rows::{DECIMALS, Rows};
+use crate::ui::rows::{DECIMALS, Rows};
 
 /// The JSON `[[label, text], ...]` of `rows` (`window.hypercam.numbers()`).
 #[must_use]
@@ -32,7 +32,7 @@ pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
         let mut heights = Vec::with_capacity(rows.len());
         let grid = egui::Grid::new("numbers").num_columns(2).striped(true).spacing([12.0, 4.0]);
         grid.show(ui, |ui| {
-            let min = crate::rows::value_width(ui);
+            let min = crate::ui::rows::value_width(ui);
             // A row not laid out yet (the first frame, another lesson's rows) is taken to be as
             // many lines high as its value has (a matrix has one a row) until it comes into view.
             let line = ui.text_style_height(&egui::TextStyle::Body).max(ui.text_style_height(&egui::TextStyle::Monospace));
@@ -44,13 +44,13 @@ pub fn show(ui: &mut egui::Ui, rows: &[(String, String)], palette: &Palette) {
                 // The label always: it never changes, so egui lays it out once and keeps it, and
                 // the label column keeps the width of the widest label, in view or not (the panel
                 // and the views beside it do not move as the panel scrolls or zooms).
-                let l = ui.label(egui::RichText::new(label).color(crate::labels::color(palette.text_muted)));
+                let l = ui.label(egui::RichText::new(label).color(crate::ui::labels::color(palette.text_muted)));
                 let height = if hidden {
                     // Out of view: the value's height and no text (it changes every drag frame).
                     ui.allocate_space(egui::vec2(min, known));
                     known
                 } else {
-                    crate::rows::value(ui, min, value).rect.height()
+                    crate::ui::rows::value(ui, min, value).rect.height()
                 };
                 let height = height.max(l.rect.height());
                 heights.push((label.clone(), height));
@@ -133,13 +133,13 @@ mod tests {
 
     #[test]
     fn a_lesson_s_rows_stand_after_the_shared_row_they_name_and_the_shared_rows_stay() {
-        let panels = crate::lessons::panels();
+        let panels = crate::lessons::Panels::default();
         let mut placed = 0;
         for l in hypercam_core::lessons::LESSONS {
             let state = State::parse(l.info().state).expect("a lesson state").state;
             let report = Report::new(&state);
             let shared = rows(&report, &state, None);
-            let hook = panels.iter().find(|(n, _)| *n == l.info().name).and_then(|(_, p)| p.rows());
+            let hook = panels.rows(&state);
             let all = rows(&report, &state, hook);
             // Every shared row, in its order, and the lesson's in one run among them.
             let kept: Vec<&(String, String)> = all.iter().filter(|r| shared.contains(r)).collect();
@@ -171,14 +171,14 @@ mod tests {
         let rows = rows(&Report::new(&state), &state, None);
         let last = rows.last().expect("rows").1.clone();
         let ctx = egui::Context::default();
-        ctx.set_fonts(crate::fonts::definitions());
+        ctx.set_fonts(crate::ui::fonts::definitions());
         // Tall enough for everything: every row is painted, and this is the content's height.
         let (all, full) = (0..3).fold((Vec::new(), 0.0), |_, _| painted(&ctx, &rows, 3000.0, 0.0));
         assert!(rows.iter().all(|(_, v)| all.contains(v)), "every value painted in a tall panel");
         // A short panel: the first rows are painted, the last is not, and the content is as
         // tall as before (the scroll bar does not change).
         let short = egui::Context::default();
-        short.set_fonts(crate::fonts::definitions());
+        short.set_fonts(crate::ui::fonts::definitions());
         let (top, height) = (0..3).fold((Vec::new(), 0.0), |_, _| painted(&short, &rows, 150.0, 0.0));
         assert!(top.contains(&rows[0].1) && !top.contains(&last), "{top:?}");
         assert!((height - full).abs() < 0.5, "content height {height} in a short panel, {full} in a tall one");

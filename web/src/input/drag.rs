@@ -54,7 +54,7 @@ pub struct Active {
 /// The ball of a view rectangle: centred, radius half its shorter side.
 #[must_use]
 pub fn ball(rect: egui::Rect) -> Ball {
-    Ball::of_view(crate::labels::rect(rect))
+    Ball::of_view(crate::ui::labels::rect(rect))
 }
 
 /// Starts a drag if the primary button was just pressed inside one of the targets' rects.

@@ -11,7 +11,7 @@ use glam::{DQuat, DVec3};
 use hypercam_core::quat;
 use hypercam_core::state::{Rotation, State};
 
-use crate::shared::PageAction;
+use crate::host::shared::PageAction;
 
 /// One step of a turn, degrees.
 pub const STEP_DEG: f64 = 15.0;

@@ -1,0 +1,5 @@
+//! The side panel (or the drawer, or the bottom panel): the controls, which edit the state,
+//! and the numbers of the state after them.
+
+pub mod controls;
+pub mod numbers;
