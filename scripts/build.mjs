@@ -5,7 +5,9 @@
 //   dist/hypercam-reveal.js, dist/deck/index.html       the reveal.js plugin and the example deck
 //   dist/deck/reveal/                                   reveal.js's dist/ files the deck uses,
 //                                                       from node_modules (npm, pinned; no CDN)
-//   dist/pkg/hypercam_web.js, hypercam_web_bg.wasm      wasm-bindgen --target web
+//   dist/pkg/hypercam_web.js, hypercam_web_bg.wasm      wasm-bindgen --target web: the app
+//   dist/pkg/hypercam_picture.js, _bg.wasm              the picture module (web/picture/),
+//                                                       which the page loads on first use
 //   dist/fallback.png                                   the default state, by the core's CLI
 //   dist/**/*.{br,gz}                                   brotli q11 / gzip -9 copies
 //   dist/hypercam.html                                  the app in one file, for file:// and
@@ -29,8 +31,13 @@ export const DIST = join(ROOT, 'dist');
 const TOOLS = join(ROOT, '.tools');
 const STAMPS = join(ROOT, 'target', 'site-stamps');
 const TARGET = 'wasm32-unknown-unknown';
-const CRATE = 'hypercam-web';
-const WASM_NAME = 'hypercam_web';
+/** The wasm modules: the app, and the picture module the page loads on first use. */
+const WASMS = [
+  { crate: 'hypercam-web', name: 'hypercam_web' },
+  { crate: 'hypercam-picture', name: 'hypercam_picture' },
+];
+const WASM_NAME = WASMS[0].name;
+const PICTURE_NAME = WASMS[1].name;
 
 const brotli = promisify(zlib.brotliCompress);
 const gzip = promisify(zlib.gzip);
@@ -161,28 +168,37 @@ async function compress(file) {
 
 const kb = (n) => `${(n / 1024).toFixed(1)} KiB`.padStart(12);
 
-/** Raw, gzip and brotli sizes of the wasm and the JS (table text and numbers). */
+/**
+ * Raw, gzip and brotli sizes of the wasm and the JS (table text and numbers): `total` is what
+ * the first view fetches, `lazy` the picture module the page fetches on first use.
+ */
 export function sizes(dist = DIST) {
   const modules = existsSync(join(dist, 'app')) ? readdirSync(join(dist, 'app')).filter((f) => f.endsWith('.js')).sort() : [];
   const rows = [
     ['pkg/' + WASM_NAME + '_bg.wasm', 'wasm'],
     ['pkg/' + WASM_NAME + '.js', 'glue JS'],
+    ['pkg/' + PICTURE_NAME + '_bg.wasm', 'picture wasm (on first use)'],
+    ['pkg/' + PICTURE_NAME + '.js', 'picture glue (on first use)'],
     ...modules.map((f) => ['app/' + f, 'page JS']),
     ['index.html', 'html'],
     ['style.css', 'css'],
   ].map(([rel, what]) => {
     const p = join(dist, rel);
     const size = (f) => (existsSync(f) ? statSync(f).size : NaN);
-    return { file: rel, what, raw: size(p), gzip: size(p + '.gz'), brotli: size(p + '.br') };
+    return { file: rel, what, lazy: rel.startsWith('pkg/' + PICTURE_NAME), raw: size(p), gzip: size(p + '.gz'), brotli: size(p + '.br') };
   });
-  const total = rows.reduce((t, r) => ({ raw: t.raw + r.raw, gzip: t.gzip + r.gzip, brotli: t.brotli + r.brotli }), { raw: 0, gzip: 0, brotli: 0 });
-  const line = (name, r) => `${name.padEnd(30)}${kb(r.raw)}${kb(r.gzip)}${kb(r.brotli)}`;
+  const sum = (list) => list.reduce((t, r) => ({ raw: t.raw + r.raw, gzip: t.gzip + r.gzip, brotli: t.brotli + r.brotli }), { raw: 0, gzip: 0, brotli: 0 });
+  const total = sum(rows.filter((r) => !r.lazy));
+  const lazy = sum(rows.filter((r) => r.lazy));
+  const line = (name, r) => `${name.padEnd(36)}${kb(r.raw)}${kb(r.gzip)}${kb(r.brotli)}`;
   const text = [
-    `${'file'.padEnd(30)}${'raw'.padStart(12)}${'gzip -9'.padStart(12)}${'brotli 11'.padStart(12)}`,
-    ...rows.map((r) => line(r.file, r)),
-    line('total', total),
+    `${'file'.padEnd(36)}${'raw'.padStart(12)}${'gzip -9'.padStart(12)}${'brotli 11'.padStart(12)}`,
+    ...rows.filter((r) => !r.lazy).map((r) => line(r.file, r)),
+    line('total: the first view', total),
+    ...rows.filter((r) => r.lazy).map((r) => line(r.file, r)),
+    line('total: on first use', lazy),
   ].join('\n');
-  return { rows, total, text };
+  return { rows, total, lazy, text };
 }
 
 /**
@@ -193,7 +209,8 @@ export function sizes(dist = DIST) {
 export async function buildSingleFile(dist = DIST) {
   const out = join(dist, SINGLE_FILE);
   const js = readdirSync(join(dist, 'app')).filter((f) => f.endsWith('.js')).map((f) => join(dist, 'app', f));
-  const inputs = [...['index.html', 'style.css', 'favicon.svg', 'fallback.png', 'pkg/' + WASM_NAME + '_bg.wasm', 'pkg/' + WASM_NAME + '.js']
+  const pkg = WASMS.flatMap((w) => ['pkg/' + w.name + '_bg.wasm', 'pkg/' + w.name + '.js']);
+  const inputs = [...['index.html', 'style.css', 'favicon.svg', 'fallback.png', ...pkg]
     .map((f) => join(dist, f)), ...js, join(ROOT, 'scripts', 'single-file.mjs')];
   let result = null;
   if (!(await step('single file', { inputs, outputs: [out] }, async () => {
@@ -211,19 +228,22 @@ export async function build({ release = false, keepNames = false, dist = DIST } 
   const bindgen = ensureWasmBindgen();
 
   const profile = release ? 'release' : 'wasm-release';
-  say(`== cargo build --profile ${profile} --target ${TARGET} -p ${CRATE}`);
-  run('cargo', ['build', '--profile', profile, '--target', TARGET, '-p', CRATE, '--locked']);
-  const wasm = join(ROOT, 'target', TARGET, profile, WASM_NAME + '.wasm');
-
   const pkg = join(dist, 'pkg');
-  const bindgenArgs = [wasm, '--out-dir', pkg, '--target', 'web', '--no-typescript'];
-  if (!keepNames) bindgenArgs.push('--remove-name-section', '--remove-producers-section');
-  const pkgFiles = [join(pkg, WASM_NAME + '_bg.wasm'), join(pkg, WASM_NAME + '.js')];
-  if (await step('wasm-bindgen', { inputs: [wasm, bindgen], outputs: pkgFiles, key: bindgenArgs.slice(1).join(' ') }, () => {
-    say('== wasm-bindgen ' + bindgenArgs.slice(3).join(' '));
-    mkdirSync(pkg, { recursive: true });
-    run(bindgen, bindgenArgs);
-  })) { /* ran */ } else say('== wasm-bindgen: up to date');
+  for (const { crate, name } of WASMS) {
+    // One cargo run per crate: built together, cargo would unify the core's features, and the
+    // app's wasm would get the raster feature the picture module has.
+    say(`== cargo build --profile ${profile} --target ${TARGET} -p ${crate}`);
+    run('cargo', ['build', '--profile', profile, '--target', TARGET, '-p', crate, '--locked']);
+    const wasm = join(ROOT, 'target', TARGET, profile, name + '.wasm');
+    const bindgenArgs = [wasm, '--out-dir', pkg, '--target', 'web', '--no-typescript'];
+    if (!keepNames) bindgenArgs.push('--remove-name-section', '--remove-producers-section');
+    const pkgFiles = [join(pkg, name + '_bg.wasm'), join(pkg, name + '.js')];
+    if (await step('wasm-bindgen ' + name, { inputs: [wasm, bindgen], outputs: pkgFiles, key: bindgenArgs.slice(1).join(' ') }, () => {
+      say(`== wasm-bindgen ${name} ` + bindgenArgs.slice(3).join(' '));
+      mkdirSync(pkg, { recursive: true });
+      run(bindgen, bindgenArgs);
+    })) { /* ran */ } else say(`== wasm-bindgen ${name}: up to date`);
+  }
 
   const site = join(ROOT, 'site');
   for (const src of listFiles(site)) {

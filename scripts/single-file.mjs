@@ -2,9 +2,10 @@
 // `dist/hypercam.html`: the whole app in ONE file, for a lecture laptop without a network or a
 // deck folder on a USB stick. Opened from file:// it needs no server and makes no request:
 //
-//   the wasm        gzip -9 (see compressWasm), base64, in a data block (<script type="application/octet-stream">),
-//                   decompressed in the page with DecompressionStream and handed to
-//                   wasm-bindgen's init({ module_or_path: bytes }) (nothing is fetched)
+//   the wasm        each module (the app's, the picture module's) gzip -9 (see compressWasm),
+//                   base64, in a data block (<script type="application/octet-stream">),
+//                   decompressed in the page with DecompressionStream when its glue's init()
+//                   is called, and handed to wasm-bindgen's init({ module_or_path: bytes })
 //   the JS          app/main.js and the local modules it imports (site/app/, the glue),
 //                   bundled by bundle() below into one inline <script type="module">
 //   the CSS         style.css in an inline <style>
@@ -17,8 +18,12 @@
 // bundle() is a small, strict bundler for exactly the module syntax of these files: each local
 // module runs in a function scope of its own that returns its exports, in dependency order,
 // and an importer's `import def, { a, b as c } from './x.js'` becomes a destructuring of that
-// object; import.meta.url is the URL the module would have had as a file next to the page. What
-// it does not understand (a dynamic import(), `import * as`, a re-export, an import of a
+// object; import.meta.url is the URL the module would have had as a file next to the page. A
+// dynamic `import('./x.js')` (one string literal) bundles x.js as a static import would and
+// becomes a resolved Promise of its exports: x.js runs at the start with the others, which is
+// right for what the page imports so (the picture module's glue, whose top level only
+// defines: its init() is what loads a wasm). What
+// it does not understand (import() of an expression, `import * as`, a re-export, an import of a
 // package or URL, a cycle, import.meta other than .url) throws, naming the file and line. Exports are the
 // values a module has when it has run (a later assignment to an exported `let` is not seen
 // by its importers; these files export functions, classes and constants).
@@ -31,8 +36,12 @@ import zlib from 'node:zlib';
 const HERE = dirname(fileURLToPath(import.meta.url));
 const DEFAULT_DIST = join(HERE, '..', 'dist');
 export const SINGLE_FILE = 'hypercam.html';
-const GLUE = 'pkg/hypercam_web.js';
-const WASM = 'pkg/hypercam_web_bg.wasm';
+/** The wasm modules: their glue, their wasm, the id of their data block in the page. */
+const WASMS = [
+  { glue: 'pkg/hypercam_web.js', wasm: 'pkg/hypercam_web_bg.wasm', block: 'hypercam-wasm' },
+  { glue: 'pkg/hypercam_picture.js', wasm: 'pkg/hypercam_picture_bg.wasm', block: 'hypercam-picture-wasm' },
+];
+const GLUE = WASMS[0].glue;
 /** The page's module, from the folder's root (site/index.html's script). */
 const ENTRY = 'app/main.js';
 
@@ -178,9 +187,11 @@ export function tokenize(src, file = '<input>') {
 /**
  * @typedef {{ start: number, end: number, line: number, spec: string,
  *   bindings: { imported: string, local: string }[] }} ImportStatement
- * @typedef {{ imports: ImportStatement[], exports: Map<string, string>,
+ * @typedef {{ start: number, end: number, line: number, spec: string }} DynamicImport
+ * @typedef {{ imports: ImportStatement[], dynamic: DynamicImport[], exports: Map<string, string>,
  *   edits: { start: number, end: number, text: string }[], metaUrl?: boolean }} ModuleInfo
- * exports: exported name → local name; metaUrl: it uses import.meta.url.
+ * exports: exported name → local name; dynamic: its `import('./x.js')` expressions (their text
+ * from start to end); metaUrl: it uses import.meta.url.
  */
 
 /** What import.meta.url becomes: the module's URL had it stayed a file next to the page. */
@@ -198,7 +209,7 @@ const STATEMENT_START = new Set(['export', 'import', 'const', 'let', 'var', 'fun
 export function parseModule(src, file = '<input>') {
   const t = tokenize(src, file);
   /** @type {ModuleInfo} */
-  const info = { imports: [], exports: new Map(), edits: [] };
+  const info = { imports: [], dynamic: [], exports: new Map(), edits: [] };
   const fail = (tok, msg) => {
     throw new BundleError(`${file}:${tok ? tok.line : '?'}: ${msg}`);
   };
@@ -254,7 +265,13 @@ export function parseModule(src, file = '<input>') {
     if (prev && prev.type === 'punct' && (prev.value === '.' || prev.value === '?.')) continue; // x.import
     if (is(k + 1, ':', 'punct')) continue; // { import: ... }
     if (tok.value === 'import') {
-      if (is(k + 1, '(', 'punct')) fail(tok, 'a dynamic import() is not supported');
+      if (is(k + 1, '(', 'punct')) {
+        // import('./x.js'): bundled as a static import is, the expression its exports' Promise.
+        if (!(t[k + 2] && t[k + 2].type === 'string' && is(k + 3, ')', 'punct'))) fail(tok, 'a dynamic import() of anything but one string literal is not supported');
+        info.dynamic.push({ start: tok.start, end: t[k + 3].end, line: tok.line, spec: stringValue(t[k + 2].value) });
+        k += 3;
+        continue;
+      }
       if (is(k + 1, '.', 'punct')) {
         // import.meta.url: the module's own URL (where it was in the folder), see bundle().
         if (!(is(k + 2, 'meta', 'name') && is(k + 3, '.', 'punct') && is(k + 4, 'url', 'name'))) fail(tok, 'of import.meta only import.meta.url is supported');
@@ -289,7 +306,7 @@ export function parseModule(src, file = '<input>') {
         j++;
         if (!t[j] || t[j].type !== 'string') fail(t[j] || tok, 'expected the module\'s name after from');
       }
-      stmt.spec = JSON.parse(t[j].value.startsWith("'") ? '"' + t[j].value.slice(1, -1).replace(/\\'/g, "'").replace(/"/g, '\\"') + '"' : t[j].value);
+      stmt.spec = stringValue(t[j].value);
       if ((is(j + 1, 'with', 'name') || is(j + 1, 'assert', 'name')) && !t[j + 1].nl) fail(tok, 'import attributes (with/assert) are not supported');
       const last = semi(j);
       stmt.end = t[last].end;
@@ -374,6 +391,11 @@ export function parseModule(src, file = '<input>') {
   return info;
 }
 
+/** A string literal's value (single or double quoted). @param {string} literal */
+function stringValue(literal) {
+  return JSON.parse(literal.startsWith("'") ? '"' + literal.slice(1, -1).replace(/\\'/g, "'").replace(/"/g, '\\"') + '"' : literal);
+}
+
 /** The source with the edits applied; each edit's line breaks kept, so lines stay where they were. */
 function applyEdits(src, edits) {
   let out = '';
@@ -396,11 +418,12 @@ const key = (n) => (/^[A-Za-z_$][\w$]*$/.test(n) ? n : JSON.stringify(n));
  *   root: imports may not leave this folder (default: the entry's folder);
  *   adapt: { 'path/from/root.js': 'JS function expression' }: that module's exports object is
  *   passed through the function before its importers see it.
- * @returns {{ code: string, modules: string[] }}  modules: paths from root, in the order they run
+ * @returns {{ code: string, modules: string[], lazy: string[] }}  modules: paths from root, in the order
+ *   they run; lazy: those of them only a dynamic import() reaches
  */
 export function bundle(entry, { root = dirname(resolve(entry)), adapt = {} } = {}) {
   root = resolve(root);
-  /** @type {Map<string, { rel: string, src: string, info: ModuleInfo, deps: Map<ImportStatement, string> }>} */
+  /** @type {Map<string, { rel: string, src: string, info: ModuleInfo, deps: Map<ImportStatement, string>, dynamic: Map<DynamicImport, string> }>} */
   const modules = new Map();
   const order = [];
   const visiting = new Set();
@@ -415,12 +438,19 @@ export function bundle(entry, { root = dirname(resolve(entry)), adapt = {} } = {
     const src = readFileSync(path, 'utf8');
     const info = parseModule(src, rel);
     const deps = new Map();
+    /** The module `spec` names, visited (bundled before this one). */
+    const local = (spec, line) => {
+      const where = `${rel}:${line}`;
+      if (!/^\.\.?\//.test(spec)) throw new BundleError(`${where}: import of "${spec}" is not a local module (./ or ../): not supported`);
+      const dep = resolve(dirname(path), spec);
+      if (dep !== root && !dep.startsWith(root + sep)) throw new BundleError(`${where}: "${spec}" is outside ${root}`);
+      visit(dep, where);
+      return dep;
+    };
+    const dynamic = new Map(info.dynamic.map((d) => [d, local(d.spec, d.line)]));
     for (const stmt of info.imports) {
       const where = `${rel}:${stmt.line}`;
-      if (!/^\.\.?\//.test(stmt.spec)) throw new BundleError(`${where}: import of "${stmt.spec}" is not a local module (./ or ../): not supported`);
-      const dep = resolve(dirname(path), stmt.spec);
-      if (dep !== root && !dep.startsWith(root + sep)) throw new BundleError(`${where}: "${stmt.spec}" is outside ${root}`);
-      visit(dep, where);
+      const dep = local(stmt.spec, stmt.line);
       const target = modules.get(dep);
       for (const b of stmt.bindings) {
         if (!target.info.exports.has(b.imported)) throw new BundleError(`${where}: ${target.rel} does not export ${b.imported}`);
@@ -429,7 +459,7 @@ export function bundle(entry, { root = dirname(resolve(entry)), adapt = {} } = {
     }
     for (const r of Object.keys(adapt)) if (r === rel && !info.exports.size) throw new BundleError(`${rel}: adapt of a module without exports`);
     visiting.delete(path);
-    modules.set(path, { rel, src, info, deps });
+    modules.set(path, { rel, src, info, deps, dynamic });
     order.push(path);
   };
   const entryPath = resolve(entry);
@@ -449,7 +479,9 @@ export function bundle(entry, { root = dirname(resolve(entry)), adapt = {} } = {
       if (!stmt.bindings.length) continue;
       head.push(`const { ${stmt.bindings.map((b) => (b.imported === b.local ? key(b.local) : `${key(b.imported)}: ${b.local}`)).join(', ')} } = ${vars.get(dep)};`);
     }
-    const body = applyEdits(m.src, m.info.edits);
+    // A dynamic import's module has run already (it is bundled before its importer): its
+    // exports, as the Promise import() gives.
+    const body = applyEdits(m.src, [...m.info.edits, ...[...m.dynamic].map(([d, dep]) => ({ start: d.start, end: d.end, text: `Promise.resolve(${vars.get(dep)})` }))]);
     // An inline script may not contain these (the HTML parser would end it or change its mode).
     const bad = /<\/script|<!--/i.exec(body);
     if (bad) throw new BundleError(`${m.rel}:${body.slice(0, bad.index).split('\n').length}: "${bad[0]}" cannot be in an inline script`);
@@ -459,33 +491,43 @@ export function bundle(entry, { root = dirname(resolve(entry)), adapt = {} } = {
     parts.push(`// ==== module ${m.rel} ====\nconst ${vars.get(p)} = ${value};\n`);
   }
   const code = parts.join('');
-  return { code, modules: order.map((p) => modules.get(p).rel) };
+  // The modules only a dynamic import() reaches: the page fetches them late (no preload).
+  const staticOnly = new Set();
+  const reach = (p) => {
+    if (staticOnly.has(p)) return;
+    staticOnly.add(p);
+    for (const dep of modules.get(p).deps.values()) reach(dep);
+  };
+  reach(entryPath);
+  return { code, modules: order.map((p) => modules.get(p).rel), lazy: order.filter((p) => !staticOnly.has(p)).map((p) => modules.get(p).rel) };
 }
 
 // --- The page: the wasm in a data block, its loader ----------------------------------------
 
 /**
- * Runs in the page (its source is put into the inline script): the wasm's bytes from the data
- * block `#hypercam-wasm` (base64 of its gzip), decompressed by the browser. A Promise, made once.
+ * Runs in the page (its source is put into the inline script): a wasm's bytes from the data
+ * block `#id` (base64 of its gzip), decompressed by the browser. A Promise, made once per block.
+ * @param {string} id
  * @returns {Promise<ArrayBuffer>}
  */
-function hypercamWasmBytes() {
+function hypercamWasmBytes(id) {
   const me = /** @type {any} */ (hypercamWasmBytes);
-  if (!me.promise) {
-    const block = document.getElementById('hypercam-wasm');
+  me.promises = me.promises || {};
+  if (!me.promises[id]) {
+    const block = document.getElementById(id);
     const base64 = block.textContent.replace(/\s+/g, '');
     const fromBase64 = /** @type {any} */ (Uint8Array).fromBase64;
     const packed = typeof fromBase64 === 'function'
       ? fromBase64.call(Uint8Array, base64)
       : Uint8Array.from(atob(base64), (ch) => ch.charCodeAt(0));
     const stream = new Blob([packed]).stream().pipeThrough(new DecompressionStream(/** @type {any} */ (block.dataset.encoding)));
-    me.promise = new Response(stream).arrayBuffer();
+    me.promises[id] = new Response(stream).arrayBuffer();
   }
-  return me.promise;
+  return me.promises[id];
 }
 
-/** The glue's exports, with its init() given the inlined wasm when it is called with nothing. */
-const ADAPT_GLUE = `(glue) => Object.freeze({ ...glue, default: (options) => glue.default(options === undefined ? { module_or_path: hypercamWasmBytes() } : options) })`;
+/** A glue's exports, with its init() given the inlined wasm of `block` when it is called with nothing. */
+const adaptGlue = (block) => `(glue) => Object.freeze({ ...glue, default: (options) => glue.default(options === undefined ? { module_or_path: hypercamWasmBytes(${JSON.stringify(block)}) } : options) })`;
 
 // --- The HTML -------------------------------------------------------------------------------
 
@@ -554,8 +596,9 @@ export function compressWasm(wasm) {
  * modules it imports, style.css, favicon.svg, fallback.png, pkg/).
  * @param {string} [dist]
  * @param {{ out?: string }} [options]
- * @returns {Promise<{ path: string, bytes: number, wasm: { raw: number, gzip: number, deflateRaw: number,
- *   encoding: string, base64: number }, js: number, modules: string[], csp: string, inputs: string[] }>}
+ * @typedef {{ raw: number, gzip: number, deflateRaw: number, encoding: string, base64: number }} WasmSizes
+ * @returns {Promise<{ path: string, bytes: number, wasm: WasmSizes, picture: WasmSizes, js: number,
+ *   modules: string[], lazy: string[], csp: string, inputs: string[] }>}
  */
 export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_FILE) } = {}) {
   dist = resolve(dist);
@@ -569,12 +612,14 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
   if (/<\/style/i.test(css)) throw new BundleError('style.css: "</style" cannot be in an inline style');
   const cssUrl = /url\(\s*(?!['"]?data:)([^)]*)\)|@import/i.exec(css);
   if (cssUrl) throw new BundleError(`style.css: ${cssUrl[0]} would be a request: only data: URLs in the single file`);
-  const wasm = read(WASM);
-  const packed = compressWasm(wasm);
-  const base64 = packed.data.toString('base64');
+  const wasms = WASMS.map((w) => {
+    const wasm = read(w.wasm);
+    const packed = compressWasm(wasm);
+    return { ...w, raw: wasm.length, packed, base64: packed.data.toString('base64') };
+  });
 
-  const { code, modules } = bundle(join(dist, ENTRY), { root: dist, adapt: { [GLUE]: ADAPT_GLUE } });
-  if (!modules.includes(GLUE)) throw new BundleError(`${ENTRY} does not import ${GLUE}`);
+  const { code, modules, lazy } = bundle(join(dist, ENTRY), { root: dist, adapt: Object.fromEntries(WASMS.map((w) => [w.glue, adaptGlue(w.block)])) });
+  for (const w of WASMS) if (!modules.includes(w.glue)) throw new BundleError(`${ENTRY} does not import ${w.glue}`);
   // The exact text between the tags: the hashes are of it.
   const script = `\n// Hypercam in one file (scripts/single-file.mjs): the bundled modules, the wasm from #hypercam-wasm.\n`
     + `${hypercamWasmBytes.toString()}\n${code}`;
@@ -588,7 +633,7 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
   const preloads = [...html.matchAll(/\n?<link rel="modulepreload" href="([^"]*)">/g)].map((m) => m[1]);
   if (preloads.length === 0) throw new BundleError('index.html: no modulepreload link (the page changed: look at single-file.mjs)');
   // The site's page preloads every module it imports (none is found late, after its importer).
-  const missing = modules.filter((m) => m !== ENTRY && !preloads.includes(m));
+  const missing = modules.filter((m) => m !== ENTRY && !lazy.includes(m) && !preloads.includes(m));
   const extra = preloads.filter((m) => !modules.includes(m));
   if (missing.length || extra.length) {
     throw new BundleError(`index.html: its modulepreload links are not the page's modules (${[...missing.map((m) => `missing ${m}`), ...extra.map((m) => `not a module: ${m}`)].join(', ')})`);
@@ -599,7 +644,8 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
   html = replaceOne(html, /<script type="module" src="app\/main\.js"><\/script>/, () => `<script type="module">${script}</script>`, 'app/main.js script');
   html = replaceOne(html, /data-src="fallback\.png"/, `data-src="${dataUrl('fallback.png', 'image/png')}"`, 'fallback picture');
   html = replaceOne(html, /(<a id="open-full"[^>]*?) href="\.\/"/, (m) => `${m[1]} href="${SINGLE_FILE}"`, 'open-full link');
-  html = replaceOne(html, /<\/body>/, () => `<script id="hypercam-wasm" type="application/octet-stream" data-encoding="${packed.encoding}">\n${base64.replace(/.{1,120}/g, '$&\n')}</script>\n</body>`, '</body>');
+  const blocks = wasms.map((w) => `<script id="${w.block}" type="application/octet-stream" data-encoding="${w.packed.encoding}">\n${w.base64.replace(/.{1,120}/g, '$&\n')}</script>\n`).join('');
+  html = replaceOne(html, /<\/body>/, () => `${blocks}</body>`, '</body>');
   const cspRe = /<meta http-equiv="Content-Security-Policy" content="([^"]*)">/;
   const source = (cspRe.exec(html) || [])[1];
   if (!source) throw new BundleError('index.html: no Content-Security-Policy meta');
@@ -619,19 +665,22 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
     throw new BundleError(`index.html: ${m[1]}="${v.slice(0, 60)}" would be a request: the single file only has data: URLs`);
   }
   for (const m of markup.matchAll(/<(link|script|iframe|object|embed|base)\b[^>]*>/gi)) {
-    if (/^<script type="module">$|^<script id="hypercam-wasm"/.test(m[0]) || /^<link rel="icon" href="data:/.test(m[0])) continue;
+    if (/^<script type="module">$|^<script id="hypercam-(picture-)?wasm"/.test(m[0]) || /^<link rel="icon" href="data:/.test(m[0])) continue;
     throw new BundleError(`index.html: ${m[0].slice(0, 80)} is not handled by the single file`);
   }
 
   writeFileSync(out, html);
+  const sizes = (w) => ({ raw: w.raw, gzip: w.packed.gzip.length, deflateRaw: w.packed.deflateRaw.length, encoding: w.packed.encoding, base64: w.base64.length });
   return {
     path: out,
     bytes: Buffer.byteLength(html),
-    wasm: { raw: wasm.length, gzip: packed.gzip.length, deflateRaw: packed.deflateRaw.length, encoding: packed.encoding, base64: base64.length },
+    wasm: sizes(wasms[0]),
+    picture: sizes(wasms[1]),
     js: Buffer.byteLength(script),
     modules,
+    lazy,
     csp,
-    inputs: ['index.html', 'style.css', 'favicon.svg', 'fallback.png', WASM, ...modules].map((r) => join(dist, r)),
+    inputs: ['index.html', 'style.css', 'favicon.svg', 'fallback.png', ...WASMS.map((w) => w.wasm), ...modules].map((r) => join(dist, r)),
   };
 }
 
@@ -640,7 +689,8 @@ export function summary(r) {
   const kib = (n) => `${(n / 1024).toFixed(1)} KiB`;
   return `${relative(process.cwd(), r.path) || r.path}: ${(r.bytes / 1024 / 1024).toFixed(2)} MiB in one file`
     + ` (wasm ${kib(r.wasm.raw)} → ${r.wasm.encoding} ${kib(r.wasm.encoding === 'gzip' ? r.wasm.gzip : r.wasm.deflateRaw)}`
-    + ` [gzip ${r.wasm.gzip} B, deflate-raw ${r.wasm.deflateRaw} B] → base64 ${kib(r.wasm.base64)}; JS ${kib(r.js)} from ${r.modules.length} modules)`;
+    + ` [gzip ${r.wasm.gzip} B, deflate-raw ${r.wasm.deflateRaw} B] → base64 ${kib(r.wasm.base64)};`
+    + ` picture wasm ${kib(r.picture.raw)} → base64 ${kib(r.picture.base64)}; JS ${kib(r.js)} from ${r.modules.length} modules)`;
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {

@@ -17,13 +17,15 @@ export class Actions {
   /**
    * @param {import('./host.js').Host} host
    * @param {{ notice: import('./notice.js').Notice, share: import('./share.js').Share,
-   *   png: (options?: object) => Promise<Uint8Array> }} page  png: the API's png()
+   *   png: (options?: object) => Promise<Uint8Array>, pictures: import('./picture.js').PictureModule }} page
+   *   png: the API's png(); pictures: the picture module (the QR code, the handout's picture)
    */
-  constructor(host, { notice, share, png }) {
+  constructor(host, { notice, share, png, pictures }) {
     this.host = host;
     this.notice = notice;
     this.share = share;
     this.png = png;
+    this.pictures = pictures;
   }
 
   bind() {
@@ -32,13 +34,15 @@ export class Actions {
       if (name === 'save-picture') this.savePicture();
       else if (name === 'share') this.openShare();
     }));
-    // The browser's own Print (its menu): the handout is filled now if it is out of date (its
-    // picture may then still be decoding: Ctrl+P, which waits for it, is the sure way).
+    // The browser's own Print (its menu) cannot wait: the handout is filled now if it is out
+    // of date and the picture module is loaded (its picture may then still be decoding: Ctrl+P,
+    // which waits for both, is the sure way).
     b.listen(window, 'beforeprint', () => {
       const h = this.host;
-      if (!h.live || h.firstFrameMs === null || this.#handout.shows(h.handle.canonical())) return;
+      const module = this.pictures.ready;
+      if (!module || !h.live || h.firstFrameMs === null || this.#handout.shows(h.handle.canonical())) return;
       try {
-        this.#prepare();
+        this.#fill(module.png(h.handle.canonical(), DEFAULT_SIZE.width, DEFAULT_SIZE.height, undefined));
       } catch {
         // printed without the picture
       }
@@ -56,7 +60,7 @@ export class Actions {
 
   openShare() {
     const h = this.host.handle;
-    this.share.show({ link: h.link_state(), embed: h.embed_state() }, (text) => h.qr(text));
+    this.share.show({ link: h.link_state(), embed: h.embed_state() }, (text) => this.pictures.qr(text));
   }
 
   /** Prints the handout once its picture is ready. */
@@ -69,12 +73,17 @@ export class Actions {
     window.print();
   }
 
-  /** The handout of the state last drawn; resolves once its picture is decoded. */
-  #prepare() {
+  /** The handout of the state last drawn; resolves once its picture is made and decoded. */
+  async #prepare() {
+    const canonical = this.host.handle.canonical();
+    return this.#fill(await this.pictures.png(canonical, { ...DEFAULT_SIZE, scale: undefined }));
+  }
+
+  /** The handout of the state last drawn, with `png`; resolves once the picture is decoded. @param {Uint8Array} png */
+  #fill(png) {
     const h = this.host.handle;
     const info = lessonInfo(h, this.#texts);
     const title = info ? `Hypercam: ${info.title}` : FREE_CAMERA_TITLE;
-    const png = h.png(DEFAULT_SIZE.width, DEFAULT_SIZE.height, undefined);
     return this.#handout.fill({
       canonical: h.canonical(),
       link: stateUrl(h.link_state()),

@@ -31,9 +31,10 @@ function toPage(layout, canvas) {
  * The API over the host.
  * @param {import('./host.js').Host} host
  * @param {import('./notice.js').Notice} notice
+ * @param {import('./picture.js').PictureModule} pictures
  * @returns {HypercamApi}
  */
-export function api(host, notice) {
+export function api(host, notice, pictures) {
   return {
     ready: host.ready,
     get firstFrameMs() {
@@ -55,14 +56,14 @@ export function api(host, notice) {
       } catch (e) {
         return Promise.reject(e);
       }
-      // After the current task: a 4K picture takes a moment, and the caller's code runs first.
-      return new Promise((resolve, reject) => setTimeout(() => {
-        try {
-          resolve(h.png(args.width, args.height, args.scale));
-        } catch (e) {
-          reject(new Error(`png(): ${errorText(e)}`));
-        }
-      }, 0));
+      // The state drawn now; rendered after the current task (a 4K picture takes a moment, and
+      // the caller's code runs first), by the picture module (fetched on its first use).
+      const canonical = h.canonical();
+      return new Promise((resolve) => setTimeout(resolve, 0))
+        .then(() => pictures.png(canonical, args))
+        .catch((e) => {
+          throw new Error(`png(): ${errorText(e)}`);
+        });
     },
     notice: () => notice.text(),
     set: (s) => host.set(s),

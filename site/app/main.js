@@ -4,7 +4,8 @@
 // bound to it, as reveal.js's js/controllers/ are: location (the URL hash; schedule.js says
 // when), messages (the deck), keyboard, focus, pointer (drags that end), context (a lost WebGL
 // context), scale (the slide's scale), notice, corner (the corner link), mirror (screen
-// readers), actions (save, share, print), motion (reduced motion) and api (window.hypercam).
+// readers), actions (save, share, print), pictures (the picture module, loaded on first use),
+// motion (reduced motion) and api (window.hypercam).
 import init from '../pkg/hypercam_web.js';
 import { Actions } from './actions.js';
 import { api } from './api.js';
@@ -18,6 +19,7 @@ import { Messages } from './messages.js';
 import { Mirror } from './mirror.js';
 import { Motion } from './motion.js';
 import { Notice } from './notice.js';
+import { PictureModule } from './picture.js';
 import { Pointer } from './pointer.js';
 import { Scale } from './scale.js';
 import { Share } from './share.js';
@@ -41,8 +43,12 @@ const notice = new Notice(host);
 const focus = new Focus(host);
 const share = new Share((el) => focus.restore(el));
 const scale = new Scale(host);
-const hypercam = api(host, notice);
-const actions = new Actions(host, { notice, share, png: hypercam.png });
+// The picture module is prefetched when the page is idle after its first frame, unless a test
+// turns that off (`window.hypercamOptions = { prefetch: false }` before the page's scripts run).
+const options = /** @type {any} */ (window).hypercamOptions || {};
+const pictures = new PictureModule(host, { prefetch: options.prefetch !== false });
+const hypercam = api(host, notice, pictures);
+const actions = new Actions(host, { notice, share, png: hypercam.png, pictures });
 const controllers = [
   notice,
   new Location(host, notice),
@@ -56,6 +62,7 @@ const controllers = [
   new Mirror(host),
   share,
   actions,
+  pictures,
   new Motion(host),
 ];
 for (const c of controllers) c.bind();

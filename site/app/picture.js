@@ -1,8 +1,79 @@
 // @ts-check
 // The picture of the current state as a PNG: what `hypercam.png()` returns, the *Save
-// picture* button and the S key download, and the print handout shows. The wasm renders it
-// with the CLI's own renderer (tiny-skia, web/src/host/picture.rs), so its bytes are those of
-// `hypercam render STATE --size WxH [--scale S]` for the same canonical state.
+// picture* button and the S key download, and the print handout shows. The picture module
+// (web/picture/, a wasm module of its own) renders it with the CLI's own renderer (tiny-skia),
+// so its bytes are those of `hypercam render STATE --size WxH [--scale S]` for the same
+// canonical state; it also makes Share's QR code. The first view never loads it (decision 79):
+// it is fetched on first use, or when the page is idle after its first frame.
+import { Bindings } from './events.js';
+
+/** How long the page waits for an idle moment before it prefetches the module anyway, ms. */
+const IDLE_TIMEOUT_MS = 5000;
+
+/**
+ * The picture module, fetched and instantiated at most once (a failed load is tried again at
+ * the next use).
+ */
+export class PictureModule {
+  #bindings = new Bindings();
+  /** @type {Promise<typeof import('../pkg/hypercam_picture.js')> | null} */
+  #loading = null;
+  /** @type {typeof import('../pkg/hypercam_picture.js') | null} The module, once it is ready (for the browser's own Print, which cannot wait). */
+  ready = null;
+
+  /**
+   * @param {import('./host.js').Host} host
+   * @param {{ prefetch: boolean }} options  prefetch: load it when the page is idle after its first frame
+   */
+  constructor(host, { prefetch }) {
+    this.host = host;
+    this.prefetch = prefetch;
+  }
+
+  bind() {
+    if (!this.prefetch) return;
+    this.#bindings.add(this.host.on('ready', () => {
+      const load = () => this.load().catch(() => {}); // the first use says why, if it fails again
+      if (typeof window.requestIdleCallback === 'function') window.requestIdleCallback(load, { timeout: IDLE_TIMEOUT_MS });
+      else setTimeout(load, 0);
+    }));
+  }
+
+  unbind() {
+    this.#bindings.release();
+  }
+
+  /** The module, loading it the first time. */
+  load() {
+    if (!this.#loading) {
+      const loading = import('../pkg/hypercam_picture.js').then(async (m) => {
+        await m.default();
+        this.ready = m;
+        return m;
+      });
+      loading.catch(() => {
+        if (this.#loading === loading) this.#loading = null;
+      });
+      this.#loading = loading;
+    }
+    return this.#loading;
+  }
+
+  /**
+   * The PNG of the state `canonical`; rejects with the reason for bad arguments.
+   * @param {string} canonical
+   * @param {{ width: number, height: number, scale: number | undefined }} size
+   */
+  async png(canonical, { width, height, scale }) {
+    const m = await this.load();
+    return m.png(canonical, width, height, scale);
+  }
+
+  /** The QR code of `text` (Share). @param {string} text */
+  async qr(text) {
+    return (await this.load()).qr(text);
+  }
+}
 
 /** A 1080p slide, unless asked otherwise (also the print handout's picture). */
 export const DEFAULT_SIZE = { width: 1920, height: 1080 };

@@ -3,7 +3,7 @@
 // the back of a hall (at a projector's 1280 × 720 each module is at least 8 px: a phone
 // reads it from some 10 m), the link itself, *Copy link* and *Copy embed code* (the iframe
 // snippet for a slide, with panel=none). The S key's sibling: L opens it, Esc or Close shuts
-// it. The QR code's modules come from the wasm (web/src/host/share.rs, the `qrcode` crate); this
+// it. The QR code's modules come from the picture module (web/picture/src/qr.rs, the `qrcode` crate); this
 // file only draws them, each module a square of whole device pixels. The states to share come
 // from the app too (the link without panel=, the embed with panel=none: decision 61).
 import { Bindings } from './events.js';
@@ -72,6 +72,8 @@ export class Share {
   #bindings = new Bindings();
   /** @type {Element | null} The element that had the focus before, given it back on close. */
   #opener = null;
+  /** How many times the overlay was opened: a QR code made for an earlier opening is not drawn. */
+  #shown = 0;
 
   /**
    * @param {(el: HTMLElement) => void} giveFocus  gives the focus back to `el` when the overlay
@@ -103,11 +105,13 @@ export class Share {
 
   /**
    * Opens the overlay for the states `link` (to open in a tab) and `embed` (for a slide);
-   * `qr(text)` gives the QR code's modules (it throws for a text too long for any QR code).
+   * `qr(text)` gives the QR code's modules (it rejects for a text too long for any QR code):
+   * the link and the embed code are there at once, the code as soon as it is made (the
+   * picture module's first use fetches it). Resolves when the code is drawn (or why not said).
    * @param {{ link: string, embed: string }} states
-   * @param {(text: string) => Uint8Array} qr
+   * @param {(text: string) => Promise<Uint8Array>} qr
    */
-  show({ link: linkState, embed }, qr) {
+  async show({ link: linkState, embed }, qr) {
     const link = stateUrl(linkState);
     const linkField = /** @type {HTMLInputElement} */ ($('share-link'));
     const embedField = /** @type {HTMLTextAreaElement} */ ($('share-embed'));
@@ -118,20 +122,31 @@ export class Share {
     if (location.protocol === 'file:') {
       notes.push('This link is a file on this computer: others cannot open it. Put the site on a web server (npm run build writes it) to share it.');
     }
+    const say = () => {
+      $('share-note').textContent = notes.join(' ');
+      $('share-note').hidden = notes.length === 0;
+    };
+    $('share-qr').hidden = true;
+    say();
     $('share').hidden = false;
-    try {
-      const px = drawCode(qr(link));
-      $('share-qr').hidden = false;
-      if (px < MIN_MODULE_PX) notes.push(`The code's squares are ${px} px here: too small for the back row. A larger window, or a shorter state, makes them larger.`);
-    } catch (e) {
-      $('share-qr').hidden = true;
-      notes.push(String(e && e.message ? e.message : e));
-    }
-    $('share-note').textContent = notes.join(' ');
-    $('share-note').hidden = notes.length === 0;
     if (!this.#opener) this.#opener = document.activeElement;
     // Without scrolling: in a small frame the column would scroll the code's neighbour away.
     $('share-close').focus({ preventScroll: true });
+    const shown = ++this.#shown;
+    let modules = null;
+    try {
+      modules = await qr(link);
+    } catch (e) {
+      notes.push(String(e && e.message ? e.message : e));
+    }
+    // Closed, or opened again for another state, while the code was being made.
+    if (shown !== this.#shown || !this.open) return;
+    if (modules) {
+      const px = drawCode(modules);
+      $('share-qr').hidden = false;
+      if (px < MIN_MODULE_PX) notes.push(`The code's squares are ${px} px here: too small for the back row. A larger window, or a shorter state, makes them larger.`);
+    }
+    say();
   }
 
   close() {

@@ -158,8 +158,21 @@ describe('bundle', () => {
     assert.throws(() => bundle(join(dir, 'main.js'), { adapt: { 'nope.js': '(m) => m' } }), /nope\.js is not one of the bundled modules/);
   });
 
+  test('a dynamic import() of a local module resolves to its exports; the modules only it reaches are listed as lazy', async () => {
+    const dir = fixture({
+      'main.js': "import { a } from './a.js';\nconst load = () => import('./lazy.js');\nout.value = [a, (await load()).b, (await import(\"./a.js\")).a];\n",
+      'a.js': 'export const a = 1;\n',
+      'lazy.js': "import { c } from './c.js';\nexport const b = c + 1;\n",
+      'c.js': 'export const c = 1;\n',
+    });
+    const { code, modules, lazy } = bundle(join(dir, 'main.js'));
+    assert.deepEqual((await run(code)).out.value, [1, 2, 1]);
+    assert.deepEqual(modules.sort(), ['a.js', 'c.js', 'lazy.js', 'main.js']);
+    assert.deepEqual(lazy.sort(), ['c.js', 'lazy.js'], 'a.js is imported statically too');
+  });
+
   test('what it does not support throws, naming the file and the line', () => {
-    throwsAt({ 'main.js': 'const a = 1;\nconst m = await import("./x.js");\n', 'x.js': '' }, /^main\.js:2: a dynamic import\(\) is not supported/);
+    throwsAt({ 'main.js': 'const a = 1;\nconst m = await import(name);\n', 'x.js': '' }, /^main\.js:2: a dynamic import\(\) of anything but one string literal is not supported/);
     throwsAt({ 'main.js': '\n\nimport * as x from "./x.js";\n', 'x.js': 'export const a = 1;' }, /^main\.js:3: import \* as/);
     throwsAt({ 'main.js': 'import d, * as x from "./x.js";\n', 'x.js': 'export default 1;' }, /^main\.js:1: import \* as/);
     throwsAt({ 'main.js': 'import { a } from "./x.js";\n', 'x.js': '// re-export\nexport * from "./y.js";\n', 'y.js': '' }, /^x\.js:2: export \* \(a re-export\)/);
@@ -174,7 +187,8 @@ describe('bundle', () => {
     throwsAt({ 'main.js': 'import { a } from "../outside.js";\n' }, /^main\.js:1: "\.\.\/outside\.js" is outside/);
     throwsAt({ 'main.js': 'export const { a, b } = { a: 1, b: 2 };\n' }, /^main\.js:1: export of a destructuring declaration/);
     throwsAt({ 'main.js': 'import data from "./x.json" with { type: "json" };\n', 'x.json': '{}' }, /^main\.js:1: import attributes/);
-    throwsAt({ 'main.js': 'if (true) {\n  import("./x.js");\n}\n' }, /^main\.js:2: a dynamic import\(\)/);
+    throwsAt({ 'main.js': 'if (true) {\n  import("./x" + ".js");\n}\n' }, /^main\.js:2: a dynamic import\(\)/);
+    throwsAt({ 'main.js': 'const m = () => import("./missing.js");\n' }, /^main\.js:1: missing\.js does not exist/);
     throwsAt({ 'main.js': 'const a = 1;\nexport { a };\nexport { a };\n' }, /^main\.js:3: duplicate export a/);
     throwsAt({ 'main.js': 'const a = 1;\n\nconst s = "</script>";\n' }, /^main\.js:3: "<\/script" cannot be in an inline script/);
     throwsAt({ 'main.js': 'const s = `unterminated\n' }, /^main\.js:1: unterminated template literal/);

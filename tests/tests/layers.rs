@@ -33,8 +33,8 @@ const LAYERS: &[(u8, &[&str])] = &[
     // using either); `animate` parses each frame's state with the registry, and the raster's
     // animation encoders draw the frames.
     (4, &["lessons", "lessons::*", "draw", "raster", "svg", "animate", "raster::animation", "raster::animated_gif", "raster::apng"]),
-    // The apps: the browser's and the CLI.
-    (5, &["web::*", "bin"]),
+    // The apps: the browser's, its picture module and the CLI.
+    (5, &["web::*", "picture::*", "bin"]),
 ];
 
 /// Layer 3 has two sides that must not use each other (issue 10: "report, scene: neither
@@ -46,7 +46,7 @@ fn modules_depend_one_way() {
     let start = std::time::Instant::now();
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root");
     let mut files = Vec::new();
-    for dir in ["core/src", "web/src"] {
+    for dir in ["core/src", "web/src", "web/picture/src"] {
         read_tree(root, &root.join(dir), &mut files);
     }
     let (ok, report) = check(&files, LAYERS, APART);
@@ -115,7 +115,8 @@ fn read_tree(root: &Path, dir: &Path, out: &mut Vec<(String, String)>) {
 }
 
 /// A file's module: `core/src/state/parse.rs` is `state::parse` and `state/mod.rs` is `state`;
-/// web's are `web::…` (web has a `numbers` and a `keys` too) and the CLI is `bin::hypercam`.
+/// web's are `web::…` (web has a `numbers` and a `keys` too), the picture module's
+/// `picture::…`, and the CLI is `bin::hypercam`.
 /// The `lib.rs` files only list the crates' modules, so they are none themselves.
 fn module_of(path: &str) -> Option<String> {
     if path.ends_with("/tests.rs") || path.ends_with("/test_util.rs") {
@@ -124,7 +125,10 @@ fn module_of(path: &str) -> Option<String> {
     let (prefix, rest) = match (path.strip_prefix("core/src/bin/"), path.strip_prefix("core/src/")) {
         (Some(rest), _) => ("bin::", rest),
         (None, Some(rest)) => ("", rest),
-        (None, None) => ("web::", path.strip_prefix("web/src/")?),
+        (None, None) => match path.strip_prefix("web/picture/src/") {
+            Some(rest) => ("picture::", rest),
+            None => ("web::", path.strip_prefix("web/src/")?),
+        },
     };
     let rest = rest.strip_suffix(".rs")?;
     (rest != "lib").then(|| format!("{prefix}{}", rest.trim_end_matches("/mod").replace('/', "::")))
@@ -136,7 +140,7 @@ fn node(module: &str) -> String {
     let names: Vec<&str> = module.split("::").collect();
     let len = match names[0] {
         "lessons" => names.len(),
-        "web" => names.len().min(2),
+        "web" | "picture" => names.len().min(2),
         _ => 1,
     };
     names[..len].join("::")
@@ -263,7 +267,7 @@ fn uses(module: &str, src: &str, known: &BTreeSet<String>) -> (Vec<(String, usiz
     let seq = |k: usize, p: &[&str]| p.iter().enumerate().all(|(j, s)| is(k + j, s));
     let here: Vec<String> = module.split("::").map(String::from).collect();
     let root = match here[0].as_str() {
-        "web" => 1, // `crate::` in web is `web::`, in the CLI `bin::hypercam::`
+        "web" | "picture" => 1, // `crate::` in web is `web::`, in the CLI `bin::hypercam::`
         "bin" => 2,
         _ => 0,
     };

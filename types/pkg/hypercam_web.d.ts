@@ -34,10 +34,6 @@ export class WebHandle {
   on_frame(f: () => void): void;
   /** Called with the message when the app panics (from the panic hook: call no handle method before the task ends). */
   on_panic(f: (message: string) => void): void;
-  /** The PNG of the last frame's state (the CLI's bytes); throws the reason for bad arguments. */
-  png(width: number, height: number, scale: number | undefined): Uint8Array;
-  /** The QR code of text: side x side modules, 1 dark; throws when no QR code holds it. */
-  qr(text: string): Uint8Array;
   notice(): string;
   /** Parses and queues a state; the parse error, if any (the state is then left as it is). */
   set(state: string): string | undefined;

@@ -167,21 +167,6 @@ impl WebHandle {
         PANIC_LISTENER.with(|l| *l.borrow_mut() = Some(f));
     }
 
-    /// The PNG of the state the last frame drew, at `width` x `height` device px and `scale`
-    /// device px per CSS px (the size's default when undefined): the bytes `hypercam render`
-    /// writes for the same state and arguments. Throws the reason for bad arguments.
-    pub fn png(&self, width: u32, height: u32, scale: Option<f64>) -> Result<Vec<u8>, JsValue> {
-        let canonical = self.shared.borrow().canonical.clone();
-        crate::host::picture::png(&canonical, width, height, scale).map_err(|e| JsValue::from_str(&e))
-    }
-
-    /// The QR code of `text`: its modules row by row, 1 dark and 0 light, `side` x `side` of
-    /// them (the length is a square); throws when a QR code cannot hold the text.
-    pub fn qr(&self, text: &str) -> Result<Vec<u8>, JsValue> {
-        let m = crate::host::share::qr(text).map_err(|e| JsValue::from_str(&e))?;
-        Ok(m.dark.into_iter().map(u8::from).collect())
-    }
-
     /// The notice shown to the user, empty when none.
     pub fn notice(&self) -> String {
         self.shared.borrow().notice.clone()

@@ -1,5 +1,5 @@
 //! The picture the page saves and prints: the CLI's own renderer (the core's tiny-skia
-//! raster, compiled into the wasm), so a saved PNG is byte for byte `hypercam render` of the
+//! raster, compiled into the picture module), so a saved PNG is byte for byte `hypercam render` of the
 //! same state, size and scale (ARCHITECTURE.md, decision 59; `tests/e2e/export/picture.test.mjs`).
 
 use hypercam_core::raster;

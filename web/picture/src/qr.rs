@@ -1,5 +1,5 @@
 //! The QR code of the *Share* overlay: the link to the current state, for a hall of students
-//! to scan from the projector (`site/share.js` draws it, with *Copy link* and *Copy embed code*).
+//! to scan from the projector (`site/app/share.js` draws it, with *Copy link* and *Copy embed code*).
 //!
 //! Encoded by the `qrcode` crate at error correction level M (15 % of the code may be lost:
 //! a projector's glare, a head in the way), falling back to L for a link too long for M at

@@ -1,0 +1,21 @@
+// Types for the JavaScript type check (jsconfig.site.json): site/app/picture.js imports
+// '../pkg/hypercam_picture.js' on first use, which `npm run build` writes into dist/pkg/ with
+// wasm-bindgen (--target web, --no-typescript) from web/picture/ (the picture module). This
+// is what wasm-bindgen would declare for web/picture/src/bindings.rs, less the wasm's internal
+// exports: keep it in step with that file.
+
+/** The PNG of the state `canonical` (the bytes `hypercam render` writes); throws the reason for bad arguments. */
+export function png(canonical: string, width: number, height: number, scale: number | undefined): Uint8Array;
+/** The QR code of text: side x side modules, 1 dark; throws when no QR code holds it. */
+export function qr(text: string): Uint8Array;
+
+export interface InitOutput {
+  readonly memory: WebAssembly.Memory;
+}
+
+export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
+
+/** Loads and instantiates hypercam_picture_bg.wasm (beside the glue, by default). */
+export default function init(
+  module_or_path?: { module_or_path: InitInput | Promise<InitInput> } | InitInput | Promise<InitInput>,
+): Promise<InitOutput>;

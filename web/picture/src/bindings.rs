@@ -1,0 +1,20 @@
+//! The module's two functions for the page (`site/app/picture.js` loads it). Compiled for
+//! wasm32 only.
+
+use wasm_bindgen::prelude::*;
+
+/// The PNG of the state `canonical` at `width` x `height` device px and `scale` device px per
+/// CSS px (the size's default when undefined): the bytes `hypercam render` writes for the same
+/// state and arguments. Throws the reason for bad arguments.
+#[wasm_bindgen]
+pub fn png(canonical: &str, width: u32, height: u32, scale: Option<f64>) -> Result<Vec<u8>, JsValue> {
+    crate::png::png(canonical, width, height, scale).map_err(|e| JsValue::from_str(&e))
+}
+
+/// The QR code of `text`: its modules row by row, 1 dark and 0 light, `side` x `side` of them
+/// (the length is a square); throws when a QR code cannot hold the text.
+#[wasm_bindgen]
+pub fn qr(text: &str) -> Result<Vec<u8>, JsValue> {
+    let m = crate::qr::qr(text).map_err(|e| JsValue::from_str(&e))?;
+    Ok(m.dark.into_iter().map(u8::from).collect())
+}
