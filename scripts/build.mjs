@@ -1,7 +1,8 @@
 // @ts-check
 // `npm run build`: the static site in `dist/`, ready for any static host.
 //
-//   dist/index.html, app/*.js, style.css, favicon.svg copied from site/ (app/: the page's modules)
+//   dist/index.html, app/*.js, style.css, favicon.svg copied from site/ (app/: the page's modules;
+//                                                       every .js without its comments: strip-js.mjs)
 //   dist/hypercam-reveal.js, dist/deck/index.html       the reveal.js plugin and the example deck
 //   dist/deck/reveal/                                   reveal.js's dist/ files the deck uses,
 //                                                       from node_modules (npm, pinned; no CDN)
@@ -25,11 +26,13 @@ import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
 import zlib from 'node:zlib';
 import { SINGLE_FILE, singleFile, summary as singleFileSummary } from './single-file.mjs';
+import { stripJs } from './strip-js.mjs';
 
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 export const DIST = join(ROOT, 'dist');
 const TOOLS = join(ROOT, '.tools');
 const STAMPS = join(ROOT, 'target', 'site-stamps');
+const STRIP = join(ROOT, 'scripts', 'strip-js.mjs');
 const TARGET = 'wasm32-unknown-unknown';
 /** The wasm modules: the app, and the picture module the page loads on first use. */
 const WASMS = [
@@ -238,19 +241,23 @@ export async function build({ release = false, keepNames = false, dist = DIST } 
     const bindgenArgs = [wasm, '--out-dir', pkg, '--target', 'web', '--no-typescript'];
     if (!keepNames) bindgenArgs.push('--remove-name-section', '--remove-producers-section');
     const pkgFiles = [join(pkg, name + '_bg.wasm'), join(pkg, name + '.js')];
-    if (await step('wasm-bindgen ' + name, { inputs: [wasm, bindgen], outputs: pkgFiles, key: bindgenArgs.slice(1).join(' ') }, () => {
+    if (await step('wasm-bindgen ' + name, { inputs: [wasm, bindgen, STRIP], outputs: pkgFiles, key: bindgenArgs.slice(1).join(' ') + ' stripped' }, () => {
       say(`== wasm-bindgen ${name} ` + bindgenArgs.slice(3).join(' '));
       mkdirSync(pkg, { recursive: true });
       run(bindgen, bindgenArgs);
+      const glue = join(pkg, name + '.js');
+      writeFileSync(glue, stripJs(readFileSync(glue, 'utf8'), glue));
     })) { /* ran */ } else say(`== wasm-bindgen ${name}: up to date`);
   }
 
   const site = join(ROOT, 'site');
   for (const src of listFiles(site)) {
     const out = join(dist, relative(site, src));
-    await step('copy ' + relative(site, src), { inputs: [src], outputs: [out], key: out }, () => {
+    const js = src.endsWith('.js');
+    await step('copy ' + relative(site, src), { inputs: js ? [src, STRIP] : [src], outputs: [out], key: js ? out + ' stripped' : out }, () => {
       mkdirSync(dirname(out), { recursive: true });
-      copyFileSync(src, out);
+      if (js) writeFileSync(out, stripJs(readFileSync(src, 'utf8'), src));
+      else copyFileSync(src, out);
     });
   }
 
