@@ -42,7 +42,7 @@ export class Actions {
       const module = this.pictures.ready;
       if (!module || !h.live || h.firstFrameMs === null || this.#handout.shows(h.handle.canonical())) return;
       try {
-        this.#fill(module.png(h.handle.canonical(), DEFAULT_SIZE.width, DEFAULT_SIZE.height, undefined));
+        this.#fill(module);
       } catch {
         // printed without the picture
       }
@@ -75,13 +75,17 @@ export class Actions {
 
   /** The handout of the state last drawn; resolves once its picture is made and decoded. */
   async #prepare() {
-    const canonical = this.host.handle.canonical();
-    return this.#fill(await this.pictures.png(canonical, { ...DEFAULT_SIZE, scale: undefined }));
+    return this.#fill(await this.pictures.load());
   }
 
-  /** The handout of the state last drawn, with `png`; resolves once the picture is decoded. @param {Uint8Array} png */
-  #fill(png) {
+  /**
+   * The handout of the state last drawn, its picture made now by the loaded picture `module`
+   * (in the same task as the text, so both are of one state); resolves once it is decoded.
+   * @param {typeof import('../pkg/hypercam_picture.js')} module
+   */
+  #fill(module) {
     const h = this.host.handle;
+    const png = module.png(h.canonical(), DEFAULT_SIZE.width, DEFAULT_SIZE.height, undefined);
     const info = lessonInfo(h, this.#texts);
     const title = info ? `Hypercam: ${info.title}` : FREE_CAMERA_TITLE;
     return this.#handout.fill({
