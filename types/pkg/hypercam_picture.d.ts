@@ -9,13 +9,8 @@ export function png(canonical: string, width: number, height: number, scale: num
 /** The QR code of text: side x side modules, 1 dark; throws when no QR code holds it. */
 export function qr(text: string): Uint8Array;
 
-export interface InitOutput {
-  readonly memory: WebAssembly.Memory;
-}
-
-export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
+export type { InitInput, InitOutput } from './init.js';
 
 /** Loads and instantiates hypercam_picture_bg.wasm (beside the glue, by default). */
-export default function init(
-  module_or_path?: { module_or_path: InitInput | Promise<InitInput> } | InitInput | Promise<InitInput>,
-): Promise<InitOutput>;
+declare const init: import('./init.js').Init;
+export default init;

@@ -43,13 +43,8 @@ export class WebHandle {
   lessons(): string;
 }
 
-export interface InitOutput {
-  readonly memory: WebAssembly.Memory;
-}
-
-export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
+export type { InitInput, InitOutput } from './init.js';
 
 /** Loads and instantiates hypercam_web_bg.wasm (beside the glue, by default). */
-export default function init(
-  module_or_path?: { module_or_path: InitInput | Promise<InitInput> } | InitInput | Promise<InitInput>,
-): Promise<InitOutput>;
+declare const init: import('./init.js').Init;
+export default init;
