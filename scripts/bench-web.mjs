@@ -19,6 +19,8 @@
 //                   ScriptDuration over the drag / frames drawn); `task ms`: all main-thread
 //                   task time (TaskDuration), style, layout and GC included
 //   draws, upload   WebGL draw calls and bytes uploaded (buffers, textures) per drag frame
+//   GL calls        every call on the WebGL2 context per drag frame (state, binds, uniforms,
+//                   draws, uploads: what the wgpu GLES queue turns a frame into)
 //   JS heap         JSHeapUsedSize after the drag (the wasm memory is not in it)
 // A frame is a task that issued WebGL draw calls (tests/e2e/support/gl-frames.mjs), counted the same
 // way for both apps. Then, at the first size, the free camera again after `--history-s`
@@ -149,6 +151,7 @@ async function measureDrag(page, cdp, rect, moves) {
     scriptMsPerFrame: ((drag.end.script - drag.start.script) * 1000) / frames,
     taskMsPerFrame: ((drag.end.task - drag.start.task) * 1000) / frames,
     drawsPerFrame: drag.draws / frames,
+    glCallsPerFrame: drag.calls / frames,
     uploadKiBPerFrame: drag.uploadBytes / 1024 / frames,
     heapMiB: drag.end.heap / 1024 / 1024,
   };
@@ -249,6 +252,7 @@ const COLUMNS = [
   ['script ms/frame', 'scriptMsPerFrame', 2],
   ['task ms/frame', 'taskMsPerFrame', 2],
   ['draws/frame', 'drawsPerFrame', 1],
+  ['GL calls/frame', 'glCallsPerFrame', 0],
   ['upload KiB/frame', 'uploadKiBPerFrame', 1],
   ['JS heap MiB', 'heapMiB', 1],
   ['idle frames', 'idleFrames', 0],

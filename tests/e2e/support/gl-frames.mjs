@@ -6,15 +6,16 @@
 import { waitStill } from './helpers.mjs';
 
 /**
- * The init script (`context.addInitScript(countGlFrames)`): wraps WebGL2's draw calls and
- * uploads so that `window.__gl` holds `{ frames, draws, arrayDraws, uploadBytes }`, counted from
- * the page's start. Each wrapper adds a few tens of nanoseconds per call, to the app and the
- * baseline alike.
+ * The init script (`context.addInitScript(countGlFrames)`): wraps WebGL2's methods so that
+ * `window.__gl` holds `{ frames, draws, arrayDraws, uploadBytes, calls }`, counted from the
+ * page's start (`calls`: every call of a method of the WebGL2 context, state and queries
+ * included). Each wrapper adds a few tens of nanoseconds per call, to the app and the baseline
+ * alike.
  */
 export function countGlFrames() {
   // arrayDraws: the non-indexed draws, which are the app's own (its views' scenes and their
   // blits; egui draws indexed meshes).
-  const counts = { frames: 0, draws: 0, arrayDraws: 0, uploadBytes: 0 };
+  const counts = { frames: 0, draws: 0, arrayDraws: 0, uploadBytes: 0, calls: 0 };
   Object.defineProperty(window, '__gl', { value: counts });
   let inFrame = false;
   const drew = () => {
@@ -26,6 +27,16 @@ export function countGlFrames() {
     queueMicrotask(() => { inFrame = false; });
   };
   const proto = WebGL2RenderingContext.prototype;
+  // Every method, counted once per call (before the draws' and uploads' own wrappers below).
+  for (const name of Object.getOwnPropertyNames(proto)) {
+    const d = Object.getOwnPropertyDescriptor(proto, name);
+    if (name === 'constructor' || !d || typeof d.value !== 'function') continue;
+    const original = d.value;
+    proto[name] = function (...args) {
+      counts.calls++;
+      return original.apply(this, args);
+    };
+  }
   for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
     const original = proto[name];
     const arrays = name.startsWith('drawArrays');
@@ -54,7 +65,7 @@ export function countGlFrames() {
   }
 }
 
-/** The page's counts so far: `{ frames, draws, arrayDraws, uploadBytes }`. */
+/** The page's counts so far: `{ frames, draws, arrayDraws, uploadBytes, calls }`. */
 export const glCounts = (page) => page.evaluate(() => ({ .../** @type {any} */ (window).__gl }));
 
 /**
@@ -79,7 +90,7 @@ export function circlePoint(center, radius, i, n) {
  * move causes is counted (not merged with the next move's). `snapshot()` (optional, async) is
  * read just before the first move and just after the last one has settled (the bench's CDP
  * metrics). Returns the GL counts of the moves alone (the press and release not included):
- * `{ frames, draws, uploadBytes, moves, start, end }` (`start`, `end`: the snapshots).
+ * `{ frames, draws, uploadBytes, calls, moves, start, end }` (`start`, `end`: the snapshots).
  * @param {import('playwright-core').Page} page
  * @param {{ x: number, y: number, w: number, h: number }} rect
  * @param {number} moves
@@ -104,7 +115,7 @@ export async function dragInSteps(page, rect, moves, { radius, arc = 1, snapshot
   const after = await glCounts(page);
   await page.mouse.up();
   await untilQuiet(page);
-  return { frames: after.frames - before.frames, draws: after.draws - before.draws, uploadBytes: after.uploadBytes - before.uploadBytes, moves, start, end };
+  return { frames: after.frames - before.frames, draws: after.draws - before.draws, uploadBytes: after.uploadBytes - before.uploadBytes, calls: after.calls - before.calls, moves, start, end };
 }
 
 /**
