@@ -114,18 +114,22 @@ impl Default for Panels {
 }
 
 impl Panels {
+    /// Where the panel of `state`'s lesson is (none for the free camera).
+    fn index(&self, state: &State) -> Option<usize> {
+        let name = state.lesson?.info().name;
+        self.0.iter().position(|(n, _)| *n == name)
+    }
+
     /// The panel of `state`'s lesson (none for the free camera).
     pub fn of(&mut self, state: &State) -> Option<&mut dyn LessonPanel> {
-        let name = state.lesson?.info().name;
-        let (_, panel) = self.0.iter_mut().find(|(n, _)| *n == name)?;
-        Some(panel.as_mut())
+        let i = self.index(state)?;
+        Some(self.0[i].1.as_mut())
     }
 
     /// The rows `state`'s lesson adds to the numbers panel ([`LessonPanel::rows`]).
     #[must_use]
     pub fn rows(&self, state: &State) -> Option<RowsFn> {
-        let name = state.lesson?.info().name;
-        self.0.iter().find(|(n, _)| *n == name).and_then(|(_, p)| p.rows())
+        self.0[self.index(state)?].1.rows()
     }
 
     /// The lesson's own mouse in the world view ([`LessonPanel::pointer`]); true when it used it.
