@@ -1,17 +1,24 @@
-//! Display list → GPU vertex and instance data (f32), on the CPU, once per painted frame.
+//! Display list → GPU instance data (f32), on the CPU, once per painted frame.
 //!
-//! Triangles become plain vertices; segments and points become one *instance* each, which
-//! the vertex shader expands into a screen-space quad (see `scene.wgsl`), so their widths
-//! are in pixels whatever the perspective.
+//! Every primitive (a triangle, a segment, a point marker) is one [`Prim`] of one vertex
+//! format, so a view's scene is two draws (opaque, translucent) of one pipeline each: on
+//! WebGL2 every draw costs its program, its depth state and every vertex attribute again
+//! (about 35 calls of the context), and six draws of three formats cost three times what two
+//! of one do. Each instance is six vertices that the vertex shader expands (see
+//! `scene.wgsl`): a segment or a marker into a screen-space quad, so that widths are in
+//! pixels whatever the perspective; a triangle into itself (the last three vertices
+//! collapse).
 //!
-//! Each kind is split into an opaque run (drawn first, writing depth) and a translucent run
-//! (drawn after all opaque geometry, testing depth but not writing it), so that a faint
-//! face never hides what is behind it. Within a run, lines, points and translucent triangles
-//! are sorted back to front by the NDC depth of their clip-space centroid (as the tiny-skia
-//! renderer sorts everything): the anti-aliased fringe of a line is blended, and it writes
-//! depth, so a nearer line must come after a farther one for the fringe to blend over it
-//! instead of punching a background-coloured halo into it. Opaque triangles need no order:
-//! the depth buffer and MSAA resolve them exactly.
+//! The primitives are split into an opaque run (drawn first, writing depth) and a translucent
+//! run (drawn after all opaque geometry, testing depth but not writing it), so that a faint
+//! face never hides what is behind it. Each run holds its triangles, then its segments, then
+//! its markers (the order of the six draws this replaced, so the picture is the same). Within
+//! a run, segments, markers and translucent triangles are sorted back to front by the NDC
+//! depth of their clip-space centroid (as the tiny-skia renderer sorts everything): the
+//! anti-aliased fringe of a line is blended, and it writes depth, so a nearer line must come
+//! after a farther one for the fringe to blend over it instead of punching a
+//! background-coloured halo into it. Opaque triangles need no order: the depth buffer and
+//! MSAA resolve them exactly.
 //!
 //! Primitives with a non-finite coordinate, width or radius, or with alpha 0, are skipped;
 //! so is anything whose f32 cast is not finite.
@@ -29,51 +36,74 @@ const DISC_OUTLINE_WIDTH: f32 = 1.0;
 /// Its inner fill is the palette's `ring_fill`.
 const RING_WIDTH: f32 = 2.5;
 
-/// One triangle corner: a world position and an sRGB straight-alpha colour.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-pub struct TriVertex {
-    pub pos: [f32; 3],
-    pub color: [u8; 4],
+/// What a [`Prim`] is (`info[2]`'s low byte; `scene.wgsl` has the same numbers).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u32)]
+pub enum Kind {
+    Triangle = 0,
+    Segment = 1,
+    Point = 2,
 }
 
-/// One segment: both world endpoints, its width in CSS px and its colour; `caps` says
-/// whether each end (a, b) gets a round cap (255) or stops flat (0) because the segment
-/// continues a polyline there.
+/// `info[2]` of a segment: a round cap at end a, at end b (else it stops flat there because
+/// the segment continues a polyline).
+pub const CAP_A: u32 = 1 << 8;
+pub const CAP_B: u32 = 1 << 9;
+
+/// One primitive, 48 bytes in three vertex attributes (two `vec4<f32>`, one `vec4<u32>`):
+///
+/// | kind | `p0` | `p1` | `info` |
+/// |---|---|---|---|
+/// | triangle | corner a, c.x | corner b, c.y | colour, 0, kind, c.z as bits |
+/// | segment | end a, width (CSS px) | end b, 0 | colour, 0, kind and caps, 0 |
+/// | point | centre, outer radius (CSS px) | 0, 0, 0, edge width (CSS px) | fill, edge, kind, 0 |
+///
+/// World positions; colours are sRGB bytes with straight alpha, packed little-endian
+/// (`r` lowest). The third corner of a triangle rides in the spare lanes: a fourth attribute
+/// would cost every draw four more calls and every primitive 16 more bytes.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-pub struct LineInstance {
-    pub a: [f32; 3],
-    pub b: [f32; 3],
-    pub width: f32,
-    pub color: [u8; 4],
-    pub caps: [u8; 4],
+pub struct Prim {
+    pub p0: [f32; 4],
+    pub p1: [f32; 4],
+    pub info: [u32; 4],
 }
 
-/// One point marker: its world centre, outer radius and edge width (CSS px), the colour
-/// inside the edge and the colour of the edge. A disc is `fill = colour`, `edge = colour
-/// darkened`, 1 px; a ring is `fill = the palette's faint ring fill`, `edge = colour`, 2.5 px
-/// (times the palette's line scale).
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-pub struct PointInstance {
-    pub p: [f32; 3],
-    pub radius: f32,
-    pub edge_width: f32,
-    pub fill: [u8; 4],
-    pub edge: [u8; 4],
+impl Prim {
+    #[must_use]
+    pub fn triangle([a, b, c]: [[f32; 3]; 3], color: Rgba) -> Prim {
+        Prim { p0: [a[0], a[1], a[2], c[0]], p1: [b[0], b[1], b[2], c[1]], info: [pack(color), 0, Kind::Triangle as u32, c[2].to_bits()] }
+    }
+
+    /// `caps`: whether ends a and b get a round cap.
+    #[must_use]
+    pub fn segment(a: [f32; 3], b: [f32; 3], width: f32, color: Rgba, caps: [bool; 2]) -> Prim {
+        let flags = Kind::Segment as u32 | if caps[0] { CAP_A } else { 0 } | if caps[1] { CAP_B } else { 0 };
+        Prim { p0: [a[0], a[1], a[2], width], p1: [b[0], b[1], b[2], 0.0], info: [pack(color), 0, flags, 0] }
+    }
+
+    #[must_use]
+    pub fn point(p: [f32; 3], radius: f32, edge_width: f32, fill: Rgba, edge: Rgba) -> Prim {
+        Prim { p0: [p[0], p[1], p[2], radius], p1: [0.0, 0.0, 0.0, edge_width], info: [pack(fill), pack(edge), Kind::Point as u32, 0] }
+    }
+
+    #[cfg(test)]
+    #[must_use]
+    pub fn kind(&self) -> Kind {
+        match self.info[2] & 0xff {
+            0 => Kind::Triangle,
+            1 => Kind::Segment,
+            _ => Kind::Point,
+        }
+    }
 }
 
-/// The GPU data of one display list. In each vector the opaque items come first.
+/// The GPU data of one display list: the opaque run, then the translucent one.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
-    pub triangles: Vec<TriVertex>,
-    /// How many of `triangles` (vertices) are opaque.
-    pub opaque_triangles: u32,
-    pub lines: Vec<LineInstance>,
-    pub opaque_lines: u32,
-    pub points: Vec<PointInstance>,
-    pub opaque_points: u32,
+    pub prims: Vec<Prim>,
+    /// How many of `prims` are opaque.
+    pub opaque: u32,
 }
 
 /// An item and its sort key (NDC depth, larger is farther).
@@ -101,11 +131,11 @@ impl Mesh {
             if t.color.a == 0 {
                 continue;
             }
-            let vertices = [0, 1, 2].map(|i| TriVertex { pos: corners[i], color: rgba(t.color) });
+            let prim = Prim::triangle([corners[0], corners[1], corners[2]], t.color);
             if t.color.a == 255 {
-                opaque_tris.extend_from_slice(&vertices);
+                opaque_tris.push(prim);
             } else {
-                translucent_tris.push(Keyed { depth: depth(&t.p), item: vertices });
+                translucent_tris.push(Keyed { depth: depth(&t.p), item: prim });
             }
         }
 
@@ -123,9 +153,8 @@ impl Mesh {
             if !(s.width.is_finite() && s.width > 0.0) || s.color.a == 0 {
                 continue;
             }
-            let cap_a = if i > 0 && joined(i - 1) { 0 } else { 255 };
-            let cap_b = if i + 1 < n && joined(i) { 0 } else { 255 };
-            let line = LineInstance { a, b, width: s.width, color: rgba(s.color), caps: [cap_a, cap_b, 0, 0] };
+            let caps = [!(i > 0 && joined(i - 1)), !(i + 1 < n && joined(i))];
+            let line = Prim::segment(a, b, s.width, s.color, caps);
             let item = Keyed { depth: depth(&[s.a, s.b]), item: line };
             if s.color.a == 255 { opaque_lines.push(item) } else { translucent_lines.push(item) }
         }
@@ -141,26 +170,25 @@ impl Mesh {
                 Marker::Disc => (p.color, p.color.mix(Rgba::rgb(0, 0, 0).with_alpha(p.color.a), DISC_OUTLINE_DARKEN), DISC_OUTLINE_WIDTH),
                 Marker::Ring => (palette.ring_fill.fade(f64::from(p.color.a) / 255.0), p.color, RING_WIDTH * palette.line_scale),
             };
-            let item =
-                Keyed { depth: depth(&[p.p]), item: PointInstance { p: pos, radius: p.radius, edge_width, fill: rgba(fill), edge: rgba(edge) } };
+            let item = Keyed { depth: depth(&[p.p]), item: Prim::point(pos, p.radius, edge_width, fill, edge) };
             if fill.a == 255 && edge.a == 255 { opaque_points.push(item) } else { translucent_points.push(item) }
         }
 
-        let mut mesh = Mesh { opaque_triangles: opaque_tris.len() as u32, triangles: opaque_tris, ..Mesh::default() };
-        mesh.triangles.extend(back_to_front(translucent_tris).into_iter().flatten());
-        mesh.opaque_lines = opaque_lines.len() as u32;
-        mesh.lines = back_to_front(opaque_lines);
-        mesh.lines.extend(back_to_front(translucent_lines));
-        mesh.opaque_points = opaque_points.len() as u32;
-        mesh.points = back_to_front(opaque_points);
-        mesh.points.extend(back_to_front(translucent_points));
-        mesh
+        let mut prims = opaque_tris;
+        prims.extend(back_to_front(opaque_lines));
+        prims.extend(back_to_front(opaque_points));
+        let opaque = prims.len() as u32;
+        prims.extend(back_to_front(translucent_tris));
+        prims.extend(back_to_front(translucent_lines));
+        prims.extend(back_to_front(translucent_points));
+        Mesh { prims, opaque }
     }
 
-    #[cfg(test)]
+    /// The opaque run, then the translucent one.
     #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.triangles.is_empty() && self.lines.is_empty() && self.points.is_empty()
+    pub fn runs(&self) -> [&[Prim]; 2] {
+        let (opaque, translucent) = self.prims.split_at(self.opaque as usize);
+        [opaque, translucent]
     }
 }
 
@@ -176,8 +204,9 @@ fn f32x3(p: DVec3) -> Option<[f32; 3]> {
     v.is_finite().then_some(v.to_array())
 }
 
-fn rgba(c: Rgba) -> [u8; 4] {
-    [c.r, c.g, c.b, c.a]
+/// A colour's bytes as one little-endian u32 (`r` in the lowest byte), as `scene.wgsl` unpacks it.
+fn pack(c: Rgba) -> u32 {
+    u32::from_le_bytes([c.r, c.g, c.b, c.a])
 }
 
 #[cfg(test)]
@@ -207,19 +236,32 @@ mod tests {
         list.point(DVec3::ZERO, 4.0, RED, Marker::Ring);
         list.point(DVec3::ZERO, 4.0, RED, Marker::Disc);
         let m = Mesh::build(&list, &LIGHT, clip_from_world());
-        assert_eq!((m.triangles.len(), m.opaque_triangles), (9, 3));
-        assert_eq!(m.triangles[3].pos[2], -2.0, "the far translucent triangle first");
-        assert_eq!((m.lines.len(), m.opaque_lines), (3, 2));
-        assert_eq!(m.lines[0].a[2], -2.0, "far line first");
-        assert!(m.lines.iter().all(|l| l.caps == [255, 255, 0, 0]));
-        assert_eq!((m.points.len(), m.opaque_points), (2, 1));
-        assert_eq!(m.points[0].edge_width, DISC_OUTLINE_WIDTH);
-        assert_eq!(m.points[1].fill, [255, 255, 255, 110]);
+        let kinds = |run: &[Prim]| run.iter().map(Prim::kind).collect::<Vec<_>>();
+        let [opaque, translucent] = m.runs();
+        use Kind::{Point, Segment, Triangle};
+        // The order of the six draws this format replaced: triangles, segments, markers.
+        assert_eq!(kinds(opaque), [Triangle, Segment, Segment, Point]);
+        assert_eq!(kinds(translucent), [Triangle, Triangle, Segment, Point]);
+        assert_eq!(translucent[0].p0[2], -2.0, "the far translucent triangle first");
+        assert_eq!(opaque[1].p0[2], -2.0, "far line first");
+        assert!(m.prims.iter().filter(|p| p.kind() == Segment).all(|l| l.info[2] & (CAP_A | CAP_B) == CAP_A | CAP_B));
+        let disc = opaque[3];
+        assert_eq!(disc.p1[3], DISC_OUTLINE_WIDTH);
+        assert_eq!(translucent[3].info[0], pack(Rgba::rgb(255, 255, 255).with_alpha(110)), "the ring's faint fill");
         // The dark palette's rings are veiled in its background; the contrast palette's are thicker.
         let dark = Mesh::build(&list, &hypercam_core::theme::DARK, clip_from_world());
-        assert_eq!(dark.points[1].fill, rgba(hypercam_core::theme::DARK.ring_fill));
+        assert_eq!(dark.runs()[1][3].info[0], pack(hypercam_core::theme::DARK.ring_fill));
         let heavy = Mesh::build(&list, &hypercam_core::theme::CONTRAST, clip_from_world());
-        assert_eq!(heavy.points[1].edge_width, RING_WIDTH * hypercam_core::theme::CONTRAST.line_scale);
+        assert_eq!(heavy.runs()[1][3].p1[3], RING_WIDTH * hypercam_core::theme::CONTRAST.line_scale);
+    }
+
+    #[test]
+    fn a_triangle_keeps_its_three_corners() {
+        let t = Prim::triangle([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, -9.5]], RED);
+        assert_eq!((t.p0, t.p1), ([1.0, 2.0, 3.0, 7.0], [4.0, 5.0, 6.0, 8.0]));
+        assert_eq!(f32::from_bits(t.info[3]), -9.5);
+        assert_eq!(t.info[0], 0xff00_00ff, "red in the lowest byte, alpha in the highest");
+        assert_eq!(std::mem::size_of::<Prim>(), 48);
     }
 
     #[test]
@@ -228,9 +270,10 @@ mod tests {
         let p = [DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y];
         list.polyline(&p, 1.0, RED);
         list.segment(p[3], p[0], 2.0, RED);
-        let caps: Vec<_> = Mesh::build(&list, &LIGHT, clip_from_world()).lines.iter().map(|l| [l.caps[0], l.caps[1]]).collect();
+        let caps: Vec<_> =
+            Mesh::build(&list, &LIGHT, clip_from_world()).prims.iter().map(|l| [l.info[2] & CAP_A != 0, l.info[2] & CAP_B != 0]).collect();
         // Sorted by depth, so compare as a set.
-        for want in [[255, 0], [0, 0], [0, 255], [255, 255]] {
+        for want in [[true, false], [false, false], [false, true], [true, true]] {
             assert!(caps.contains(&want), "{caps:?}");
         }
     }
@@ -245,7 +288,7 @@ mod tests {
         list.triangle([DVec3::ZERO, DVec3::X, DVec3::new(0.0, f64::INFINITY, 0.0)], RED);
         list.triangle([DVec3::ZERO, DVec3::X, DVec3::Y], RED.with_alpha(0));
         list.point(DVec3::ZERO, f32::NAN, RED, Marker::Disc);
-        assert!(Mesh::build(&list, &LIGHT, clip_from_world()).is_empty());
-        assert!(Mesh::build(&DisplayList::new(), &LIGHT, clip_from_world()).is_empty());
+        assert!(Mesh::build(&list, &LIGHT, clip_from_world()).prims.is_empty());
+        assert!(Mesh::build(&DisplayList::new(), &LIGHT, clip_from_world()).prims.is_empty());
     }
 }

@@ -1,10 +1,10 @@
-//! The render pipelines, created once in [`super::install`]: six for the scene (triangles,
-//! lines, points; each opaque and translucent) drawn into a view's offscreen target, and the
+//! The render pipelines, created once in [`super::install`]: two for the scene (opaque and
+//! translucent, of one vertex format: [`Prim`]) drawn into a view's offscreen target, and the
 //! blit that copies a finished picture into egui's render pass.
 
 use eframe::wgpu;
 
-use super::mesh::{LineInstance, PointInstance, TriVertex};
+use super::mesh::Prim;
 
 /// The format of the offscreen colour targets: 8-bit, NOT sRGB, so blending happens on the
 /// encoded values (see `scene.wgsl`).
@@ -53,9 +53,8 @@ pub struct Pipelines {
     pub frame_layout: wgpu::BindGroupLayout,
     /// The picture a blit reads.
     pub blit_layout: wgpu::BindGroupLayout,
-    pub triangles: [wgpu::RenderPipeline; 2],
-    pub lines: [wgpu::RenderPipeline; 2],
-    pub points: [wgpu::RenderPipeline; 2],
+    /// Indexed by [`OPAQUE`] and [`TRANSLUCENT`].
+    pub scene: [wgpu::RenderPipeline; 2],
     pub blit: wgpu::RenderPipeline,
 }
 
@@ -114,34 +113,25 @@ impl Pipelines {
             immediate_size: 0,
         });
 
-        let tri_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Unorm8x4];
-        let tri_buffer = wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<TriVertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &tri_attrs,
-        };
-        let line_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32, 3 => Unorm8x4, 4 => Unorm8x4];
-        let line_buffer = wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<LineInstance>() as u64,
+        let prim_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32x4];
+        let prim_buffer = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<Prim>() as u64,
             step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &line_attrs,
-        };
-        let point_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32, 2 => Float32, 3 => Unorm8x4, 4 => Unorm8x4];
-        let point_buffer = wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<PointInstance>() as u64,
-            step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &point_attrs,
+            attributes: &prim_attrs,
         };
 
-        let scene_pipeline = |name: &str, vs: &str, fs: &str, buffer: &wgpu::VertexBufferLayout<'_>, pass: Pass| {
+        let scene_pipeline = |pass: Pass| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(name),
+                label: Some(match pass {
+                    Pass::Opaque => "hypercam_scene_opaque",
+                    Pass::Translucent => "hypercam_scene_translucent",
+                }),
                 layout: Some(&scene_layout),
                 vertex: wgpu::VertexState {
                     module: &scene,
-                    entry_point: Some(vs),
+                    entry_point: Some("vs_prim"),
                     compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    buffers: &[Some(buffer.clone())],
+                    buffers: &[Some(prim_buffer.clone())],
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
@@ -162,7 +152,7 @@ impl Pipelines {
                 multisample: wgpu::MultisampleState { count: setup.samples, mask: !0, alpha_to_coverage_enabled: false },
                 fragment: Some(wgpu::FragmentState {
                     module: &scene,
-                    entry_point: Some(fs),
+                    entry_point: Some("fs_prim"),
                     compilation_options: wgpu::PipelineCompilationOptions::default(),
                     targets: &[Some(wgpu::ColorTargetState { format: COLOR_FORMAT, blend: Some(PREMULTIPLIED), write_mask: wgpu::ColorWrites::ALL })],
                 }),
@@ -170,12 +160,7 @@ impl Pipelines {
                 cache: None,
             })
         };
-        let both = |name: &str, vs: &str, fs: &str, buffer: &wgpu::VertexBufferLayout<'_>| {
-            [Pass::Opaque, Pass::Translucent].map(|pass| scene_pipeline(&format!("hypercam_{name}_{pass:?}"), vs, fs, buffer, pass))
-        };
-        let triangles = both("triangles", "vs_triangle", "fs_triangle", &tri_buffer);
-        let lines = both("lines", "vs_line", "fs_line", &line_buffer);
-        let points = both("points", "vs_point", "fs_point", &point_buffer);
+        let scene_pipelines = [scene_pipeline(Pass::Opaque), scene_pipeline(Pass::Translucent)];
 
         let blit = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("hypercam_blit"),
@@ -199,7 +184,7 @@ impl Pipelines {
             cache: None,
         });
 
-        Pipelines { setup, frame_layout, blit_layout, triangles, lines, points, blit }
+        Pipelines { setup, frame_layout, blit_layout, scene: scene_pipelines, blit }
     }
 }
 

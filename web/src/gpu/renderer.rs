@@ -19,7 +19,7 @@ use hypercam_core::scene::ViewKind;
 use super::buffers::GrowBuffer;
 use super::console;
 use super::frame::{FrameUniform, Placement};
-use super::mesh::Mesh;
+use super::mesh::{Mesh, Prim};
 use super::pipeline::{OPAQUE, Pipelines, TRANSLUCENT};
 use super::target::Target;
 
@@ -31,9 +31,7 @@ struct ViewGpu {
     target: Option<Target>,
     uniform: wgpu::Buffer,
     frame_group: wgpu::BindGroup,
-    triangles: GrowBuffer,
-    lines: GrowBuffer,
-    points: GrowBuffer,
+    prims: GrowBuffer,
     /// Whether this frame's picture is ready to blit.
     ready: bool,
     /// What the picture in `target` shows, if it is whole: a frame that would draw the same
@@ -58,10 +56,8 @@ impl Drawn {
         self.placement.size == placement.size
             && bytemuck::bytes_of(&self.placement.uniform) == bytemuck::bytes_of(&placement.uniform)
             && self.background == background
-            && (a.opaque_triangles, a.opaque_lines, a.opaque_points) == (b.opaque_triangles, b.opaque_lines, b.opaque_points)
-            && bytemuck::cast_slice::<_, u8>(&a.triangles) == bytemuck::cast_slice::<_, u8>(&b.triangles)
-            && bytemuck::cast_slice::<_, u8>(&a.lines) == bytemuck::cast_slice::<_, u8>(&b.lines)
-            && bytemuck::cast_slice::<_, u8>(&a.points) == bytemuck::cast_slice::<_, u8>(&b.points)
+            && a.opaque == b.opaque
+            && bytemuck::cast_slice::<_, u8>(&a.prims) == bytemuck::cast_slice::<_, u8>(&b.prims)
     }
 }
 
@@ -78,16 +74,7 @@ impl ViewGpu {
             layout: &pipelines.frame_layout,
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() }],
         });
-        ViewGpu {
-            target: None,
-            uniform,
-            frame_group,
-            triangles: GrowBuffer::new("hypercam_triangles"),
-            lines: GrowBuffer::new("hypercam_lines"),
-            points: GrowBuffer::new("hypercam_points"),
-            ready: false,
-            drawn: None,
-        }
+        ViewGpu { target: None, uniform, frame_group, prims: GrowBuffer::new("hypercam_prims"), ready: false, drawn: None }
     }
 }
 
@@ -175,52 +162,27 @@ fn record(
         view.target = Some(Target::new(device, pipelines, placement.size));
     }
     queue.write_buffer(&view.uniform, 0, bytemuck::bytes_of(&placement.uniform));
-    let triangles = view.triangles.upload(device, queue, bytemuck::cast_slice(&mesh.triangles));
-    let lines = view.lines.upload(device, queue, bytemuck::cast_slice(&mesh.lines));
-    let points = view.points.upload(device, queue, bytemuck::cast_slice(&mesh.points));
+    let prims = view.prims.upload(device, queue, bytemuck::cast_slice(&mesh.prims));
 
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("hypercam_scene") });
     if let Some(target) = &view.target {
         let mut pass = target.begin(&mut encoder, clear_color(background));
         pass.set_bind_group(0, &view.frame_group, &[]);
-
-        // Vertex ranges [start, end) of each draw, opaque then translucent. WebGL2 has no
-        // base instance, so an instance range that does not start at 0 is drawn by binding
-        // the buffer from that instance's byte offset.
-        let tri_split = mesh.opaque_triangles;
-        let tri_total = mesh.triangles.len() as u32;
-        let line_split = mesh.opaque_lines;
-        let line_total = mesh.lines.len() as u32;
-        let point_split = mesh.opaque_points;
-        let point_total = mesh.points.len() as u32;
-        let line_stride = std::mem::size_of::<super::mesh::LineInstance>() as u64;
-        let point_stride = std::mem::size_of::<super::mesh::PointInstance>() as u64;
-
-        let draw_triangles = |pass: &mut wgpu::RenderPass<'_>, which: usize, range: std::ops::Range<u32>| {
-            if let Some(buffer) = triangles.filter(|_| !range.is_empty()) {
-                pass.set_pipeline(&pipelines.triangles[which]);
-                pass.set_vertex_buffer(0, buffer.slice(..));
-                pass.draw(range, 0..1);
+        if let Some(buffer) = prims {
+            // Opaque run, then translucent. WebGL2 has no base instance, so the translucent run
+            // is drawn by binding the buffer from its first instance's byte offset.
+            let stride = std::mem::size_of::<Prim>() as u64;
+            let mut first = 0u64;
+            for (which, run) in [OPAQUE, TRANSLUCENT].into_iter().zip(mesh.runs()) {
+                let count = run.len() as u64;
+                if count > 0 {
+                    pass.set_pipeline(&pipelines.scene[which]);
+                    pass.set_vertex_buffer(0, buffer.slice(first * stride..(first + count) * stride));
+                    pass.draw(0..6, 0..count as u32);
+                }
+                first += count;
             }
-        };
-        let instanced = |pass: &mut wgpu::RenderPass<'_>,
-                         pipeline: &wgpu::RenderPipeline,
-                         buffer: Option<&wgpu::Buffer>,
-                         stride: u64,
-                         range: std::ops::Range<u32>| {
-            if let Some(buffer) = buffer.filter(|_| !range.is_empty()) {
-                pass.set_pipeline(pipeline);
-                pass.set_vertex_buffer(0, buffer.slice(u64::from(range.start) * stride..u64::from(range.end) * stride));
-                pass.draw(0..6, 0..range.len() as u32);
-            }
-        };
-
-        draw_triangles(&mut pass, OPAQUE, 0..tri_split);
-        instanced(&mut pass, &pipelines.lines[OPAQUE], lines, line_stride, 0..line_split);
-        instanced(&mut pass, &pipelines.points[OPAQUE], points, point_stride, 0..point_split);
-        draw_triangles(&mut pass, TRANSLUCENT, tri_split..tri_total);
-        instanced(&mut pass, &pipelines.lines[TRANSLUCENT], lines, line_stride, line_split..line_total);
-        instanced(&mut pass, &pipelines.points[TRANSLUCENT], points, point_stride, point_split..point_total);
+        }
     }
     encoder.finish()
 }

@@ -1,5 +1,9 @@
 // The 3D scene of one view, drawn into its own offscreen target (MSAA colour + depth).
 //
+// One vertex format for every primitive (`Prim` in mesh.rs): a triangle, a segment or a point
+// marker is one instance of six vertices, and `vs_prim` / `fs_prim` branch on its kind, so a
+// view is two draws of one pipeline (opaque, translucent).
+//
 // Colours arrive as sRGB bytes with straight alpha and are written premultiplied into an
 // Rgba8Unorm (NOT sRGB) target, blended with (One, OneMinusSrcAlpha): blending happens on
 // the encoded sRGB values, as tiny-skia and the browser's 2D canvas do, so a translucent
@@ -66,26 +70,92 @@ fn premultiply(c: vec4<f32>) -> vec4<f32> {
     return vec4<f32>(c.rgb * c.a, c.a);
 }
 
-// ---------------------------------------------------------------------------------------
-// Triangles: world positions through the matrix; the rasterizer clips them against the near
-// plane itself (z >= 0 in clip space).
-
-struct TriOut {
-    @builtin(position) position: vec4<f32>,
-    @location(0) color: vec4<f32>,
+// One instance as the vertex shader gets it (see `Prim` in mesh.rs for what each lane holds).
+struct Prim {
+    p0: vec4<f32>,
+    p1: vec4<f32>,
+    info: vec4<u32>,
 };
 
-@vertex
-fn vs_triangle(@location(0) pos: vec3<f32>, @location(1) color: vec4<f32>) -> TriOut {
-    var out: TriOut;
-    out.position = frame.clip_from_world * vec4<f32>(pos, 1.0);
-    out.color = premultiply(color);
+// The kinds (`Kind` in mesh.rs) and a segment's caps.
+const KIND_TRIANGLE: u32 = 0u;
+const KIND_SEGMENT: u32 = 1u;
+const KIND_POINT: u32 = 2u;
+const CAP_A: u32 = 256u;
+const CAP_B: u32 = 512u;
+
+// sRGB bytes packed little-endian, r lowest, to 0-1 values (straight alpha).
+fn unpack_color(c: u32) -> vec4<f32> {
+    return vec4<f32>(f32(c & 255u), f32((c >> 8u) & 255u), f32((c >> 16u) & 255u), f32(c >> 24u)) / 255.0;
+}
+
+// What every kind hands the fragment shader; each uses the fields it needs.
+struct PrimOut {
+    @builtin(position) position: vec4<f32>,
+    // A triangle's and a marker's fill (premultiplied), a line's colour (straight).
+    @location(0) color: vec4<f32>,
+    // A marker's edge colour (premultiplied).
+    @location(1) edge: vec4<f32>,
+    // Lines: (u, v) px along from a, px across. Markers: px from the centre.
+    @location(2) local: vec2<f32>,
+    // Lines: (length L, half width w/2) px. Markers: (radius r, edge band width) px.
+    @location(3) shape: vec2<f32>,
+    @location(4) @interpolate(flat) kind: u32,
+};
+
+fn empty_out(kind: u32) -> PrimOut {
+    var out: PrimOut;
+    out.position = nowhere();
+    out.color = vec4<f32>(0.0);
+    out.edge = vec4<f32>(0.0);
+    out.local = vec2<f32>(0.0);
+    out.shape = vec2<f32>(0.0);
+    out.kind = kind;
     return out;
 }
 
+@vertex
+fn vs_prim(
+    @builtin(vertex_index) vertex: u32,
+    @location(0) p0: vec4<f32>,
+    @location(1) p1: vec4<f32>,
+    @location(2) info: vec4<u32>,
+) -> PrimOut {
+    let kind = info.z & 255u;
+    if kind == KIND_TRIANGLE {
+        return triangle_vertex(vertex, p0, p1, info);
+    }
+    if kind == KIND_SEGMENT {
+        return line_vertex(vertex, p0, p1, info);
+    }
+    return point_vertex(vertex, p0, p1, info);
+}
+
 @fragment
-fn fs_triangle(in: TriOut) -> @location(0) vec4<f32> {
-    return in.color;
+fn fs_prim(in: PrimOut) -> @location(0) vec4<f32> {
+    if in.kind == KIND_TRIANGLE {
+        return in.color;
+    }
+    if in.kind == KIND_SEGMENT {
+        return line_color(in);
+    }
+    return point_color(in);
+}
+
+// ---------------------------------------------------------------------------------------
+// Triangles: world positions through the matrix; the rasterizer clips them against the near
+// plane itself (z >= 0 in clip space). Vertices 3-5 of the instance collapse onto one point
+// (a triangle of no area, which draws nothing).
+
+fn triangle_vertex(vertex: u32, p0: vec4<f32>, p1: vec4<f32>, info: vec4<u32>) -> PrimOut {
+    var out = empty_out(KIND_TRIANGLE);
+    var corners = array<vec3<f32>, 3>(p0.xyz, p1.xyz, vec3<f32>(p0.w, p1.w, bitcast<f32>(info.w)));
+    if vertex >= 3u {
+        return out;
+    }
+    out.position = frame.clip_from_world * vec4<f32>(corners[vertex], 1.0);
+    out.color = premultiply(unpack_color(info.x));
+    return out;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -113,29 +183,12 @@ fn fs_triangle(in: TriOut) -> @location(0) vec4<f32> {
 //    linearly to the cap corners (z_a + (z_b - z_a) * u / L) so that every pixel on the line
 //    gets exactly the segment's depth.
 
-struct LineOut {
-    @builtin(position) position: vec4<f32>,
-    @location(0) color: vec4<f32>,
-    // (u, v): px along from a, px across.
-    @location(1) local: vec2<f32>,
-    // (length L, half width w/2), px.
-    @location(2) shape: vec2<f32>,
-};
-
-@vertex
-fn vs_line(
-    @builtin(vertex_index) vertex: u32,
-    @location(0) a: vec3<f32>,
-    @location(1) b: vec3<f32>,
-    @location(2) width: f32,
-    @location(3) color: vec4<f32>,
-    @location(4) caps: vec4<f32>,
-) -> LineOut {
-    var out: LineOut;
-    out.color = vec4<f32>(0.0);
-    out.local = vec2<f32>(0.0);
-    out.shape = vec2<f32>(0.0);
-    out.position = nowhere();
+fn line_vertex(vertex: u32, p0: vec4<f32>, p1: vec4<f32>, info: vec4<u32>) -> PrimOut {
+    var out = empty_out(KIND_SEGMENT);
+    let a = p0.xyz;
+    let b = p1.xyz;
+    let width = p0.w;
+    let color = unpack_color(info.x);
 
     var ca = frame.clip_from_world * vec4<f32>(a, 1.0);
     var cb = frame.clip_from_world * vec4<f32>(b, 1.0);
@@ -179,8 +232,8 @@ fn vs_line(
     let along = corner.x * 2.0 - 1.0; // -1 at a, +1 at b
     let end = mix(pa, pb, corner.x);
     // No cap where the segment continues a polyline (see mesh.rs): the quad stops at the end.
-    let cap = mix(caps.x, caps.y, corner.x);
-    let reach = along * e * step(0.5, cap);
+    let cap = select(info.z & CAP_A, info.z & CAP_B, corner.x > 0.5);
+    let reach = along * e * select(0.0, 1.0, cap != 0u);
     let px = end + t * reach + n * (corner.y * e);
     let u = corner.x * len + reach;
 
@@ -196,8 +249,7 @@ fn vs_line(
     return out;
 }
 
-@fragment
-fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
+fn line_color(in: PrimOut) -> vec4<f32> {
     let du = max(max(-in.local.x, in.local.x - in.shape.x), 0.0);
     let d = length(vec2<f32>(du, in.local.y));
     let coverage = clamp(in.shape.y + 0.5 - d, 0.0, 1.0);
@@ -215,31 +267,11 @@ fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
 // shader draws a disc of radius r (1 px smooth edge) whose outer band of width
 // min(edge_width * scale, r) has the edge colour: a disc with a dark outline, or a ring.
 
-struct PointOut {
-    @builtin(position) position: vec4<f32>,
-    @location(0) fill: vec4<f32>,
-    @location(1) edge: vec4<f32>,
-    // px from the centre.
-    @location(2) local: vec2<f32>,
-    // (radius r, edge band width), px.
-    @location(3) shape: vec2<f32>,
-};
-
-@vertex
-fn vs_point(
-    @builtin(vertex_index) vertex: u32,
-    @location(0) p: vec3<f32>,
-    @location(1) radius: f32,
-    @location(2) edge_width: f32,
-    @location(3) fill: vec4<f32>,
-    @location(4) edge: vec4<f32>,
-) -> PointOut {
-    var out: PointOut;
-    out.fill = vec4<f32>(0.0);
-    out.edge = vec4<f32>(0.0);
-    out.local = vec2<f32>(0.0);
-    out.shape = vec2<f32>(0.0);
-    out.position = nowhere();
+fn point_vertex(vertex: u32, p0: vec4<f32>, p1: vec4<f32>, info: vec4<u32>) -> PrimOut {
+    var out = empty_out(KIND_POINT);
+    let p = p0.xyz;
+    let radius = p0.w;
+    let edge_width = p1.w;
 
     let c = frame.clip_from_world * vec4<f32>(p, 1.0);
     if c.z < 0.0 || c.w <= W_EPSILON {
@@ -256,18 +288,17 @@ fn vs_point(
     out.position = px_to_clip(clip_to_px(c) + local, biased_depth(c, POINT_BIAS));
     out.local = local;
     out.shape = vec2<f32>(r, min(edge_width * frame.scale, r));
-    out.fill = premultiply(fill);
-    out.edge = premultiply(edge);
+    out.color = premultiply(unpack_color(info.x));
+    out.edge = premultiply(unpack_color(info.y));
     return out;
 }
 
-@fragment
-fn fs_point(in: PointOut) -> @location(0) vec4<f32> {
+fn point_color(in: PrimOut) -> vec4<f32> {
     let d = length(in.local);
     let r = in.shape.x;
     let coverage = clamp(r + 0.5 - d, 0.0, 1.0);
     let in_edge = clamp(d - (r - in.shape.y) + 0.5, 0.0, 1.0);
-    let c = mix(in.fill, in.edge, in_edge) * coverage;
+    let c = mix(in.color, in.edge, in_edge) * coverage;
     if c.a < 1.0 / 512.0 {
         discard;
     }
