@@ -7,18 +7,40 @@ import { waitStill } from './helpers.mjs';
 
 /**
  * The init script (`context.addInitScript(countGlFrames)`): wraps WebGL2's methods so that
- * `window.__gl` holds `{ frames, draws, arrayDraws, uploadBytes, calls }`, counted from the
- * page's start (`calls`: every call of a method of the WebGL2 context, state and queries
- * included). Each wrapper adds a few tens of nanoseconds per call, to the app and the baseline
- * alike.
+ * `window.__gl` holds `{ frames, draws, arrayDraws, uploadBytes, calls, eguiUploadBytes,
+ * appUploadBytes }`, counted from the page's start (`calls`: every call of a method of the
+ * WebGL2 context, state and queries included). Each wrapper adds a few tens of nanoseconds per
+ * call, to the app and the baseline alike.
+ *
+ * Whose upload: egui draws indexed meshes (`drawElements*`), the app's own views and their
+ * blits draw arrays. Each buffer and texture is egui's or the app's by the draws that use it
+ * (the buffers bound to vertex attributes, uniform blocks and the index target, the textures
+ * bound, since the last draw), and the bytes uploaded into it are counted for that side
+ * (`eguiUploadBytes`, `appUploadBytes`; bytes into an object no draw has used yet are in
+ * neither).
  */
 export function countGlFrames() {
   // arrayDraws: the non-indexed draws, which are the app's own (its views' scenes and their
   // blits; egui draws indexed meshes).
   const counts = { frames: 0, draws: 0, arrayDraws: 0, uploadBytes: 0, calls: 0 };
+  /** Bytes uploaded into each buffer or texture, and whose it is (by the draws that used it). */
+  const uploaded = new Map();
+  const owner = new Map();
+  const sideBytes = (side) => {
+    let n = 0;
+    for (const [object, bytes] of uploaded) if (owner.get(object) === side) n += bytes;
+    return n;
+  };
+  Object.defineProperty(counts, 'eguiUploadBytes', { enumerable: true, get: () => sideBytes('egui') });
+  Object.defineProperty(counts, 'appUploadBytes', { enumerable: true, get: () => sideBytes('app') });
   Object.defineProperty(window, '__gl', { value: counts });
   let inFrame = false;
-  const drew = () => {
+  /** The objects bound since the last draw, and what is bound at each target now. */
+  let used = new Set();
+  const bound = new Map();
+  const drew = (side) => {
+    for (const object of used) owner.set(object, side);
+    used = new Set();
     counts.draws++;
     if (inFrame) return;
     inFrame = true;
@@ -37,14 +59,37 @@ export function countGlFrames() {
       return original.apply(this, args);
     };
   }
-  for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
+  const wrap = (name, before) => {
     const original = proto[name];
-    const arrays = name.startsWith('drawArrays');
     proto[name] = function (...args) {
-      drew();
-      if (arrays) counts.arrayDraws++;
+      before(args);
       return original.apply(this, args);
     };
+  };
+  const ELEMENT_ARRAY_BUFFER = 0x8893;
+  const ARRAY_BUFFER = 0x8892;
+  wrap('bindBuffer', ([target, buffer]) => {
+    bound.set(target, buffer);
+    if (buffer && target === ELEMENT_ARRAY_BUFFER) used.add(buffer);
+  });
+  wrap('bindTexture', ([target, texture]) => {
+    bound.set(target, texture);
+    if (texture) used.add(texture);
+  });
+  wrap('bindBufferRange', ([, , buffer]) => buffer && used.add(buffer));
+  wrap('bindBufferBase', ([, , buffer]) => buffer && used.add(buffer));
+  for (const name of ['vertexAttribPointer', 'vertexAttribIPointer']) {
+    wrap(name, () => {
+      const buffer = bound.get(ARRAY_BUFFER);
+      if (buffer) used.add(buffer);
+    });
+  }
+  for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
+    const arrays = name.startsWith('drawArrays');
+    wrap(name, () => {
+      drew(arrays ? 'app' : 'egui');
+      if (arrays) counts.arrayDraws++;
+    });
   }
   /** The bytes of an upload's source: `length` elements from `srcOffset`, or the whole view. */
   const bytesOf = (data, srcOffset, length) => {
@@ -53,19 +98,21 @@ export function countGlFrames() {
     if (length) return length * size;
     return data.byteLength - (srcOffset || 0) * size;
   };
-  /** @type {Array<[string, number]>} The uploads, and the position of their data argument. */
-  const uploads = [['bufferData', 1], ['bufferSubData', 2], ['texSubImage2D', 8], ['texImage2D', 8]];
-  for (const [name, dataArg] of uploads) {
-    const original = proto[name];
-    proto[name] = function (...args) {
+  /** @type {Array<[string, number, (args: any[]) => number]>} The uploads, the position of their data argument, their target. */
+  const uploads = [['bufferData', 1, (a) => a[0]], ['bufferSubData', 2, (a) => a[0]], ['texSubImage2D', 8, (a) => a[0]], ['texImage2D', 8, (a) => a[0]]];
+  for (const [name, dataArg, target] of uploads) {
+    wrap(name, (args) => {
       const data = args[dataArg];
-      if (data && typeof data === 'object') counts.uploadBytes += bytesOf(data, args[dataArg + 1], args[dataArg + 2]);
-      return original.apply(this, args);
-    };
+      if (!(data && typeof data === 'object')) return;
+      const bytes = bytesOf(data, args[dataArg + 1], args[dataArg + 2]);
+      counts.uploadBytes += bytes;
+      const object = bound.get(target(args));
+      if (object) uploaded.set(object, (uploaded.get(object) ?? 0) + bytes);
+    });
   }
 }
 
-/** The page's counts so far: `{ frames, draws, arrayDraws, uploadBytes, calls }`. */
+/** The page's counts so far: `{ frames, draws, arrayDraws, uploadBytes, calls, eguiUploadBytes, appUploadBytes }`. */
 export const glCounts = (page) => page.evaluate(() => ({ .../** @type {any} */ (window).__gl }));
 
 /**
@@ -90,7 +137,8 @@ export function circlePoint(center, radius, i, n) {
  * move causes is counted (not merged with the next move's). `snapshot()` (optional, async) is
  * read just before the first move and just after the last one has settled (the bench's CDP
  * metrics). Returns the GL counts of the moves alone (the press and release not included):
- * `{ frames, draws, uploadBytes, calls, moves, start, end }` (`start`, `end`: the snapshots).
+ * `{ frames, draws, uploadBytes, eguiUploadBytes, appUploadBytes, calls, moves, start, end }`
+ * (`start`, `end`: the snapshots).
  * @param {import('playwright-core').Page} page
  * @param {{ x: number, y: number, w: number, h: number }} rect
  * @param {number} moves
@@ -115,7 +163,18 @@ export async function dragInSteps(page, rect, moves, { radius, arc = 1, snapshot
   const after = await glCounts(page);
   await page.mouse.up();
   await untilQuiet(page);
-  return { frames: after.frames - before.frames, draws: after.draws - before.draws, uploadBytes: after.uploadBytes - before.uploadBytes, calls: after.calls - before.calls, moves, start, end };
+  const delta = (key) => after[key] - before[key];
+  return {
+    frames: delta('frames'),
+    draws: delta('draws'),
+    uploadBytes: delta('uploadBytes'),
+    eguiUploadBytes: delta('eguiUploadBytes'),
+    appUploadBytes: delta('appUploadBytes'),
+    calls: delta('calls'),
+    moves,
+    start,
+    end,
+  };
 }
 
 /**

@@ -34,20 +34,29 @@ impl HypercamApp {
                 let area = ui.max_rect();
                 let painter = ui.painter();
                 self.rects.clear();
-                let mut sphere_view = None;
-                for scene::Panel { view, rect: r } in scene::frame(&state, f64::from(area.width()), f64::from(area.height()), &reserved(area, corner))
-                {
-                    let kind = view.kind;
-                    let rect = egui::Rect::from_min_size(area.min + egui::vec2(r.x as f32, r.y as f32), egui::vec2(r.w as f32, r.h as f32));
-                    crate::gpu::paint_view(painter, rect, &view, kind);
-                    labels::draw(painter, rect, &view);
-                    let border = egui::Stroke::new(view.palette.line_scale, labels::color(view.palette.panel_border));
-                    painter.rect_stroke(rect, 0.0, border, egui::StrokeKind::Inside);
-                    self.rects.push((kind, rect));
-                    if kind == ViewKind::Hypersphere {
-                        sphere_view = Some((view, rect));
+                let panels: Vec<(egui::Rect, scene::View)> =
+                    scene::frame(&state, f64::from(area.width()), f64::from(area.height()), &reserved(area, corner))
+                        .into_iter()
+                        .map(|scene::Panel { view, rect: r }| {
+                            (egui::Rect::from_min_size(area.min + egui::vec2(r.x as f32, r.y as f32), egui::vec2(r.w as f32, r.h as f32)), view)
+                        })
+                        .collect();
+                // The pictures of views that do not overlap are painted by one callback (one
+                // blit pipeline switch in egui's pass, not one per view), then their labels.
+                let rects: Vec<egui::Rect> = panels.iter().map(|(rect, _)| *rect).collect();
+                for run in crate::gpu::groups(&rects) {
+                    let group: Vec<(egui::Rect, &scene::View)> = panels[run.clone()].iter().map(|(rect, view)| (*rect, view)).collect();
+                    crate::gpu::paint_views(painter, &group);
+                    for &(rect, view) in &group {
+                        labels::draw(painter, rect, view);
+                        // Clipped to the view as its labels are: one clip rectangle, so egui
+                        // tessellates the labels and the border into one mesh (one draw, not two).
+                        let border = egui::Stroke::new(view.palette.line_scale, labels::color(view.palette.panel_border));
+                        painter.with_clip_rect(rect).rect_stroke(rect, 0.0, border, egui::StrokeKind::Inside);
+                        self.rects.push((view.kind, rect));
                     }
                 }
+                let sphere_view = panels.into_iter().rfind(|(_, view)| view.kind == ViewKind::Hypersphere).map(|(rect, view)| (view, rect));
                 let q_point = sphere_view.and_then(|(view, rect)| {
                     let s = hypersphere::stereographic(state.orientation());
                     let at = scene::sphere::marker_position(s)?;

@@ -1,8 +1,9 @@
-// Copies a view's resolved offscreen picture into egui's render pass, pixel for pixel.
+// Copies a view's resolved picture (its region of the shared target) into egui's render pass,
+// pixel for pixel.
 //
 // egui has already set the viewport to the callback's rectangle in device px, and the
-// picture was rendered at exactly that size, so texel (i, j) lands on viewport pixel (i, j):
-// textureLoad, no filtering. One triangle covers the viewport: uv runs 0..2 over it, so the
+// picture was rendered at exactly that size, so texel (i, j) of the region lands on viewport
+// pixel (i, j): textureLoad, no filtering. One triangle covers the viewport: uv runs 0..2 over it, so the
 // visible part is uv in [0, 1] with (0, 0) at the top-left.
 //
 // The picture holds premultiplied, sRGB-ENCODED colour (see scene.wgsl). Into a non-sRGB
@@ -11,6 +12,13 @@
 // decode, premultiply again (egui's own shader does the same for such targets).
 
 @group(0) @binding(0) var picture: texture_2d<f32>;
+
+// The view's region of `picture`, texels (`Region` in atlas.rs).
+struct Region {
+    origin: vec2<u32>,
+    size: vec2<u32>,
+};
+@group(0) @binding(1) var<uniform> region: Region;
 
 struct BlitOut {
     @builtin(position) position: vec4<f32>,
@@ -27,9 +35,9 @@ fn vs_blit(@builtin(vertex_index) vertex: u32) -> BlitOut {
 }
 
 fn fetch(uv: vec2<f32>) -> vec4<f32> {
-    let size = vec2<i32>(textureDimensions(picture));
+    let size = vec2<i32>(region.size);
     let texel = clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - vec2<i32>(1));
-    return textureLoad(picture, texel, 0);
+    return textureLoad(picture, texel + vec2<i32>(region.origin), 0);
 }
 
 // 0-1 linear from 0-1 sRGB gamma.

@@ -9,6 +9,9 @@
 //! pixels whatever the perspective; a triangle into itself (the last three vertices
 //! collapse).
 //!
+//! The views of a frame share one target (see [`super::atlas`]), so a view's background is
+//! no clear colour but its first primitive: a quad over its whole region at the far plane.
+//!
 //! The primitives are split into an opaque run (drawn first, writing depth) and a translucent
 //! run (drawn after all opaque geometry, testing depth but not writing it), so that a faint
 //! face never hides what is behind it. Each run holds its triangles, then its segments, then
@@ -43,6 +46,8 @@ pub enum Kind {
     Triangle = 0,
     Segment = 1,
     Point = 2,
+    /// The view's background: its whole region of the shared target, at the far plane.
+    Background = 3,
 }
 
 /// `info[2]` of a segment: a round cap at end a, at end b (else it stops flat there because
@@ -57,6 +62,7 @@ pub const CAP_B: u32 = 1 << 9;
 /// | triangle | corner a, c.x | corner b, c.y | colour, 0, kind, c.z as bits |
 /// | segment | end a, width (CSS px) | end b, 0 | colour, 0, kind and caps, 0 |
 /// | point | centre, outer radius (CSS px) | 0, 0, 0, edge width (CSS px) | fill, edge, kind, 0 |
+/// | background | 0 | 0 | colour, 0, kind, 0 |
 ///
 /// World positions; colours are sRGB bytes with straight alpha, packed little-endian
 /// (`r` lowest). The third corner of a triangle rides in the spare lanes: a fourth attribute
@@ -87,13 +93,19 @@ impl Prim {
         Prim { p0: [p[0], p[1], p[2], radius], p1: [0.0, 0.0, 0.0, edge_width], info: [pack(fill), pack(edge), Kind::Point as u32, 0] }
     }
 
+    #[must_use]
+    pub fn background(color: Rgba) -> Prim {
+        Prim { p0: [0.0; 4], p1: [0.0; 4], info: [pack(color), 0, Kind::Background as u32, 0] }
+    }
+
     #[cfg(test)]
     #[must_use]
     pub fn kind(&self) -> Kind {
         match self.info[2] & 0xff {
             0 => Kind::Triangle,
             1 => Kind::Segment,
-            _ => Kind::Point,
+            2 => Kind::Point,
+            _ => Kind::Background,
         }
     }
 }
@@ -113,10 +125,11 @@ struct Keyed<T> {
 }
 
 impl Mesh {
-    /// The mesh of `list` seen through `clip_from_world` (any projection whose NDC depth
-    /// grows away from the viewer; only used to sort), its rings as `palette` has them.
+    /// The mesh of `list` on `background` seen through `clip_from_world` (any projection
+    /// whose NDC depth grows away from the viewer; only used to sort), its rings as `palette`
+    /// has them.
     #[must_use]
-    pub fn build(list: &DisplayList, palette: &Palette, clip_from_world: DMat4) -> Mesh {
+    pub fn build(list: &DisplayList, palette: &Palette, clip_from_world: DMat4, background: Rgba) -> Mesh {
         let depth = |points: &[DVec3]| -> f64 {
             let c = points.iter().map(|&p| clip_from_world * p.extend(1.0)).sum::<DVec4>() / points.len() as f64;
             let z = c.z / c.w;
@@ -174,7 +187,10 @@ impl Mesh {
             if fill.a == 255 && edge.a == 255 { opaque_points.push(item) } else { translucent_points.push(item) }
         }
 
-        let mut prims = opaque_tris;
+        // The background first, under everything (the target is cleared to transparent, so a
+        // transparent background needs nothing).
+        let mut prims: Vec<Prim> = (background.a > 0).then(|| Prim::background(background)).into_iter().collect();
+        prims.extend(opaque_tris);
         prims.extend(back_to_front(opaque_lines));
         prims.extend(back_to_front(opaque_points));
         let opaque = prims.len() as u32;
@@ -221,6 +237,8 @@ mod tests {
     }
 
     const RED: Rgba = Rgba::rgb(255, 0, 0);
+    /// No background: the meshes hold only the list's primitives.
+    const CLEAR: Rgba = Rgba::rgb(0, 0, 0).with_alpha(0);
 
     #[test]
     fn opaque_first_then_translucent_back_to_front() {
@@ -235,7 +253,7 @@ mod tests {
         list.segment(far[0], far[1], 2.0, RED.with_alpha(10));
         list.point(DVec3::ZERO, 4.0, RED, Marker::Ring);
         list.point(DVec3::ZERO, 4.0, RED, Marker::Disc);
-        let m = Mesh::build(&list, &LIGHT, clip_from_world());
+        let m = Mesh::build(&list, &LIGHT, clip_from_world(), CLEAR);
         let kinds = |run: &[Prim]| run.iter().map(Prim::kind).collect::<Vec<_>>();
         let [opaque, translucent] = m.runs();
         use Kind::{Point, Segment, Triangle};
@@ -249,10 +267,23 @@ mod tests {
         assert_eq!(disc.p1[3], DISC_OUTLINE_WIDTH);
         assert_eq!(translucent[3].info[0], pack(Rgba::rgb(255, 255, 255).with_alpha(110)), "the ring's faint fill");
         // The dark palette's rings are veiled in its background; the contrast palette's are thicker.
-        let dark = Mesh::build(&list, &hypercam_core::theme::DARK, clip_from_world());
+        let dark = Mesh::build(&list, &hypercam_core::theme::DARK, clip_from_world(), CLEAR);
         assert_eq!(dark.runs()[1][3].info[0], pack(hypercam_core::theme::DARK.ring_fill));
-        let heavy = Mesh::build(&list, &hypercam_core::theme::CONTRAST, clip_from_world());
+        let heavy = Mesh::build(&list, &hypercam_core::theme::CONTRAST, clip_from_world(), CLEAR);
         assert_eq!(heavy.runs()[1][3].p1[3], RING_WIDTH * hypercam_core::theme::CONTRAST.line_scale);
+    }
+
+    #[test]
+    fn the_background_comes_first_under_everything() {
+        let mut list = DisplayList::new();
+        list.segment(DVec3::ZERO, DVec3::X, 1.0, RED);
+        let bg = Rgba::rgb(10, 20, 30);
+        let m = Mesh::build(&list, &LIGHT, clip_from_world(), bg);
+        assert_eq!((m.prims.len(), m.opaque), (2, 2));
+        assert_eq!((m.prims[0].kind(), m.prims[0].info[0]), (Kind::Background, pack(bg)));
+        // Even a faint one is the clear colour, drawn first.
+        let faint = Mesh::build(&list, &LIGHT, clip_from_world(), bg.with_alpha(40));
+        assert_eq!(faint.prims[0].kind(), Kind::Background);
     }
 
     #[test]
@@ -271,7 +302,7 @@ mod tests {
         list.polyline(&p, 1.0, RED);
         list.segment(p[3], p[0], 2.0, RED);
         let caps: Vec<_> =
-            Mesh::build(&list, &LIGHT, clip_from_world()).prims.iter().map(|l| [l.info[2] & CAP_A != 0, l.info[2] & CAP_B != 0]).collect();
+            Mesh::build(&list, &LIGHT, clip_from_world(), CLEAR).prims.iter().map(|l| [l.info[2] & CAP_A != 0, l.info[2] & CAP_B != 0]).collect();
         // Sorted by depth, so compare as a set.
         for want in [[true, false], [false, false], [false, true], [true, true]] {
             assert!(caps.contains(&want), "{caps:?}");
@@ -288,7 +319,7 @@ mod tests {
         list.triangle([DVec3::ZERO, DVec3::X, DVec3::new(0.0, f64::INFINITY, 0.0)], RED);
         list.triangle([DVec3::ZERO, DVec3::X, DVec3::Y], RED.with_alpha(0));
         list.point(DVec3::ZERO, f32::NAN, RED, Marker::Disc);
-        assert!(Mesh::build(&list, &LIGHT, clip_from_world()).prims.is_empty());
-        assert!(Mesh::build(&DisplayList::new(), &LIGHT, clip_from_world()).prims.is_empty());
+        assert!(Mesh::build(&list, &LIGHT, clip_from_world(), CLEAR).prims.is_empty());
+        assert!(Mesh::build(&DisplayList::new(), &LIGHT, clip_from_world(), CLEAR).prims.is_empty());
     }
 }

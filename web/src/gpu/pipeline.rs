@@ -10,6 +10,9 @@ use super::mesh::Prim;
 /// encoded values (see `scene.wgsl`).
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
+/// The blit's `Region` uniform: origin and size, two `vec2<u32>`.
+pub const REGION_UNIFORM_SIZE: u64 = 16;
+
 /// The MSAA sample count we ask for (WebGL2 guarantees 4 for RGBA8 and depth formats).
 const WANTED_SAMPLES: u32 = 4;
 
@@ -51,7 +54,7 @@ pub struct Pipelines {
     pub setup: TargetSetup,
     /// The per-view uniform (`Frame` in `scene.wgsl`).
     pub frame_layout: wgpu::BindGroupLayout,
-    /// The picture a blit reads.
+    /// The picture a blit reads and the view's region of it.
     pub blit_layout: wgpu::BindGroupLayout,
     /// Indexed by [`OPAQUE`] and [`TRANSLUCENT`].
     pub scene: [wgpu::RenderPipeline; 2],
@@ -90,16 +93,28 @@ impl Pipelines {
         });
         let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("hypercam_blit_layout"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
                 },
-                count: None,
-            }],
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: wgpu::BufferSize::new(REGION_UNIFORM_SIZE),
+                    },
+                    count: None,
+                },
+            ],
         });
 
         let scene_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {

@@ -1,86 +1,109 @@
-//! The renderer's state in egui-wgpu's callback resources: the pipelines and, per view
-//! ([`ViewKind`]), its target, uniform and buffers; and the two steps of a frame:
-//! [`Renderer::prepare`] draws a view's scene into its target (unless the target already
-//! shows the same placement, mesh and background), [`Renderer::paint`] blits the picture into
-//! egui's pass.
+//! The renderer's state in egui-wgpu's callback resources: the pipelines, the target that the
+//! views share, and per view ([`ViewKind`]) its uniforms and vertex buffer; and the three
+//! steps of a frame, in egui-wgpu's order:
+//! 1. [`Renderer::prepare`], once per view: takes the view's placement and mesh for this frame.
+//! 2. [`Renderer::finish_prepare`], after every view's `prepare`: packs the views into the
+//!    shared target and draws them all in ONE render pass of one command buffer (unless the
+//!    target already shows the same views, placements and meshes: a hover, a click or a
+//!    scroll in the panel only blits).
+//! 3. [`Renderer::paint`], once per view, inside egui's pass: blits the view's region.
 //!
 //! Errors: the scene is recorded into an encoder of our own inside a wgpu error scope. If
 //! anything in it fails validation or runs out of memory, the command buffer is dropped (an
-//! invalid buffer would make egui's whole submission fail) and the view is not painted this
-//! frame; the error is logged, at most a few times.
+//! invalid buffer would make egui's whole submission fail) and no view is painted this frame;
+//! the error is logged, at most a few times.
 
 use std::collections::HashMap;
 use std::task::{Context, Poll, Waker};
 
 use eframe::wgpu;
-use hypercam_core::display::Rgba;
 use hypercam_core::scene::ViewKind;
 
+use super::atlas::{self, Region};
 use super::buffers::GrowBuffer;
 use super::console;
 use super::frame::{FrameUniform, Placement};
 use super::mesh::{Mesh, Prim};
-use super::pipeline::{OPAQUE, Pipelines, TRANSLUCENT};
+use super::pipeline::{OPAQUE, Pipelines, REGION_UNIFORM_SIZE, TRANSLUCENT};
 use super::target::Target;
 
 /// Errors logged before going quiet.
 const MAX_LOGGED_ERRORS: u32 = 8;
 
-/// One view's GPU state, kept between frames.
-struct ViewGpu {
-    target: Option<Target>,
-    uniform: wgpu::Buffer,
-    frame_group: wgpu::BindGroup,
-    prims: GrowBuffer,
-    /// Whether this frame's picture is ready to blit.
-    ready: bool,
-    /// What the picture in `target` shows, if it is whole: a frame that would draw the same
-    /// again (a hover, a click or a scroll in the panel, a view that did not change) only
-    /// blits it.
-    drawn: Option<Drawn>,
-}
-
-/// The input of a view's picture.
-struct Drawn {
+/// One view's input for one frame.
+struct Input {
+    key: ViewKind,
     placement: Placement,
     mesh: Mesh,
-    background: Rgba,
 }
 
-impl Drawn {
-    /// Whether drawing `mesh` at `placement` on `background` would give this picture again.
-    /// Compared as bytes (all of it is plain data): a memcmp, smaller in the wasm than a
-    /// field-by-field comparison, and a -0.0 for a 0.0 only draws the view once more.
-    fn shows(&self, placement: &Placement, mesh: &Mesh, background: Rgba) -> bool {
-        let (a, b) = (&self.mesh, mesh);
-        self.placement.size == placement.size
-            && bytemuck::bytes_of(&self.placement.uniform) == bytemuck::bytes_of(&placement.uniform)
-            && self.background == background
+impl Input {
+    /// Whether drawing `other` would give this view's picture again. Compared as bytes (all
+    /// of it is plain data): a memcmp, smaller in the wasm than a field-by-field comparison,
+    /// and a -0.0 for a 0.0 only draws the views once more.
+    fn same(&self, other: &Input) -> bool {
+        let (a, b) = (&self.mesh, &other.mesh);
+        self.key == other.key
+            && self.placement.size == other.placement.size
+            && bytemuck::bytes_of(&self.placement.uniform) == bytemuck::bytes_of(&other.placement.uniform)
             && a.opaque == b.opaque
             && bytemuck::cast_slice::<_, u8>(&a.prims) == bytemuck::cast_slice::<_, u8>(&b.prims)
     }
 }
 
+/// One view's GPU state, kept between frames.
+struct ViewGpu {
+    uniform: wgpu::Buffer,
+    frame_group: wgpu::BindGroup,
+    prims: GrowBuffer,
+    /// The blit's `Region` of this view.
+    region_uniform: wgpu::Buffer,
+    /// Binds the shared picture and `region_uniform`; made again with a new target.
+    blit_group: Option<wgpu::BindGroup>,
+    /// Where this frame's picture is, when it is ready to blit.
+    region: Option<Region>,
+    /// What `region_uniform` holds.
+    written_region: Option<Region>,
+}
+
 impl ViewGpu {
     fn new(device: &wgpu::Device, pipelines: &Pipelines) -> ViewGpu {
-        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("hypercam_frame"),
-            size: std::mem::size_of::<FrameUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let buffer = |label, size| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        let uniform = buffer("hypercam_frame", std::mem::size_of::<FrameUniform>() as u64);
         let frame_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("hypercam_frame_group"),
             layout: &pipelines.frame_layout,
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() }],
         });
-        ViewGpu { target: None, uniform, frame_group, prims: GrowBuffer::new("hypercam_prims"), ready: false, drawn: None }
+        ViewGpu {
+            uniform,
+            frame_group,
+            prims: GrowBuffer::new("hypercam_prims"),
+            region_uniform: buffer("hypercam_region", REGION_UNIFORM_SIZE),
+            blit_group: None,
+            region: None,
+            written_region: None,
+        }
     }
 }
 
 pub struct Renderer {
     pipelines: Pipelines,
+    /// The target the views share, once there was something to draw.
+    target: Option<Target>,
     views: HashMap<ViewKind, ViewGpu>,
+    /// This frame's views, in paint order, from `prepare`.
+    pending: Vec<Input>,
+    /// What the target shows, each view at `region` of its `ViewGpu` (empty when nothing is
+    /// drawn or the last frame failed).
+    drawn: Vec<Input>,
     max_size: u32,
     errors: u32,
 }
@@ -88,52 +111,60 @@ pub struct Renderer {
 impl Renderer {
     #[must_use]
     pub fn new(pipelines: Pipelines, max_size: u32) -> Renderer {
-        Renderer { pipelines, views: HashMap::new(), max_size, errors: 0 }
+        Renderer { pipelines, target: None, views: HashMap::new(), pending: Vec::new(), drawn: Vec::new(), max_size, errors: 0 }
     }
 
-    /// Draws `mesh` into the target of `key` (created or resized as needed) and returns the
-    /// commands, or nothing when there is nothing to show or something failed.
-    pub fn prepare(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        key: ViewKind,
-        placement: Option<Placement>,
-        mesh: &Mesh,
-        background: Rgba,
-    ) -> Vec<wgpu::CommandBuffer> {
-        let pipelines = &self.pipelines;
-        let view = self.views.entry(key).or_insert_with(|| ViewGpu::new(device, pipelines));
-        view.ready = false;
-        let Some(placement) = placement else { return Vec::new() };
-        if placement.size.iter().any(|&s| s > self.max_size) {
+    /// Takes the view `key` for this frame: `placement` is `None` when nothing of it is
+    /// visible, and it is then not painted.
+    pub fn prepare(&mut self, key: ViewKind, placement: Option<Placement>, mesh: Mesh) {
+        // One picture per view: a second callback of the same view replaces the first.
+        self.pending.retain(|v| v.key != key);
+        if let Some(placement) = placement {
+            self.pending.push(Input { key, placement, mesh });
+        }
+    }
+
+    /// Draws this frame's views into the shared target (created or resized as needed) and
+    /// returns the commands, or nothing when the target already shows them, there is nothing
+    /// to show, or something failed. Called once per view; the first call of a frame does the
+    /// work, and the others find nothing pending.
+    pub fn finish_prepare(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) -> Vec<wgpu::CommandBuffer> {
+        if self.pending.is_empty() {
             return Vec::new();
         }
-        // `drawn` is only set with a whole target (a failed frame clears both).
-        if view.drawn.as_ref().is_some_and(|d| d.shows(&placement, mesh, background)) {
-            view.ready = true;
+        let pending = std::mem::take(&mut self.pending);
+        if pending.len() == self.drawn.len() && pending.iter().zip(&self.drawn).all(|(a, b)| a.same(b)) {
             return Vec::new();
         }
-        view.drawn = None;
+        for view in self.views.values_mut() {
+            view.region = None;
+        }
+        self.drawn.clear();
+        let sizes: Vec<[u32; 2]> = pending.iter().map(|v| v.placement.size).collect();
+        let Some((regions, size)) = atlas::pack(&sizes, self.max_size) else {
+            self.log(&format!("views of {sizes:?} px do not fit in one {} px target: not drawn", self.max_size));
+            return Vec::new();
+        };
 
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let oom = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
-        let commands = record(device, queue, pipelines, view, &placement, mesh, background);
+        let commands = self.record(device, queue, &pending, &regions, size);
         let errors = [oom.pop(), scope.pop()].map(|f| now(f).flatten());
         let failed = errors.iter().any(Option::is_some);
         for e in errors.into_iter().flatten() {
-            if self.errors < MAX_LOGGED_ERRORS {
-                console::warn(&format!("{} view not drawn: {e}", key.name()));
-            }
-            self.errors += 1;
+            self.log(&format!("views not drawn: {e}"));
         }
         if failed {
             // Rebuild the target next time: it may be the culprit (e.g. out of memory).
-            view.target = None;
+            self.target = None;
             return Vec::new();
         }
-        view.ready = true;
-        view.drawn = Some(Drawn { placement, mesh: mesh.clone(), background });
+        for (input, region) in pending.iter().zip(&regions) {
+            if let Some(view) = self.views.get_mut(&input.key) {
+                view.region = Some(*region);
+            }
+        }
+        self.drawn = pending;
         vec![commands]
     }
 
@@ -141,39 +172,67 @@ impl Renderer {
     /// callback's rectangle, the size the picture was drawn at).
     pub fn paint(&self, key: ViewKind, pass: &mut wgpu::RenderPass<'static>) {
         let Some(view) = self.views.get(&key) else { return };
-        let Some(target) = view.target.as_ref().filter(|_| view.ready) else { return };
+        let (Some(_), Some(group)) = (view.region, view.blit_group.as_ref()) else { return };
         pass.set_pipeline(&self.pipelines.blit);
-        pass.set_bind_group(0, &target.blit_group, &[]);
+        pass.set_bind_group(0, group, &[]);
         pass.draw(0..3, 0..1);
     }
-}
 
-/// Uploads and records one view's scene pass.
-fn record(
-    device: &wgpu::Device,
-    queue: &wgpu::Queue,
-    pipelines: &Pipelines,
-    view: &mut ViewGpu,
-    placement: &Placement,
-    mesh: &Mesh,
-    background: Rgba,
-) -> wgpu::CommandBuffer {
-    if view.target.as_ref().is_none_or(|t| t.size != placement.size) {
-        view.target = Some(Target::new(device, pipelines, placement.size));
+    fn log(&mut self, message: &str) {
+        if self.errors < MAX_LOGGED_ERRORS {
+            console::warn(message);
+        }
+        self.errors += 1;
     }
-    queue.write_buffer(&view.uniform, 0, bytemuck::bytes_of(&placement.uniform));
-    let prims = view.prims.upload(device, queue, bytemuck::cast_slice(&mesh.prims));
 
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("hypercam_scene") });
-    if let Some(target) = &view.target {
-        let mut pass = target.begin(&mut encoder, clear_color(background));
-        pass.set_bind_group(0, &view.frame_group, &[]);
-        if let Some(buffer) = prims {
-            // Opaque run, then translucent. WebGL2 has no base instance, so the translucent run
-            // is drawn by binding the buffer from its first instance's byte offset.
-            let stride = std::mem::size_of::<Prim>() as u64;
+    /// Uploads what changed and records the one scene pass: each view in its region, its
+    /// background first, then its opaque run, then its translucent run.
+    fn record(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, inputs: &[Input], regions: &[Region], size: [u32; 2]) -> wgpu::CommandBuffer {
+        let pipelines = &self.pipelines;
+        if self.target.as_ref().is_none_or(|t| t.size != size) {
+            self.target = Some(Target::new(device, pipelines.setup, size));
+            for view in self.views.values_mut() {
+                view.blit_group = None;
+            }
+        }
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("hypercam_scene") });
+        let Some(target) = &self.target else { return encoder.finish() };
+
+        // The uploads first (they are queued, and reach the GPU before the pass).
+        let mut buffers = Vec::with_capacity(inputs.len());
+        for (input, region) in inputs.iter().zip(regions) {
+            let view = self.views.entry(input.key).or_insert_with(|| ViewGpu::new(device, pipelines));
+            queue.write_buffer(&view.uniform, 0, bytemuck::bytes_of(&input.placement.uniform));
+            if view.written_region != Some(*region) {
+                let words = [region.origin[0], region.origin[1], region.size[0], region.size[1]];
+                queue.write_buffer(&view.region_uniform, 0, bytemuck::cast_slice(&words));
+                view.written_region = Some(*region);
+            }
+            if view.blit_group.is_none() {
+                view.blit_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("hypercam_blit_group"),
+                    layout: &pipelines.blit_layout,
+                    entries: &[
+                        wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&target.picture) },
+                        wgpu::BindGroupEntry { binding: 1, resource: view.region_uniform.as_entire_binding() },
+                    ],
+                }));
+            }
+            buffers.push(view.prims.upload(device, queue, bytemuck::cast_slice(&input.mesh.prims)).cloned());
+        }
+
+        let mut pass = target.begin(&mut encoder);
+        let stride = std::mem::size_of::<Prim>() as u64;
+        for ((input, region), buffer) in inputs.iter().zip(regions).zip(buffers) {
+            let (Some(view), Some(buffer)) = (self.views.get(&input.key), buffer) else { continue };
+            let ([x, y], [w, h]) = (region.origin, region.size);
+            pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+            pass.set_scissor_rect(x, y, w, h);
+            pass.set_bind_group(0, &view.frame_group, &[]);
+            // WebGL2 has no base instance, so the translucent run is drawn by binding the
+            // buffer from its first instance's byte offset.
             let mut first = 0u64;
-            for (which, run) in [OPAQUE, TRANSLUCENT].into_iter().zip(mesh.runs()) {
+            for (which, run) in [OPAQUE, TRANSLUCENT].into_iter().zip(input.mesh.runs()) {
                 let count = run.len() as u64;
                 if count > 0 {
                     pass.set_pipeline(&pipelines.scene[which]);
@@ -183,16 +242,13 @@ fn record(
                 first += count;
             }
         }
+        // wgpu's GL backend resolves the MSAA colour with glBlitFramebuffer at the end of the
+        // pass, and the scissor test applies to that blit: with the last view's rectangle left
+        // set, only that view would be resolved.
+        pass.set_scissor_rect(0, 0, size[0], size[1]);
+        drop(pass);
+        encoder.finish()
     }
-    encoder.finish()
-}
-
-/// The clear colour of a background: its sRGB bytes as they are (premultiplied), because
-/// the target stores encoded values (see `scene.wgsl`).
-fn clear_color(c: Rgba) -> wgpu::Color {
-    let a = f64::from(c.a) / 255.0;
-    let ch = |v: u8| f64::from(v) / 255.0 * a;
-    wgpu::Color { r: ch(c.r), g: ch(c.g), b: ch(c.b), a }
 }
 
 /// The value of a future that is already complete (wgpu's error scopes on WebGL2 and native

@@ -1,4 +1,5 @@
-// The 3D scene of one view, drawn into its own offscreen target (MSAA colour + depth).
+// The 3D scene of one view, drawn into its region of the offscreen target that the frame's
+// views share (MSAA colour + depth; the viewport is the region).
 //
 // One vertex format for every primitive (`Prim` in mesh.rs): a triangle, a segment or a point
 // marker is one instance of six vertices, and `vs_prim` / `fs_prim` branch on its kind, so a
@@ -81,6 +82,7 @@ struct Prim {
 const KIND_TRIANGLE: u32 = 0u;
 const KIND_SEGMENT: u32 = 1u;
 const KIND_POINT: u32 = 2u;
+const KIND_BACKGROUND: u32 = 3u;
 const CAP_A: u32 = 256u;
 const CAP_B: u32 = 512u;
 
@@ -128,6 +130,9 @@ fn vs_prim(
     if kind == KIND_SEGMENT {
         return line_vertex(vertex, p0, p1, info);
     }
+    if kind == KIND_BACKGROUND {
+        return background_vertex(vertex, info);
+    }
     return point_vertex(vertex, p0, p1, info);
 }
 
@@ -154,6 +159,19 @@ fn triangle_vertex(vertex: u32, p0: vec4<f32>, p1: vec4<f32>, info: vec4<u32>) -
         return out;
     }
     out.position = frame.clip_from_world * vec4<f32>(corners[vertex], 1.0);
+    out.color = premultiply(unpack_color(info.x));
+    return out;
+}
+
+// The background: the view's whole viewport at the far plane (depth 1, which the cleared
+// depth passes with LessEqual), its colour as a triangle's (so `fs_prim` treats it as one).
+fn background_vertex(vertex: u32, info: vec4<u32>) -> PrimOut {
+    var out = empty_out(KIND_TRIANGLE);
+    var corners = array<vec2<f32>, 6>(
+        vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
+        vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, 1.0), vec2<f32>(-1.0, 1.0),
+    );
+    out.position = vec4<f32>(corners[vertex % 6u], 1.0, 1.0);
     out.color = premultiply(unpack_color(info.x));
     return out;
 }

@@ -1,13 +1,14 @@
-//! A view's offscreen render target: MSAA colour and depth, resolved into a single-sampled
-//! picture that the blit reads.
+//! The offscreen render target that the views of a frame share, each in its region
+//! ([`super::atlas`]): MSAA colour and depth, resolved into a single-sampled picture that the
+//! blits read.
 //!
 //! Why offscreen: egui's own render pass is single-sampled and has no depth attachment (and
-//! the camera inset overlaps the world view, so two views could not share one depth buffer
-//! anyway). Each view gets its own depth buffer and 4x MSAA here, whatever egui's pass has.
+//! the camera inset overlaps the world view, so the views could not share the canvas's depth
+//! anyway). The views get their depth and 4x MSAA here, whatever egui's pass has.
 
 use eframe::wgpu;
 
-use super::pipeline::{COLOR_FORMAT, Pipelines};
+use super::pipeline::{COLOR_FORMAT, TargetSetup};
 
 pub struct Target {
     pub size: [u32; 2],
@@ -15,16 +16,14 @@ pub struct Target {
     /// scene is then drawn straight into `picture`).
     msaa: Option<wgpu::TextureView>,
     depth: wgpu::TextureView,
-    picture: wgpu::TextureView,
-    /// Binds `picture` for the blit.
-    pub blit_group: wgpu::BindGroup,
+    /// What the blits read.
+    pub picture: wgpu::TextureView,
 }
 
 impl Target {
     /// A target of `size` device px (both non-zero, within the device's limits).
     #[must_use]
-    pub fn new(device: &wgpu::Device, pipelines: &Pipelines, size: [u32; 2]) -> Target {
-        let setup = pipelines.setup;
+    pub fn new(device: &wgpu::Device, setup: TargetSetup, size: [u32; 2]) -> Target {
         let extent = wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 };
         let texture = |label: &str, format: wgpu::TextureFormat, samples: u32, usage: wgpu::TextureUsages| {
             device
@@ -43,18 +42,13 @@ impl Target {
         let picture = texture("hypercam_picture", COLOR_FORMAT, 1, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING);
         let msaa = (setup.samples > 1).then(|| texture("hypercam_msaa", COLOR_FORMAT, setup.samples, wgpu::TextureUsages::RENDER_ATTACHMENT));
         let depth = texture("hypercam_depth", setup.depth_format, setup.samples, wgpu::TextureUsages::RENDER_ATTACHMENT);
-        let blit_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("hypercam_blit_group"),
-            layout: &pipelines.blit_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&picture) }],
-        });
-        Target { size, msaa, depth, picture, blit_group }
+        Target { size, msaa, depth, picture }
     }
 
-    /// Begins the scene pass: colour cleared to `clear` (premultiplied, sRGB-encoded values:
-    /// the target is not an sRGB format, so they are stored as given), depth cleared to 1.
-    /// The MSAA buffers are resolved into the picture and then discarded.
-    pub fn begin<'e>(&self, encoder: &'e mut wgpu::CommandEncoder, clear: wgpu::Color) -> wgpu::RenderPass<'e> {
+    /// Begins the scene pass: colour cleared to transparent (each view draws its background
+    /// first), depth cleared to 1. The MSAA buffers are resolved into the picture and then
+    /// discarded.
+    pub fn begin<'e>(&self, encoder: &'e mut wgpu::CommandEncoder) -> wgpu::RenderPass<'e> {
         let (view, resolve_target, store) = match &self.msaa {
             Some(msaa) => (msaa, Some(&self.picture), wgpu::StoreOp::Discard),
             None => (&self.picture, None, wgpu::StoreOp::Store),
@@ -64,7 +58,7 @@ impl Target {
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                 view,
                 resolve_target,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store },
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT), store },
                 depth_slice: None,
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
