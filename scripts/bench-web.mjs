@@ -18,7 +18,9 @@
 //   script ms       main-thread script time per drag frame (CDP Performance.getMetrics
 //                   ScriptDuration over the drag / frames drawn); `task ms`: all main-thread
 //                   task time (TaskDuration), style, layout and GC included
-//   draws, upload   WebGL draw calls and bytes uploaded (buffers, textures) per drag frame
+//   draws, upload   WebGL draw calls and bytes uploaded (buffers, textures) per drag frame;
+//                   `app upload` and `egui upload` split it by whose draws use the buffer or
+//                   texture (egui's indexed meshes, the app's array draws: gl-frames.mjs)
 //   GL calls        every call on the WebGL2 context per drag frame (state, binds, uniforms,
 //                   draws, uploads: what the wgpu GLES queue turns a frame into)
 //   JS heap         JSHeapUsedSize after the drag (the wasm memory is not in it)
@@ -153,6 +155,8 @@ async function measureDrag(page, cdp, rect, moves) {
     drawsPerFrame: drag.draws / frames,
     glCallsPerFrame: drag.calls / frames,
     uploadKiBPerFrame: drag.uploadBytes / 1024 / frames,
+    appUploadKiBPerFrame: drag.appUploadBytes / 1024 / frames,
+    eguiUploadKiBPerFrame: drag.eguiUploadBytes / 1024 / frames,
     heapMiB: drag.end.heap / 1024 / 1024,
   };
 }
@@ -254,6 +258,8 @@ const COLUMNS = [
   ['draws/frame', 'drawsPerFrame', 1],
   ['GL calls/frame', 'glCallsPerFrame', 0],
   ['upload KiB/frame', 'uploadKiBPerFrame', 1],
+  ['app upload KiB', 'appUploadKiBPerFrame', 1],
+  ['egui upload KiB', 'eguiUploadKiBPerFrame', 1],
   ['JS heap MiB', 'heapMiB', 1],
   ['idle frames', 'idleFrames', 0],
 ];

@@ -11,6 +11,10 @@ import { countGlFrames, dragInSteps, glCounts, untilQuiet } from '../support/gl-
 /** The bound of issue 12. */
 const FRAMES_PER_MOVE = 1.1;
 const MOVES = 20;
+/** The bounds of issue 20, per drag frame of the free camera: every call on the WebGL2 context
+ * (from about 1,500), and the bytes the app itself uploads (egui's own aside). */
+const GL_CALLS_PER_FRAME = 700;
+const APP_UPLOAD_PER_FRAME = 64 * 1024;
 
 let browser;
 before(async () => {
@@ -48,6 +52,21 @@ for (const [name, hash] of [['the free camera', 'q=0.9,0.1,0.3,0.2'], ['the sler
     await page.close();
   });
 }
+
+// Counts of calls, not times. What makes them: each view's scene is two draws of one vertex
+// format in one render pass that all views share, and the views side by side are copied into
+// egui's pass by one callback (gpu/renderer.rs, gpu/atlas.rs).
+test(`the free camera: a drag frame makes at most ${GL_CALLS_PER_FRAME} WebGL calls and uploads at most ${APP_UPLOAD_PER_FRAME / 1024} KiB of the app's own`, async () => {
+  const page = await quietPage('q=0.9,0.1,0.3,0.2');
+  const drag = await dragInSteps(page, (await layout(page)).views.world, MOVES, { arc: 0.5 });
+  const per = (n) => n / drag.frames;
+  assert.ok(drag.frames >= MOVES, `${drag.frames} frames`);
+  assert.ok(per(drag.calls) <= GL_CALLS_PER_FRAME, `${per(drag.calls).toFixed(0)} WebGL calls per drag frame`);
+  assert.ok(per(drag.appUploadBytes) <= APP_UPLOAD_PER_FRAME, `the app uploads ${(per(drag.appUploadBytes) / 1024).toFixed(1)} KiB per drag frame`);
+  // The counts see both sides: egui uploads its meshes every frame, and the app its views.
+  assert.ok(per(drag.eguiUploadBytes) > 0 && per(drag.appUploadBytes) > 0, `egui ${drag.eguiUploadBytes} B, app ${drag.appUploadBytes} B`);
+  await page.close();
+});
 
 test('idle: no frame in 2 s, and a frame after a state given through the page, then none again', async () => {
   const page = await quietPage('');
@@ -95,10 +114,11 @@ test('a frame that changes no view only copies their pictures (a hover in the pa
   const c1 = await glCounts(page);
   assert.ok(c1.frames > c0.frames, 'the hover was drawn');
   assert.equal(perFrame(c0, c1), shown, `one blit per view per frame and no scene drawn (${shown} views)`);
-  // A drag changes every view: each scene is drawn again (several draws per view) and blitted.
+  // A drag changes every view: the scenes are drawn again (one or two draws per view, in the
+  // one pass they share) besides the blits.
   const drag = await dragInSteps(page, views.world, 5, { arc: 0.25 });
   const c2 = await glCounts(page);
   assert.ok(drag.frames >= 5);
-  assert.ok(perFrame(c1, c2) > 2 * shown, `${perFrame(c1, c2).toFixed(1)} of the app's draws per frame while dragging`);
+  assert.ok(perFrame(c1, c2) > shown, `${perFrame(c1, c2).toFixed(1)} of the app's draws per frame while dragging`);
   await page.close();
 });
