@@ -2,7 +2,7 @@
 // `npm run bench:web`: what the app costs in the browser, side by side with a baseline, in
 // headless Chromium (WebGL2 on SwiftShader). Run after `npm run build` (the npm script does).
 //
-// The baseline is web/examples/baseline.rs: the barest eframe + wgpu app with one paint
+// The baseline is web/baseline/ (crate hypercam-baseline): the barest eframe + wgpu app with one paint
 // callback (one triangle, turned by a drag), built here into target/bench-web/baseline/ and
 // never shipped. Every figure of the app is printed with its ratio to the baseline's, measured
 // in the same run, in the same browser.
@@ -34,7 +34,7 @@
 // the app and the baseline alternating, at each size, for the free camera (`--first-frame
 // all`: for every lesson's opening state too).
 //
-// Options: --moves N (60) --loads N (7) --idle-ms MS (5000) --history-s S (20)
+// Options: --moves N (60) --loads N (9) --idle-ms MS (5000) --history-s S (20)
 //          --sizes WxH,WxH (1280x720,1920x1080) --pages free,LESSON,... (all)
 //          --first-frame free|all|none (free) --json FILE (also write the figures as JSON)
 //          --dist DIR (another build of the site to measure, e.g. an older commit's)
@@ -50,7 +50,7 @@ const BASELINE = join(ROOT, 'target', 'bench-web', 'baseline');
 /** The transfer floor of issue 12: 1.66 MB of brotli for everything the page loads. */
 const FLOOR_BYTES = 1.66e6;
 
-const opts = { moves: 60, loads: 7, idleMs: 5000, historyS: 20, sizes: '1280x720,1920x1080', pages: 'all', firstFrame: 'free', json: '', dist: DIST };
+const opts = { moves: 60, loads: 9, idleMs: 5000, historyS: 20, sizes: '1280x720,1920x1080', pages: 'all', firstFrame: 'free', json: '', dist: DIST };
 {
   const args = process.argv.slice(2);
   const names = { '--moves': 'moves', '--loads': 'loads', '--idle-ms': 'idleMs', '--history-s': 'historyS', '--sizes': 'sizes', '--pages': 'pages', '--first-frame': 'firstFrame', '--json': 'json', '--dist': 'dist' };
@@ -119,9 +119,9 @@ function buildBaseline() {
   ensureWasmTarget();
   const bindgen = ensureWasmBindgen();
   const quietRun = (cmd, args) => execFileSync(cmd, args, { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
-  console.log('== building the baseline (web/examples/baseline.rs)');
-  quietRun('cargo', ['build', '--quiet', '--profile', 'wasm-release', '--target', 'wasm32-unknown-unknown', '-p', 'hypercam-web', '--example', 'baseline', '--locked']);
-  const wasm = join(ROOT, 'target', 'wasm32-unknown-unknown', 'wasm-release', 'examples', 'baseline.wasm');
+  console.log('== building the baseline (web/baseline/)');
+  quietRun('cargo', ['build', '--quiet', '--profile', 'wasm-release', '--target', 'wasm32-unknown-unknown', '-p', 'hypercam-baseline', '--locked']);
+  const wasm = join(ROOT, 'target', 'wasm32-unknown-unknown', 'wasm-release', 'hypercam_baseline.wasm');
   rmSync(BASELINE, { recursive: true, force: true });
   mkdirSync(BASELINE, { recursive: true });
   quietRun(bindgen, [wasm, '--out-dir', join(BASELINE, 'pkg'), '--target', 'web', '--no-typescript', '--remove-name-section', '--remove-producers-section']);

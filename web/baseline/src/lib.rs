@@ -6,7 +6,7 @@
 //! It draws one triangle through one render pipeline straight into egui's pass, turned by
 //! dragging anywhere (so a drag changes the picture as it does in the app), and counts its
 //! `ui()` passes. Its handle has the part of the app's page API the bench reads: `frames()`.
-//! Everything is wasm-only; natively the example is an empty library.
+//! Everything is wasm-only; natively the crate is an empty library.
 #![cfg(target_arch = "wasm32")]
 
 use std::cell::Cell;
