@@ -92,7 +92,7 @@ const BASELINE_PAGE = `<!doctype html>
 <style>html, body { margin: 0; height: 100%; overflow: hidden } canvas { position: fixed; inset: 0; width: 100%; height: 100%; display: block }</style>
 </head><body><canvas id="canvas"></canvas>
 <script type="module">
-import init, { Baseline } from './pkg/baseline.js';
+import init, { Baseline } from './pkg/hypercam_baseline.js';
 let handle = null;
 const api = { firstFrameMs: null, frames: () => (handle ? handle.frames() : 0) };
 api.ready = new Promise((resolve) => {
