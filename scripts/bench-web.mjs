@@ -32,11 +32,13 @@
 // First frame: navigation to the first frame drawn (the page's `firstFrameMs`), median of
 // `--loads` cold loads (a fresh browser and profile each: nothing cached, no shader cache),
 // the app and the baseline alternating, at each size, for the free camera (`--first-frame
-// all`: for every lesson's opening state too).
+// all`: for every lesson's opening state too). `at rest`: the last frame of the start (the
+// frames that finish it), once 1.5 s passed without another; `frames`: how many the start took.
 //
 // Options: --moves N (60) --loads N (9) --idle-ms MS (5000) --history-s S (20)
 //          --sizes WxH,WxH (1280x720,1920x1080) --pages free,LESSON,... (all)
-//          --first-frame free|all|none (free) --json FILE (also write the figures as JSON)
+//          --first-frame free|all|none (free) --drags all|none (all: the drag tables)
+//          --json FILE (also write the figures as JSON)
 //          --dist DIR (another build of the site to measure, e.g. an older commit's)
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
@@ -50,10 +52,10 @@ const BASELINE = join(ROOT, 'target', 'bench-web', 'baseline');
 /** The transfer floor of issue 12: 1.66 MB of brotli for everything the page loads. */
 const FLOOR_BYTES = 1.66e6;
 
-const opts = { moves: 60, loads: 9, idleMs: 5000, historyS: 20, sizes: '1280x720,1920x1080', pages: 'all', firstFrame: 'free', json: '', dist: DIST };
+const opts = { moves: 60, loads: 9, idleMs: 5000, historyS: 20, sizes: '1280x720,1920x1080', pages: 'all', firstFrame: 'free', drags: 'all', json: '', dist: DIST };
 {
   const args = process.argv.slice(2);
-  const names = { '--moves': 'moves', '--loads': 'loads', '--idle-ms': 'idleMs', '--history-s': 'historyS', '--sizes': 'sizes', '--pages': 'pages', '--first-frame': 'firstFrame', '--json': 'json', '--dist': 'dist' };
+  const names = { '--moves': 'moves', '--loads': 'loads', '--idle-ms': 'idleMs', '--history-s': 'historyS', '--sizes': 'sizes', '--pages': 'pages', '--first-frame': 'firstFrame', '--drags': 'drags', '--json': 'json', '--dist': 'dist' };
   for (let i = 0; i < args.length; i++) {
     const key = names[args[i]];
     if (!key || i + 1 >= args.length) {
@@ -69,6 +71,10 @@ const opts = { moves: 60, loads: 9, idleMs: 5000, historyS: 20, sizes: '1280x720
   }
   if (!['free', 'all', 'none'].includes(opts.firstFrame)) {
     console.error(`bench-web: --first-frame is free, all or none, not ${opts.firstFrame}`);
+    process.exit(2);
+  }
+  if (!['all', 'none'].includes(opts.drags)) {
+    console.error(`bench-web: --drags is all or none, not ${opts.drags}`);
     process.exit(2);
   }
 }
@@ -209,7 +215,8 @@ async function coldFirstFrame(url, size) {
     const page = await context.newPage();
     await page.goto(url);
     await page.waitForFunction(() => window.hypercam && window.hypercam.firstFrameMs !== null, null, { timeout: 60_000, polling: 20 });
-    return await page.evaluate(() => {
+    const rest = await page.evaluate(atRest, REST_QUIET_MS);
+    const phases = await page.evaluate(() => {
       const mark = (name) => performance.getEntriesByName(name)[0]?.startTime ?? NaN;
       const wasm = /** @type {PerformanceResourceTiming | undefined} */ (performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm')));
       return {
@@ -223,10 +230,40 @@ async function coldFirstFrame(url, size) {
         started: mark('hypercam:started'),
       };
     });
+    return { ...phases, ...rest };
   } finally {
     await context.close().catch(() => {});
     rmSync(userDataDir, { recursive: true, force: true });
   }
+}
+
+/** A page is at rest when no frame came for this long. */
+const REST_QUIET_MS = 1500;
+
+/**
+ * In the page, after its first frame: the time of the last frame of the start (the frames that
+ * finish it: fonts, a layout pass egui asks again for), once `quietMs` passed without another,
+ * and how many frames (`frames()`) the start took. Read each animation frame, which draws
+ * nothing of the app's (a frame is the app's own, counted by `frames()`).
+ * @param {number} quietMs
+ * @returns {Promise<{ restMs: number, framesAtRest: number }>}
+ */
+function atRest(quietMs) {
+  return new Promise((resolve) => {
+    const h = window.hypercam;
+    let frames = h.frames();
+    let at = h.firstFrameMs;
+    const tick = () => {
+      const now = performance.now();
+      if (h.frames() !== frames) {
+        frames = h.frames();
+        at = now;
+      }
+      if (now - at >= quietMs) resolve({ restMs: at, framesAtRest: frames });
+      else requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
 }
 
 // --- Run -------------------------------------------------------------------------------
@@ -280,7 +317,7 @@ const printTable = (title, rows, base) => {
 const results = { sizes: [], firstFrame: [], transfer: null };
 const t0 = Date.now();
 try {
-  for (const size of SIZES) {
+  for (const size of opts.drags === 'all' ? SIZES : []) {
     const label = `${size.width}x${size.height}`;
     console.log(`== ${label}: ${pages.length + 1} pages, ${opts.moves} moves each, ${opts.idleMs} ms idle`);
     const { context, userDataDir } = await startChromium([], size);
@@ -318,14 +355,17 @@ try {
         for (const t of [baseline, ...targets]) times.get(t).push(await coldFirstFrame(t.url, size));
       }
       const baseMedian = median(times.get(baseline).map((x) => x.firstFrame));
-      console.log(`  ${''.padEnd(14)} ${'first frame'.padStart(11)} ${''.padEnd(24)} ${''.padEnd(6)}  phases, medians (ms from navigation): DOM ready, wasm fetched, wasm ready, started`);
+      const baseRest = median(times.get(baseline).map((x) => x.restMs));
+      console.log(`  ${''.padEnd(14)} ${'first frame'.padStart(11)} ${''.padEnd(24)} ${''.padEnd(6)} ${'at rest'.padStart(8)} ${''.padEnd(6)} ${'frames'.padStart(6)}  phases, medians (ms from navigation): DOM ready, wasm fetched, wasm ready, started`);
       for (const [t, loads] of times) {
         const xs = loads.map((x) => x.firstFrame);
         const m = median(xs);
+        const rest = median(loads.map((x) => x.restMs));
         const spread = `(min ${f(Math.min(...xs), 0)}, max ${f(Math.max(...xs), 0)})`;
         const phases = ['domInteractive', 'wasmFetched', 'wasmReady', 'started'].map((k) => f(median(loads.map((x) => x[k])), 0).padStart(6)).join('');
-        console.log(`  ${t.name.padEnd(14)} ${f(m, 0).padStart(8)} ms ${spread.padEnd(24)} ${(t === baseline ? '' : ratio(m, baseMedian)).padEnd(6)} ${phases}`);
-        results.firstFrame.push({ size: label, page: t.key, medianMs: m, loads });
+        const mine = (x, base) => (t === baseline ? '' : ratio(x, base)).padEnd(6);
+        console.log(`  ${t.name.padEnd(14)} ${f(m, 0).padStart(8)} ms ${spread.padEnd(24)} ${mine(m, baseMedian)} ${f(rest, 0).padStart(5)} ms ${mine(rest, baseRest)} ${f(median(loads.map((x) => x.framesAtRest)), 0).padStart(6)} ${phases}`);
+        results.firstFrame.push({ size: label, page: t.key, medianMs: m, restMedianMs: rest, loads });
       }
     }
   }

@@ -53,20 +53,24 @@ for (const [name, hash] of [['the free camera', 'q=0.9,0.1,0.3,0.2'], ['the sler
   });
 }
 
-// Counts of calls, not times. What makes them: each view's scene is two draws of one vertex
-// format in one render pass that all views share, and the views side by side are copied into
-// egui's pass by one callback (gpu/renderer.rs, gpu/atlas.rs).
-test(`the free camera: a drag frame makes at most ${GL_CALLS_PER_FRAME} WebGL calls and uploads at most ${APP_UPLOAD_PER_FRAME / 1024} KiB of the app's own`, async () => {
-  const page = await quietPage('q=0.9,0.1,0.3,0.2');
-  const drag = await dragInSteps(page, (await layout(page)).views.world, MOVES, { arc: 0.5 });
-  const per = (n) => n / drag.frames;
-  assert.ok(drag.frames >= MOVES, `${drag.frames} frames`);
-  assert.ok(per(drag.calls) <= GL_CALLS_PER_FRAME, `${per(drag.calls).toFixed(0)} WebGL calls per drag frame`);
-  assert.ok(per(drag.appUploadBytes) <= APP_UPLOAD_PER_FRAME, `the app uploads ${(per(drag.appUploadBytes) / 1024).toFixed(1)} KiB per drag frame`);
-  // The counts see both sides: egui uploads its meshes every frame, and the app its views.
-  assert.ok(per(drag.eguiUploadBytes) > 0 && per(drag.appUploadBytes) > 0, `egui ${drag.eguiUploadBytes} B, app ${drag.appUploadBytes} B`);
-  await page.close();
-});
+// Counts of calls, not times. What makes them: all the views' scenes are two draws of one
+// vertex format in one render pass (each primitive names its view), and the views side by
+// side are copied into egui's pass by one callback (gpu/renderer.rs, gpu/atlas.rs). The free
+// camera has three views; the double cover and the arcball four (two insets; the ball over
+// the world), the most a lesson has.
+for (const [name, hash] of [['the free camera', 'q=0.9,0.1,0.3,0.2'], ['the double cover', 'lesson=doublecover'], ['the arcball', 'lesson=arcball']]) {
+  test(`${name}: a drag frame makes at most ${GL_CALLS_PER_FRAME} WebGL calls and uploads at most ${APP_UPLOAD_PER_FRAME / 1024} KiB of the app's own`, async () => {
+    const page = await quietPage(hash);
+    const drag = await dragInSteps(page, (await layout(page)).views.world, MOVES, { arc: 0.5 });
+    const per = (n) => n / drag.frames;
+    assert.ok(drag.frames >= MOVES, `${drag.frames} frames`);
+    assert.ok(per(drag.calls) <= GL_CALLS_PER_FRAME, `${per(drag.calls).toFixed(0)} WebGL calls per drag frame`);
+    assert.ok(per(drag.appUploadBytes) <= APP_UPLOAD_PER_FRAME, `the app uploads ${(per(drag.appUploadBytes) / 1024).toFixed(1)} KiB per drag frame`);
+    // The counts see both sides: egui uploads its meshes every frame, and the app its views.
+    assert.ok(per(drag.eguiUploadBytes) > 0 && per(drag.appUploadBytes) > 0, `egui ${drag.eguiUploadBytes} B, app ${drag.appUploadBytes} B`);
+    await page.close();
+  });
+}
 
 test('idle: no frame in 2 s, and a frame after a state given through the page, then none again', async () => {
   const page = await quietPage('');

@@ -22,7 +22,7 @@ use bytemuck::{Pod, Zeroable};
 use eframe::egui;
 use glam::{DMat4, DVec3, DVec4};
 
-/// The uniform of `scene.wgsl` (`Frame`), 96 bytes.
+/// One view's entry of the uniform array of `scene.wgsl` (`Frame`), 128 bytes.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct FrameUniform {
@@ -32,6 +32,33 @@ pub struct FrameUniform {
     pub pad: f32,
     /// The eye in the same clip space (for the depth bias).
     pub eye_clip: [f32; 4],
+    /// The view's clip space to the shared target's, `(sx, sy, tx, ty)`: see [`FrameUniform::placed`].
+    pub to_target: [f32; 4],
+    /// The view's region of the target, device px (x, y, width, height; top-left origin):
+    /// the fragments outside it are discarded.
+    pub region: [f32; 4],
+}
+
+impl FrameUniform {
+    /// This uniform for the view drawn at `origin`, `size` (device px, top-left origin) of a
+    /// target of `target` px, all views in one draw. The viewport is the whole target, so
+    /// the view's NDC square goes to its region by an affine map applied in clip space (it
+    /// commutes with the perspective divide, as in [`Placement`]):
+    ///
+    /// ```text
+    /// x' = x * w / W + c_w * ((2 x0 + w) / W - 1)
+    /// y' = y * h / H + c_w * (1 - (2 y0 + h) / H)
+    /// ```
+    ///
+    /// which is what a viewport of exactly the region did, and a fragment shader test takes the
+    /// place of its scissor (a quad's antialiasing margin reaches past the view's edge).
+    #[must_use]
+    pub fn placed(self, origin: [u32; 2], size: [u32; 2], target: [u32; 2]) -> FrameUniform {
+        let [x0, y0, w, h] = [origin[0], origin[1], size[0], size[1]].map(f64::from);
+        let (big_w, big_h) = (f64::from(target[0]), f64::from(target[1]));
+        let to_target = [w / big_w, h / big_h, (2.0 * x0 + w) / big_w - 1.0, 1.0 - (2.0 * y0 + h) / big_h];
+        FrameUniform { to_target: to_target.map(|v| v as f32), region: [x0, y0, w, h].map(|v| v as f32), ..self }
+    }
 }
 
 /// A view's place on the canvas for one frame.
@@ -82,6 +109,8 @@ impl Placement {
             scale: pixels_per_point,
             pad: 0.0,
             eye_clip: eye_clip.to_array(),
+            to_target: [1.0, 1.0, 0.0, 0.0],
+            region: [0.0, 0.0, size[0] as f32, size[1] as f32],
         };
         Some(Placement { size, uniform })
     }
@@ -90,6 +119,7 @@ impl Placement {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use bytemuck::Zeroable;
     use glam::DVec2;
     use hypercam_core::camera::{GL_TO_ZERO_ONE, Pose, perspective_gl};
     use hypercam_core::viewport::{Rect, Viewport};
@@ -113,6 +143,24 @@ mod tests {
                 );
                 let want = core.project(world).unwrap().px;
                 assert!((px - want).length() < 1e-3, "{ppp}: {px} vs {want}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_view_placed_in_the_target_lands_where_a_viewport_of_its_region_would_put_it() {
+        // A view of 300x200 px at (500, 40) of a 1000x600 target: the corners of its NDC
+        // square and its centre, at several w (the map is applied before the divide).
+        let u = FrameUniform::zeroed().placed([500, 40], [300, 200], [1000, 600]);
+        assert_eq!(u.region, [500.0, 40.0, 300.0, 200.0]);
+        let [sx, sy, tx, ty] = u.to_target.map(f64::from);
+        for (ndc, want_px) in [([-1.0, 1.0], [500.0, 40.0]), ([1.0, -1.0], [800.0, 240.0]), ([0.0, 0.0], [650.0, 140.0])] {
+            for w in [1.0, 0.5, 7.0] {
+                let (x, y) = (ndc[0] * w, ndc[1] * w);
+                let target_ndc = [(x * sx + w * tx) / w, (y * sy + w * ty) / w];
+                // The target's NDC to its framebuffer px (y down), as the rasterizer maps them.
+                let px = [(target_ndc[0] + 1.0) / 2.0 * 1000.0, (1.0 - target_ndc[1]) / 2.0 * 600.0];
+                assert!((px[0] - want_px[0]).abs() < 1e-3 && (px[1] - want_px[1]).abs() < 1e-3, "{ndc:?} at w {w}: {px:?}, not {want_px:?}");
             }
         }
     }

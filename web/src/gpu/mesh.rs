@@ -54,6 +54,10 @@ pub enum Kind {
 /// the segment continues a polyline).
 pub const CAP_A: u32 = 1 << 8;
 pub const CAP_B: u32 = 1 << 9;
+/// Where the view's number sits in `info[2]` (bits 16-23; `VIEW_SHIFT` in `scene.wgsl`).
+pub const VIEW_SHIFT: u32 = 16;
+/// The most views one frame draws (the `views` array of `scene.wgsl`); a lesson has four.
+pub const MAX_VIEWS: usize = 8;
 
 /// One primitive, 48 bytes in three vertex attributes (two `vec4<f32>`, one `vec4<u32>`):
 ///
@@ -96,6 +100,15 @@ impl Prim {
     #[must_use]
     pub fn background(color: Rgba) -> Prim {
         Prim { p0: [0.0; 4], p1: [0.0; 4], info: [pack(color), 0, Kind::Background as u32, 0] }
+    }
+
+    /// This primitive as drawn for the frame's view number `view` (below [`MAX_VIEWS`]):
+    /// the views of a frame are drawn together, each primitive with its view's uniform.
+    #[must_use]
+    pub fn in_view(self, view: usize) -> Prim {
+        let mut p = self;
+        p.info[2] = (p.info[2] & !(0xff << VIEW_SHIFT)) | ((view as u32 & 0xff) << VIEW_SHIFT);
+        p
     }
 
     #[cfg(test)]
@@ -239,6 +252,17 @@ mod tests {
     const RED: Rgba = Rgba::rgb(255, 0, 0);
     /// No background: the meshes hold only the list's primitives.
     const CLEAR: Rgba = Rgba::rgb(0, 0, 0).with_alpha(0);
+
+    #[test]
+    fn a_primitive_names_its_view_without_losing_its_kind_or_caps() {
+        let line = Prim::segment([0.0; 3], [1.0; 3], 2.0, CLEAR, [true, false]);
+        for view in [0, 3, MAX_VIEWS - 1] {
+            let p = line.in_view(view);
+            assert_eq!((p.kind(), p.info[2] & (CAP_A | CAP_B), (p.info[2] >> VIEW_SHIFT) as usize), (Kind::Segment, CAP_A, view));
+            assert_eq!(p.in_view(1).in_view(view), p, "a view number replaces the last one");
+            assert_eq!((p.p0, p.p1, p.info[0], p.info[1], p.info[3]), (line.p0, line.p1, line.info[0], line.info[1], line.info[3]));
+        }
+    }
 
     #[test]
     fn opaque_first_then_translucent_back_to_front() {

@@ -51,7 +51,7 @@ pub fn install(render_state: &egui_wgpu::RenderState) {
     ));
     let pipelines = Pipelines::new(device, render_state.target_format, setup);
     let max_size = device.limits().max_texture_dimension_2d;
-    render_state.renderer.write().callback_resources.insert(Renderer::new(pipelines, max_size));
+    render_state.renderer.write().callback_resources.insert(Renderer::new(device, pipelines, max_size));
 }
 
 /// Paints `views` (each in its rectangle, egui points = CSS px, named by its kind so that its

@@ -4,7 +4,8 @@
 
 use eframe::wgpu;
 
-use super::mesh::Prim;
+use super::frame::FrameUniform;
+use super::mesh::{MAX_VIEWS, Prim};
 
 /// The format of the offscreen colour targets: 8-bit, NOT sRGB, so blending happens on the
 /// encoded values (see `scene.wgsl`).
@@ -12,6 +13,9 @@ pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// The blit's `Region` uniform: origin and size, two `vec2<u32>`.
 pub const REGION_UNIFORM_SIZE: u64 = 16;
+
+/// The uniform of the frame's views (`views` in `scene.wgsl`): [`MAX_VIEWS`] entries.
+pub const FRAMES_UNIFORM_SIZE: u64 = (MAX_VIEWS * std::mem::size_of::<FrameUniform>()) as u64;
 
 /// The MSAA sample count we ask for (WebGL2 guarantees 4 for RGBA8 and depth formats).
 const WANTED_SAMPLES: u32 = 4;
@@ -52,7 +56,7 @@ enum Pass {
 /// Every pipeline and bind group layout of the renderer.
 pub struct Pipelines {
     pub setup: TargetSetup,
-    /// The per-view uniform (`Frame` in `scene.wgsl`).
+    /// The views' uniform (`views` in `scene.wgsl`).
     pub frame_layout: wgpu::BindGroupLayout,
     /// The picture a blit reads and the view's region of it.
     pub blit_layout: wgpu::BindGroupLayout,
@@ -86,7 +90,7 @@ impl Pipelines {
                 ty: wgpu::BindingType::Buffer {
                     ty: wgpu::BufferBindingType::Uniform,
                     has_dynamic_offset: false,
-                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<super::frame::FrameUniform>() as u64),
+                    min_binding_size: wgpu::BufferSize::new(FRAMES_UNIFORM_SIZE),
                 },
                 count: None,
             }],

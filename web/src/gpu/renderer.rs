@@ -1,9 +1,10 @@
 //! The renderer's state in egui-wgpu's callback resources: the pipelines, the target that the
-//! views share, and per view ([`ViewKind`]) its uniforms and vertex buffer; and the three
-//! steps of a frame, in egui-wgpu's order:
+//! views share, the views' uniforms and one vertex buffer of all their primitives, and per
+//! view ([`ViewKind`]) its blit's region; and the three steps of a frame, in egui-wgpu's order:
 //! 1. [`Renderer::prepare`], once per view: takes the view's placement and mesh for this frame.
 //! 2. [`Renderer::finish_prepare`], after every view's `prepare`: packs the views into the
-//!    shared target and draws them all in ONE render pass of one command buffer (unless the
+//!    shared target and draws them all in ONE render pass of one command buffer, two draws
+//!    for all of them (`scene.wgsl` finds each primitive's view in its data) (unless the
 //!    target already shows the same views, placements and meshes: a hover, a click or a
 //!    scroll in the panel only blits).
 //! 3. [`Renderer::paint`], once per view, inside egui's pass: blits the view's region.
@@ -16,6 +17,7 @@
 use std::collections::HashMap;
 use std::task::{Context, Poll, Waker};
 
+use bytemuck::Zeroable;
 use eframe::wgpu;
 use hypercam_core::scene::ViewKind;
 
@@ -23,8 +25,8 @@ use super::atlas::{self, Region};
 use super::buffers::GrowBuffer;
 use super::console;
 use super::frame::{FrameUniform, Placement};
-use super::mesh::{Mesh, Prim};
-use super::pipeline::{OPAQUE, Pipelines, REGION_UNIFORM_SIZE, TRANSLUCENT};
+use super::mesh::{MAX_VIEWS, Mesh, Prim};
+use super::pipeline::{FRAMES_UNIFORM_SIZE, OPAQUE, Pipelines, REGION_UNIFORM_SIZE, TRANSLUCENT};
 use super::target::Target;
 
 /// Errors logged before going quiet.
@@ -51,11 +53,8 @@ impl Input {
     }
 }
 
-/// One view's GPU state, kept between frames.
+/// One view's GPU state for its blit, kept between frames.
 struct ViewGpu {
-    uniform: wgpu::Buffer,
-    frame_group: wgpu::BindGroup,
-    prims: GrowBuffer,
     /// The blit's `Region` of this view.
     region_uniform: wgpu::Buffer,
     /// Binds the shared picture and `region_uniform`; made again with a new target.
@@ -67,26 +66,9 @@ struct ViewGpu {
 }
 
 impl ViewGpu {
-    fn new(device: &wgpu::Device, pipelines: &Pipelines) -> ViewGpu {
-        let buffer = |label, size| {
-            device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(label),
-                size,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            })
-        };
-        let uniform = buffer("hypercam_frame", std::mem::size_of::<FrameUniform>() as u64);
-        let frame_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("hypercam_frame_group"),
-            layout: &pipelines.frame_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() }],
-        });
+    fn new(device: &wgpu::Device) -> ViewGpu {
         ViewGpu {
-            uniform,
-            frame_group,
-            prims: GrowBuffer::new("hypercam_prims"),
-            region_uniform: buffer("hypercam_region", REGION_UNIFORM_SIZE),
+            region_uniform: uniform_buffer(device, "hypercam_region", REGION_UNIFORM_SIZE),
             blit_group: None,
             region: None,
             written_region: None,
@@ -94,8 +76,23 @@ impl ViewGpu {
     }
 }
 
+/// A uniform buffer of `size` bytes that is written with `write_buffer`.
+fn uniform_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
 pub struct Renderer {
     pipelines: Pipelines,
+    /// The views' uniforms (`views` in `scene.wgsl`) and their bind group.
+    frames: wgpu::Buffer,
+    frame_group: wgpu::BindGroup,
+    /// Every view's primitives: all the opaque runs, then all the translucent ones.
+    prims: GrowBuffer,
     /// The target the views share, once there was something to draw.
     target: Option<Target>,
     views: HashMap<ViewKind, ViewGpu>,
@@ -110,8 +107,25 @@ pub struct Renderer {
 
 impl Renderer {
     #[must_use]
-    pub fn new(pipelines: Pipelines, max_size: u32) -> Renderer {
-        Renderer { pipelines, target: None, views: HashMap::new(), pending: Vec::new(), drawn: Vec::new(), max_size, errors: 0 }
+    pub fn new(device: &wgpu::Device, pipelines: Pipelines, max_size: u32) -> Renderer {
+        let frames = uniform_buffer(device, "hypercam_frames", FRAMES_UNIFORM_SIZE);
+        let frame_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("hypercam_frame_group"),
+            layout: &pipelines.frame_layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: frames.as_entire_binding() }],
+        });
+        Renderer {
+            pipelines,
+            frames,
+            frame_group,
+            prims: GrowBuffer::new("hypercam_prims"),
+            target: None,
+            views: HashMap::new(),
+            pending: Vec::new(),
+            drawn: Vec::new(),
+            max_size,
+            errors: 0,
+        }
     }
 
     /// Takes the view `key` for this frame: `placement` is `None` when nothing of it is
@@ -132,7 +146,11 @@ impl Renderer {
         if self.pending.is_empty() {
             return Vec::new();
         }
-        let pending = std::mem::take(&mut self.pending);
+        let mut pending = std::mem::take(&mut self.pending);
+        if pending.len() > MAX_VIEWS {
+            self.log(&format!("{} views in one frame, the renderer draws {MAX_VIEWS}: the others are not drawn", pending.len()));
+            pending.truncate(MAX_VIEWS);
+        }
         if pending.len() == self.drawn.len() && pending.iter().zip(&self.drawn).all(|(a, b)| a.same(b)) {
             return Vec::new();
         }
@@ -185,8 +203,9 @@ impl Renderer {
         self.errors += 1;
     }
 
-    /// Uploads what changed and records the one scene pass: each view in its region, its
-    /// background first, then its opaque run, then its translucent run.
+    /// Uploads what changed and records the one scene pass: two draws for all the views, the
+    /// opaque runs of every view (each view's background first), then the translucent runs.
+    /// Each view's primitives carry its number and its uniform places them in its region.
     fn record(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, inputs: &[Input], regions: &[Region], size: [u32; 2]) -> wgpu::CommandBuffer {
         let pipelines = &self.pipelines;
         if self.target.as_ref().is_none_or(|t| t.size != size) {
@@ -199,10 +218,12 @@ impl Renderer {
         let Some(target) = &self.target else { return encoder.finish() };
 
         // The uploads first (they are queued, and reach the GPU before the pass).
-        let mut buffers = Vec::with_capacity(inputs.len());
-        for (input, region) in inputs.iter().zip(regions) {
-            let view = self.views.entry(input.key).or_insert_with(|| ViewGpu::new(device, pipelines));
-            queue.write_buffer(&view.uniform, 0, bytemuck::bytes_of(&input.placement.uniform));
+        let mut frames = [FrameUniform::zeroed(); MAX_VIEWS];
+        let mut prims: Vec<Prim> = Vec::with_capacity(inputs.iter().map(|v| v.mesh.prims.len()).sum());
+        for (i, (input, region)) in inputs.iter().zip(regions).enumerate() {
+            frames[i] = input.placement.uniform.placed(region.origin, region.size, size);
+            prims.extend(input.mesh.runs()[OPAQUE].iter().map(|p| p.in_view(i)));
+            let view = self.views.entry(input.key).or_insert_with(|| ViewGpu::new(device));
             if view.written_region != Some(*region) {
                 let words = [region.origin[0], region.origin[1], region.size[0], region.size[1]];
                 queue.write_buffer(&view.region_uniform, 0, bytemuck::cast_slice(&words));
@@ -218,34 +239,26 @@ impl Renderer {
                     ],
                 }));
             }
-            buffers.push(view.prims.upload(device, queue, bytemuck::cast_slice(&input.mesh.prims)).cloned());
         }
+        let opaque = prims.len() as u64;
+        for (i, input) in inputs.iter().enumerate() {
+            prims.extend(input.mesh.runs()[TRANSLUCENT].iter().map(|p| p.in_view(i)));
+        }
+        queue.write_buffer(&self.frames, 0, bytemuck::cast_slice(&frames[..inputs.len()]));
+        let Some(buffer) = self.prims.upload(device, queue, bytemuck::cast_slice(&prims)) else { return encoder.finish() };
 
         let mut pass = target.begin(&mut encoder);
+        pass.set_bind_group(0, &self.frame_group, &[]);
+        // WebGL2 has no base instance, so the translucent run is drawn by binding the buffer
+        // from its first instance's byte offset.
         let stride = std::mem::size_of::<Prim>() as u64;
-        for ((input, region), buffer) in inputs.iter().zip(regions).zip(buffers) {
-            let (Some(view), Some(buffer)) = (self.views.get(&input.key), buffer) else { continue };
-            let ([x, y], [w, h]) = (region.origin, region.size);
-            pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
-            pass.set_scissor_rect(x, y, w, h);
-            pass.set_bind_group(0, &view.frame_group, &[]);
-            // WebGL2 has no base instance, so the translucent run is drawn by binding the
-            // buffer from its first instance's byte offset.
-            let mut first = 0u64;
-            for (which, run) in [OPAQUE, TRANSLUCENT].into_iter().zip(input.mesh.runs()) {
-                let count = run.len() as u64;
-                if count > 0 {
-                    pass.set_pipeline(&pipelines.scene[which]);
-                    pass.set_vertex_buffer(0, buffer.slice(first * stride..(first + count) * stride));
-                    pass.draw(0..6, 0..count as u32);
-                }
-                first += count;
+        for (which, run) in [(OPAQUE, 0..opaque), (TRANSLUCENT, opaque..prims.len() as u64)] {
+            if !run.is_empty() {
+                pass.set_pipeline(&pipelines.scene[which]);
+                pass.set_vertex_buffer(0, buffer.slice(run.start * stride..run.end * stride));
+                pass.draw(0..6, 0..(run.end - run.start) as u32);
             }
         }
-        // wgpu's GL backend resolves the MSAA colour with glBlitFramebuffer at the end of the
-        // pass, and the scissor test applies to that blit: with the last view's rectangle left
-        // set, only that view would be resolved.
-        pass.set_scissor_rect(0, 0, size[0], size[1]);
         drop(pass);
         encoder.finish()
     }

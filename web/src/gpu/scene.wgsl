@@ -1,9 +1,14 @@
-// The 3D scene of one view, drawn into its region of the offscreen target that the frame's
-// views share (MSAA colour + depth; the viewport is the region).
+// The 3D scenes of a frame's views, each drawn into its region of the offscreen target that
+// they share (MSAA colour + depth; the viewport is the whole target).
 //
 // One vertex format for every primitive (`Prim` in mesh.rs): a triangle, a segment or a point
-// marker is one instance of six vertices, and `vs_prim` / `fs_prim` branch on its kind, so a
-// view is two draws of one pipeline (opaque, translucent).
+// marker is one instance of six vertices, and `vs_prim` / `fs_prim` branch on its kind. Each
+// primitive names its view (bits 16-23 of info.z), whose uniform is an entry of `views`, so
+// ALL the views of a frame are two draws (opaque, translucent): on WebGL2 each draw costs
+// some 25 calls of the context, as wgpu's GL queue sets the program, the depth and stencil
+// state and each vertex attribute again. A view's primitives are worked out in its own clip
+// space and pixels, as if its viewport were its region, then moved to the region
+// (`to_target`); the fragment shader discards what falls outside it, as a scissor did.
 //
 // Colours arrive as sRGB bytes with straight alpha and are written premultiplied into an
 // Rgba8Unorm (NOT sRGB) target, blended with (One, OneMinusSrcAlpha): blending happens on
@@ -18,16 +23,25 @@
 struct Frame {
     // clip_from_world: pixel-rect adjust * GL_TO_ZERO_ONE * projection * view.
     clip_from_world: mat4x4<f32>,
-    // The target's size in device px.
+    // The view's size in device px (its region's).
     viewport: vec2<f32>,
     // Device px per CSS px (widths and radii in the lists are CSS px).
     scale: f32,
     _pad: f32,
     // The eye (camera position) in the same clip space, for the depth bias.
     eye_clip: vec4<f32>,
+    // The view's clip space to the target's: x' = x * sx + w * tx, y' = y * sy + w * ty
+    // (sx, sy, tx, ty; FrameUniform::placed in frame.rs).
+    to_target: vec4<f32>,
+    // The view's region of the target in framebuffer px (x, y, width, height; top-left origin).
+    region: vec4<f32>,
 };
 
-@group(0) @binding(0) var<uniform> frame: Frame;
+// MAX_VIEWS in mesh.rs.
+@group(0) @binding(0) var<uniform> views: array<Frame, 8>;
+// The view of the primitive at hand (every function below reads it).
+var<private> frame: Frame;
+const VIEW_SHIFT: u32 = 16u;
 
 // Below this w a clip-space point is treated as at (or behind) the eye.
 const W_EPSILON: f32 = 1e-6;
@@ -58,7 +72,7 @@ fn nowhere() -> vec4<f32> {
     return vec4<f32>(0.0, 0.0, -2.0, 1.0);
 }
 
-// Target pixels (x right, y UP, origin bottom-left) to clip space with w = 1.
+// The view's pixels (x right, y UP, origin bottom-left) to its clip space with w = 1.
 fn px_to_clip(px: vec2<f32>, z: f32) -> vec4<f32> {
     return vec4<f32>(px / frame.viewport * 2.0 - 1.0, z, 1.0);
 }
@@ -103,6 +117,8 @@ struct PrimOut {
     // Lines: (length L, half width w/2) px. Markers: (radius r, edge band width) px.
     @location(3) shape: vec2<f32>,
     @location(4) @interpolate(flat) kind: u32,
+    // The view's region (Frame.region).
+    @location(5) @interpolate(flat) region: vec4<f32>,
 };
 
 fn empty_out(kind: u32) -> PrimOut {
@@ -113,6 +129,7 @@ fn empty_out(kind: u32) -> PrimOut {
     out.local = vec2<f32>(0.0);
     out.shape = vec2<f32>(0.0);
     out.kind = kind;
+    out.region = vec4<f32>(0.0);
     return out;
 }
 
@@ -123,21 +140,32 @@ fn vs_prim(
     @location(1) p1: vec4<f32>,
     @location(2) info: vec4<u32>,
 ) -> PrimOut {
+    frame = views[min((info.z >> VIEW_SHIFT) & 255u, 7u)];
     let kind = info.z & 255u;
+    var out: PrimOut;
     if kind == KIND_TRIANGLE {
-        return triangle_vertex(vertex, p0, p1, info);
+        out = triangle_vertex(vertex, p0, p1, info);
+    } else if kind == KIND_SEGMENT {
+        out = line_vertex(vertex, p0, p1, info);
+    } else if kind == KIND_BACKGROUND {
+        out = background_vertex(vertex, info);
+    } else {
+        out = point_vertex(vertex, p0, p1, info);
     }
-    if kind == KIND_SEGMENT {
-        return line_vertex(vertex, p0, p1, info);
-    }
-    if kind == KIND_BACKGROUND {
-        return background_vertex(vertex, info);
-    }
-    return point_vertex(vertex, p0, p1, info);
+    let c = out.position;
+    let m = frame.to_target;
+    out.position = vec4<f32>(c.x * m.x + c.w * m.z, c.y * m.y + c.w * m.w, c.z, c.w);
+    out.region = frame.region;
+    return out;
 }
 
 @fragment
 fn fs_prim(in: PrimOut) -> @location(0) vec4<f32> {
+    // The view's scissor: nothing of it outside its region (pixel centres, so whole pixels).
+    let p = in.position.xy;
+    if any(p < in.region.xy) || any(p >= in.region.xy + in.region.zw) {
+        discard;
+    }
     if in.kind == KIND_TRIANGLE {
         return in.color;
     }
