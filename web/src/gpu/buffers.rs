@@ -1,6 +1,6 @@
 //! A vertex buffer that is reused from frame to frame and only reallocated when the data
 //! outgrows it (to the next power of two, so a slowly growing trail does not reallocate
-//! every frame), and that uploads only the bytes that changed since the last frame: in a drag
+//! every frame), and that uploads only the runs of bytes that changed since the last frame: in a drag
 //! the grid, the cube and the spheres' shells keep their bytes, and the GL queue would
 //! otherwise send the whole view again (`bufferSubData` of every byte).
 
@@ -38,7 +38,7 @@ impl GrowBuffer {
             self.last.clear();
         }
         let buffer = self.buffer.as_ref()?;
-        if let Some(range) = changed(&self.last, bytes) {
+        for range in changed(&self.last, bytes) {
             queue.write_buffer(buffer, range.start as u64, &bytes[range]);
         }
         self.last.clear();
@@ -47,68 +47,107 @@ impl GrowBuffer {
     }
 }
 
-/// The bytes of `new` that differ from `old` (which the buffer holds), as one range whose
-/// ends are multiples of 4 (write_buffer's alignment; `new.len()` is one): from the first
-/// difference to the last, or to the end of `new` where it is longer. `None` when nothing
-/// changed.
-fn changed(old: &[u8], new: &[u8]) -> Option<std::ops::Range<usize>> {
-    let shared = old.len().min(new.len());
-    let first = old.iter().zip(new).position(|(a, b)| a != b).unwrap_or(shared);
-    if first == new.len() {
-        return None;
-    }
-    let end = if new.len() > shared {
-        new.len()
-    } else {
-        // The last difference, counted from the end of the shared part.
-        shared - old[..shared].iter().rev().zip(new[..shared].iter().rev()).position(|(a, b)| a != b).unwrap_or(0)
+/// Unchanged bytes between two changed runs below which the runs are sent as one: a
+/// `write_buffer` costs about four calls of the WebGL2 context, 4 KiB of upload more than that.
+const MERGE_GAP: usize = 4096;
+
+/// The bytes of `new` that differ from `old` (which the buffer holds), as runs whose ends are
+/// multiples of 4 (write_buffer's alignment; `new.len()` is one), in order: the changed words,
+/// runs less than [`MERGE_GAP`] apart sent as one, and the tail where `new` is longer. In a
+/// drag of the free camera the world view's grid and cube and the hypersphere's shells lie
+/// between what moved: one run from the first change to the last would send them too. Empty
+/// when nothing changed.
+fn changed(old: &[u8], new: &[u8]) -> Vec<std::ops::Range<usize>> {
+    let shared = old.len().min(new.len()) / 4 * 4;
+    let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
+    let mut push = |run: std::ops::Range<usize>| match runs.last_mut() {
+        Some(last) if run.start - last.end < MERGE_GAP => last.end = run.end,
+        _ => runs.push(run),
     };
-    let start = first / 4 * 4;
-    let end = end.div_ceil(4) * 4;
-    Some(start..end.min(new.len()))
+    let mut at = 0;
+    while at < shared {
+        // The next word that differs, then the end of its run of differing words.
+        let Some(first) = (at..shared).step_by(4).find(|&w| old[w..w + 4] != new[w..w + 4]) else { break };
+        let end = (first..shared).step_by(4).find(|&w| old[w..w + 4] == new[w..w + 4]).unwrap_or(shared);
+        push(first..end);
+        at = end;
+    }
+    if new.len() > shared {
+        push(shared..new.len());
+    }
+    runs
 }
 
 #[cfg(test)]
 mod tests {
-    use super::changed;
+    use super::{MERGE_GAP, changed};
+
+    /// One run, as `changed` returns it.
+    fn one(start: usize, end: usize) -> Vec<std::ops::Range<usize>> {
+        std::iter::once(start..end).collect()
+    }
 
     #[test]
     fn only_the_changed_words_are_sent() {
         let old: Vec<u8> = (0..64).collect();
-        assert_eq!(changed(&old, &old), None, "nothing changed");
+        assert!(changed(&old, &old).is_empty(), "nothing changed");
         let mut new = old.clone();
         new[21] = 0;
         new[30] = 0;
-        assert_eq!(changed(&old, &new), Some(20..32), "from the word of the first change to the end of the last's");
+        assert_eq!(changed(&old, &new), one(20, 32), "from the word of the first change to the end of the last's");
         // Longer: the new tail too; shorter: only what changed before the end.
         let mut longer = old.clone();
         longer.extend_from_slice(&[1, 2, 3, 4]);
-        assert_eq!(changed(&old, &longer), Some(64..68));
-        assert_eq!(changed(&old, &old[..32]), None, "a shorter buffer is the old one's start");
+        assert_eq!(changed(&old, &longer), one(64, 68));
+        assert!(changed(&old, &old[..32]).is_empty(), "a shorter buffer is the old one's start");
         let mut shorter = old[..32].to_vec();
         shorter[0] = 9;
-        assert_eq!(changed(&old, &shorter), Some(0..4));
+        assert_eq!(changed(&old, &shorter), one(0, 4));
         // Nothing held yet: all of it.
-        assert_eq!(changed(&[], &old), Some(0..64));
+        assert_eq!(changed(&[], &old), one(0, 64));
     }
 
     #[test]
-    fn after_the_range_is_written_the_buffer_holds_the_new_bytes() {
-        // Each case as the GPU buffer would see it: the old bytes, the range overwritten.
-        let cases: [(&[u8], &[u8]); 4] = [
-            (&[1, 2, 3, 4, 5, 6, 7, 8], &[1, 2, 3, 4, 9, 6, 7, 8]),
-            (&[], &[1, 2, 3, 4]),
-            (&[0; 8], &[0; 12]),
-            (&[5; 12], &[5, 5, 5, 5, 6, 6, 6, 6]),
+    fn changes_far_apart_are_sent_apart_and_near_ones_together() {
+        let old = vec![0u8; 4 * MERGE_GAP];
+        let mut new = old.clone();
+        new[8] = 1;
+        // MERGE_GAP unchanged bytes after the first run: apart; 96 after the second: together.
+        new[12 + MERGE_GAP] = 1;
+        new[12 + MERGE_GAP + 100] = 1;
+        assert_eq!(changed(&old, &new), [8..12, 12 + MERGE_GAP..12 + MERGE_GAP + 104]);
+        new.extend_from_slice(&[7; 8]);
+        new[4 * MERGE_GAP - 4] = 1;
+        assert_eq!(changed(&old, &new).last(), Some(&(4 * MERGE_GAP - 4..4 * MERGE_GAP + 8)), "a change next to the tail goes with it");
+    }
+
+    #[test]
+    fn after_the_runs_are_written_the_buffer_holds_the_new_bytes() {
+        // Each case as the GPU buffer would see it: the old bytes, the runs overwritten.
+        let far = |at: usize| {
+            let mut v = vec![3u8; 3 * MERGE_GAP];
+            v[at] = 4;
+            v
+        };
+        let cases: [(Vec<u8>, Vec<u8>); 5] = [
+            (vec![1, 2, 3, 4, 5, 6, 7, 8], vec![1, 2, 3, 4, 9, 6, 7, 8]),
+            (vec![], vec![1, 2, 3, 4]),
+            (vec![0; 8], vec![0; 12]),
+            (vec![5; 12], vec![5, 5, 5, 5, 6, 6, 6, 6]),
+            (far(0), {
+                let mut v = far(2 * MERGE_GAP + 5);
+                v[1] = 9;
+                v
+            }),
         ];
         for (old, new) in cases {
-            let mut gpu = old.to_vec();
+            let mut gpu = old.clone();
             gpu.resize(gpu.len().max(new.len()), 0);
-            if let Some(r) = changed(old, new) {
+            for r in changed(&old, &new) {
                 assert!(r.start % 4 == 0 && r.end % 4 == 0, "{r:?} aligned");
                 gpu[r.clone()].copy_from_slice(&new[r]);
             }
-            assert_eq!(&gpu[..new.len()], new);
+            assert_eq!(&gpu[..new.len()], &new[..]);
         }
     }
 }

@@ -1,7 +1,8 @@
 //! Display list → GPU instance data (f32), on the CPU, once per painted frame.
 //!
 //! Every primitive (a triangle, a segment, a point marker) is one [`Prim`] of one vertex
-//! format, so a view's scene is two draws (opaque, translucent) of one pipeline each: on
+//! format, so the scenes are two draws (opaque, translucent) of one pipeline each, for all
+//! the frame's views together (each primitive names its view: [`Prim::in_view`]): on
 //! WebGL2 every draw costs its program, its depth state and every vertex attribute again
 //! (about 35 calls of the context), and six draws of three formats cost three times what two
 //! of one do. Each instance is six vertices that the vertex shader expands (see

@@ -6,7 +6,7 @@
 //! 2. `finish_prepare` (after every view's `prepare`): all the frame's views are drawn in one
 //!    render pass into one offscreen target ([`target`]), each in its own region of it
 //!    ([`atlas`]) of exactly its callback's size in device px: 4x MSAA colour and depth,
-//!    resolved into one picture. Triangles are depth-tested and written; segments become
+//!    resolved into one picture; two draws (opaque, translucent) for all the views. Triangles are depth-tested and written; segments become
 //!    screen-space quads with round caps and points become disc or ring markers, all
 //!    expanded in the vertex shader ([`scene.wgsl`](scene.wgsl)) so their widths are CSS px
 //!    times devicePixelRatio.
