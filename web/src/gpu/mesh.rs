@@ -255,6 +255,27 @@ mod tests {
     const CLEAR: Rgba = Rgba::rgb(0, 0, 0).with_alpha(0);
 
     #[test]
+    fn the_shader_knows_the_same_numbers() {
+        // scene.wgsl has no way to import these: it spells them out, and this reads it.
+        let wgsl = include_str!("scene.wgsl");
+        let lines = [
+            format!("const KIND_TRIANGLE: u32 = {}u;", Kind::Triangle as u32),
+            format!("const KIND_SEGMENT: u32 = {}u;", Kind::Segment as u32),
+            format!("const KIND_POINT: u32 = {}u;", Kind::Point as u32),
+            format!("const KIND_BACKGROUND: u32 = {}u;", Kind::Background as u32),
+            format!("const CAP_A: u32 = {CAP_A}u;"),
+            format!("const CAP_B: u32 = {CAP_B}u;"),
+            format!("const VIEW_SHIFT: u32 = {VIEW_SHIFT}u;"),
+            format!("var<uniform> views: array<Frame, {MAX_VIEWS}>;"),
+            format!("views[min((info.z >> VIEW_SHIFT) & 255u, {}u)]", MAX_VIEWS - 1),
+        ];
+        for line in lines {
+            assert!(wgsl.contains(&line), "scene.wgsl does not say {line}");
+        }
+        assert_eq!(std::mem::size_of::<super::super::frame::FrameUniform>(), 128, "Frame in scene.wgsl is 128 bytes");
+    }
+
+    #[test]
     fn a_primitive_names_its_view_without_losing_its_kind_or_caps() {
         let line = Prim::segment([0.0; 3], [1.0; 3], 2.0, CLEAR, [true, false]);
         for view in [0, 3, MAX_VIEWS - 1] {
