@@ -16,6 +16,8 @@
 //! Requirements on eframe's options: the defaults (`depth_buffer: 0`, `multisampling: 0`),
 //! which is what the blit pipeline is built for.
 
+use std::sync::Arc;
+
 use eframe::{egui, egui_wgpu, wgpu};
 use hypercam_core::camera::GL_TO_ZERO_ONE;
 use hypercam_core::scene::{View, ViewKind};
@@ -40,7 +42,7 @@ use renderer::Renderer;
 /// wgpu's default handler, which panics and so stops the app for good.
 pub fn install(render_state: &egui_wgpu::RenderState) {
     let device = &render_state.device;
-    device.on_uncaptured_error(std::sync::Arc::new(|e: wgpu::Error| console::warn(&format!("uncaptured wgpu error: {e}"))));
+    device.on_uncaptured_error(Arc::new(|e: wgpu::Error| console::warn(&format!("uncaptured wgpu error: {e}"))));
     let setup = TargetSetup::choose(&render_state.adapter);
     console::info(&format!(
         "canvas format {:?}, {} sample(s), depth {:?}, backend {:?}",
@@ -67,7 +69,7 @@ pub fn paint_views(painter: &egui::Painter, views: &[(egui::Rect, &View)]) {
             ViewInput {
                 key: view.kind,
                 rect,
-                mesh: Mesh::build(&view.list, view.palette, clip_from_world, view.background),
+                mesh: Arc::new(Mesh::build(&view.list, view.palette, clip_from_world, view.background)),
                 clip_from_world: GL_TO_ZERO_ONE * clip_from_world,
                 eye: view.view.inverse().w_axis.truncate(),
             }
@@ -105,7 +107,8 @@ fn overlap(a: egui::Rect, b: egui::Rect) -> bool {
 struct ViewInput {
     key: ViewKind,
     rect: egui::Rect,
-    mesh: Mesh,
+    /// Shared with the renderer, which keeps what it drew to compare with the next frame.
+    mesh: Arc<Mesh>,
     /// wgpu's depth `[0, 1]`.
     clip_from_world: glam::DMat4,
     /// The camera's position in the world (for the depth bias).
@@ -129,7 +132,7 @@ impl egui_wgpu::CallbackTrait for ViewsCallback {
         let Some(renderer) = resources.get_mut::<Renderer>() else { return Vec::new() };
         for v in &self.views {
             let placement = Placement::new(v.rect, screen.pixels_per_point, screen.size_in_pixels, v.clip_from_world, v.eye);
-            renderer.prepare(v.key, placement, v.mesh.clone());
+            renderer.prepare(v.key, placement, Arc::clone(&v.mesh));
         }
         Vec::new()
     }

@@ -15,6 +15,7 @@
 //! the error is logged, at most a few times.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 use std::task::{Context, Poll, Waker};
 
 use bytemuck::Zeroable;
@@ -36,7 +37,7 @@ const MAX_LOGGED_ERRORS: u32 = 8;
 struct Input {
     key: ViewKind,
     placement: Placement,
-    mesh: Mesh,
+    mesh: Arc<Mesh>,
 }
 
 impl Input {
@@ -130,7 +131,7 @@ impl Renderer {
 
     /// Takes the view `key` for this frame: `placement` is `None` when nothing of it is
     /// visible, and it is then not painted.
-    pub fn prepare(&mut self, key: ViewKind, placement: Option<Placement>, mesh: Mesh) {
+    pub fn prepare(&mut self, key: ViewKind, placement: Option<Placement>, mesh: Arc<Mesh>) {
         // One picture per view: a second callback of the same view replaces the first.
         self.pending.retain(|v| v.key != key);
         if let Some(placement) = placement {
