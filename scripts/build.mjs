@@ -25,7 +25,7 @@ import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
 import zlib from 'node:zlib';
-import { SINGLE_FILE, singleFile, summary as singleFileSummary } from './single-file.mjs';
+import { SINGLE_FILE, WASMS, singleFile, summary as singleFileSummary } from './single-file.mjs';
 import { stripJs } from './strip-js.mjs';
 
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
@@ -34,11 +34,6 @@ const TOOLS = join(ROOT, '.tools');
 const STAMPS = join(ROOT, 'target', 'site-stamps');
 const STRIP = join(ROOT, 'scripts', 'strip-js.mjs');
 const TARGET = 'wasm32-unknown-unknown';
-/** The wasm modules: the app, and the picture module the page loads on first use. */
-const WASMS = [
-  { crate: 'hypercam-web', name: 'hypercam_web' },
-  { crate: 'hypercam-picture', name: 'hypercam_picture' },
-];
 const WASM_NAME = WASMS[0].name;
 const PICTURE_NAME = WASMS[1].name;
 

@@ -36,11 +36,15 @@ import zlib from 'node:zlib';
 const HERE = dirname(fileURLToPath(import.meta.url));
 const DEFAULT_DIST = join(HERE, '..', 'dist');
 export const SINGLE_FILE = 'hypercam.html';
-/** The wasm modules: their glue, their wasm, the id of their data block in the page. */
-const WASMS = [
-  { glue: 'pkg/hypercam_web.js', wasm: 'pkg/hypercam_web_bg.wasm', block: 'hypercam-wasm' },
-  { glue: 'pkg/hypercam_picture.js', wasm: 'pkg/hypercam_picture_bg.wasm', block: 'hypercam-picture-wasm' },
-];
+/**
+ * The wasm modules, the app first, then the picture module the page loads on first use: the
+ * crate, its wasm-bindgen name, its glue and its wasm in the site, and the id of its data block
+ * in the single file. The build (build.mjs) builds these and this bundler inlines them.
+ */
+export const WASMS = [
+  { crate: 'hypercam-web', name: 'hypercam_web', block: 'hypercam-wasm' },
+  { crate: 'hypercam-picture', name: 'hypercam_picture', block: 'hypercam-picture-wasm' },
+].map((w) => ({ ...w, glue: `pkg/${w.name}.js`, wasm: `pkg/${w.name}_bg.wasm` }));
 const GLUE = WASMS[0].glue;
 /** The page's module, from the folder's root (site/index.html's script). */
 const ENTRY = 'app/main.js';
