@@ -47,7 +47,8 @@ impl Target {
 
     /// Begins the scene pass: colour cleared to transparent (each view draws its background
     /// first), depth cleared to 1. The MSAA buffers are resolved into the picture and then
-    /// discarded.
+    /// discarded. Leave no scissor set at the end of the pass: wgpu's GL backend resolves with
+    /// `glBlitFramebuffer`, to which the scissor test applies (decision 81).
     pub fn begin<'e>(&self, encoder: &'e mut wgpu::CommandEncoder) -> wgpu::RenderPass<'e> {
         let (view, resolve_target, store) = match &self.msaa {
             Some(msaa) => (msaa, Some(&self.picture), wgpu::StoreOp::Discard),
