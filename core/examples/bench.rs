@@ -45,7 +45,7 @@ fn render_ms(state: &State, w: u32, h: u32, runs: usize) -> (f64, usize) {
     });
     let panels = scene::panels(state, w, h, scale);
     if let Ok(p) = raster::render_panels(&panels, state.presentation.theme.palette(), w, h, scale as f32) {
-        png_len = raster::encode_png(&p).map(|b| b.len()).unwrap_or(0);
+        png_len = raster::encode_png(&p).len();
     }
     (ms, png_len)
 }
@@ -65,7 +65,7 @@ fn animation_figures() {
     let chosen: Vec<&State> = frames.iter().take(if full { n } else { n / 10 }).map(|f| &f.state).collect();
     let still = median_ms(5, || {
         let p = raster::render_state(chosen[1], w, h, None).expect("render");
-        std::hint::black_box(raster::encode_png(&p).expect("png"));
+        std::hint::black_box(raster::encode_png(&p));
     });
     let count = u32::try_from(chosen.len()).expect("frames");
     let mut gif = raster::animated_gif::GifWriter::new(Vec::new(), w, h, fps).expect("gif");
@@ -174,5 +174,47 @@ fn main() {
         println!("render {w}x{h}: {ms:.1} ms = {:.2}x the baseline for {pixels:.0}x its pixels; PNG {:.0} KB", ms / base, png as f64 / 1024.0);
     }
 
+    png_figures(state);
     animation_figures();
+}
+
+/// The PNG writer (`raster::encode_png`, our own) against the `png` crate's encoder as
+/// tiny-skia called it until issue 20 (straight RGBA, `Balanced`, adaptive filters), on the
+/// same pictures in the same run: ms and bytes, and their ratios.
+fn png_figures(state: &State) {
+    for (w, h) in [(1280, 720), (1920, 1080), (3840, 2160)] {
+        let p = raster::render_state(state, w, h, None).expect("render");
+        let ours_len = raster::encode_png(&p).len();
+        let ours = median_ms(7, || {
+            std::hint::black_box(raster::encode_png(&p));
+        });
+        let crate_png = || {
+            let rgba: Vec<u8> = p
+                .pixels()
+                .iter()
+                .flat_map(|c| {
+                    let c = c.demultiply();
+                    [c.red(), c.green(), c.blue(), c.alpha()]
+                })
+                .collect();
+            let mut out = Vec::new();
+            let mut e = png::Encoder::new(&mut out, w, h);
+            e.set_color(png::ColorType::Rgba);
+            e.set_depth(png::BitDepth::Eight);
+            e.set_compression(png::Compression::Balanced);
+            e.write_header().and_then(|mut wr| wr.write_image_data(&rgba)).expect("png crate");
+            out
+        };
+        let base_len = crate_png().len();
+        let base = median_ms(7, || {
+            std::hint::black_box(crate_png());
+        });
+        println!(
+            "PNG {w}x{h}: ours {ours:.1} ms, {:.0} KB; the png crate (baseline) {base:.1} ms, {:.0} KB: {:.2}x the time, {:.2}x the bytes",
+            ours_len as f64 / 1024.0,
+            base_len as f64 / 1024.0,
+            ours / base,
+            ours_len as f64 / base_len as f64
+        );
+    }
 }

@@ -34,7 +34,7 @@ fn snapshots_match_their_goldens() {
         // A new lesson's folder (`lesson-NAME/`) is made with its first golden.
         std::fs::create_dir_all(golden_path.parent().expect("a folder")).expect("the golden's folder");
         let image = render(s);
-        let png = raster::encode_png(&image).expect("encode");
+        let png = raster::encode_png(&image);
         if update {
             std::fs::write(&golden_path, &png).expect("write golden");
             continue;
@@ -48,7 +48,7 @@ fn snapshots_match_their_goldens() {
         let (differing, diff) = raster::diff_image(&golden, &image);
         if differing > 0 {
             std::fs::write(&new_path, &png).expect("write .new.png");
-            std::fs::write(&diff_path, raster::encode_png(&diff).expect("encode diff")).expect("write .diff.png");
+            std::fs::write(&diff_path, raster::encode_png(&diff)).expect("write .diff.png");
             failures.push(format!("{}: {differing} pixels differ (see {})", s.name, diff_path.display()));
         }
     }

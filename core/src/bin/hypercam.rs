@@ -234,7 +234,7 @@ fn render(args: &[String]) -> Result<(), Failure> {
         svg::render_svg(&state, width, height, scale).map_err(|e| Failure::Output(e.to_string()))?.into_bytes()
     } else {
         let pixmap = raster::render_state(&state, width, height, scale).map_err(|e| Failure::Output(e.to_string()))?;
-        raster::encode_png(&pixmap).map_err(|e| Failure::Output(e.to_string()))?
+        raster::encode_png(&pixmap)
     };
     std::fs::write(out, bytes).map_err(|e| Failure::Output(format!("cannot write {out}: {e}")))?;
     Ok(())

@@ -132,7 +132,7 @@ pub fn write(frames: &[State], kind: Kind, out: &str, width: u32, height: u32, s
             std::fs::create_dir_all(file).map_err(|e| io(file, e))?;
             for (k, state) in frames.iter().enumerate() {
                 let path = file.join(frame_name(k));
-                let png = super::encode_png(&draw(state, width, height, scale)?)?;
+                let png = super::encode_png(&draw(state, width, height, scale)?);
                 std::fs::write(&path, png).map_err(|e| io(&path, e))?;
             }
             Ok(())

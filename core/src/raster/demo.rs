@@ -135,13 +135,13 @@ fn demo_pictures() {
         let p = render(w, h, scale);
         let render_ms = t.elapsed().as_secs_f64() * 1e3;
         let t = Instant::now();
-        let png = encode_png(&p).unwrap();
+        let png = encode_png(&p);
         let encode_ms = t.elapsed().as_secs_f64() * 1e3;
         std::fs::write(name, &png).unwrap();
         if scale == 1.0 {
             for (i, (x, y, cw, ch)) in [(40, 330, 200, 110), (380, 260, 160, 110)].into_iter().enumerate() {
                 let crop = p.clone_rect(tiny_skia::IntRect::from_xywh(x, y, cw, ch).unwrap()).unwrap();
-                std::fs::write(format!("/tmp/raster-demo-crop{i}.png"), encode_png(&magnified(&crop, 6)).unwrap()).unwrap();
+                std::fs::write(format!("/tmp/raster-demo-crop{i}.png"), encode_png(&magnified(&crop, 6))).unwrap();
             }
         }
         if scale > 1.0 {
@@ -161,7 +161,7 @@ fn demo_pictures() {
                 if cw < 400 {
                     crop = magnified(&crop, 6);
                 }
-                std::fs::write(format!("/tmp/raster-demo-4k-crop{i}.png"), encode_png(&crop).unwrap()).unwrap();
+                std::fs::write(format!("/tmp/raster-demo-4k-crop{i}.png"), encode_png(&crop)).unwrap();
             }
         }
         println!("{name}: {w}x{h} render {render_ms:.1} ms (2 panels), PNG encode {encode_ms:.1} ms, {} bytes", png.len());

@@ -28,6 +28,7 @@ pub mod animation;
 pub mod apng;
 mod paint;
 mod png;
+mod png_writer;
 mod text;
 
 #[cfg(test)]
@@ -40,7 +41,10 @@ pub use crate::draw::RenderError;
 /// The base scales a picture may be drawn at, device px per CSS px: the CLI's `--scale` and
 /// the page's `png({scale})` take the same (a quarter for a thumbnail, 16 for a poster).
 pub const SCALES: std::ops::RangeInclusive<f64> = 0.25..=16.0;
-pub use png::{decode_png, diff_image, encode_png};
+#[cfg(feature = "png-decode")]
+pub use png::decode_png;
+pub use png::diff_image;
+pub use png_writer::encode_png;
 
 /// A `width` x `height` picture of `panels` in `palette` (the state's): the shared walk
 /// (`crate::draw`) painted into a pixmap: the palette's background, then each panel's view

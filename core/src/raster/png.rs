@@ -1,20 +1,19 @@
-//! PNG in and out, and the picture of a difference, for the snapshot tests and the CLI.
+//! PNG read back, and the picture of a difference, for the snapshot tests (the files are
+//! written by `png_writer`).
 //!
-//! tiny-skia stores premultiplied pixels and converts to straight alpha for PNG. The
-//! renderer's panels are opaque, so the round trip is exact for its pictures (for
-//! translucent pixels premultiplication can lose low bits, which is why goldens are
-//! compared after decoding, pixel to pixel, not as bytes of a file).
+//! PNG stores straight alpha and tiny-skia premultiplied pixels. The renderer's panels are
+//! opaque, so the round trip is exact for its pictures (for translucent pixels
+//! premultiplication can lose low bits, which is why goldens are compared after decoding,
+//! pixel to pixel, not as bytes of a file).
 
 use tiny_skia::{Pixmap, PremultipliedColorU8};
 
+#[cfg(feature = "png-decode")]
 use super::RenderError;
 
-/// The PNG file of a pixmap.
-pub fn encode_png(pixmap: &Pixmap) -> Result<Vec<u8>, RenderError> {
-    pixmap.encode_png().map_err(|e| RenderError::Encode(format!("PNG: {e}")))
-}
-
-/// A pixmap from PNG bytes (any colour type and depth the `png` crate reads).
+/// A pixmap from PNG bytes (any colour type and depth the `png` crate reads: tiny-skia's
+/// decoder, which knows nothing of our encoder).
+#[cfg(feature = "png-decode")]
 pub fn decode_png(bytes: &[u8]) -> Result<Pixmap, RenderError> {
     Pixmap::decode_png(bytes).map_err(|e| RenderError::Decode(e.to_string()))
 }
@@ -76,14 +75,39 @@ mod tests {
     use tiny_skia::Color;
 
     #[test]
+    #[cfg(feature = "png-decode")]
     fn png_round_trip_is_pixel_exact() {
         let mut p = Pixmap::new(7, 5).unwrap();
         p.fill(Color::from_rgba8(12, 200, 99, 255));
         p.pixels_mut()[3] = PremultipliedColorU8::from_rgba(1, 2, 3, 255).unwrap();
-        let bytes = encode_png(&p).unwrap();
+        let bytes = crate::raster::encode_png(&p);
         let back = decode_png(&bytes).unwrap();
         assert_eq!(back.data(), p.data());
         assert!(matches!(decode_png(b"not a png"), Err(RenderError::Decode(_))));
+    }
+
+    #[cfg(feature = "png-decode")]
+    proptest::proptest! {
+        /// Our encoder read back by the `png` crate's decoder: every pixel comes back, exactly
+        /// when opaque and as its straight-alpha value premultiplied again when not.
+        #[test]
+        fn every_picture_is_read_back_by_an_independent_decoder(
+            w in 1u32..40, h in 1u32..12, seed in proptest::prelude::any::<u64>(), opaque in proptest::prelude::any::<bool>()
+        ) {
+            let mut p = Pixmap::new(w, h).unwrap();
+            let mut r = seed | 1;
+            for px in p.pixels_mut() {
+                // xorshift: smooth runs and noise, so that every filter gets chosen somewhere.
+                r ^= r << 13; r ^= r >> 7; r ^= r << 17;
+                let [a, b, c, d, ..] = r.to_le_bytes();
+                let alpha = if opaque { 255 } else { d };
+                *px = tiny_skia::ColorU8::from_rgba(a & 0xf0, b, c, alpha).premultiply();
+            }
+            let back = decode_png(&crate::raster::encode_png(&p)).unwrap();
+            for (x, y) in back.pixels().iter().zip(p.pixels()) {
+                proptest::prop_assert_eq!(*x, y.demultiply().premultiply());
+            }
+        }
     }
 
     #[test]

@@ -201,8 +201,8 @@ fn invalid_sizes_and_scales_are_errors() {
 
 #[test]
 fn renders_are_byte_identical() {
-    let a = encode_png(&demo::render(480, 270, 1.0)).unwrap();
-    let b = encode_png(&demo::render(480, 270, 1.0)).unwrap();
+    let a = encode_png(&demo::render(480, 270, 1.0));
+    let b = encode_png(&demo::render(480, 270, 1.0));
     assert_eq!(a, b);
     let (n, _) = diff_image(&decode_png(&a).unwrap(), &decode_png(&b).unwrap());
     assert_eq!(n, 0);

@@ -25,7 +25,7 @@ pub fn png(canonical: &str, width: u32, height: u32, scale: Option<f64>) -> Resu
         return Err(format!("scale {s} is not a number from {} to {}", raster::SCALES.start(), raster::SCALES.end()));
     }
     let state = State::parse(canonical).map_err(|e| format!("the state cannot be drawn: {e}"))?.state;
-    raster::render_state(&state, width, height, scale).and_then(|p| raster::encode_png(&p)).map_err(|e| e.to_string())
+    raster::render_state(&state, width, height, scale).map(|p| raster::encode_png(&p)).map_err(|e| e.to_string())
 }
 
 #[cfg(test)]
@@ -37,7 +37,7 @@ mod tests {
         let state = "lesson=euler&model=euler&euler=30,90,0";
         let ours = png(state, 320, 180, None).unwrap();
         let parsed = State::parse(state).unwrap().state;
-        let cli = raster::encode_png(&raster::render_state(&parsed, 320, 180, None).unwrap()).unwrap();
+        let cli = raster::encode_png(&raster::render_state(&parsed, 320, 180, None).unwrap());
         assert_eq!(ours, cli);
         assert_eq!(&ours[..8], b"\x89PNG\r\n\x1a\n");
         let scaled = png(state, 320, 180, Some(2.0)).unwrap();
