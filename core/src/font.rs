@@ -5,8 +5,52 @@
 //! writes (ASCII, Greek, °, ±, ×, ·, super- and subscripts, arrows, maths signs); its
 //! licence is `core/assets/fonts/LICENSE-DejaVu.txt`.
 
-/// The TrueType bytes.
+/// The TrueType bytes, in every build but the page's picture module (feature `bundled-font`).
+#[cfg(feature = "bundled-font")]
 pub const SANS: &[u8] = include_bytes!("../assets/fonts/HypercamSans.ttf");
+
+/// The length and the FNV-1a hash of [`SANS`]: [`install`] takes only these bytes, so that a
+/// picture drawn with an installed font is the CLI's, byte for byte (a test pins both to the
+/// file).
+const SANS_LEN: usize = 41_864;
+const SANS_FNV1A: u64 = 0xe98c_20b9_7c73_c5ab;
+
+/// The font's bytes: [`SANS`], or in the picture module the bytes [`install`]ed (the page's
+/// main module hands over its copy, so the lazily loaded module carries none: issue 20). `None`
+/// only there, before the page installed them.
+#[cfg(feature = "bundled-font")]
+#[must_use]
+pub fn sans() -> Option<&'static [u8]> {
+    Some(SANS)
+}
+
+/// The installed font's bytes (see the bundled build's `sans`).
+#[cfg(not(feature = "bundled-font"))]
+#[must_use]
+pub fn sans() -> Option<&'static [u8]> {
+    INSTALLED.get().map(|b| &**b)
+}
+
+#[cfg(not(feature = "bundled-font"))]
+static INSTALLED: std::sync::OnceLock<Box<[u8]>> = std::sync::OnceLock::new();
+
+/// Installs the font's bytes for [`sans`] in a build without them. They must be the demo's
+/// font (its length and hash); installing it again is allowed, and with the font bundled the
+/// bytes are only checked.
+pub fn install(bytes: Vec<u8>) -> Result<(), String> {
+    if bytes.len() != SANS_LEN || fnv1a(&bytes) != SANS_FNV1A {
+        return Err(format!("the font handed over ({} bytes) is not the demo's ({SANS_LEN} bytes of HypercamSans.ttf)", bytes.len()));
+    }
+    #[cfg(not(feature = "bundled-font"))]
+    let _ = INSTALLED.set(bytes.into_boxed_slice());
+    Ok(())
+}
+
+/// FNV-1a, 64 bits: enough to tell the demo's font from any other file handed over by mistake
+/// (not a defence against forgery: the page is the one handing it over).
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+}
 
 /// The family name, for egui's font definitions.
 pub const SANS_NAME: &str = "HypercamSans";
@@ -30,6 +74,14 @@ pub fn has_glyph(c: char) -> bool {
     metrics().glyphs.get(c as usize).is_some_and(|&g| g != 0)
 }
 
+/// The glyph of `c` in the font (0, `.notdef`, for a character it lacks): what the raster
+/// outlines (`raster::glyphs`).
+#[cfg(feature = "raster")]
+#[must_use]
+pub(crate) fn glyph_id(c: char) -> u16 {
+    metrics().glyphs.get(c as usize).copied().unwrap_or(0)
+}
+
 /// The horizontal metrics of [`SANS`], read once from its `head`, `hhea`, `hmtx` and `cmap`
 /// tables (the few dozen lines of TrueType this needs are cheaper than a font crate in the wasm).
 struct Metrics {
@@ -47,9 +99,19 @@ impl Metrics {
     }
 }
 
+/// The metrics of the font; with no font yet (the picture module before [`install`]) or a
+/// broken one, none: every width 0 and no glyph, rather than a panic (the picture module
+/// refuses to draw without the font).
 fn metrics() -> &'static Metrics {
     static METRICS: std::sync::OnceLock<Metrics> = std::sync::OnceLock::new();
-    METRICS.get_or_init(|| read_metrics(SANS).expect("the bundled font has head, hhea, hmtx and a format 4 cmap"))
+    static NONE: Metrics = Metrics { units_per_em: 1, advances: Vec::new(), glyphs: Vec::new() };
+    if let Some(m) = METRICS.get() {
+        return m;
+    }
+    match sans().and_then(read_metrics) {
+        Some(m) => METRICS.get_or_init(|| m),
+        None => &NONE,
+    }
 }
 
 /// The big-endian `u16` at byte `at` of a font file.
@@ -125,8 +187,9 @@ pub(crate) struct LineMetrics {
 #[cfg(any(feature = "raster", feature = "svg"))]
 #[must_use]
 pub(crate) fn line_metrics() -> Option<LineMetrics> {
-    let hhea = table_offset(SANS, b"hhea")?;
-    let signed = |at: usize| u16_at(SANS, at).map(|v| f32::from(v.cast_signed()));
+    let font = sans()?;
+    let hhea = table_offset(font, b"hhea")?;
+    let signed = |at: usize| u16_at(font, at).map(|v| f32::from(v.cast_signed()));
     Some(LineMetrics {
         ascent: signed(hhea + 4)?,
         descent: signed(hhea + 6)?,
@@ -161,5 +224,16 @@ mod tests {
         for c in "abcxyzABCXYZ0123456789 .,:;·−±×°θαβπ³₀₁²…()[]=/".chars() {
             assert_ne!(metrics().glyphs[c as usize], 0, "{c:?} has no glyph");
         }
+    }
+
+    #[cfg(feature = "bundled-font")]
+    #[test]
+    fn only_the_demo_s_font_can_be_installed() {
+        assert_eq!((SANS.len(), fnv1a(SANS)), (SANS_LEN, SANS_FNV1A), "the pinned length and hash are the file's");
+        assert_eq!(install(SANS.to_vec()), Ok(()));
+        let mut other = SANS.to_vec();
+        other[1000] ^= 1;
+        assert!(install(other).unwrap_err().contains("is not the demo's (41864 bytes"));
+        assert!(install(Vec::new()).unwrap_err().starts_with("the font handed over (0 bytes)"));
     }
 }

@@ -5,6 +5,7 @@
 // so its bytes are those of `hypercam render STATE --size WxH [--scale S]` for the same
 // canonical state; it also makes Share's QR code. The first view never loads it (decision 79):
 // it is fetched on first use, or when the page is idle after its first frame.
+import { font } from '../pkg/hypercam_web.js';
 import { Bindings } from './events.js';
 
 /** How long the page waits for an idle moment before it prefetches the module anyway, ms. */
@@ -48,6 +49,8 @@ export class PictureModule {
     if (!this.#loading) {
       const loading = import('../pkg/hypercam_picture.js').then(async (m) => {
         await m.default();
+        // The module has no font of its own: the app's wasm hands over its copy.
+        m.install_font(font());
         this.ready = m;
         return m;
       });

@@ -43,6 +43,9 @@ export class WebHandle {
   lessons(): string;
 }
 
+/** The demo's font (TrueType bytes, a copy), for the picture module's install_font. */
+export function font(): Uint8Array;
+
 export type { InitInput, InitOutput } from './init.js';
 
 /** Loads and instantiates hypercam_web_bg.wasm (beside the glue, by default). */

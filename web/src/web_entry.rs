@@ -50,6 +50,13 @@ fn later(f: &js_sys::Function) {
     });
 }
 
+/// The demo's font (TrueType bytes, a copy): the page hands it to the picture module, which
+/// carries none of its own (21 KB less brotli to fetch: issue 20).
+#[wasm_bindgen]
+pub fn font() -> Vec<u8> {
+    hypercam_core::font::SANS.to_vec()
+}
+
 /// The page's handle on the app (`window.hypercam` wraps it, see `site/app/`).
 #[wasm_bindgen]
 pub struct WebHandle {

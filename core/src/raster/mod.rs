@@ -5,12 +5,12 @@
 //! module paints it, in two files:
 //! - `paint`: the sorted shapes are filled and stroked, anti-aliased, clipped to the panel by
 //!   a mask;
-//! - `text`: labels go on top, the demo's font rasterized with ab_glyph, with their halos.
+//! - `text`: labels go on top, the demo's font rasterized (`glyphs`: its outlines, read as
+//!   ab_glyph read them), with their halos.
 //!
 //! The output is deterministic: the same panels give byte-identical pixels (tiny-skia is
 //! deterministic, and so is the walk).
 
-use ab_glyph::FontRef;
 use tiny_skia::{Mask, Pixmap, Stroke, Transform};
 
 use crate::display::Rgba;
@@ -26,6 +26,7 @@ pub mod animated_gif;
 pub mod animation;
 #[cfg(feature = "animation")]
 pub mod apng;
+mod glyphs;
 mod paint;
 mod png;
 mod png_writer;
@@ -79,7 +80,7 @@ pub fn render_view(pixmap: &mut Pixmap, view: &View, rect: Rect, scale: f32) {
 struct Raster<'p> {
     pixmap: &'p mut Pixmap,
     /// `None` only if the embedded font were broken; labels are then skipped, not a panic.
-    font: Option<FontRef<'static>>,
+    font: Option<text::Face>,
     /// The current panel's pixels and their mask (`None` for the whole pixmap).
     clip: Option<(PixelRect, Option<Mask>)>,
 }

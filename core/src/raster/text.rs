@@ -1,31 +1,43 @@
-//! Labels: the demo's own font rasterized with ab_glyph and blended into the pixmap.
+//! Labels: the demo's own font rasterized (`glyphs`: its outlines, ab_glyph's arithmetic) and
+//! blended into the pixmap.
 //!
 //! Where each line goes is the shared layout's (`crate::draw::text`); here its glyphs are
-//! outlined at their pen positions and their coverage is blended in. ab_glyph's [`PxScale`]
-//! is the ascent-to-descent height, not the em, hence the conversion by
-//! `height / units_per_em`.
+//! outlined at their pen positions and their coverage is blended in. The scale is ab_glyph's,
+//! in its operations: a "pixel scale" that is the ascent-to-descent height, `em · height /
+//! units_per_em`, divided by that height again (which is not exactly `em / units_per_em` in
+//! `f32`, and the pictures were made so).
 //!
 //! The halo, in the view's background colour behind the text, is the glyph coverage dilated
 //! by the halo radius with a soft edge, at [`HALO_ALPHA`]. Labels are drawn last, on top of
 //! everything, clipped to the panel.
 
-use ab_glyph::{Font, FontRef, OutlinedGlyph, PxScale, point};
+use ab_glyph_rasterizer::point;
 use tiny_skia::{Pixmap, PremultipliedColorU8};
 
+use super::glyphs::{Font, Placed};
 use crate::display::Rgba;
 use crate::draw::text::HALO_ALPHA;
 use crate::draw::{PixelRect, Text};
 use crate::font;
 
-/// The demo's font, parsed (cheap: ab_glyph reads the tables lazily). `None` only if the
-/// embedded font were broken; labels are then skipped rather than panicking.
+/// The demo's font with its height (ascent − descent) and em, in font units.
+pub(crate) struct Face {
+    font: Font<'static>,
+    height: f32,
+    units_per_em: f32,
+}
+
+/// The demo's font, parsed (cheap: the tables are read as the glyphs are). `None` only if the
+/// font were broken or, in the picture module, not installed yet; labels are then skipped
+/// rather than panicking (the picture module refuses to draw without it).
 #[must_use]
-pub(crate) fn load_font() -> Option<FontRef<'static>> {
-    FontRef::try_from_slice(font::SANS).ok()
+pub(crate) fn load_font() -> Option<Face> {
+    let m = font::line_metrics()?;
+    Some(Face { font: Font::parse(font::sans()?)?, height: m.ascent - m.descent, units_per_em: m.units_per_em })
 }
 
 /// One piece of text with its halo, clipped to `clip` (the panel's pixels).
-pub(crate) fn draw_text(pixmap: &mut Pixmap, font: &FontRef<'_>, text: &Text, clip: PixelRect) {
+pub(crate) fn draw_text(pixmap: &mut Pixmap, font: &Face, text: &Text, clip: PixelRect) {
     let glyphs = outlines(font, text);
     if let Some(cov) = Coverage::of(&glyphs, text.halo_radius, clip) {
         cov.blend_halo(pixmap, text.halo, text.halo_radius);
@@ -34,19 +46,16 @@ pub(crate) fn draw_text(pixmap: &mut Pixmap, font: &FontRef<'_>, text: &Text, cl
 }
 
 /// The outlined glyphs of `text`'s lines, at their pen positions.
-fn outlines(font: &FontRef<'_>, text: &Text) -> Vec<OutlinedGlyph> {
-    let height = font.height_unscaled();
-    let px_scale = match font.units_per_em() {
-        Some(upem) if upem > 0.0 && height > 0.0 => PxScale::from(text.em * height / upem),
-        _ => PxScale::from(text.em),
-    };
+fn outlines(face: &Face, text: &Text) -> Vec<Placed> {
+    let (height, upem) = (face.height, face.units_per_em);
+    let px_scale = if upem > 0.0 && height > 0.0 { text.em * height / upem } else { text.em };
+    let factor = px_scale / height;
     let mut out = Vec::new();
     for line in &text.lines {
         for (c, &dx) in line.text.chars().zip(&line.pens) {
-            let glyph = font.glyph_id(c).with_scale_and_position(px_scale, point(line.x + dx, line.baseline));
             // `None` for glyphs without an outline (the space).
-            if let Some(outlined) = font.outline_glyph(glyph) {
-                out.push(outlined);
+            if let Some(outline) = face.font.outline(font::glyph_id(c)) {
+                out.push(Placed::new(outline, factor, point(line.x + dx, line.baseline)));
             }
         }
     }
@@ -70,12 +79,11 @@ struct Coverage {
 impl Coverage {
     /// Rasterizes `glyphs` into a box grown by `margin` px for the halo; `None` when the box
     /// misses `clip`.
-    fn of(glyphs: &[OutlinedGlyph], margin: f32, clip: PixelRect) -> Option<Coverage> {
+    fn of(glyphs: &[Placed], margin: f32, clip: PixelRect) -> Option<Coverage> {
         let (mut lo, mut hi) = (point(f32::MAX, f32::MAX), point(f32::MIN, f32::MIN));
         for g in glyphs {
-            let b = g.px_bounds();
-            lo = point(lo.x.min(b.min.x), lo.y.min(b.min.y));
-            hi = point(hi.x.max(b.max.x), hi.y.max(b.max.y));
+            lo = point(lo.x.min(g.min.x), lo.y.min(g.min.y));
+            hi = point(hi.x.max(g.max.x), hi.y.max(g.max.y));
         }
         if glyphs.is_empty() || !(lo.x.is_finite() && lo.y.is_finite() && hi.x.is_finite() && hi.y.is_finite()) {
             return None;
@@ -95,8 +103,7 @@ impl Coverage {
         let (w, h) = ((x1 - x0) as usize, (y1 - y0) as usize);
         let mut cov = vec![0.0f32; w * h];
         for g in glyphs {
-            let b = g.px_bounds();
-            let (gx, gy) = (b.min.x as i64 - x0, b.min.y as i64 - y0);
+            let (gx, gy) = (g.min.x as i64 - x0, g.min.y as i64 - y0);
             g.draw(|x, y, c| {
                 let (px, py) = (gx + i64::from(x), gy + i64::from(y));
                 if px >= 0 && py >= 0 && (px as usize) < w && (py as usize) < h {
@@ -191,6 +198,7 @@ fn blend(dst: PremultipliedColorU8, c: Rgba, a: u8) -> PremultipliedColorU8 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ab_glyph::Font as _;
 
     #[test]
     fn blending_stays_premultiplied_and_is_exact_at_the_ends() {
@@ -208,7 +216,7 @@ mod tests {
     fn the_shared_layout_advances_as_ab_glyph_does() {
         // The layout sums the advances `font` reads; ab_glyph must read the same ones, for
         // every character of the font and one it lacks.
-        let f = load_font().unwrap();
+        let f = ab_glyph::FontRef::try_from_slice(font::SANS).unwrap();
         for c in (0..0x1_0000u32).filter_map(char::from_u32).filter(|&c| font::has_glyph(c)).chain(['\u{10FFFF}']) {
             assert_eq!(f.h_advance_unscaled(f.glyph_id(c)), f32::from(font::advance_units(c)), "{c:?}");
         }

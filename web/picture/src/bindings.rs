@@ -11,6 +11,13 @@ pub fn png(canonical: &str, width: u32, height: u32, scale: Option<f64>) -> Resu
     crate::png::png(canonical, width, height, scale).map_err(|e| JsValue::from_str(&e))
 }
 
+/// Installs the demo's font, which this module does not carry: the page hands over the main
+/// module's copy (`font()` there) before its first `png()`. Throws for bytes that are not it.
+#[wasm_bindgen]
+pub fn install_font(bytes: Vec<u8>) -> Result<(), JsValue> {
+    hypercam_core::font::install(bytes).map_err(|e| JsValue::from_str(&e))
+}
+
 /// The QR code of `text`: its modules row by row, 1 dark and 0 light, `side` x `side` of them
 /// (the length is a square); throws when a QR code cannot hold the text.
 #[wasm_bindgen]

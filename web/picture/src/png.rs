@@ -24,6 +24,9 @@ pub fn png(canonical: &str, width: u32, height: u32, scale: Option<f64>) -> Resu
     {
         return Err(format!("scale {s} is not a number from {} to {}", raster::SCALES.start(), raster::SCALES.end()));
     }
+    if hypercam_core::font::sans().is_none() {
+        return Err("the font has not been handed over yet (install_font)".to_owned());
+    }
     let state = State::parse(canonical).map_err(|e| format!("the state cannot be drawn: {e}"))?.state;
     raster::render_state(&state, width, height, scale).map(|p| raster::encode_png(&p)).map_err(|e| e.to_string())
 }
@@ -32,8 +35,15 @@ pub fn png(canonical: &str, width: u32, height: u32, scale: Option<f64>) -> Resu
 mod tests {
     use super::*;
 
+    /// The font, installed as the page does it (the bytes the main module hands over); with the
+    /// core's `bundled-font` on (a workspace build) they are only checked.
+    fn with_font() {
+        hypercam_core::font::install(include_bytes!("../../../core/assets/fonts/HypercamSans.ttf").to_vec()).unwrap();
+    }
+
     #[test]
     fn a_picture_is_the_clis_render_of_the_same_state() {
+        with_font();
         let state = "lesson=euler&model=euler&euler=30,90,0";
         let ours = png(state, 320, 180, None).unwrap();
         let parsed = State::parse(state).unwrap().state;
@@ -46,6 +56,7 @@ mod tests {
 
     #[test]
     fn bad_arguments_are_named() {
+        with_font();
         assert!(png("", 15, 100, None).unwrap_err().starts_with("width 15 "));
         assert!(png("", 100, 5000, None).unwrap_err().starts_with("height 5000 "));
         assert!(png("", 100, 100, Some(f64::NAN)).unwrap_err().starts_with("scale NaN "));
