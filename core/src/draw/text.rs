@@ -9,7 +9,7 @@
 //!
 //! The arithmetic is ab_glyph's, in `f32` and in its order (its `PxScale` is the
 //! ascent-to-descent height, hence `em * height / units_per_em`), so the raster, which
-//! outlines the glyphs with ab_glyph, and the SVG, which has no font machinery, place every
+//! outlines the glyphs as ab_glyph does (`raster::glyphs`), and the SVG, which has no font machinery, place every
 //! line at the same pixel.
 //!
 //! A halo in the view's background colour goes behind the text, [`HALO_RADIUS`] wide at
