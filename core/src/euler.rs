@@ -85,6 +85,21 @@ impl EulerOrder {
         }
     }
 
+    /// The order of the same axes backwards (`XYZ` → `ZYX`): extrinsic rotations about the
+    /// axes of `self` by a, b, c are the intrinsic rotations about those of `reversed()` by c,
+    /// b, a (`R = R₃ R₂ R₁` read left to right).
+    #[must_use]
+    pub fn reversed(self) -> EulerOrder {
+        match self {
+            EulerOrder::XYZ => EulerOrder::ZYX,
+            EulerOrder::XZY => EulerOrder::YZX,
+            EulerOrder::YXZ => EulerOrder::ZXY,
+            EulerOrder::YZX => EulerOrder::XZY,
+            EulerOrder::ZXY => EulerOrder::YXZ,
+            EulerOrder::ZYX => EulerOrder::XYZ,
+        }
+    }
+
     /// The parity `s = e1 · (e2 × e3)` of the axis permutation: `+1.0` for the cyclic orders
     /// XYZ, YZX, ZXY and `-1.0` for XZY, YXZ, ZYX. It is the only thing in which the matrix
     /// formulas of the six orders differ (besides which rows and columns they read), and the

@@ -21,6 +21,7 @@ pub mod contrast;
 pub mod display;
 pub mod euler;
 pub mod exact;
+pub mod exercises;
 pub mod font;
 pub mod hypersphere;
 pub mod interp;

@@ -25,6 +25,9 @@ const LAYERS: &[(u8, &[&str])] = &[
     // The state and its text format (`presentation` is its `views=`, `panel=`, `scale=`, `theme=`;
     // `state::lesson` declares the `Lesson` trait every lesson implements).
     (2, &["state", "presentation", "lessons::*::keys"]),
+    // An exercise is a state too (issue 21): its own family of keys, the kinds that pose and
+    // mark it, and the sheets of a homework set; the report and the CLI read it.
+    (2, &["exercises", "exercises::*", "exercises::kinds::*"]),
     // What a state shows: the numbers (the JSON report) and the pictures (display lists).
     (3, &["report", "lessons::*::report", "scene", "lessons::*::scene", "lessons::matrices::ndc"]),
     // The registry (a lesson folder's mod.rs is named after the folder, `lessons::NAME`), and

@@ -7,16 +7,19 @@
 //! hypercam inspect STATE
 //! hypercam lessons [--table]
 //! hypercam keys [LESSON]
+//! hypercam exercise KIND[,KIND...] [--seed N | --for NAME | --roster FILE] [--count K] [--format json|md] [--answers]
+//! hypercam check STATE ANSWER
 //! ```
 //! `--animate` sweeps one number of the state over the frames (see `hypercam_core::animate`):
 //! an animated GIF, an APNG, or a folder of `frame-0001.png`…, each frame drawn as a still.
 //!
 //! Exit status: 0 on success, 2 for a bad STATE or bad arguments (one line on stderr naming
-//! what is wrong), 1 when the picture cannot be written.
+//! what is wrong), 1 when the picture cannot be written, or when `check`'s ANSWER is wrong.
 
 use std::process::ExitCode;
 
 use hypercam_core::animate::{self, Spec};
+use hypercam_core::exercises::{self, Answer, Exercise, sheet};
 use hypercam_core::json::Json;
 use hypercam_core::lessons::{LESSONS, find};
 use hypercam_core::presentation::Views;
@@ -32,6 +35,8 @@ const USAGE: &str = "usage:
   hypercam inspect STATE
   hypercam lessons [--table]
   hypercam keys [LESSON]
+  hypercam exercise KIND[,KIND...] [--seed N | --for NAME | --roster FILE] [--count K] [--format json|md] [--answers]
+  hypercam check STATE ANSWER
 STATE is the demo's state string (the page's URL hash), e.g. 'model=euler&euler=30,90,0'.
 Quote it: '&' means something to the shell. The empty string '' is the default state.
 --view VIEWS overrides the state's views=: a comma list of world, camera, hypersphere (or both).
@@ -41,7 +46,12 @@ Quote it: '&' means something to the shell. The empty string '' is the default s
   KEY.C=FROM..TO for the C-th number of a tuple (euler.3=0..90, polar.el=0..90, p1.x=-0.5..0.5)
   or KEY=F1,F2..T1,T2 for all of it (p1=0,0..0.5,0.3). FROM..TO includes TO; FROM..<TO stops a
   step short, for a seamless loop (turn=0..<720). --frames N: 2 to 1000 (60); --fps F: 1 to 50 (30).
-  -o NAME.gif: a looping GIF; NAME.png: a looping APNG; DIR/: DIR/frame-0001.png, ... (no rate).";
+  -o NAME.gif: a looping GIF; NAME.png: a looping APNG; DIR/: DIR/frame-0001.png, ... (no rate).
+exercise prints K exercises (1) of the kinds in turn (quat, euler, matrix, axisangle, product,
+  slerp, arcball), on seeds N, N+1, ... (1); --for NAME takes a student's own seed from their name,
+  --roster FILE does it for each name of a one-column CSV; --answers adds the answers.
+check marks ANSWER (q=w,x,y,z, euler=A,B,C or m= nine numbers row by row) to the exercise of
+  STATE and prints the verdict as JSON: exit 0 right, 1 wrong, 2 unreadable.";
 
 /// The largest picture side accepted (tiny-skia allocates width x height x 4 bytes).
 const MAX_SIDE: u32 = 8192;
@@ -51,6 +61,10 @@ enum Failure {
     Usage(String),
     State(String),
     Output(String),
+    /// `check`: an ANSWER that cannot be read, or of another form than the exercise's.
+    Answer(String),
+    /// `check`: the answer was read and is wrong (the verdict is on stdout).
+    Wrong,
 }
 
 fn main() -> ExitCode {
@@ -79,6 +93,11 @@ fn main() -> ExitCode {
             eprintln!("hypercam: {m}");
             ExitCode::from(1)
         }
+        Err(Failure::Answer(m)) => {
+            eprintln!("hypercam: bad answer: {m}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Wrong) => ExitCode::from(1),
     }
 }
 
@@ -88,6 +107,8 @@ fn run(args: &[String]) -> Result<(), Failure> {
         Some("inspect") => inspect(&args[1..]),
         Some("lessons") => lessons(&args[1..]),
         Some("keys") => keys(&args[1..]),
+        Some("exercise") => exercise(&args[1..]),
+        Some("check") => check(&args[1..]),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
             Ok(())
@@ -283,4 +304,106 @@ fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
     let side = |t: &str| t.trim().parse::<u32>().ok().filter(|v| (16..=MAX_SIDE).contains(v)).ok_or_else(bad);
     Ok((side(w)?, side(h)?))
+}
+
+/// `exercise`: a set of exercises as JSON or a Markdown sheet (`exercises::sheet`).
+fn exercise(args: &[String]) -> Result<(), Failure> {
+    let (mut kinds, mut seed, mut count, mut student, mut roster) = (None, None, 1u64, None, None);
+    let (mut markdown, mut answers) = (false, false);
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        let mut value = |flag: &str| it.next().map(String::as_str).ok_or_else(|| Failure::Usage(format!("{flag} needs a value")));
+        match arg.as_str() {
+            "--seed" => {
+                let v = value("--seed")?;
+                seed = Some(
+                    v.parse::<u64>()
+                        .ok()
+                        .filter(|s| *s <= 0xffff_ffff)
+                        .ok_or_else(|| Failure::Usage(format!("--seed '{v}' is not a whole number from 0 to 4294967295")))?,
+                );
+            }
+            "--count" => {
+                let v = value("--count")?;
+                count = v
+                    .parse::<u64>()
+                    .ok()
+                    .filter(|c| (1..=1000).contains(c))
+                    .ok_or_else(|| Failure::Usage(format!("--count '{v}' is not a whole number from 1 to 1000")))?;
+            }
+            "--for" => student = Some(value("--for")?.to_owned()),
+            "--roster" => roster = Some(value("--roster")?.to_owned()),
+            "--format" => {
+                markdown = match value("--format")? {
+                    "json" => false,
+                    "md" => true,
+                    other => return Err(Failure::Usage(format!("--format '{other}' is not json or md"))),
+                }
+            }
+            "--answers" => answers = true,
+            flag if flag.starts_with('-') && flag.len() > 1 => return Err(Failure::Usage(format!("unknown option '{flag}'"))),
+            positional => {
+                let list = positional
+                    .split(',')
+                    .map(|k| {
+                        exercises::find(k.trim())
+                            .ok_or_else(|| Failure::Usage(format!("'{k}' is not a kind of exercise ({})", exercises::NAMES.join(", "))))
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                if kinds.replace(list).is_some() {
+                    return Err(Failure::Usage("exercise takes one KIND list (KIND,KIND,...)".to_owned()));
+                }
+            }
+        }
+    }
+    let kinds = kinds.ok_or_else(|| Failure::Usage(format!("exercise needs a KIND ({})", exercises::NAMES.join(", "))))?;
+    if [seed.is_some(), student.is_some(), roster.is_some()].iter().filter(|&&x| x).count() > 1 {
+        return Err(Failure::Usage("--seed, --for and --roster exclude each other".to_owned()));
+    }
+    let names = match roster {
+        Some(path) => roster_names(&path)?.into_iter().map(Some).collect(),
+        None => vec![student],
+    };
+    let items: Vec<sheet::Item> =
+        names.iter().flat_map(|name| sheet::make(&kinds, seed.unwrap_or(exercises::DEFAULT_SEED), count, name.as_deref())).collect();
+    if markdown {
+        print!("{}", sheet::markdown(&items, answers));
+    } else {
+        println!("{}", sheet::json(&items, answers).to_text());
+    }
+    Ok(())
+}
+
+/// The names of a one-column CSV (a header `student` or `name` is skipped; quotes are taken off).
+fn roster_names(path: &str) -> Result<Vec<String>, Failure> {
+    let text = std::fs::read_to_string(path).map_err(|e| Failure::Usage(format!("--roster {path}: {e}")))?;
+    let names: Vec<String> = text
+        .lines()
+        .map(|l| l.trim().trim_matches('"').replace("\"\"", "\""))
+        .filter(|l| !l.is_empty())
+        .enumerate()
+        .filter(|(i, l)| !(*i == 0 && ["student", "name"].contains(&l.to_lowercase().as_str())))
+        .map(|(_, l)| l)
+        .collect();
+    if names.is_empty() {
+        return Err(Failure::Usage(format!("--roster {path}: no names in it")));
+    }
+    Ok(names)
+}
+
+/// `check STATE ANSWER`: the verdict as JSON; exit 0 right, 1 wrong, 2 unreadable.
+fn check(args: &[String]) -> Result<(), Failure> {
+    let [state, answer] = args else {
+        return Err(Failure::Usage("check takes a STATE and an ANSWER (q=w,x,y,z, euler=A,B,C or m=...)".to_owned()));
+    };
+    let state = parse_state(state)?;
+    let posed = state
+        .params
+        .get::<Exercise>()
+        .posed()
+        .ok_or_else(|| Failure::State(format!("ex: the state has no exercise (ex=KIND: {})", exercises::NAMES.join(", "))))?;
+    let answer = Answer::parse(answer).map_err(|e| Failure::Answer(e.to_string()))?;
+    let verdict = exercises::check(&posed, &answer).map_err(|e| Failure::Answer(e.to_string()))?;
+    println!("{}", verdict.to_json().to_text());
+    if verdict.correct { Ok(()) } else { Err(Failure::Wrong) }
 }

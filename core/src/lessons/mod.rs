@@ -35,9 +35,9 @@ pub static LESSONS: &[&dyn Lesson] = &[
     &slerp::Slerp,
 ];
 
-/// The families of keys that belong to no lesson (none yet: the exercises' will be here), read
-/// and printed like a lesson's keys, their values in the state's `params` beside a lesson's.
-pub static FAMILIES: &[&Keys] = &[];
+/// The families of keys that belong to no lesson (the exercise's), read and printed like a
+/// lesson's keys, their values in the state's `params` beside a lesson's.
+pub static FAMILIES: &[&Keys] = &[&crate::exercises::keys::KEYS];
 
 impl State {
     /// Parses a state string with the lessons of the registry; see [`crate::state::keys`] for the

@@ -1,0 +1,165 @@
+//! Exercises: a state that asks instead of showing (`ex=KIND&seed=N`), and the marking of a
+//! student's answer, which names the mistake it matches.
+//!
+//! An exercise is a kind (one file each in `kinds/`, one line of [`KINDS`], as lessons are)
+//! and its givens: drawn from the seed by [`draw::Draw`], a generator that stays the same from
+//! release to release (the tests hold golden seed-to-givens pairs), unless a lecturer wrote
+//! them out in the exercise's own keys (`ex_q=`, `ex_euler=`…, [`keys`]), which win. A kind
+//! says what its givens are, its question, its right answer and, in order, the answers its
+//! known mistakes give; [`mark`] compares a student's answer with all of them, the same way for
+//! every kind of the same answer form. The marking is judged by oracles outside the demo in
+//! the tests (scipy's rotations, our own first-principles products).
+
+pub mod answer;
+pub mod draw;
+pub mod givens;
+pub mod keys;
+pub mod kinds;
+pub mod mark;
+pub mod sheet;
+
+use std::any::Any;
+
+pub use answer::{Answer, Form};
+pub use givens::Givens;
+pub use mark::{Verdict, check};
+
+use crate::json::Json;
+
+/// A mistake a student makes with this material, and the sentence that names it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mistake {
+    /// Its name in the verdict (`diagnosis`): `conjugate`, `scalar_last`…
+    pub name: &'static str,
+    /// What the student did, in one sentence, for the verdict's message.
+    pub sentence: &'static str,
+}
+
+/// What a kind is to the rest of the demo.
+pub trait Kind: Sync + Any {
+    /// The `ex=` value.
+    fn name(&self) -> &'static str;
+    /// One line: what the student finds.
+    fn title(&self) -> &'static str;
+    /// The form of its answer (`q=`, `euler=`, `m=`).
+    fn form(&self) -> Form;
+    /// Whether −q is right as well (the same rotation: the double cover). Where it is not (a
+    /// product is one quaternion), −q is the `negated` mistake.
+    fn sign_free(&self) -> bool {
+        true
+    }
+    /// The givens: those `written` out, the rest drawn from `draw`. Every given the kind uses
+    /// is `Some` in the result.
+    fn givens(&self, draw: &mut draw::Draw, written: &Givens) -> Givens;
+    /// The question, in words and numbers, for a student.
+    fn question(&self, g: &Givens) -> String;
+    /// The right answer.
+    fn answer(&self, g: &Givens) -> Answer;
+    /// The answers its mistakes give, in the order they are named when two give the same.
+    fn mistakes(&self, g: &Givens) -> Vec<(Mistake, Answer)>;
+    /// A sentence about these givens that the verdict adds (at gimbal lock, why any split of
+    /// the coupled angles is right).
+    fn note(&self, g: &Givens) -> Option<String> {
+        let _ = g;
+        None
+    }
+}
+
+impl PartialEq for dyn Kind {
+    fn eq(&self, other: &dyn Kind) -> bool {
+        (self as &dyn Any).type_id() == (other as &dyn Any).type_id()
+    }
+}
+
+impl std::fmt::Debug for dyn Kind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The kinds, in the lecture's order.
+pub static KINDS: &[&dyn Kind] = &[
+    &kinds::quat::QuatOfEuler,
+    &kinds::euler::EulerOfQuat,
+    &kinds::matrix::MatrixOfQuat,
+    &kinds::axisangle::AxisAngle,
+    &kinds::product::Product,
+    &kinds::slerp::Slerp,
+    &kinds::arcball::Arcball,
+];
+
+/// The kind named `name` (its `ex=` value).
+#[must_use]
+pub fn find(name: &str) -> Option<&'static dyn Kind> {
+    KINDS.iter().copied().find(|k| k.name() == name)
+}
+
+/// The names of the kinds, for the messages and `ex=`'s table.
+pub static NAMES: &[&str] = &["quat", "euler", "matrix", "axisangle", "product", "slerp", "arcball"];
+
+/// The default seed (`seed=` left out).
+pub const DEFAULT_SEED: u64 = 1;
+
+/// The exercise of a state: its kind, its seed, the tolerance asked for, whether the page may
+/// show the answer, and the givens written out. The state's family of keys that belongs to no
+/// lesson ([`keys`]); a state without `ex=` has the default, no exercise.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Exercise {
+    pub kind: Option<&'static dyn Kind>,
+    pub seed: u64,
+    /// `tol=`: degrees for a rotation; `None` is the kind's default ([`mark::default_tolerance`]).
+    pub tol: Option<f64>,
+    /// `answers=hidden`: the page offers no *Show the answer*.
+    pub answers_hidden: bool,
+    /// The givens written out (`ex_…=`): they win over the seed's.
+    pub written: Givens,
+}
+
+impl Default for Exercise {
+    fn default() -> Exercise {
+        Exercise { kind: None, seed: DEFAULT_SEED, tol: None, answers_hidden: false, written: Givens::default() }
+    }
+}
+
+/// An exercise with a kind: what the report, the marking and the CLI read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Posed {
+    pub kind: &'static dyn Kind,
+    pub givens: Givens,
+    pub tolerance: f64,
+}
+
+impl Exercise {
+    /// The exercise posed: its complete givens and tolerance; `None` without a kind.
+    #[must_use]
+    pub fn posed(&self) -> Option<Posed> {
+        let kind = self.kind?;
+        let mut draw = draw::Draw::new(kind.name(), self.seed);
+        let givens = kind.givens(&mut draw, &self.written);
+        Some(Posed { kind, givens, tolerance: self.tol.unwrap_or_else(|| mark::default_tolerance(kind.form())) })
+    }
+}
+
+impl Posed {
+    /// The right answer, in the ANSWER syntax (`q=w,x,y,z`…).
+    #[must_use]
+    pub fn answer_text(&self) -> String {
+        self.kind.answer(&self.givens).to_string()
+    }
+
+    /// The report's `exercise` object: `kind`, `question`, `givens`, `answer` (ANSWER
+    /// syntax), `tolerance`.
+    #[must_use]
+    pub fn to_json(&self) -> Json {
+        Json::obj([
+            ("kind", Json::Str(self.kind.name().to_owned())),
+            ("question", Json::Str(self.kind.question(&self.givens))),
+            ("givens", self.givens.to_json()),
+            ("answer", Json::Str(self.answer_text())),
+            ("tolerance", Json::Num(self.tolerance)),
+        ])
+    }
+}
+
+#[cfg(test)]
+mod tests;
