@@ -323,3 +323,77 @@ fn each_frame_in_a_folder_is_the_still_of_its_state_byte_for_byte() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+fn stdout(o: &std::process::Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+#[test]
+fn exercise_makes_a_student_s_set_again_and_keeps_the_answers_for_the_key() {
+    let once = hypercam(&["exercise", "quat,ndc", "--for", "Ada Lovelace", "--count", "3"]);
+    assert!(once.status.success(), "{}", stderr(&once));
+    let again = stdout(&hypercam(&["exercise", "quat,ndc", "--for", "ada lovelace ", "--count", "3"]));
+    assert_eq!(stdout(&once), again.replace(r#""student":"ada lovelace ""#, r#""student":"Ada Lovelace""#), "the name decides, not its case");
+    let text = stdout(&once);
+    assert!(text.starts_with(r#"{"exercises":[{"state":"ex=quat&seed="#), "{text}");
+    assert_eq!(text.matches(r#""answer":null"#).count(), 3, "no answers without --answers");
+    assert_eq!(text.matches(r#""kind":"ndc""#).count(), 1);
+
+    let roster = scratch("roster").join("roster.csv");
+    std::fs::write(&roster, "student\nAda Lovelace\n\"Turing, Alan\"\n").unwrap();
+    let md = hypercam(&["exercise", "axisangle", "--roster", roster.to_str().unwrap(), "--format", "md", "--answers"]);
+    let md = stdout(&md);
+    assert!(md.contains("\n## Ada Lovelace\n") && md.contains("\n## Turing, Alan\n") && md.contains("\n## Answers\n\n1. `q="), "{md}");
+
+    for bad in [&["exercise"][..], &["exercise", "nope"], &["exercise", "quat", "--count", "0"], &["exercise", "quat", "--seed", "1", "--for", "x"]] {
+        let o = hypercam(bad);
+        assert_eq!(o.status.code(), Some(2), "{bad:?}");
+        assert!(stderr(&o).lines().next().is_some_and(|l| l.starts_with("hypercam: ")), "{bad:?}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn check_exits_0_right_1_wrong_2_unreadable() {
+    let right = hypercam(&["check", "ex=axisangle&ex_axis=0,0,1&ex_angle=90", "q=0.7071,0,0,0.7071"]);
+    assert_eq!(right.status.code(), Some(0), "{}", stderr(&right));
+    assert!(stdout(&right).starts_with(r#"{"correct":true,"error":"#), "{}", stdout(&right));
+    let negated = hypercam(&["check", "ex=axisangle&ex_axis=0,0,1&ex_angle=90", "q=-0.7071,0,0,-0.7071"]);
+    assert_eq!(negated.status.code(), Some(0));
+    assert!(stdout(&negated).contains(r#""diagnosis":"negated""#));
+    let wrong = hypercam(&["check", "ex=axisangle&ex_axis=0,0,1&ex_angle=90", "q=0,0,0,1"]);
+    assert_eq!(wrong.status.code(), Some(1));
+    assert!(stdout(&wrong).contains(r#""diagnosis":"full_angle""#), "{}", stdout(&wrong));
+    for (args, named) in [
+        (["check", "ex=quat", "q=1,0,0"], "q: "),
+        (["check", "ex=quat", "q=1,0,NaN,0"], "'NaN' is not a finite number"),
+        (["check", "ex=quat", "euler=1,2,3"], "answer: "),
+        (["check", "q=1,0,0,0", "q=1,0,0,0"], "ex: "),
+        (["check", "ex=ndc&ex_fov=500", "ndc=0,0,0"], "ex_fov: "),
+    ] {
+        let o = hypercam(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&o).contains(named), "{args:?}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn check_csv_marks_a_class_and_goes_on_past_a_bad_row() {
+    let file = scratch("class").join("class.csv");
+    std::fs::write(&file, "student,state,answer\nAda,ex=axisangle&ex_axis=0,0,1&ex_angle=90,\"q=0.7071,0,0,0.7071\"\nBob,ex=quat,q=1\n").unwrap();
+    // The state's own commas must be quoted too: a row that is not is unreadable, not fatal.
+    let o = hypercam(&["check", "--csv", file.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.starts_with("student,state,answer,correct,error,diagnosis\r\n"), "{out}");
+    assert_eq!(out.lines().count(), 3);
+    assert!(out.lines().all(|l| l.ends_with(",unreadable") || l.ends_with("diagnosis")), "{out}");
+    std::fs::write(&file, "student,state,answer\nAda,\"ex=axisangle&ex_axis=0,0,1&ex_angle=90\",\"q=0,0,0,1\"\n").unwrap();
+    let o = hypercam(&["check", "--csv", file.to_str().unwrap()]);
+    let row = stdout(&o).lines().nth(1).unwrap().to_owned();
+    assert!(row.starts_with("Ada,\"ex=axisangle&ex_axis=0,0,1&ex_angle=90\",\"q=0,0,0,1\",false,90.") && row.ends_with(",full_angle"), "{row}");
+    assert_eq!(stderr(&o).trim(), "hypercam: 1 rows: 0 right; full_angle 1");
+    std::fs::write(&file, "name,answer\n").unwrap();
+    let o = hypercam(&["check", "--csv", file.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no 'student' column"), "{}", stderr(&o));
+}

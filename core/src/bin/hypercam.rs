@@ -9,6 +9,7 @@
 //! hypercam keys [LESSON]
 //! hypercam exercise KIND[,KIND...] [--seed N | --for NAME | --roster FILE] [--count K] [--format json|md] [--answers]
 //! hypercam check STATE ANSWER
+//! hypercam check --csv FILE [--for-roster]
 //! ```
 //! `--animate` sweeps one number of the state over the frames (see `hypercam_core::animate`):
 //! an animated GIF, an APNG, or a folder of `frame-0001.png`…, each frame drawn as a still.
@@ -19,7 +20,7 @@
 use std::process::ExitCode;
 
 use hypercam_core::animate::{self, Spec};
-use hypercam_core::exercises::{self, Answer, Exercise, sheet};
+use hypercam_core::exercises::{self, Answer, Exercise, class, sheet};
 use hypercam_core::json::Json;
 use hypercam_core::lessons::{LESSONS, find};
 use hypercam_core::presentation::Views;
@@ -37,6 +38,7 @@ const USAGE: &str = "usage:
   hypercam keys [LESSON]
   hypercam exercise KIND[,KIND...] [--seed N | --for NAME | --roster FILE] [--count K] [--format json|md] [--answers]
   hypercam check STATE ANSWER
+  hypercam check --csv FILE [--for-roster]
 STATE is the demo's state string (the page's URL hash), e.g. 'model=euler&euler=30,90,0'.
 Quote it: '&' means something to the shell. The empty string '' is the default state.
 --view VIEWS overrides the state's views=: a comma list of world, camera, hypersphere (or both).
@@ -47,11 +49,14 @@ Quote it: '&' means something to the shell. The empty string '' is the default s
   or KEY=F1,F2..T1,T2 for all of it (p1=0,0..0.5,0.3). FROM..TO includes TO; FROM..<TO stops a
   step short, for a seamless loop (turn=0..<720). --frames N: 2 to 1000 (60); --fps F: 1 to 50 (30).
   -o NAME.gif: a looping GIF; NAME.png: a looping APNG; DIR/: DIR/frame-0001.png, ... (no rate).
-exercise prints K exercises (1) of the kinds in turn (quat, euler, matrix, axisangle, product,
-  slerp, arcball), on seeds N, N+1, ... (1); --for NAME takes a student's own seed from their name,
-  --roster FILE does it for each name of a one-column CSV; --answers adds the answers.
-check marks ANSWER (q=w,x,y,z, euler=A,B,C or m= nine numbers row by row) to the exercise of
-  STATE and prints the verdict as JSON: exit 0 right, 1 wrong, 2 unreadable.";
+exercise prints K exercises (1) of the kinds in turn (reach, quat, euler, matrix, axisangle,
+  product, slerp, ndc, arcball), on seeds N, N+1, ... (1); --for NAME takes a student's own seed
+  from their name, --roster FILE does it for each name of a one-column CSV; --answers adds the answers.
+check marks ANSWER (q=w,x,y,z, euler=A,B,C, m= nine numbers row by row, or ndc=x,y,z) to the
+  exercise of STATE and prints the verdict as JSON: exit 0 right, 1 wrong, 2 unreadable.
+  --csv FILE marks a class: a CSV with the header student,state,answer goes to stdout with
+  correct,error,diagnosis added, a summary to stderr; --for-roster marks a state that --for STUDENT
+  does not make wrong_exercise. Exit 0 when the file was read.";
 
 /// The largest picture side accepted (tiny-skia allocates width x height x 4 bytes).
 const MAX_SIDE: u32 = 8192;
@@ -374,27 +379,29 @@ fn exercise(args: &[String]) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The names of a one-column CSV (a header `student` or `name` is skipped; quotes are taken off).
+/// The names of a one-column CSV (`exercises::class::roster`).
 fn roster_names(path: &str) -> Result<Vec<String>, Failure> {
     let text = std::fs::read_to_string(path).map_err(|e| Failure::Usage(format!("--roster {path}: {e}")))?;
-    let names: Vec<String> = text
-        .lines()
-        .map(|l| l.trim().trim_matches('"').replace("\"\"", "\""))
-        .filter(|l| !l.is_empty())
-        .enumerate()
-        .filter(|(i, l)| !(*i == 0 && ["student", "name"].contains(&l.to_lowercase().as_str())))
-        .map(|(_, l)| l)
-        .collect();
-    if names.is_empty() {
-        return Err(Failure::Usage(format!("--roster {path}: no names in it")));
-    }
-    Ok(names)
+    class::roster(&text).map_err(|e| Failure::Usage(format!("--roster {path}: {e}")))
 }
 
-/// `check STATE ANSWER`: the verdict as JSON; exit 0 right, 1 wrong, 2 unreadable.
+/// `check STATE ANSWER`: the verdict as JSON; exit 0 right, 1 wrong, 2 unreadable. `check --csv
+/// FILE [--for-roster]`: a class marked (`exercises::class`), exit 0 once the file was read.
 fn check(args: &[String]) -> Result<(), Failure> {
+    if args.first().map(String::as_str) == Some("--csv") {
+        let (path, for_roster) = match &args[1..] {
+            [path] => (path, false),
+            [path, flag] if flag == "--for-roster" => (path, true),
+            _ => return Err(Failure::Usage("check --csv takes a FILE and, after it, --for-roster".to_owned())),
+        };
+        let text = std::fs::read_to_string(path).map_err(|e| Failure::Usage(format!("--csv {path}: {e}")))?;
+        let marked = class::mark(&text, for_roster).map_err(|e| Failure::Usage(format!("--csv {path}: {e}")))?;
+        print!("{}", marked.csv);
+        eprintln!("hypercam: {}", marked.summary());
+        return Ok(());
+    }
     let [state, answer] = args else {
-        return Err(Failure::Usage("check takes a STATE and an ANSWER (q=w,x,y,z, euler=A,B,C or m=...)".to_owned()));
+        return Err(Failure::Usage("check takes a STATE and an ANSWER (q=w,x,y,z, euler=A,B,C, m=... or ndc=x,y,z), or --csv FILE".to_owned()));
     };
     let state = parse_state(state)?;
     let posed = state

@@ -1,6 +1,7 @@
 //! A student's answer as typed: `q=w,x,y,z` (the lecture's order, whatever else is shown),
-//! `euler=A,B,C` (degrees, the exercise's order), `m=` nine numbers row by row. The numbers
-//! are kept as typed (a quaternion is not normalized: its length is marked).
+//! `euler=A,B,C` (degrees, the exercise's order), `m=` nine numbers row by row, `ndc=x,y,z`
+//! (a point's normalized device coordinates). The numbers are kept as typed (a quaternion is
+//! not normalized: its length is marked).
 
 use glam::DQuat;
 
@@ -14,6 +15,8 @@ pub enum Form {
     Quat,
     Euler,
     Matrix,
+    /// A point, not a rotation: marked by its distance.
+    Ndc,
 }
 
 impl Form {
@@ -24,6 +27,7 @@ impl Form {
             Form::Quat => "q=w,x,y,z",
             Form::Euler => "euler=A,B,C (degrees)",
             Form::Matrix => "m= nine numbers, row by row",
+            Form::Ndc => "ndc=x,y,z",
         }
     }
 }
@@ -37,6 +41,8 @@ pub enum Answer {
     Euler([f64; 3]),
     /// Row by row.
     Matrix([f64; 9]),
+    /// Normalized device coordinates.
+    Ndc([f64; 3]),
 }
 
 impl Answer {
@@ -52,22 +58,24 @@ impl Answer {
             Answer::Quat(_) => Form::Quat,
             Answer::Euler(_) => Form::Euler,
             Answer::Matrix(_) => Form::Matrix,
+            Answer::Ndc(_) => Form::Ndc,
         }
     }
 
-    /// Parses `q=…`, `euler=…` or `m=…`; the error names the field (a missing or extra
+    /// Parses `q=…`, `euler=…`, `m=…` or `ndc=…`; the error names the field (a missing or extra
     /// number, a non-number, NaN, infinity).
     pub fn parse(text: &str) -> Result<Answer, StateError> {
         let text = text.trim();
         let Some((field, value)) = text.split_once('=') else {
-            return Err(StateError::new("answer", Problem::Conflict("give the field first: q=w,x,y,z, euler=A,B,C or m= nine numbers")));
+            return Err(StateError::new("answer", Problem::Conflict("give the field first: q=w,x,y,z, euler=A,B,C, m= nine numbers or ndc=x,y,z")));
         };
-        let numbers = crate::state::parse::numbers::<9>;
+        use crate::state::parse::numbers;
         match field.trim() {
-            "q" => crate::state::parse::numbers::<4>("q", value).map(Answer::Quat),
-            "euler" => crate::state::parse::numbers::<3>("euler", value).map(Answer::Euler),
-            "m" => numbers("m", value).map(Answer::Matrix),
-            other => Err(StateError::new("answer", Problem::UnknownValue { value: other.to_owned(), allowed: vec!["q", "euler", "m"] })),
+            "q" => numbers::<4>("q", value).map(Answer::Quat),
+            "euler" => numbers::<3>("euler", value).map(Answer::Euler),
+            "m" => numbers::<9>("m", value).map(Answer::Matrix),
+            "ndc" => numbers::<3>("ndc", value).map(Answer::Ndc),
+            other => Err(StateError::new("answer", Problem::UnknownValue { value: other.to_owned(), allowed: vec!["q", "euler", "m", "ndc"] })),
         }
     }
 }
@@ -79,6 +87,7 @@ impl std::fmt::Display for Answer {
             Answer::Quat(c) => write!(f, "q={}", list(c)),
             Answer::Euler(c) => write!(f, "euler={}", list(c)),
             Answer::Matrix(c) => write!(f, "m={}", list(c)),
+            Answer::Ndc(c) => write!(f, "ndc={}", list(c)),
         }
     }
 }
@@ -89,9 +98,12 @@ mod tests {
 
     #[test]
     fn answers_read_back_and_bad_ones_are_named() {
-        for a in
-            [Answer::Quat([0.5, -0.5, 0.5, 0.5]), Answer::Euler([30.0, -90.0, 0.0]), Answer::Matrix([1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0])]
-        {
+        for a in [
+            Answer::Quat([0.5, -0.5, 0.5, 0.5]),
+            Answer::Euler([30.0, -90.0, 0.0]),
+            Answer::Matrix([1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]),
+            Answer::Ndc([0.25, -1.0, 0.5]),
+        ] {
             assert_eq!(Answer::parse(&a.to_string()), Ok(a));
         }
         assert_eq!(Answer::parse(" q = 1, 0,0,0 ").unwrap(), Answer::Quat([1.0, 0.0, 0.0, 0.0]));
@@ -101,6 +113,7 @@ mod tests {
         assert!(err("euler=1,x,3").contains("'x' is not a finite number"));
         assert!(err("euler=1,NaN,3").contains("'NaN' is not a finite number"));
         assert!(err("m=1,0,0,0,1,0,0,0,inf").contains("'inf' is not a finite number"));
+        assert!(err("ndc=1,2").starts_with("ndc: "));
         assert!(err("w=1").starts_with("answer: "));
         assert!(err("1,0,0,0").starts_with("answer: "));
     }

@@ -34,6 +34,16 @@ pub struct Givens {
     /// An arcball drag's press and current points, ball coordinates.
     pub p0: Option<DVec2>,
     pub p1: Option<DVec2>,
+    /// A world point to take to NDC, and the camera that looks at it: orbiting `target` at
+    /// `dist` with the orientation `q`, its lens `fov` (degrees, vertical), `aspect`, `near`,
+    /// `far`.
+    pub probe: Option<DVec3>,
+    pub target: Option<DVec3>,
+    pub dist: Option<f64>,
+    pub fov: Option<f64>,
+    pub aspect: Option<f64>,
+    pub near: Option<f64>,
+    pub far: Option<f64>,
 }
 
 impl Givens {
@@ -55,6 +65,13 @@ impl Givens {
             angle: written.angle.or(self.angle),
             p0: written.p0.or(self.p0),
             p1: written.p1.or(self.p1),
+            probe: written.probe.or(self.probe),
+            target: written.target.or(self.target),
+            dist: written.dist.or(self.dist),
+            fov: written.fov.or(self.fov),
+            aspect: written.aspect.or(self.aspect),
+            near: written.near.or(self.near),
+            far: written.far.or(self.far),
         }
     }
 
@@ -92,6 +109,16 @@ impl Givens {
         for (name, p) in [("p0", self.p0), ("p1", self.p1)] {
             if let Some(p) = p {
                 out.push((name, Json::nums(&p.to_array())));
+            }
+        }
+        for (name, p) in [("probe", self.probe), ("target", self.target)] {
+            if let Some(p) = p {
+                out.push((name, Json::nums(&p.to_array())));
+            }
+        }
+        for (name, x) in [("dist", self.dist), ("fov", self.fov), ("aspect", self.aspect), ("near", self.near), ("far", self.far)] {
+            if let Some(x) = x {
+                out.push((name, Json::Num(x)));
             }
         }
         Json::obj(out)

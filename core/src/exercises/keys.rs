@@ -12,7 +12,7 @@ use crate::euler::EulerOrder;
 use crate::exact::format;
 use crate::interp::Way;
 use crate::state::key::{Form, Key, Keys, Number};
-use crate::state::limits::{BALL, Range, UNIT, closed};
+use crate::state::limits::{ASPECT, BALL, DIST, FAR, FOV, NEAR, Range, TARGET, UNIT, closed};
 use crate::state::params::Family;
 use crate::state::parse::Reader;
 use crate::state::print::{list, quaternion};
@@ -21,10 +21,10 @@ use crate::state::{Problem, State, StateError};
 /// `seed=`: a whole number.
 pub const SEED: Range = closed(0.0, 4_294_967_295.0, "must be a whole number from 0 to 4294967295");
 /// `tol=`, degrees.
-pub const TOL: Range = closed(1e-9, 90.0, "must be in (0, 90] degrees");
+pub const TOL: Range = closed(1e-9, 90.0, "must be in (0, 90]: degrees, or a distance in NDC for ex=ndc");
 /// `ex_euler=` and `ex_angle=`, degrees.
 pub const DEGREES: Range = closed(-720.0, 720.0, "must be in [-720, 720] degrees");
-/// Each coordinate of `ex_axis=`.
+/// Each coordinate of `ex_axis=` and `ex_probe=`.
 pub const AXIS: Range = closed(-1000.0, 1000.0, "each coordinate must be in [-1000, 1000]");
 
 const AFTER: Option<&str> = Some("p1");
@@ -69,6 +69,52 @@ macro_rules! quat_given {
     };
 }
 
+/// A given of one number within a range (`ex_fov=`…).
+macro_rules! number_given {
+    ($key:literal, $field:ident, $range:expr, $doc:literal) => {
+        Key {
+            after: AFTER,
+            form: GIVEN,
+            read: |r, v| given(r, v, |r, v| within(r, [r.single(v)?], $range).map(|[x]| x), |g, x| g.$field = Some(x)),
+            print: |s| exercise(s).written.$field.map(format),
+            ..Key::new($key, $doc, "the seed's")
+        }
+    };
+}
+
+/// A given of three numbers, a point (`ex_probe=`, `ex_target=`).
+macro_rules! point_given {
+    ($key:literal, $field:ident, $range:expr, $doc:literal) => {
+        Key {
+            after: AFTER,
+            form: GIVEN,
+            read: |r, v| given(r, v, |r, v| within(r, r.numbers::<3>(v)?, $range).map(DVec3::from_array), |g, p| g.$field = Some(p)),
+            print: |s| exercise(s).written.$field.map(|p| list(&p.to_array())),
+            ..Key::new($key, $doc, "the seed's")
+        }
+    };
+}
+
+/// The NDC exercise's camera, checked once all its givens are read (the last of its keys): near
+/// before far, and the point off the eye's plane (w = 0 has no NDC). The error names the key
+/// written out (the seed's givens are always a camera).
+fn camera(r: &Reader<'_>) -> Result<(), StateError> {
+    let Some(p) = exercise(r.state).posed().filter(|p| p.kind.form() == super::Form::Ndc) else { return Ok(()) };
+    let g = p.givens;
+    let (near, far) = (g.near.unwrap_or_default(), g.far.unwrap_or_default());
+    if near >= far {
+        let key = if r.given("ex_far") { "ex_far" } else { "ex_near" };
+        return Err(StateError::new(key, Problem::Conflict("the far plane must be farther than the near plane")));
+    }
+    let camera = crate::camera::Pose::orbit(g.target.unwrap_or_default(), g.q.unwrap_or_default(), g.dist.unwrap_or(1.0));
+    let depth = -(camera.view() * g.probe.unwrap_or_default().extend(1.0)).z;
+    if depth.abs() < 1e-9 {
+        let key = if r.given("ex_probe") { "ex_probe" } else { "ex_target" };
+        return Err(StateError::new(key, Problem::Conflict("the point is in the camera's eye plane (w = 0): it has no NDC")));
+    }
+    Ok(())
+}
+
 /// What a given is to `--animate`: not a number to sweep (an exercise's numbers are asked,
 /// not shown moving).
 const GIVEN: Form = Form::Other("an exercise's given");
@@ -102,7 +148,8 @@ pub const KEYS: Keys = Keys {
                 Ok(())
             },
             print: |s| exercise(s).kind.map(|k| k.name().to_owned()),
-            ..Key::new("ex", "the exercise: one of `quat`, `euler`, `matrix`, `axisangle`, `product`, `slerp`, `arcball`", "none").words(NAMES, false)
+            ..Key::new("ex", "the exercise: one of `reach`, `quat`, `euler`, `matrix`, `axisangle`, `product`, `slerp`, `ndc`, `arcball`", "none")
+                .words(NAMES, false)
         },
         Key {
             after: AFTER,
@@ -124,7 +171,7 @@ pub const KEYS: Keys = Keys {
             after: AFTER,
             form: Form::Numbers {
                 numbers: &[Number::within(TOL)],
-                now: |s| Some(vec![exercise(s).tol.unwrap_or(super::mark::DEFAULT_TOLERANCE_DEG)]),
+                now: |s| Some(vec![exercise(s).posed().map_or(super::mark::DEFAULT_TOLERANCE_DEG, |p| p.tolerance)]),
             },
             read: |r, v| {
                 if let Some(v) = v {
@@ -134,7 +181,11 @@ pub const KEYS: Keys = Keys {
                 Ok(())
             },
             print: |s| exercise(s).tol.map(format),
-            ..Key::new("tol", "the tolerance of the marking, degrees of rotation", "`0.25`")
+            ..Key::new(
+                "tol",
+                "the tolerance of the marking: degrees of rotation, a distance in NDC for `ndc`",
+                "`0.25` (`3` for `reach`, `0.002` for `ndc`)",
+            )
         },
         Key {
             after: AFTER,
@@ -177,7 +228,7 @@ pub const KEYS: Keys = Keys {
             ..Key::new("ex_frame", "`intrinsic` (about the turned axes) or `extrinsic` (about the fixed ones)", "the seed's")
                 .words(&["intrinsic", "extrinsic"], false)
         },
-        quat_given!("ex_q", q, "`w,x,y,z`: an exercise's rotation (normalized, sign kept)"),
+        quat_given!("ex_q", q, "`w,x,y,z`: an exercise's rotation (the target view of `reach`, the camera of `ndc`; normalized, sign kept)"),
         quat_given!("ex_q1", q1, "`w,x,y,z`: a product's first factor"),
         quat_given!("ex_q2", q2, "`w,x,y,z`: a product's second factor"),
         quat_given!("ex_a", a, "`w,x,y,z`: an interpolation exercise's first key"),
@@ -222,6 +273,22 @@ pub const KEYS: Keys = Keys {
             read: |r, v| given(r, v, |r, v| within(r, r.numbers::<2>(v)?, BALL).map(DVec2::from_array), |g, p| g.p1 = Some(p)),
             print: |s| exercise(s).written.p1.map(|p| list(&p.to_array())),
             ..Key::new("ex_p1", "`x,y`: its current point", "the seed's")
+        },
+        point_given!("ex_target", target, TARGET, "`x,y,z`: the target an NDC exercise's camera orbits"),
+        number_given!("ex_dist", dist, DIST, "its distance from the target"),
+        number_given!("ex_fov", fov, FOV, "its vertical field of view, degrees"),
+        number_given!("ex_aspect", aspect, ASPECT, "its aspect (width / height)"),
+        number_given!("ex_near", near, NEAR, "its near plane's distance"),
+        number_given!("ex_far", far, FAR, "its far plane's distance"),
+        Key {
+            after: AFTER,
+            form: GIVEN,
+            read: |r, v| {
+                given(r, v, |r, v| within(r, r.numbers::<3>(v)?, AXIS).map(DVec3::from_array), |g, p| g.probe = Some(p))?;
+                camera(r)
+            },
+            print: |s| exercise(s).written.probe.map(|p| list(&p.to_array())),
+            ..Key::new("ex_probe", "`x,y,z`: the world point an NDC exercise takes to NDC (its camera is `ex_q`, `ex_target`…)", "the seed's")
         },
     ],
 };

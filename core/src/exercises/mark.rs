@@ -12,6 +12,9 @@
 //! mistake's answer is it, the first in the kind's order? Else how far is it, and about which
 //! axis? A quaternion more than [`UNIT_SLACK`] from unit length is wrong (`not_unit`) even
 //! when it points the right way, and a matrix that is not a rotation (`not_rotation`).
+//!
+//! A point (`ndc=`) is no rotation: its distance is the Euclidean one in NDC, and the same
+//! questions are asked of it but the sign's and the unit length's.
 
 use glam::{DMat3, DQuat, DVec3};
 
@@ -27,15 +30,21 @@ use crate::state::{Problem, StateError};
 /// and the mistakes of the kinds are 15° or more from the right answer for almost every seed.
 pub const DEFAULT_TOLERANCE_DEG: f64 = 0.25;
 
+/// The default tolerance of a point in NDC (an absolute distance): each coordinate typed to 3
+/// decimals is at most √3 · 0.0005 ≈ 0.0009 away; the NDC cube is 2 wide.
+pub const DEFAULT_TOLERANCE_NDC: f64 = 0.002;
+
 /// How far from 1 a quaternion's length may be, or a matrix from orthonormal (each entry of
 /// MᵀM − I), before it is not a rotation.
 pub const UNIT_SLACK: f64 = 0.01;
 
-/// The tolerance of an answer of `form` when the exercise names none.
+/// The tolerance of an answer of `form` when the exercise names none (a kind may have its own,
+/// [`Kind::tolerance`]).
 #[must_use]
 pub fn default_tolerance(form: Form) -> f64 {
     match form {
         Form::Quat | Form::Euler | Form::Matrix => DEFAULT_TOLERANCE_DEG,
+        Form::Ndc => DEFAULT_TOLERANCE_NDC,
     }
 }
 
@@ -43,7 +52,8 @@ pub fn default_tolerance(form: Form) -> f64 {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Verdict {
     pub correct: bool,
-    /// Degrees from the right answer (360° away at most, for −q where the sign matters).
+    /// Degrees from the right answer (360° away at most, for −q where the sign matters); for a
+    /// point, its distance from the right one in NDC.
     pub error: f64,
     pub tolerance: f64,
     /// `None` for a right answer, `negated` for −q, a mistake's name, or `None` for a wrong
@@ -90,7 +100,13 @@ pub(crate) fn rotation(answer: &Answer, g: &Givens) -> Option<(DQuat, f64)> {
             let q = quat::normalize(DQuat::from_mat3(&m))?;
             Some((q, off.max((det - 1.0).abs())))
         }
+        Answer::Ndc(_) => None,
     }
+}
+
+/// The point an answer stands for (`ndc=`).
+fn point(answer: &Answer) -> Option<DVec3> {
+    if let Answer::Ndc(c) = *answer { Some(DVec3::from_array(c)) } else { None }
 }
 
 /// The rotation of Euler angles (degrees) about the axes of `order`: intrinsic (each about the
@@ -120,6 +136,9 @@ pub fn check(posed: &Posed, answer: &Answer) -> Result<Verdict, StateError> {
     if answer.form() != kind.form() {
         let field = answer.to_string().split('=').next().unwrap_or("").to_owned();
         return Err(StateError::new("answer", Problem::UnknownValue { value: field, allowed: vec![kind.form().syntax()] }));
+    }
+    if answer.form() == Form::Ndc {
+        return Ok(check_point(posed, answer));
     }
     let right = kind.answer(g);
     let (r, _) = rotation(&right, g).unwrap_or((DQuat::IDENTITY, 0.0));
@@ -185,6 +204,35 @@ pub fn check(posed: &Posed, answer: &Answer) -> Result<Verdict, StateError> {
     ))
 }
 
+/// [`check`] of a point: right within the tolerance, else the first mistake whose point it is,
+/// else how far, and where the coordinates differ.
+fn check_point(posed: &Posed, answer: &Answer) -> Verdict {
+    let (kind, g, tol) = (posed.kind, &posed.givens, posed.tolerance);
+    let right = kind.answer(g);
+    let (r, s) = (point(&right).unwrap_or_default(), point(answer).unwrap_or_default());
+    let error = s.distance(r);
+    let verdict = |correct, diagnosis, message: String| Verdict { correct, error, tolerance: tol, diagnosis, message };
+    if error <= tol {
+        return verdict(true, None, "Right.".to_owned());
+    }
+    for (mistake, wrong) in kind.mistakes(g) {
+        let Some(m) = point(&wrong) else { continue };
+        if m.distance(r) > tol && s.distance(m) <= tol {
+            return verdict(false, Some(mistake.name), format!("{} The right answer is {right}.", mistake.sentence));
+        }
+    }
+    let off: Vec<&str> = ["x", "y", "z"].into_iter().zip((s - r).to_array()).filter(|(_, d)| d.abs() > tol / 3f64.sqrt()).map(|(n, _)| n).collect();
+    verdict(
+        false,
+        None,
+        format!(
+            "Not yet: yours is {error:.3} from the right point in NDC (its {} differ{}).",
+            off.join(" and "),
+            if off.len() == 1 { "s" } else { "" }
+        ),
+    )
+}
+
 fn axis_text(a: DVec3) -> String {
     a.to_array().iter().map(|x| format!("{:.2}", x + 0.0)).collect::<Vec<_>>().join(", ")
 }
@@ -193,6 +241,10 @@ fn axis_text(a: DVec3) -> String {
 /// these givens (then that mistake cannot be told apart: the tests count such seeds).
 #[must_use]
 pub fn indistinct(kind: &dyn Kind, g: &Givens, name: &str, tol: f64) -> bool {
+    if kind.form() == Form::Ndc {
+        let r = point(&kind.answer(g));
+        return kind.mistakes(g).iter().any(|(m, a)| m.name == name && point(a).zip(r).is_some_and(|(a, r)| a.distance(r) <= tol));
+    }
     let right = rotation(&kind.answer(g), g).map(|(q, _)| q);
     kind.mistakes(g).iter().filter(|(m, _)| m.name == name).any(|(_, a)| match (right, rotation(a, g)) {
         (Some(r), Some((m, _))) => rotation_deg(m, r) <= tol,

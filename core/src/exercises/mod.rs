@@ -11,6 +11,8 @@
 //! the tests (scipy's rotations, our own first-principles products).
 
 pub mod answer;
+pub mod class;
+pub mod csv;
 pub mod draw;
 pub mod givens;
 pub mod keys;
@@ -48,6 +50,11 @@ pub trait Kind: Sync + Any {
     fn sign_free(&self) -> bool {
         true
     }
+    /// The tolerance when the exercise names none (`tol=` left out): degrees for a rotation,
+    /// a distance for a point.
+    fn tolerance(&self) -> f64 {
+        mark::default_tolerance(self.form())
+    }
     /// The givens: those `written` out, the rest drawn from `draw`. Every given the kind uses
     /// is `Some` in the result.
     fn givens(&self, draw: &mut draw::Draw, written: &Givens) -> Givens;
@@ -79,12 +86,14 @@ impl std::fmt::Debug for dyn Kind {
 
 /// The kinds, in the lecture's order.
 pub static KINDS: &[&dyn Kind] = &[
+    &kinds::reach::Reach,
     &kinds::quat::QuatOfEuler,
     &kinds::euler::EulerOfQuat,
     &kinds::matrix::MatrixOfQuat,
     &kinds::axisangle::AxisAngle,
     &kinds::product::Product,
     &kinds::slerp::Slerp,
+    &kinds::ndc::Ndc,
     &kinds::arcball::Arcball,
 ];
 
@@ -95,7 +104,7 @@ pub fn find(name: &str) -> Option<&'static dyn Kind> {
 }
 
 /// The names of the kinds, for the messages and `ex=`'s table.
-pub static NAMES: &[&str] = &["quat", "euler", "matrix", "axisangle", "product", "slerp", "arcball"];
+pub static NAMES: &[&str] = &["reach", "quat", "euler", "matrix", "axisangle", "product", "slerp", "ndc", "arcball"];
 
 /// The default seed (`seed=` left out).
 pub const DEFAULT_SEED: u64 = 1;
@@ -107,7 +116,8 @@ pub const DEFAULT_SEED: u64 = 1;
 pub struct Exercise {
     pub kind: Option<&'static dyn Kind>,
     pub seed: u64,
-    /// `tol=`: degrees for a rotation; `None` is the kind's default ([`mark::default_tolerance`]).
+    /// `tol=`: degrees for a rotation, a distance for a point; `None` is the kind's default
+    /// ([`Kind::tolerance`]).
     pub tol: Option<f64>,
     /// `answers=hidden`: the page offers no *Show the answer*.
     pub answers_hidden: bool,
@@ -136,7 +146,7 @@ impl Exercise {
         let kind = self.kind?;
         let mut draw = draw::Draw::new(kind.name(), self.seed);
         let givens = kind.givens(&mut draw, &self.written);
-        Some(Posed { kind, givens, tolerance: self.tol.unwrap_or_else(|| mark::default_tolerance(kind.form())) })
+        Some(Posed { kind, givens, tolerance: self.tol.unwrap_or_else(|| kind.tolerance()) })
     }
 }
 

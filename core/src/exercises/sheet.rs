@@ -7,7 +7,7 @@ use crate::json::Json;
 use crate::state::State;
 
 /// The largest seed (`seed=`'s range); seeds wrap around to 1 after it.
-const MAX_SEED: u64 = 0xffff_ffff;
+pub const MAX_SEED: u64 = 0xffff_ffff;
 
 /// One exercise of a set.
 #[derive(Clone, Debug, PartialEq)]
@@ -117,7 +117,7 @@ mod tests {
         assert_eq!(a[0].student.as_deref(), Some("Ada Lovelace"));
         // The seed wraps after the largest one rather than leaving the range.
         let last = make(KINDS, MAX_SEED, 2, None);
-        assert_eq!(last[1].state, "ex=euler");
+        assert_eq!(last[1].state, "ex=quat");
     }
 
     #[test]

@@ -55,7 +55,7 @@ fn an_exercise_is_a_state_that_prints_and_reads_back() {
 #[test]
 fn bad_exercise_keys_are_named() {
     let err = |s: &str| State::parse(s).unwrap_err().to_string();
-    assert!(err("ex=nope").starts_with("ex: 'nope' is not one of quat,"), "{}", err("ex=nope"));
+    assert!(err("ex=nope").starts_with("ex: 'nope' is not one of reach, quat,"), "{}", err("ex=nope"));
     assert!(err("ex=quat&seed=1.5").starts_with("seed: "));
     assert!(err("ex=quat&seed=-1").starts_with("seed: "));
     assert!(err("ex=quat&tol=0").starts_with("tol: "));
@@ -66,6 +66,13 @@ fn bad_exercise_keys_are_named() {
     assert!(err("ex=slerp&ex_t=2").starts_with("ex_t: "));
     assert!(err("ex=arcball&ex_p0=0,1e9").starts_with("ex_p0: "));
     assert!(err("ex=quat&ex_frame=sideways").starts_with("ex_frame: "));
+    assert!(err("ex=ndc&ex_fov=180").starts_with("ex_fov: "));
+    assert!(err("ex=ndc&ex_near=5&ex_far=2").starts_with("ex_far: the far plane must be farther"), "{}", err("ex=ndc&ex_near=5&ex_far=2"));
+    assert!(err("ex=ndc&ex_near=500").starts_with("ex_near: the far plane must be farther"));
+    // The eye of ex_q=1,0,0,0 at distance 4 from the origin is (0, 0, 4): z = 4 is its plane.
+    let eye_plane = "ex=ndc&ex_q=1,0,0,0&ex_target=0,0,0&ex_dist=4&ex_probe=3,1,4";
+    assert!(err(eye_plane).starts_with("ex_probe: the point is in the camera's eye plane"), "{}", err(eye_plane));
+    assert!(err("ex=ndc&ex_probe=1,2").starts_with("ex_probe: "));
 }
 
 /// The givens of a few seeds, as they must stay: a change to the generator or to a kind's
@@ -75,6 +82,8 @@ fn seeds_give_the_same_givens_in_every_release() {
     let givens = |s: &str| posed(s).givens.to_json().to_text();
     let golden = [
         ("ex=quat", r#"{"euler":[90,60,-165],"order":"YZX"}"#),
+        ("ex=reach", r#"{"q":[0.9159756150367534,-0.37940952255126037,-0.1205904774487396,-0.049950211252314816]}"#),
+        ("ex=ndc&seed=2", r#"{"q":[6.123233995736766e-17,0,1,0],"probe":[2,0,-1],"target":[1,0,-1],"dist":5,"fov":60,"aspect":2,"near":1,"far":10}"#),
         ("ex=quat&seed=2", r#"{"euler":[-120,75,-60],"order":"YXZ","extrinsic":true}"#),
         ("ex=axisangle&seed=3", r#"{"axis":[1,0,0],"angle":225}"#),
         ("ex=arcball&seed=4", r#"{"p0":[0.4,-0.4],"p1":[0.1,-0.7]}"#),
@@ -110,6 +119,7 @@ fn every_seed_s_answer_checks_right() {
                 Answer::Quat(c) => Answer::Quat(c.map(|x| (x * 1000.0).round() / 1000.0)),
                 Answer::Euler(c) => Answer::Euler(c.map(|x| (x * 1000.0).round() / 1000.0)),
                 Answer::Matrix(c) => Answer::Matrix(c.map(|x| (x * 1000.0).round() / 1000.0)),
+                Answer::Ndc(c) => Answer::Ndc(c.map(|x| (x * 1000.0).round() / 1000.0)),
             };
             let v = check(&p, &rounded).unwrap();
             assert!(v.correct, "{} seed {seed}: {rounded} is {v:?}", kind.name());
@@ -241,6 +251,59 @@ fn the_product_is_hamilton_s_from_first_principles() {
     assert_eq!(mark(&p, "q=0,1,0,0").diagnosis, Some("negated"), "+i is −(k·j): the same rotation, the wrong product");
 }
 
+/// The NDC exercise against a computation of our own from first principles, not the camera
+/// module's: the eye on the orbit, the camera's axes as the columns of R(q), the view point's
+/// coordinates as dot products with them, then the lecture's projection written out by row.
+#[test]
+fn ndc_answers_are_the_pipeline_by_hand() {
+    for seed in 1..=SEEDS {
+        let p = posed(&format!("ex=ndc&seed={seed}"));
+        let g = p.givens;
+        let (q, t, d) = (g.q.unwrap(), g.target.unwrap(), g.dist.unwrap());
+        let (right, up, back) = (q * glam::DVec3::X, q * glam::DVec3::Y, q * glam::DVec3::Z);
+        let rel = g.probe.unwrap() - (t + back * d);
+        let v = glam::DVec3::new(rel.dot(right), rel.dot(up), rel.dot(back));
+        let (n, fa) = (g.near.unwrap(), g.far.unwrap());
+        let f = 1.0 / (g.fov.unwrap().to_radians() / 2.0).tan();
+        let w = -v.z;
+        let by_hand = [f / g.aspect.unwrap() * v.x / w, f * v.y / w, ((fa + n) / (n - fa) * v.z + 2.0 * fa * n / (n - fa)) / w];
+        let Answer::Ndc(ours) = p.kind.answer(&g) else { panic!("ndc answers a point") };
+        for (a, b) in ours.iter().zip(by_hand) {
+            assert!((a - b).abs() < 1e-12, "seed {seed}: {ours:?} against {by_hand:?}");
+        }
+        // The point is inside the frustum, and the clip-space point is not the NDC one.
+        assert!(ours.iter().all(|x| x.abs() < 1.0), "seed {seed}: {ours:?}");
+    }
+    // A depth in [0, 1] is named, and a point off by a little says which coordinate.
+    let p = posed("ex=ndc&seed=2");
+    let v = mark(&p, "ndc=-0.1732,0,0.8889");
+    assert_eq!(v.diagnosis, Some("depth_range"), "{v:?}");
+    assert!(mark(&p, "ndc=-0.173,0,0.778").correct);
+    let v = mark(&p, "ndc=-0.1732,0.1,0.7778");
+    assert!(!v.correct && v.diagnosis.is_none() && v.message.contains("its y differs"), "{v:?}");
+    assert!(check(&p, &Answer::Quat([1.0, 0.0, 0.0, 0.0])).unwrap_err().to_string().starts_with("answer: "));
+}
+
+/// A target view is reached by the keys' turns (about the camera's own up, then right axis, in
+/// 15° steps, as the page's Shift + arrows turn it); a view a step short is wrong and says how far.
+#[test]
+fn a_reach_target_is_reached_by_the_keys_steps() {
+    for seed in 1..=SEEDS {
+        let p = posed(&format!("ex=reach&seed={seed}"));
+        let target = p.givens.q.unwrap();
+        let found = (-12..=12).flat_map(|yaw| (-6..=6).map(move |pitch| (yaw, pitch))).find_map(|(yaw, pitch)| {
+            let step = |n: i32| f64::from(n) * 15f64.to_radians();
+            let q = quat::compose_local(quat::compose_local(DQuat::IDENTITY, DQuat::from_rotation_y(step(yaw))), DQuat::from_rotation_x(step(pitch)));
+            (quat::angle_between(q, target) < 1e-9).then_some(q)
+        });
+        let q = found.unwrap_or_else(|| panic!("seed {seed}: the keys do not reach {target:?}"));
+        assert!(mark(&p, &Answer::quat(q).to_string()).correct);
+        let short = quat::compose_local(q, DQuat::from_rotation_y(15f64.to_radians()));
+        let v = check(&p, &Answer::quat(short)).unwrap();
+        assert!(!v.correct && v.diagnosis.is_none() && v.message.contains("15.0°"), "seed {seed}: {v:?}");
+    }
+}
+
 #[test]
 fn the_report_holds_the_exercise() {
     let j = crate::report::report(&State::parse("ex=axisangle&ex_axis=0,0,1&ex_angle=180").unwrap().state);
@@ -257,7 +320,7 @@ proptest! {
     #[test]
     fn written_givens_mark_their_own_answer(
         w in -1.0..1.0f64, x in -1.0..1.0f64, y in -1.0..1.0f64, z in -1.0..1.0f64,
-        e in proptest::array::uniform3(-720.0..720.0f64), k in 0usize..7, seed in 0u64..u32::MAX as u64
+        e in proptest::array::uniform3(-720.0..720.0f64), k in 0usize..KINDS.len(), seed in 0u64..u32::MAX as u64
     ) {
         prop_assume!(w.abs() + x.abs() + y.abs() + z.abs() > 1e-3);
         let kind = KINDS[k];

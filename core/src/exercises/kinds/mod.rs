@@ -5,8 +5,10 @@ pub mod arcball;
 pub mod axisangle;
 pub mod euler;
 pub mod matrix;
+pub mod ndc;
 pub mod product;
 pub mod quat;
+pub mod reach;
 pub mod slerp;
 
 use glam::{DQuat, DVec3};

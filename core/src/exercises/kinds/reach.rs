@@ -1,0 +1,50 @@
+//! `ex=reach`: turn the camera until its view matches a target view (a ghost camera in the
+//! world, the target's picture beside it). The answer is the camera's orientation, as the page
+//! holds it after a drag, the keys or the turn buttons; −q is the same view. The target is a
+//! turn the keys reach exactly from the start (the identity): a turn about the camera's up
+//! axis, then about its right axis, each a whole number of the keys' 15° steps.
+
+use glam::DQuat;
+
+use crate::exercises::answer::{Answer, Form};
+use crate::exercises::draw::Draw;
+use crate::exercises::{Givens, Kind, Mistake};
+
+pub struct Reach;
+
+/// The default tolerance, degrees: a view matched by eye, with a drag (the keys and the turn
+/// buttons reach the target exactly).
+pub const TOLERANCE_DEG: f64 = 3.0;
+
+impl Kind for Reach {
+    fn name(&self) -> &'static str {
+        "reach"
+    }
+    fn title(&self) -> &'static str {
+        "Turn the camera to a target view"
+    }
+    fn form(&self) -> Form {
+        Form::Quat
+    }
+    fn tolerance(&self) -> f64 {
+        TOLERANCE_DEG
+    }
+    fn givens(&self, draw: &mut Draw, written: &Givens) -> Givens {
+        let mut yaw = draw.degrees(-90, 90, 15);
+        if yaw == 0.0 {
+            yaw = 105.0; // never the start itself
+        }
+        let pitch = draw.degrees(-45, 45, 15);
+        let q = DQuat::from_rotation_y(yaw.to_radians()) * DQuat::from_rotation_x(pitch.to_radians());
+        Givens { q: Some(q), ..Givens::default() }.or_written(written)
+    }
+    fn question(&self, _: &Givens) -> String {
+        "Turn the camera until its view matches the target view (the ghost camera in the world, its picture beside it): drag, Shift + the arrows, or the turn buttons.".to_owned()
+    }
+    fn answer(&self, g: &Givens) -> Answer {
+        Answer::quat(g.q.unwrap_or_default())
+    }
+    fn mistakes(&self, _: &Givens) -> Vec<(Mistake, Answer)> {
+        Vec::new()
+    }
+}
