@@ -286,10 +286,6 @@ pub fn json(state: &State, shared: &Report) -> Json {
     if let Some(lesson) = state.lesson {
         lesson.report(state, &mut fields);
     }
-    // The exercise, answer included: the report is the lecturer's tool (`hypercam inspect`).
-    if let Some(posed) = state.params.get::<crate::exercises::Exercise>().posed() {
-        fields.push(("exercise", posed.to_json()));
-    }
     Json::obj(fields)
 }
 

@@ -353,6 +353,16 @@ fn exercise_makes_a_student_s_set_again_and_keeps_the_answers_for_the_key() {
 }
 
 #[test]
+fn inspect_of_an_exercise_reports_it_answer_included() {
+    let o = hypercam(&["inspect", "ex=ndc&seed=2"]);
+    let text = stdout(&o);
+    assert!(text.contains(r#","exercise":{"kind":"ndc","question":"A camera orbits"#), "{text}");
+    assert!(text.contains(r#""givens":{"q":[6.123233995736766e-17,0,1,0],"probe":[2,0,-1],"target":[1,0,-1],"dist":5,"fov":60"#));
+    assert!(text.contains(r#""answer":"ndc=-0.17320508075688773,0,0.7777777777777779","tolerance":0.002}"#), "{text}");
+    assert!(!stdout(&hypercam(&["inspect", ""])).contains("exercise"));
+}
+
+#[test]
 fn check_exits_0_right_1_wrong_2_unreadable() {
     let right = hypercam(&["check", "ex=axisangle&ex_axis=0,0,1&ex_angle=90", "q=0.7071,0,0,0.7071"]);
     assert_eq!(right.status.code(), Some(0), "{}", stderr(&right));

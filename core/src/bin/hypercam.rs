@@ -137,7 +137,12 @@ fn inspect(args: &[String]) -> Result<(), Failure> {
         return Err(Failure::Usage("inspect takes exactly one STATE".to_owned()));
     };
     let state = parse_state(text)?;
-    println!("{}", report(&state).to_text());
+    let mut json = report(&state);
+    // An exercise's, answer included: inspect is the lecturer's tool.
+    if let (Json::Obj(fields), Some(posed)) = (&mut json, state.params.get::<Exercise>().posed()) {
+        fields.push(("exercise".to_owned(), posed.to_json()));
+    }
+    println!("{}", json.to_text());
     Ok(())
 }
 

@@ -64,7 +64,7 @@ impl Marked {
 /// Whether `state` is one that `--for student` makes (with any kinds and any `--count`).
 fn own_exercise(student: &str, state: &State) -> bool {
     let e = state.params.get::<Exercise>();
-    let Some(kind) = e.kind else { return false };
+    let Some(kind) = e.kind.and_then(super::find) else { return false };
     let first = seed_for(student);
     let offset = (e.seed + sheet::MAX_SEED - first) % sheet::MAX_SEED;
     offset < MAX_COUNT && sheet::make(&[kind], e.seed, 1, None)[0].state == state.to_string()

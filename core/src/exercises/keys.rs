@@ -99,8 +99,13 @@ macro_rules! point_given {
 /// before far, and the point off the eye's plane (w = 0 has no NDC). The error names the key
 /// written out (the seed's givens are always a camera).
 fn camera(r: &Reader<'_>) -> Result<(), StateError> {
-    let Some(p) = exercise(r.state).posed().filter(|p| p.kind.form() == super::Form::Ndc) else { return Ok(()) };
-    let g = p.givens;
+    use super::Kind;
+    let e = exercise(r.state);
+    if e.kind != Some("ndc") {
+        return Ok(());
+    }
+    // The NDC kind alone (not the registry: reading a state needs no other kind's code).
+    let g = super::kinds::ndc::Ndc.givens(&mut super::draw::Draw::new("ndc", e.seed), &e.written);
     let (near, far) = (g.near.unwrap_or_default(), g.far.unwrap_or_default());
     if near >= far {
         let key = if r.given("ex_far") { "ex_far" } else { "ex_near" };
@@ -142,12 +147,12 @@ pub const KEYS: Keys = Keys {
             after: AFTER,
             read: |r, v| {
                 if let Some(v) = v {
-                    let kind = r.word(v, super::find, NAMES)?;
+                    let kind = r.word(v, |w| NAMES.iter().copied().find(|n| *n == w), NAMES)?;
                     r.state.params.set(Exercise { kind: Some(kind), ..exercise(r.state) });
                 }
                 Ok(())
             },
-            print: |s| exercise(s).kind.map(|k| k.name().to_owned()),
+            print: |s| exercise(s).kind.map(str::to_owned),
             ..Key::new("ex", "the exercise: one of `reach`, `quat`, `euler`, `matrix`, `axisangle`, `product`, `slerp`, `ndc`, `arcball`", "none")
                 .words(NAMES, false)
         },
@@ -171,7 +176,10 @@ pub const KEYS: Keys = Keys {
             after: AFTER,
             form: Form::Numbers {
                 numbers: &[Number::within(TOL)],
-                now: |s| Some(vec![exercise(s).posed().map_or(super::mark::DEFAULT_TOLERANCE_DEG, |p| p.tolerance)]),
+                now: |s| {
+                    let e = exercise(s);
+                    Some(vec![e.tol.unwrap_or_else(|| super::default_tolerance(e.kind.unwrap_or_default()))])
+                },
             },
             read: |r, v| {
                 if let Some(v) = v {

@@ -38,16 +38,6 @@ pub const DEFAULT_TOLERANCE_NDC: f64 = 0.002;
 /// MᵀM − I), before it is not a rotation.
 pub const UNIT_SLACK: f64 = 0.01;
 
-/// The tolerance of an answer of `form` when the exercise names none (a kind may have its own,
-/// [`Kind::tolerance`]).
-#[must_use]
-pub fn default_tolerance(form: Form) -> f64 {
-    match form {
-        Form::Quat | Form::Euler | Form::Matrix => DEFAULT_TOLERANCE_DEG,
-        Form::Ndc => DEFAULT_TOLERANCE_NDC,
-    }
-}
-
 /// The mark of one answer.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Verdict {

@@ -50,11 +50,6 @@ pub trait Kind: Sync + Any {
     fn sign_free(&self) -> bool {
         true
     }
-    /// The tolerance when the exercise names none (`tol=` left out): degrees for a rotation,
-    /// a distance for a point.
-    fn tolerance(&self) -> f64 {
-        mark::default_tolerance(self.form())
-    }
     /// The givens: those `written` out, the rest drawn from `draw`. Every given the kind uses
     /// is `Some` in the result.
     fn givens(&self, draw: &mut draw::Draw, written: &Givens) -> Givens;
@@ -103,8 +98,21 @@ pub fn find(name: &str) -> Option<&'static dyn Kind> {
     KINDS.iter().copied().find(|k| k.name() == name)
 }
 
-/// The names of the kinds, for the messages and `ex=`'s table.
+/// The names of the kinds, for the messages and `ex=`'s table. A state holds its kind by name:
+/// reading and printing a state needs only these, not the kinds' code, which the page's first
+/// view does without (decision 83).
 pub static NAMES: &[&str] = &["reach", "quat", "euler", "matrix", "axisangle", "product", "slerp", "ndc", "arcball"];
+
+/// The tolerance of a kind when the exercise names none (`tol=` left out): degrees of rotation,
+/// but a drag's `reach` (matched by eye; the keys reach it exactly) and `ndc`'s distance.
+#[must_use]
+pub fn default_tolerance(kind: &str) -> f64 {
+    match kind {
+        "reach" => kinds::reach::TOLERANCE_DEG,
+        "ndc" => mark::DEFAULT_TOLERANCE_NDC,
+        _ => mark::DEFAULT_TOLERANCE_DEG,
+    }
+}
 
 /// The default seed (`seed=` left out).
 pub const DEFAULT_SEED: u64 = 1;
@@ -114,10 +122,11 @@ pub const DEFAULT_SEED: u64 = 1;
 /// lesson ([`keys`]); a state without `ex=` has the default, no exercise.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Exercise {
-    pub kind: Option<&'static dyn Kind>,
+    /// The kind's name, one of [`NAMES`].
+    pub kind: Option<&'static str>,
     pub seed: u64,
     /// `tol=`: degrees for a rotation, a distance for a point; `None` is the kind's default
-    /// ([`Kind::tolerance`]).
+    /// ([`default_tolerance`]).
     pub tol: Option<f64>,
     /// `answers=hidden`: the page offers no *Show the answer*.
     pub answers_hidden: bool,
@@ -143,10 +152,10 @@ impl Exercise {
     /// The exercise posed: its complete givens and tolerance; `None` without a kind.
     #[must_use]
     pub fn posed(&self) -> Option<Posed> {
-        let kind = self.kind?;
+        let kind = find(self.kind?)?;
         let mut draw = draw::Draw::new(kind.name(), self.seed);
         let givens = kind.givens(&mut draw, &self.written);
-        Some(Posed { kind, givens, tolerance: self.tol.unwrap_or_else(|| kind.tolerance()) })
+        Some(Posed { kind, givens, tolerance: self.tol.unwrap_or_else(|| default_tolerance(kind.name())) })
     }
 }
 
@@ -157,7 +166,7 @@ impl Posed {
         self.kind.answer(&self.givens).to_string()
     }
 
-    /// The report's `exercise` object: `kind`, `question`, `givens`, `answer` (ANSWER
+    /// `hypercam inspect`'s `exercise` object: `kind`, `question`, `givens`, `answer` (ANSWER
     /// syntax), `tolerance`.
     #[must_use]
     pub fn to_json(&self) -> Json {

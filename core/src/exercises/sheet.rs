@@ -32,7 +32,7 @@ pub fn make(kinds: &[&'static dyn Kind], first: u64, count: u64, student: Option
         .map(|(i, kind)| {
             let seed = (first.saturating_sub(1) + i) % MAX_SEED + 1;
             let mut state = State::default();
-            state.params.set(Exercise { kind: Some(*kind), seed, ..Exercise::default() });
+            state.params.set(Exercise { kind: Some(kind.name()), seed, ..Exercise::default() });
             let posed = state.params.get::<Exercise>().posed().expect("a kind was set");
             Item {
                 state: state.to_string(),

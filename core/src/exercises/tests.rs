@@ -305,13 +305,24 @@ fn a_reach_target_is_reached_by_the_keys_steps() {
 }
 
 #[test]
-fn the_report_holds_the_exercise() {
-    let j = crate::report::report(&State::parse("ex=axisangle&ex_axis=0,0,1&ex_angle=180").unwrap().state);
-    let e = j.get("exercise").expect("the exercise object");
+fn the_inspect_object_holds_the_exercise() {
+    let e = posed("ex=axisangle&ex_axis=0,0,1&ex_angle=180").to_json();
     assert_eq!(e.get("kind"), Some(&crate::json::Json::Str("axisangle".into())));
     assert_eq!(e.get("answer").unwrap().to_text(), r#""q=6.123233995736766e-17,0,0,1""#);
     assert_eq!(e.get("tolerance"), Some(&crate::json::Json::Num(0.25)));
-    assert!(crate::report::report(&State::default()).get("exercise").is_none());
+    // The page's report (its numbers) holds no answer: the CLI's inspect adds the object.
+    let state = State::parse("ex=axisangle").unwrap().state;
+    assert!(crate::report::report(&state).get("exercise").is_none());
+}
+
+/// Each kind's default tolerance is of its answer's form: a point's distance, or degrees.
+#[test]
+fn each_kind_s_tolerance_is_of_its_form() {
+    for k in KINDS {
+        let t = default_tolerance(k.name());
+        assert_eq!(k.form() == Form::Ndc, t == mark::DEFAULT_TOLERANCE_NDC, "{}", k.name());
+        assert!(t > 0.0 && t <= 3.0);
+    }
 }
 
 proptest! {

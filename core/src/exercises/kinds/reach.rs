@@ -26,9 +26,6 @@ impl Kind for Reach {
     fn form(&self) -> Form {
         Form::Quat
     }
-    fn tolerance(&self) -> f64 {
-        TOLERANCE_DEG
-    }
     fn givens(&self, draw: &mut Draw, written: &Givens) -> Givens {
         let mut yaw = draw.degrees(-90, 90, 15);
         if yaw == 0.0 {
