@@ -143,6 +143,9 @@ fn the_docs_hold_the_tables_of_keys_that_keys_prints() {
         let own = holds_the_table(&["keys", name], &root.join(format!("src/lessons/{name}/README.md")), markers);
         assert!(l.keys().keys.iter().all(|k| own.contains(&format!("| `{}` (after", k.name))), "{name}: {own}");
     }
+    // The exercise's keys, in docs/exercises.md.
+    let ex = holds_the_table(&["keys", "exercise"], &root.join("../docs/exercises.md"), markers);
+    assert!(ex.contains("| `ex` (after") && ex.contains("| `ex_probe` (after"), "{ex}");
     assert_eq!(hypercam(&["keys", "nope"]).status.code(), Some(2));
 }
 

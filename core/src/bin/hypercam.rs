@@ -6,7 +6,7 @@
 //! hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
 //! hypercam inspect STATE
 //! hypercam lessons [--table]
-//! hypercam keys [LESSON]
+//! hypercam keys [LESSON | exercise]
 //! hypercam exercise KIND[,KIND...] [--seed N | --for NAME | --roster FILE] [--count K] [--format json|md] [--answers]
 //! hypercam check STATE ANSWER
 //! hypercam check --csv FILE [--for-roster]
@@ -35,7 +35,7 @@ const USAGE: &str = "usage:
   hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
   hypercam inspect STATE
   hypercam lessons [--table]
-  hypercam keys [LESSON]
+  hypercam keys [LESSON | exercise]
   hypercam exercise KIND[,KIND...] [--seed N | --for NAME | --roster FILE] [--count K] [--format json|md] [--answers]
   hypercam check STATE ANSWER
   hypercam check --csv FILE [--for-roster]
@@ -189,6 +189,8 @@ fn lessons(args: &[String]) -> Result<(), Failure> {
 fn keys(args: &[String]) -> Result<(), Failure> {
     match args {
         [] => print!("{}", table::shared()),
+        // The family that no lesson owns (docs/exercises.md holds its table).
+        [name] if name == "exercise" => print!("{}", table::family(&exercises::keys::KEYS)),
         [name] => {
             let lesson = find(name).ok_or_else(|| Failure::Usage(format!("keys: '{name}' is not a lesson (hypercam lessons lists them)")))?;
             print!("{}", table::family(lesson.keys()));

@@ -21,7 +21,7 @@ use crate::state::{Problem, State, StateError};
 /// `seed=`: a whole number.
 pub const SEED: Range = closed(0.0, 4_294_967_295.0, "must be a whole number from 0 to 4294967295");
 /// `tol=`, degrees.
-pub const TOL: Range = closed(1e-9, 90.0, "must be in (0, 90]: degrees, or a distance in NDC for ex=ndc");
+pub const TOL: Range = closed(1e-9, 90.0, "must be in (0, 90]");
 /// `ex_euler=` and `ex_angle=`, degrees.
 pub const DEGREES: Range = closed(-720.0, 720.0, "must be in [-720, 720] degrees");
 /// Each coordinate of `ex_axis=` and `ex_probe=`.
@@ -153,7 +153,7 @@ pub const KEYS: Keys = Keys {
                 Ok(())
             },
             print: |s| exercise(s).kind.map(str::to_owned),
-            ..Key::new("ex", "the exercise: one of `reach`, `quat`, `euler`, `matrix`, `axisangle`, `product`, `slerp`, `ndc`, `arcball`", "none")
+            ..Key::new("ex", "the exercise's kind (docs/exercises.md)", "none")
                 .words(NAMES, false)
         },
         Key {
@@ -191,7 +191,7 @@ pub const KEYS: Keys = Keys {
             print: |s| exercise(s).tol.map(format),
             ..Key::new(
                 "tol",
-                "the tolerance of the marking: degrees of rotation, a distance in NDC for `ndc`",
+                "the tolerance of the marking (degrees of rotation; a distance in NDC for `ndc`)",
                 "`0.25` (`3` for `reach`, `0.002` for `ndc`)",
             )
         },
