@@ -153,8 +153,7 @@ pub const KEYS: Keys = Keys {
                 Ok(())
             },
             print: |s| exercise(s).kind.map(str::to_owned),
-            ..Key::new("ex", "the exercise's kind (docs/exercises.md)", "none")
-                .words(NAMES, false)
+            ..Key::new("ex", "the exercise's kind (docs/exercises.md)", "none").words(NAMES, false)
         },
         Key {
             after: AFTER,

@@ -166,6 +166,17 @@ fn each_mistake_is_named_for_nearly_every_seed() {
     }
 }
 
+/// The keys of a slerp exercise are different rotations, and not a half turn apart, where "the
+/// short way" would name neither way (scipy's Slerp once took the other: tests/oracles/).
+#[test]
+fn slerp_keys_have_one_short_way() {
+    for seed in 1..=SEEDS {
+        let g = posed(&format!("ex=slerp&seed={seed}")).givens;
+        let d = quat::dot(g.a.unwrap(), g.b.unwrap()).abs();
+        assert!(d > 0.01 && d < 0.999, "seed {seed}: a · b = {d}");
+    }
+}
+
 #[test]
 fn a_quaternion_off_unit_length_is_not_a_rotation() {
     let p = posed("ex=axisangle&ex_axis=0,0,1&ex_angle=90");

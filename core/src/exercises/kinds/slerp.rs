@@ -33,11 +33,14 @@ impl Kind for Slerp {
         Form::Quat
     }
     fn givens(&self, draw: &mut Draw, written: &Givens) -> Givens {
-        // Keys that are different orientations (a slerp between q and ±q stands still).
+        // Keys that are different orientations (a slerp between q and ±q stands still), and
+        // not a half turn apart: at a · b = 0 both ways round are 90° of S³, and "the short
+        // way" names neither (scipy's Slerp and ours would each be right).
         let a = axis_turn(draw);
         let mut b = axis_turn(draw);
-        for _ in 0..8 {
-            if quat::dot(a, b).abs() < 0.999 {
+        for _ in 0..64 {
+            let d = quat::dot(a, b).abs();
+            if d < 0.999 && d > 0.01 {
                 break;
             }
             b = axis_turn(draw);

@@ -1,0 +1,33 @@
+// @ts-check
+// The exercises against the field's own library: scipy's rotations and numpy's matrices compute
+// every rotation kind's answer from the givens `hypercam inspect` reports, and `hypercam check`
+// must mark scipy's answer right (tests/oracles/scipy_exercises.py). Python, scipy and numpy are
+// the tests' only: .ci/run installs them pinned (tests/oracles/requirements.txt).
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { test } from 'node:test';
+import { CLI, ROOT } from '../paths.mjs';
+
+const PYTHON = process.env.PYTHON || 'python3';
+const SEEDS = '200';
+
+test('every rotation kind agrees with scipy and the NDC kind with numpy, and their answers are marked right', () => {
+  assert.ok(existsSync(CLI), `${CLI} is missing: npm run build makes it`);
+  const run = spawnSync(PYTHON, [join(ROOT, 'tests', 'oracles', 'scipy_exercises.py'), CLI, SEEDS], { encoding: 'utf8' });
+  assert.equal(run.error, undefined, `${PYTHON} could not be run: ${run.error}`);
+  assert.ok(
+    !/No module named/.test(run.stderr),
+    `the oracles need scipy and numpy: ${PYTHON} -m pip install -r tests/oracles/requirements.txt\n${run.stderr}`,
+  );
+  assert.equal(run.status, 0, run.stdout + run.stderr);
+  // One line per kind, each over every seed: a run that checked nothing cannot pass.
+  const lines = run.stdout.trim().split('\n');
+  assert.deepEqual(
+    lines.map((l) => l.split(':')[0]),
+    ['reach', 'quat', 'euler', 'matrix', 'axisangle', 'product', 'slerp', 'ndc'],
+  );
+  for (const l of lines) assert.match(l, /: (\d+) seeds agree/, l);
+  assert.ok(lines.every((l) => Number(/: (\d+) seeds/.exec(l)?.[1]) >= 190), run.stdout);
+});
