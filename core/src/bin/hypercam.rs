@@ -139,7 +139,8 @@ fn inspect(args: &[String]) -> Result<(), Failure> {
     let state = parse_state(text)?;
     let mut json = report(&state);
     // An exercise's, answer included: inspect is the lecturer's tool.
-    if let (Json::Obj(fields), Some(posed)) = (&mut json, state.params.get::<Exercise>().posed()) {
+    let posed = state.params.get::<Exercise>().posed().map_err(|e| Failure::State(e.to_string()))?;
+    if let (Json::Obj(fields), Some(posed)) = (&mut json, posed) {
         fields.push(("exercise".to_owned(), posed.to_json()));
     }
     println!("{}", json.to_text());
@@ -415,6 +416,7 @@ fn check(args: &[String]) -> Result<(), Failure> {
         .params
         .get::<Exercise>()
         .posed()
+        .map_err(|e| Failure::State(e.to_string()))?
         .ok_or_else(|| Failure::State(format!("ex: the state has no exercise (ex=KIND: {})", exercises::NAMES.join(", "))))?;
     let answer = Answer::parse(answer).map_err(|e| Failure::Answer(e.to_string()))?;
     let verdict = exercises::check(&posed, &answer).map_err(|e| Failure::Answer(e.to_string()))?;

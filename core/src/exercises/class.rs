@@ -74,7 +74,7 @@ fn own_exercise(student: &str, state: &State) -> bool {
 fn mark_row(student: &str, state: &str, answer: &str, for_roster: bool) -> [String; 3] {
     let unreadable = || ["false".to_owned(), String::new(), "unreadable".to_owned()];
     let Ok(parsed) = State::parse(state) else { return unreadable() };
-    let Some(posed) = parsed.state.params.get::<Exercise>().posed() else { return unreadable() };
+    let Ok(Some(posed)) = parsed.state.params.get::<Exercise>().posed() else { return unreadable() };
     if for_roster && !own_exercise(student, &parsed.state) {
         return ["false".to_owned(), String::new(), "wrong_exercise".to_owned()];
     }
@@ -119,7 +119,7 @@ mod tests {
     use crate::exercises::find;
 
     fn answer_of(state: &str) -> String {
-        State::parse(state).unwrap().state.params.get::<Exercise>().posed().unwrap().answer_text()
+        State::parse(state).unwrap().state.params.get::<Exercise>().posed().unwrap().unwrap().answer_text()
     }
 
     #[test]

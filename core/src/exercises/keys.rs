@@ -95,31 +95,6 @@ macro_rules! point_given {
     };
 }
 
-/// The NDC exercise's camera, checked once all its givens are read (the last of its keys): near
-/// before far, and the point off the eye's plane (w = 0 has no NDC). The error names the key
-/// written out (the seed's givens are always a camera).
-fn camera(r: &Reader<'_>) -> Result<(), StateError> {
-    use super::Kind;
-    let e = exercise(r.state);
-    if e.kind != Some("ndc") {
-        return Ok(());
-    }
-    // The NDC kind alone (not the registry: reading a state needs no other kind's code).
-    let g = super::kinds::ndc::Ndc.givens(&mut super::draw::Draw::new("ndc", e.seed), &e.written);
-    let (near, far) = (g.near.unwrap_or_default(), g.far.unwrap_or_default());
-    if near >= far {
-        let key = if r.given("ex_far") { "ex_far" } else { "ex_near" };
-        return Err(StateError::new(key, Problem::Conflict("the far plane must be farther than the near plane")));
-    }
-    let camera = crate::camera::Pose::orbit(g.target.unwrap_or_default(), g.q.unwrap_or_default(), g.dist.unwrap_or(1.0));
-    let depth = -(camera.view() * g.probe.unwrap_or_default().extend(1.0)).z;
-    if depth.abs() < 1e-9 {
-        let key = if r.given("ex_probe") { "ex_probe" } else { "ex_target" };
-        return Err(StateError::new(key, Problem::Conflict("the point is in the camera's eye plane (w = 0): it has no NDC")));
-    }
-    Ok(())
-}
-
 /// What a given is to `--animate`: not a number to sweep (an exercise's numbers are asked,
 /// not shown moving).
 const GIVEN: Form = Form::Other("an exercise's given");
@@ -290,10 +265,7 @@ pub const KEYS: Keys = Keys {
         Key {
             after: AFTER,
             form: GIVEN,
-            read: |r, v| {
-                given(r, v, |r, v| within(r, r.numbers::<3>(v)?, AXIS).map(DVec3::from_array), |g, p| g.probe = Some(p))?;
-                camera(r)
-            },
+            read: |r, v| given(r, v, |r, v| within(r, r.numbers::<3>(v)?, AXIS).map(DVec3::from_array), |g, p| g.probe = Some(p)),
             print: |s| exercise(s).written.probe.map(|p| list(&p.to_array())),
             ..Key::new("ex_probe", "`x,y,z`: the world point an NDC exercise takes to NDC (its camera is `ex_q`, `ex_target`…)", "the seed's")
         },

@@ -27,6 +27,7 @@ pub use givens::Givens;
 pub use mark::{Verdict, check};
 
 use crate::json::Json;
+use crate::state::StateError;
 
 /// A mistake a student makes with this material, and the sentence that names it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -63,6 +64,13 @@ pub trait Kind: Sync + Any {
     /// the coupled angles is right).
     fn note(&self, g: &Givens) -> Option<String> {
         let _ = g;
+        None
+    }
+    /// What makes these givens no exercise (a camera whose far plane is not beyond its near
+    /// one), naming the key to mend: one `written` out where it was. Each key's own range is
+    /// checked when the state is read; this is what only the givens together can say.
+    fn problem(&self, g: &Givens, written: &Givens) -> Option<StateError> {
+        let _ = (g, written);
         None
     }
 }
@@ -149,13 +157,17 @@ pub struct Posed {
 }
 
 impl Exercise {
-    /// The exercise posed: its complete givens and tolerance; `None` without a kind.
-    #[must_use]
-    pub fn posed(&self) -> Option<Posed> {
-        let kind = find(self.kind?)?;
+    /// The exercise posed: its complete givens and tolerance; `None` without a kind, an error
+    /// naming the key when the givens together are no exercise ([`Kind::problem`]). Posing is
+    /// not part of reading a state, so the page's first view carries no kind (decision 83).
+    pub fn posed(&self) -> Result<Option<Posed>, StateError> {
+        let Some(kind) = self.kind.and_then(find) else { return Ok(None) };
         let mut draw = draw::Draw::new(kind.name(), self.seed);
         let givens = kind.givens(&mut draw, &self.written);
-        Some(Posed { kind, givens, tolerance: self.tol.unwrap_or_else(|| default_tolerance(kind.name())) })
+        if let Some(e) = kind.problem(&givens, &self.written) {
+            return Err(e);
+        }
+        Ok(Some(Posed { kind, givens, tolerance: self.tol.unwrap_or_else(|| default_tolerance(kind.name())) }))
     }
 }
 

@@ -33,7 +33,7 @@ pub fn make(kinds: &[&'static dyn Kind], first: u64, count: u64, student: Option
             let seed = (first.saturating_sub(1) + i) % MAX_SEED + 1;
             let mut state = State::default();
             state.params.set(Exercise { kind: Some(kind.name()), seed, ..Exercise::default() });
-            let posed = state.params.get::<Exercise>().posed().expect("a kind was set");
+            let posed = state.params.get::<Exercise>().posed().ok().flatten().expect("a kind's seed poses an exercise");
             Item {
                 state: state.to_string(),
                 kind: kind.name(),
@@ -98,7 +98,7 @@ mod tests {
         assert_eq!(states, ["ex=quat&seed=5", "ex=matrix&seed=6", "ex=quat&seed=7"]);
         // Each item is its state's exercise.
         for e in &set {
-            let p = State::parse(&e.state).unwrap().state.params.get::<Exercise>().posed().unwrap();
+            let p = State::parse(&e.state).unwrap().state.params.get::<Exercise>().posed().unwrap().unwrap();
             assert_eq!(p.answer_text(), e.answer);
         }
         let j = json(&set, false).to_text();

@@ -11,7 +11,7 @@ use crate::quat;
 use crate::state::State;
 
 fn posed(state: &str) -> Posed {
-    State::parse(state).unwrap().state.params.get::<Exercise>().posed().expect("an exercise")
+    State::parse(state).unwrap().state.params.get::<Exercise>().posed().unwrap().expect("an exercise")
 }
 
 fn mark(p: &Posed, answer: &str) -> Verdict {
@@ -40,7 +40,7 @@ fn an_exercise_is_a_state_that_prints_and_reads_back() {
     let e = parsed.state.params.get::<Exercise>();
     assert_eq!((e.seed, e.tol, e.answers_hidden), (7, Some(0.5), true));
     // Written givens win over the seed's.
-    let p = e.posed().unwrap();
+    let p = e.posed().unwrap().unwrap();
     assert_eq!((p.givens.euler, p.givens.order, p.givens.extrinsic), (Some([30.0, 45.0, 60.0]), Some(EulerOrder::XYZ), Some(true)));
     assert_eq!(p.tolerance, 0.5);
     // The seed 1 is left out; without ex= an exercise's keys are ignored with a warning.
@@ -67,12 +67,14 @@ fn bad_exercise_keys_are_named() {
     assert!(err("ex=arcball&ex_p0=0,1e9").starts_with("ex_p0: "));
     assert!(err("ex=quat&ex_frame=sideways").starts_with("ex_frame: "));
     assert!(err("ex=ndc&ex_fov=180").starts_with("ex_fov: "));
-    assert!(err("ex=ndc&ex_near=5&ex_far=2").starts_with("ex_far: the far plane must be farther"), "{}", err("ex=ndc&ex_near=5&ex_far=2"));
-    assert!(err("ex=ndc&ex_near=500").starts_with("ex_near: the far plane must be farther"));
+    assert!(err("ex=ndc&ex_probe=1,2").starts_with("ex_probe: "));
+    // What only the givens together can say is said when the exercise is posed.
+    let problem = |s: &str| State::parse(s).unwrap().state.params.get::<Exercise>().posed().unwrap_err().to_string();
+    assert!(problem("ex=ndc&ex_near=5&ex_far=2").starts_with("ex_far: the far plane must be farther"), "{}", problem("ex=ndc&ex_near=5&ex_far=2"));
+    assert!(problem("ex=ndc&ex_near=500").starts_with("ex_near: the far plane must be farther"));
     // The eye of ex_q=1,0,0,0 at distance 4 from the origin is (0, 0, 4): z = 4 is its plane.
     let eye_plane = "ex=ndc&ex_q=1,0,0,0&ex_target=0,0,0&ex_dist=4&ex_probe=3,1,4";
-    assert!(err(eye_plane).starts_with("ex_probe: the point is in the camera's eye plane"), "{}", err(eye_plane));
-    assert!(err("ex=ndc&ex_probe=1,2").starts_with("ex_probe: "));
+    assert!(problem(eye_plane).starts_with("ex_probe: the point is in the camera's eye plane"), "{}", problem(eye_plane));
 }
 
 /// The givens of a few seeds, as they must stay: a change to the generator or to a kind's

@@ -112,6 +112,13 @@ impl Key {
     /// record says what it adds (`Key { read, print, ..Key::new(name, doc, default) }`).
     #[must_use]
     pub const fn new(name: &'static str, doc: &'static str, default: &'static str) -> Key {
+        // Without the tables (feature `key-docs`), their words are not kept in the binary: no
+        // static refers to them, so the linker drops them (the page's modules).
+        #[cfg(not(feature = "key-docs"))]
+        let (doc, default) = {
+            let _ = (doc, default);
+            ("", "")
+        };
         Key { name, doc, default, ..Key::BLANK }
     }
 

@@ -13,6 +13,7 @@ use crate::exact::format;
 use crate::exercises::answer::{Answer, Form};
 use crate::exercises::draw::Draw;
 use crate::exercises::{Givens, Kind, Mistake};
+use crate::state::{Problem, StateError};
 
 pub struct Ndc;
 
@@ -101,6 +102,18 @@ impl Kind for Ndc {
             }
         }
         g.or_written(written)
+    }
+    fn problem(&self, g: &Givens, written: &Givens) -> Option<StateError> {
+        let l = lens(g);
+        if l.near >= l.far {
+            let key = if written.far.is_some() { "ex_far" } else { "ex_near" };
+            return Some(StateError::new(key, Problem::Conflict("the far plane must be farther than the near plane")));
+        }
+        if view_point(g).z.abs() < 1e-9 {
+            let key = if written.probe.is_some() { "ex_probe" } else { "ex_target" };
+            return Some(StateError::new(key, Problem::Conflict("the point is in the camera's eye plane (w = 0): it has no NDC")));
+        }
+        None
     }
     fn question(&self, g: &Givens) -> String {
         let l = lens(g);
