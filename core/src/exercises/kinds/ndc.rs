@@ -74,9 +74,6 @@ impl Kind for Ndc {
     fn form(&self) -> Form {
         Form::Ndc
     }
-    fn sign_free(&self) -> bool {
-        false
-    }
     fn givens(&self, draw: &mut Draw, written: &Givens) -> Givens {
         let target = DVec3::new(draw.int(-1, 1) as f64, 0.0, draw.int(-1, 1) as f64);
         let mut g = Givens {
