@@ -158,6 +158,8 @@ fn each_mistake_is_named_for_nearly_every_seed() {
                 }
             }
             let told_apart = SEEDS - right - earlier;
+            // `cargo test -p hypercam-core each_mistake -- --nocapture` prints the counts.
+            println!("{} {name}: named {named} of {told_apart}; right itself for {right}, an earlier mistake's for {earlier}", kind.name());
             assert!(named * 100 >= told_apart * 99, "{} {name}: named {named} of {told_apart} (others: {other:?})", kind.name());
             assert!(
                 right * 3 <= SEEDS && earlier * 10 <= SEEDS,
