@@ -206,7 +206,7 @@ describe('the lexer', () => {
 
   test('the statements it finds in the wasm-bindgen glue and the page\'s folder of modules', { skip: !existsSync(join(DIST, 'app', 'main.js')) && 'no dist/: run npm run build' }, () => {
     const glue = parseModule(readFileSync(join(DIST, 'pkg', 'hypercam_web.js'), 'utf8'), 'glue');
-    assert.deepEqual([...glue.exports.keys()].sort(), ['WebHandle', 'default', 'initSync']);
+    assert.deepEqual([...glue.exports.keys()].sort(), ['WebHandle', 'default', 'font', 'initSync']); // font(): the picture module's font (decision 82)
     assert.equal(glue.imports.length, 0);
     const main = parseModule(readFileSync(join(ROOT, 'site', 'app', 'main.js'), 'utf8'), 'app/main.js');
     assert.ok(main.imports.some((i) => i.spec === '../pkg/hypercam_web.js' && i.bindings.some((b) => b.imported === 'default')));
