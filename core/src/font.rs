@@ -114,24 +114,35 @@ fn metrics() -> &'static Metrics {
     }
 }
 
-/// The big-endian `u16` at byte `at` of a font file.
-fn u16_at(font: &[u8], at: usize) -> Option<u16> {
-    font.get(at..at + 2).map(|b| u16::from_be_bytes([b[0], b[1]]))
+/// The big-endian `u16` at byte `at` of a font file (or of one of its tables).
+pub(crate) fn u16_at(data: &[u8], at: usize) -> Option<u16> {
+    data.get(at..at + 2).map(|b| u16::from_be_bytes([b[0], b[1]]))
 }
 
-/// The byte offset of the table `tag` in a font file.
-fn table_offset(font: &[u8], tag: &[u8; 4]) -> Option<usize> {
-    let u32_at = |at: usize| font.get(at..at + 4).map(|b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]));
+/// The big-endian `u32` at byte `at`, as a byte count.
+pub(crate) fn u32_at(data: &[u8], at: usize) -> Option<usize> {
+    data.get(at..at + 4).map(|b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]) as usize)
+}
+
+/// The byte offset and length of the table `tag` in a font file, from its table directory.
+fn table_record(font: &[u8], tag: &[u8; 4]) -> Option<(usize, usize)> {
     (0..usize::from(u16_at(font, 4)?)).find_map(|i| {
         let record = 12 + 16 * i;
-        (font.get(record..record + 4)? == tag).then(|| u32_at(record + 8).map(|o| o as usize)).flatten()
+        (font.get(record..record + 4)? == tag).then(|| Some((u32_at(font, record + 8)?, u32_at(font, record + 12)?))).flatten()
     })
+}
+
+/// The bytes of the table `tag` of a font file (the raster's glyph outlines read `glyf` so).
+#[cfg(any(feature = "raster", feature = "svg"))]
+pub(crate) fn table<'a>(font: &'a [u8], tag: &[u8; 4]) -> Option<&'a [u8]> {
+    let (offset, length) = table_record(font, tag)?;
+    font.get(offset..offset.checked_add(length)?)
 }
 
 fn read_metrics(font: &[u8]) -> Option<Metrics> {
     let u16_at = |at: usize| u16_at(font, at);
-    let u32_at = |at: usize| font.get(at..at + 4).map(|b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]));
-    let table = |tag: &[u8; 4]| table_offset(font, tag);
+    let u32_at = |at: usize| u32_at(font, at);
+    let table = |tag: &[u8; 4]| table_record(font, tag).map(|(offset, _)| offset);
     let units_per_em = u16_at(table(b"head")? + 18)?;
     let metrics_count = usize::from(u16_at(table(b"hhea")? + 34)?);
     let hmtx = table(b"hmtx")?;
@@ -143,7 +154,7 @@ fn read_metrics(font: &[u8]) -> Option<Metrics> {
     let sub = (0..usize::from(u16_at(cmap + 2)?)).find_map(|i| {
         let r = cmap + 4 + 8 * i;
         let (platform, encoding) = (u16_at(r)?, u16_at(r + 2)?);
-        let at = cmap + u32_at(r + 4)? as usize;
+        let at = cmap + u32_at(r + 4)?;
         (matches!((platform, encoding), (3, 1) | (0, 3)) && u16_at(at)? == 4).then_some(at)
     })?;
     let segments = usize::from(u16_at(sub + 6)? / 2);
@@ -188,14 +199,9 @@ pub(crate) struct LineMetrics {
 #[must_use]
 pub(crate) fn line_metrics() -> Option<LineMetrics> {
     let font = sans()?;
-    let hhea = table_offset(font, b"hhea")?;
-    let signed = |at: usize| u16_at(font, at).map(|v| f32::from(v.cast_signed()));
-    Some(LineMetrics {
-        ascent: signed(hhea + 4)?,
-        descent: signed(hhea + 6)?,
-        line_gap: signed(hhea + 8)?,
-        units_per_em: f32::from(metrics().units_per_em),
-    })
+    let hhea = table(font, b"hhea")?;
+    let signed = |at: usize| u16_at(hhea, at).map(|v| f32::from(v.cast_signed()));
+    Some(LineMetrics { ascent: signed(4)?, descent: signed(6)?, line_gap: signed(8)?, units_per_em: f32::from(metrics().units_per_em) })
 }
 
 /// The advance width of `c` in font units (`.notdef`'s for a character the font lacks): what

@@ -40,9 +40,7 @@ pub(crate) struct Font<'a> {
 /// Composites nest at most this deep (ttf-parser's limit: a loop in a broken font stops).
 const MAX_DEPTH: u8 = 32;
 
-fn u16_at(data: &[u8], at: usize) -> Option<u16> {
-    data.get(at..at + 2).map(|b| u16::from_be_bytes([b[0], b[1]]))
-}
+use crate::font::{table, u16_at, u32_at};
 
 fn i16_at(data: &[u8], at: usize) -> Option<i16> {
     u16_at(data, at).map(u16::cast_signed)
@@ -51,18 +49,7 @@ fn i16_at(data: &[u8], at: usize) -> Option<i16> {
 impl<'a> Font<'a> {
     /// The font's `glyf`, `loca`, `head` and `maxp` tables; `None` when one is missing or short.
     pub(crate) fn parse(data: &'a [u8]) -> Option<Font<'a>> {
-        let table = |tag: &[u8; 4]| -> Option<&'a [u8]> {
-            let count = usize::from(u16_at(data, 4)?);
-            (0..count).find_map(|i| {
-                let r = 12 + 16 * i;
-                if data.get(r..r + 4)? != tag {
-                    return None;
-                }
-                let at = |o: usize| data.get(r + o..r + o + 4).map(|b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]) as usize);
-                let (offset, length) = (at(8)?, at(12)?);
-                data.get(offset..offset.checked_add(length)?)
-            })
-        };
+        let table = |tag: &[u8; 4]| table(data, tag);
         let head = table(b"head")?;
         Some(Font { glyf: table(b"glyf")?, loca: table(b"loca")?, long_offsets: i16_at(head, 50)? != 0, glyph_count: u16_at(table(b"maxp")?, 4)? })
     }
@@ -74,8 +61,7 @@ impl<'a> Font<'a> {
         }
         let (i, j) = (usize::from(id), usize::from(id) + 1);
         let (start, end) = if self.long_offsets {
-            let at = |k: usize| self.loca.get(4 * k..4 * k + 4).map(|b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]) as usize);
-            (at(i)?, at(j)?)
+            (u32_at(self.loca, 4 * i)?, u32_at(self.loca, 4 * j)?)
         } else {
             (usize::from(u16_at(self.loca, 2 * i)?) * 2, usize::from(u16_at(self.loca, 2 * j)?) * 2)
         };
