@@ -332,7 +332,7 @@ fn exercise(args: &[String]) -> Result<(), Failure> {
                 seed = Some(
                     v.parse::<u64>()
                         .ok()
-                        .filter(|s| *s <= 0xffff_ffff)
+                        .filter(|s| *s <= exercises::MAX_SEED)
                         .ok_or_else(|| Failure::Usage(format!("--seed '{v}' is not a whole number from 0 to 4294967295")))?,
                 );
             }

@@ -11,7 +11,7 @@
 use std::collections::BTreeMap;
 
 use super::draw::seed_for;
-use super::{Answer, Exercise, csv, sheet};
+use super::{Answer, Exercise, MAX_SEED, csv, sheet};
 use crate::exact::format;
 use crate::state::State;
 
@@ -66,8 +66,9 @@ fn own_exercise(student: &str, state: &State) -> bool {
     let e = state.params.get::<Exercise>();
     let Some(kind) = e.kind.and_then(super::find) else { return false };
     let first = seed_for(student);
-    let offset = (e.seed + sheet::MAX_SEED - first) % sheet::MAX_SEED;
-    offset < MAX_COUNT && sheet::make(&[kind], e.seed, 1, None)[0].state == state.to_string()
+    let offset = (e.seed + MAX_SEED - first) % MAX_SEED;
+    // A set's seeds are 1…MAX_SEED (seed=0 is a state, but no set's).
+    (1..=MAX_SEED).contains(&e.seed) && offset < MAX_COUNT && sheet::state_of(kind, e.seed).to_string() == state.to_string()
 }
 
 /// The verdict's columns of one row: `correct`, `error`, `diagnosis`.

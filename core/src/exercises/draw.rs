@@ -18,7 +18,7 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
 #[must_use]
 pub fn seed_for(name: &str) -> u64 {
     let h = fnv1a64(name.trim().to_lowercase().as_bytes());
-    h % 0xffff_ffff + 1
+    h % super::MAX_SEED + 1
 }
 
 /// A stream of draws for one exercise.
@@ -89,6 +89,6 @@ mod tests {
         }
         assert_eq!(seed_for("  Ada Lovelace "), seed_for("ada lovelace"));
         assert_ne!(seed_for("ada"), seed_for("adb"));
-        assert!((1..=0xffff_ffff).contains(&seed_for("")));
+        assert!((1..=super::super::MAX_SEED).contains(&seed_for("")));
     }
 }

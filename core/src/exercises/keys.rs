@@ -19,7 +19,7 @@ use crate::state::print::{list, quaternion};
 use crate::state::{Problem, State, StateError};
 
 /// `seed=`: a whole number.
-pub const SEED: Range = closed(0.0, 4_294_967_295.0, "must be a whole number from 0 to 4294967295");
+pub const SEED: Range = closed(0.0, super::MAX_SEED as f64, "must be a whole number from 0 to 4294967295");
 /// `tol=`, degrees.
 pub const TOL: Range = closed(1e-9, 90.0, "must be in (0, 90]");
 /// `ex_euler=` and `ex_angle=`, degrees.
@@ -82,13 +82,13 @@ macro_rules! number_given {
     };
 }
 
-/// A given of three numbers, a point (`ex_probe=`, `ex_target=`).
+/// A given of `N` numbers within a range, a point (`ex_p0=`, `ex_probe=`…), made by `make`.
 macro_rules! point_given {
-    ($key:literal, $field:ident, $range:expr, $doc:literal) => {
+    ($key:literal, $field:ident, $n:literal, $make:expr, $range:expr, $doc:literal) => {
         Key {
             after: AFTER,
             form: GIVEN,
-            read: |r, v| given(r, v, |r, v| within(r, r.numbers::<3>(v)?, $range).map(DVec3::from_array), |g, p| g.$field = Some(p)),
+            read: |r, v| given(r, v, |r, v| within(r, r.numbers::<$n>(v)?, $range).map($make), |g, p| g.$field = Some(p)),
             print: |s| exercise(s).written.$field.map(|p| list(&p.to_array())),
             ..Key::new($key, $doc, "the seed's")
         }
@@ -215,13 +215,7 @@ pub const KEYS: Keys = Keys {
         quat_given!("ex_q2", q2, "`w,x,y,z`: a product's second factor"),
         quat_given!("ex_a", a, "`w,x,y,z`: an interpolation exercise's first key"),
         quat_given!("ex_b", b, "`w,x,y,z`: its second key"),
-        Key {
-            after: AFTER,
-            form: GIVEN,
-            read: |r, v| given(r, v, |r, v| within(r, [r.single(v)?], UNIT).map(|[t]| t), |g, t| g.t = Some(t)),
-            print: |s| exercise(s).written.t.map(format),
-            ..Key::new("ex_t", "an interpolation exercise's t, in [0, 1]", "the seed's")
-        },
+        number_given!("ex_t", t, UNIT, "an interpolation exercise's t, in [0, 1]"),
         Key {
             after: AFTER,
             read: |r, v| given(r, v, |r, v| r.word(v, Way::parse, Way::NAMES), |g, w| g.way = Some(w)),
@@ -235,40 +229,23 @@ pub const KEYS: Keys = Keys {
             print: |s| exercise(s).written.axis.map(|a| list(&a.to_array())),
             ..Key::new("ex_axis", "`x,y,z`: an exercise's axis as written (not normalized)", "the seed's")
         },
-        Key {
-            after: AFTER,
-            form: GIVEN,
-            read: |r, v| given(r, v, |r, v| within(r, [r.single(v)?], DEGREES).map(|[a]| a), |g, a| g.angle = Some(a)),
-            print: |s| exercise(s).written.angle.map(format),
-            ..Key::new("ex_angle", "an exercise's angle, degrees", "the seed's")
-        },
-        Key {
-            after: AFTER,
-            form: GIVEN,
-            read: |r, v| given(r, v, |r, v| within(r, r.numbers::<2>(v)?, BALL).map(DVec2::from_array), |g, p| g.p0 = Some(p)),
-            print: |s| exercise(s).written.p0.map(|p| list(&p.to_array())),
-            ..Key::new("ex_p0", "`x,y`: an arcball exercise's press point, ball coordinates", "the seed's")
-        },
-        Key {
-            after: AFTER,
-            form: GIVEN,
-            read: |r, v| given(r, v, |r, v| within(r, r.numbers::<2>(v)?, BALL).map(DVec2::from_array), |g, p| g.p1 = Some(p)),
-            print: |s| exercise(s).written.p1.map(|p| list(&p.to_array())),
-            ..Key::new("ex_p1", "`x,y`: its current point", "the seed's")
-        },
-        point_given!("ex_target", target, TARGET, "`x,y,z`: the target an NDC exercise's camera orbits"),
+        number_given!("ex_angle", angle, DEGREES, "an exercise's angle, degrees"),
+        point_given!("ex_p0", p0, 2, DVec2::from_array, BALL, "`x,y`: an arcball exercise's press point, ball coordinates"),
+        point_given!("ex_p1", p1, 2, DVec2::from_array, BALL, "`x,y`: its current point"),
+        point_given!("ex_target", target, 3, DVec3::from_array, TARGET, "`x,y,z`: the target an NDC exercise's camera orbits"),
         number_given!("ex_dist", dist, DIST, "its distance from the target"),
         number_given!("ex_fov", fov, FOV, "its vertical field of view, degrees"),
         number_given!("ex_aspect", aspect, ASPECT, "its aspect (width / height)"),
         number_given!("ex_near", near, NEAR, "its near plane's distance"),
         number_given!("ex_far", far, FAR, "its far plane's distance"),
-        Key {
-            after: AFTER,
-            form: GIVEN,
-            read: |r, v| given(r, v, |r, v| within(r, r.numbers::<3>(v)?, AXIS).map(DVec3::from_array), |g, p| g.probe = Some(p)),
-            print: |s| exercise(s).written.probe.map(|p| list(&p.to_array())),
-            ..Key::new("ex_probe", "`x,y,z`: the world point an NDC exercise takes to NDC (its camera is `ex_q`, `ex_target`…)", "the seed's")
-        },
+        point_given!(
+            "ex_probe",
+            probe,
+            3,
+            DVec3::from_array,
+            AXIS,
+            "`x,y,z`: the world point an NDC exercise takes to NDC (its camera is `ex_q`, `ex_target`…)"
+        ),
     ],
 };
 

@@ -125,6 +125,10 @@ pub fn default_tolerance(kind: &str) -> f64 {
 /// The default seed (`seed=` left out).
 pub const DEFAULT_SEED: u64 = 1;
 
+/// The largest seed (`seed=`'s range, 2³²−1): a set's seeds wrap around to 1 after it, and a
+/// name's seed (`--for`) is reduced to 1…MAX_SEED.
+pub const MAX_SEED: u64 = 0xffff_ffff;
+
 /// The exercise of a state: its kind, its seed, the tolerance asked for, whether the page may
 /// show the answer, and the givens written out. The state's family of keys that belongs to no
 /// lesson ([`keys`]); a state without `ex=` has the default, no exercise.

@@ -2,12 +2,9 @@
 //! on consecutive seeds, as JSON or as a Markdown sheet to print with its answer key at the end.
 
 use super::draw::seed_for;
-use super::{Exercise, Kind};
+use super::{Exercise, Kind, MAX_SEED};
 use crate::json::Json;
 use crate::state::State;
-
-/// The largest seed (`seed=`'s range); seeds wrap around to 1 after it.
-pub const MAX_SEED: u64 = 0xffff_ffff;
 
 /// One exercise of a set.
 #[derive(Clone, Debug, PartialEq)]
@@ -31,8 +28,7 @@ pub fn make(kinds: &[&'static dyn Kind], first: u64, count: u64, student: Option
         .zip(kinds.iter().cycle())
         .map(|(i, kind)| {
             let seed = (first.saturating_sub(1) + i) % MAX_SEED + 1;
-            let mut state = State::default();
-            state.params.set(Exercise { kind: Some(kind.name()), seed, ..Exercise::default() });
+            let state = state_of(*kind, seed);
             let posed = state.params.get::<Exercise>().posed().ok().flatten().expect("a kind's seed poses an exercise");
             Item {
                 state: state.to_string(),
@@ -43,6 +39,14 @@ pub fn make(kinds: &[&'static dyn Kind], first: u64, count: u64, student: Option
             }
         })
         .collect()
+}
+
+/// The state of `kind`'s exercise at `seed`, nothing else set: what a set hands out.
+#[must_use]
+pub fn state_of(kind: &dyn Kind, seed: u64) -> State {
+    let mut state = State::default();
+    state.params.set(Exercise { kind: Some(kind.name()), seed, ..Exercise::default() });
+    state
 }
 
 /// `{"exercises": [{"state", "kind", "question", "answer", "student"}]}`; `answer` is null

@@ -62,6 +62,20 @@ pub fn axis_turn(draw: &mut Draw) -> DQuat {
     q::from_axis_angle(axis, angle.to_radians()).unwrap_or(DQuat::IDENTITY)
 }
 
+/// A second turn for `first` ([`axis_turn`]), drawn again until `apart(first, it)` holds, at
+/// most `tries` more times (the last draw is kept whatever it is: the givens stay a fixed
+/// number of draws at most).
+pub fn other_turn(draw: &mut Draw, first: DQuat, tries: usize, apart: impl Fn(DQuat, DQuat) -> bool) -> DQuat {
+    let mut second = axis_turn(draw);
+    for _ in 0..tries {
+        if apart(first, second) {
+            break;
+        }
+        second = axis_turn(draw);
+    }
+    second
+}
+
 /// A quaternion for a question: `w, x, y, z` to 4 decimals is what a student reads; the exact
 /// numbers are in the state.
 #[must_use]

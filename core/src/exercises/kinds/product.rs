@@ -1,7 +1,7 @@
 //! `ex=product`: q1·q2 in the lecture's convention (Hamilton's, ij = k, kj = −i). The sign
 //! matters here: −(q1·q2) is the same rotation but not the product, and is marked wrong.
 
-use super::{CONJUGATE, SCALAR_LAST, axis_turn, conjugate, scalar_last, show};
+use super::{CONJUGATE, SCALAR_LAST, axis_turn, conjugate, other_turn, scalar_last, show};
 use crate::exercises::answer::{Answer, Form};
 use crate::exercises::draw::Draw;
 use crate::exercises::{Givens, Kind, Mistake};
@@ -27,15 +27,9 @@ impl Kind for Product {
     }
     fn givens(&self, draw: &mut Draw, written: &Givens) -> Givens {
         // Two turns about different axes (about one axis they commute, and the order could
-        // not be marked); a few draws find them, and the last draw is kept whatever it is.
+        // not be marked).
         let q1 = axis_turn(draw);
-        let mut q2 = axis_turn(draw);
-        for _ in 0..8 {
-            if quat::commutator(q1, q2).length() > 1e-9 {
-                break;
-            }
-            q2 = axis_turn(draw);
-        }
+        let q2 = other_turn(draw, q1, 8, |a, b| quat::commutator(a, b).length() > 1e-9);
         Givens { q1: Some(q1), q2: Some(q2), ..Givens::default() }.or_written(written)
     }
     fn question(&self, g: &Givens) -> String {

@@ -1,7 +1,7 @@
 //! `ex=slerp`: q at t between the keys a and b, the short way unless the exercise says
 //! otherwise (`ex_way=long`).
 
-use super::{CONJUGATE, SCALAR_LAST, axis_turn, conjugate, scalar_last, show};
+use super::{CONJUGATE, SCALAR_LAST, axis_turn, conjugate, other_turn, scalar_last, show};
 use crate::exercises::answer::{Answer, Form};
 use crate::exercises::draw::Draw;
 use crate::exercises::{Givens, Kind, Mistake};
@@ -37,14 +37,10 @@ impl Kind for Slerp {
         // not a half turn apart: at a · b = 0 both ways round are 90° of S³, and "the short
         // way" names neither (scipy's Slerp and ours would each be right).
         let a = axis_turn(draw);
-        let mut b = axis_turn(draw);
-        for _ in 0..64 {
+        let b = other_turn(draw, a, 64, |a, b| {
             let d = quat::dot(a, b).abs();
-            if d < 0.999 && d > 0.01 {
-                break;
-            }
-            b = axis_turn(draw);
-        }
+            d > 0.01 && d < 0.999
+        });
         Givens { a: Some(a), b: Some(b), t: Some(draw.pick(&TS)), way: Some(Way::Short), ..Givens::default() }.or_written(written)
     }
     fn question(&self, g: &Givens) -> String {
