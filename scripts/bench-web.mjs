@@ -380,5 +380,8 @@ const lazy = table.lazy.brotli;
 results.transfer = { brotliBytes: transfer, floorBytes: FLOOR_BYTES, ratio: transfer / FLOOR_BYTES, lazyBrotliBytes: lazy, lazyRatio: lazy / FLOOR_BYTES };
 console.log(`\ntransfer of the first view: ${(transfer / 1024).toFixed(1)} KiB brotli (${transfer} bytes) = ${(transfer / FLOOR_BYTES).toFixed(3)}x the 1.66 MB floor`);
 console.log(`the picture module, on first use: ${(lazy / 1024).toFixed(1)} KiB brotli (${lazy} bytes) = ${(lazy / FLOOR_BYTES).toFixed(3)}x the floor`);
+const exercise = table.exercise.brotli;
+results.transfer.exerciseBrotliBytes = exercise;
+console.log(`the exercise module, with the first exercise: ${(exercise / 1024).toFixed(1)} KiB brotli (${exercise} bytes) = ${(exercise / FLOOR_BYTES).toFixed(3)}x the floor`);
 console.log(`bench:web took ${((Date.now() - t0) / 1000).toFixed(0)} s`);
 if (opts.json) writeFileSync(opts.json, JSON.stringify(results, null, 2));

@@ -9,6 +9,8 @@
 //   dist/pkg/hypercam_web.js, hypercam_web_bg.wasm      wasm-bindgen --target web: the app
 //   dist/pkg/hypercam_picture.js, _bg.wasm              the picture module (web/picture/),
 //                                                       which the page loads on first use
+//   dist/pkg/hypercam_exercise.js, _bg.wasm             the exercise module (web/exercise/),
+//                                                       loaded with the first exercise
 //   dist/fallback.png                                   the default state, by the core's CLI
 //   dist/**/*.{br,gz}                                   brotli q11 / gzip -9 copies
 //   dist/hypercam.html                                  the app in one file, for file:// and
@@ -36,6 +38,7 @@ const STRIP = join(ROOT, 'scripts', 'strip-js.mjs');
 const TARGET = 'wasm32-unknown-unknown';
 const WASM_NAME = WASMS[0].name;
 const PICTURE_NAME = WASMS[1].name;
+const EXERCISE_NAME = WASMS[2].name;
 
 const brotli = promisify(zlib.brotliCompress);
 const gzip = promisify(zlib.gzip);
@@ -168,7 +171,8 @@ const kb = (n) => `${(n / 1024).toFixed(1)} KiB`.padStart(12);
 
 /**
  * Raw, gzip and brotli sizes of the wasm and the JS (table text and numbers): `total` is what
- * the first view fetches, `lazy` the picture module the page fetches on first use.
+ * the first view fetches, `lazy` the picture module the page fetches on first use, `exercise`
+ * the exercise module it fetches with the first exercise.
  */
 export function sizes(dist = DIST) {
   const modules = existsSync(join(dist, 'app')) ? readdirSync(join(dist, 'app')).filter((f) => f.endsWith('.js')).sort() : [];
@@ -177,26 +181,33 @@ export function sizes(dist = DIST) {
     ['pkg/' + WASM_NAME + '.js', 'glue JS'],
     ['pkg/' + PICTURE_NAME + '_bg.wasm', 'picture wasm (on first use)'],
     ['pkg/' + PICTURE_NAME + '.js', 'picture glue (on first use)'],
+    ['pkg/' + EXERCISE_NAME + '_bg.wasm', 'exercise wasm (with an exercise)'],
+    ['pkg/' + EXERCISE_NAME + '.js', 'exercise glue (with an exercise)'],
     ...modules.map((f) => ['app/' + f, 'page JS']),
     ['index.html', 'html'],
     ['style.css', 'css'],
   ].map(([rel, what]) => {
     const p = join(dist, rel);
     const size = (f) => (existsSync(f) ? statSync(f).size : NaN);
-    return { file: rel, what, lazy: rel.startsWith('pkg/' + PICTURE_NAME), raw: size(p), gzip: size(p + '.gz'), brotli: size(p + '.br') };
+    const module = [PICTURE_NAME, EXERCISE_NAME].find((n) => rel.startsWith('pkg/' + n));
+    return { file: rel, what, lazy: !!module, module, raw: size(p), gzip: size(p + '.gz'), brotli: size(p + '.br') };
   });
   const sum = (list) => list.reduce((t, r) => ({ raw: t.raw + r.raw, gzip: t.gzip + r.gzip, brotli: t.brotli + r.brotli }), { raw: 0, gzip: 0, brotli: 0 });
   const total = sum(rows.filter((r) => !r.lazy));
-  const lazy = sum(rows.filter((r) => r.lazy));
+  // `lazy` is the picture module (issue 20's bound); the exercise module is apart.
+  const lazy = sum(rows.filter((r) => r.module === PICTURE_NAME));
+  const exercise = sum(rows.filter((r) => r.module === EXERCISE_NAME));
   const line = (name, r) => `${name.padEnd(36)}${kb(r.raw)}${kb(r.gzip)}${kb(r.brotli)}`;
   const text = [
     `${'file'.padEnd(36)}${'raw'.padStart(12)}${'gzip -9'.padStart(12)}${'brotli 11'.padStart(12)}`,
     ...rows.filter((r) => !r.lazy).map((r) => line(r.file, r)),
     line('total: the first view', total),
-    ...rows.filter((r) => r.lazy).map((r) => line(r.file, r)),
+    ...rows.filter((r) => r.module === PICTURE_NAME).map((r) => line(r.file, r)),
     line('total: on first use', lazy),
+    ...rows.filter((r) => r.module === EXERCISE_NAME).map((r) => line(r.file, r)),
+    line('total: with an exercise', exercise),
   ].join('\n');
-  return { rows, total, lazy, text };
+  return { rows, total, lazy, exercise, text };
 }
 
 /**

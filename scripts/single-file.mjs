@@ -2,7 +2,7 @@
 // `dist/hypercam.html`: the whole app in ONE file, for a lecture laptop without a network or a
 // deck folder on a USB stick. Opened from file:// it needs no server and makes no request:
 //
-//   the wasm        each module (the app's, the picture module's) gzip -9 (see compressWasm),
+//   the wasm        each module (the app's, the picture and exercise modules') gzip -9 (see compressWasm),
 //                   base64, in a data block (<script type="application/octet-stream">),
 //                   decompressed in the page with DecompressionStream when its glue's init()
 //                   is called, and handed to wasm-bindgen's init({ module_or_path: bytes })
@@ -37,13 +37,15 @@ const HERE = dirname(fileURLToPath(import.meta.url));
 const DEFAULT_DIST = join(HERE, '..', 'dist');
 export const SINGLE_FILE = 'hypercam.html';
 /**
- * The wasm modules, the app first, then the picture module the page loads on first use: the
+ * The wasm modules, the app first, then the picture module the page loads on first use and the
+ * exercise module it loads with the first exercise (decision 84): the
  * crate, its wasm-bindgen name, its glue and its wasm in the site, and the id of its data block
  * in the single file. The build (build.mjs) builds these and this bundler inlines them.
  */
 export const WASMS = [
   { crate: 'hypercam-web', name: 'hypercam_web', block: 'hypercam-wasm' },
   { crate: 'hypercam-picture', name: 'hypercam_picture', block: 'hypercam-picture-wasm' },
+  { crate: 'hypercam-exercise', name: 'hypercam_exercise', block: 'hypercam-exercise-wasm' },
 ].map((w) => ({ ...w, glue: `pkg/${w.name}.js`, wasm: `pkg/${w.name}_bg.wasm` }));
 const GLUE = WASMS[0].glue;
 /** The page's module, from the folder's root (site/index.html's script). */
@@ -601,7 +603,7 @@ export function compressWasm(wasm) {
  * @param {string} [dist]
  * @param {{ out?: string }} [options]
  * @typedef {{ raw: number, gzip: number, deflateRaw: number, encoding: string, base64: number }} WasmSizes
- * @returns {Promise<{ path: string, bytes: number, wasm: WasmSizes, picture: WasmSizes, js: number,
+ * @returns {Promise<{ path: string, bytes: number, wasm: WasmSizes, picture: WasmSizes, exercise: WasmSizes, js: number,
  *   modules: string[], lazy: string[], csp: string, inputs: string[] }>}
  */
 export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_FILE) } = {}) {
@@ -669,7 +671,7 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
     throw new BundleError(`index.html: ${m[1]}="${v.slice(0, 60)}" would be a request: the single file only has data: URLs`);
   }
   for (const m of markup.matchAll(/<(link|script|iframe|object|embed|base)\b[^>]*>/gi)) {
-    if (/^<script type="module">$|^<script id="hypercam-(picture-)?wasm"/.test(m[0]) || /^<link rel="icon" href="data:/.test(m[0])) continue;
+    if (/^<script type="module">$|^<script id="hypercam-([a-z]+-)?wasm"/.test(m[0]) || /^<link rel="icon" href="data:/.test(m[0])) continue;
     throw new BundleError(`index.html: ${m[0].slice(0, 80)} is not handled by the single file`);
   }
 
@@ -680,6 +682,7 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
     bytes: Buffer.byteLength(html),
     wasm: sizes(wasms[0]),
     picture: sizes(wasms[1]),
+    exercise: sizes(wasms[2]),
     js: Buffer.byteLength(script),
     modules,
     lazy,
@@ -694,7 +697,8 @@ export function summary(r) {
   return `${relative(process.cwd(), r.path) || r.path}: ${(r.bytes / 1024 / 1024).toFixed(2)} MiB in one file`
     + ` (wasm ${kib(r.wasm.raw)} → ${r.wasm.encoding} ${kib(r.wasm.encoding === 'gzip' ? r.wasm.gzip : r.wasm.deflateRaw)}`
     + ` [gzip ${r.wasm.gzip} B, deflate-raw ${r.wasm.deflateRaw} B] → base64 ${kib(r.wasm.base64)};`
-    + ` picture wasm ${kib(r.picture.raw)} → base64 ${kib(r.picture.base64)}; JS ${kib(r.js)} from ${r.modules.length} modules)`;
+    + ` picture wasm ${kib(r.picture.raw)} → base64 ${kib(r.picture.base64)};`
+    + ` exercise wasm ${kib(r.exercise.raw)} → base64 ${kib(r.exercise.base64)}; JS ${kib(r.js)} from ${r.modules.length} modules)`;
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {

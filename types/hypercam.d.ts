@@ -23,6 +23,11 @@ interface HypercamApi {
   notice(): string;
   /** Resolves with the report after the next frame has drawn state string s. */
   set(s: string): Promise<any>;
+  /**
+   * Marks an answer (`q=w,x,y,z`, `euler=A,B,C`, `m=` nine numbers, `ndc=x,y,z`) to the state's
+   * exercise; resolves with the verdict (`hypercam check`'s JSON) once a frame has shown it.
+   */
+  answer(text: string): Promise<{ correct: boolean; error: number; tolerance: number; diagnosis: string | null; message: string }>;
 }
 
 interface Window {

@@ -32,9 +32,10 @@ function toPage(layout, canvas) {
  * @param {import('./host.js').Host} host
  * @param {import('./notice.js').Notice} notice
  * @param {import('./picture.js').PictureModule} pictures
+ * @param {import('./exercise.js').Exercises} exercises
  * @returns {HypercamApi}
  */
-export function api(host, notice, pictures) {
+export function api(host, notice, pictures, exercises) {
   return {
     ready: host.ready,
     get firstFrameMs() {
@@ -67,5 +68,6 @@ export function api(host, notice, pictures) {
     },
     notice: () => notice.text(),
     set: (s) => host.set(s),
+    answer: (text) => exercises.answer(text),
   };
 }

@@ -5,12 +5,14 @@
 // when), messages (the deck), keyboard, focus, pointer (drags that end), context (a lost WebGL
 // context), scale (the slide's scale), notice, corner (the corner link), mirror (screen
 // readers), actions (save, share, print), pictures (the picture module, loaded on first use),
-// motion (reduced motion) and api (window.hypercam).
+// exercises (the Exercise card and its module, loaded with the first exercise), motion
+// (reduced motion) and api (window.hypercam).
 import init from '../pkg/hypercam_web.js';
 import { Actions } from './actions.js';
 import { api } from './api.js';
 import { Context } from './context.js';
 import { Corner } from './corner.js';
+import { Exercises } from './exercise.js';
 import { Focus } from './focus.js';
 import { Host, errorText } from './host.js';
 import { Keyboard } from './keyboard.js';
@@ -47,12 +49,14 @@ const scale = new Scale(host);
 // turns that off (`window.hypercamOptions = { prefetch: false }` before the page's scripts run).
 const options = /** @type {any} */ (window).hypercamOptions || {};
 const pictures = new PictureModule(host, { prefetch: options.prefetch !== false });
-const hypercam = api(host, notice, pictures);
+const messages = new Messages(host, { notice, scale });
+const exercises = new Exercises(host, { post: (m) => messages.post(m) });
+const hypercam = api(host, notice, pictures, exercises);
 const actions = new Actions(host, { notice, share, png: hypercam.png, pictures });
 const controllers = [
   notice,
   new Location(host, notice),
-  new Messages(host, { notice, scale }),
+  messages,
   new Keyboard(host, { share, print: () => actions.print() }),
   focus,
   new Pointer(host),
@@ -63,6 +67,7 @@ const controllers = [
   share,
   actions,
   pictures,
+  exercises,
   new Motion(host),
 ];
 for (const c of controllers) c.bind();

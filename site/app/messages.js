@@ -2,7 +2,8 @@
 // The embedding page (decision 49; README, "Messages"): JSON strings with the parent window,
 // like reveal.js's. Requests `set`, `state`, `pixelRatio` are answered with a `callback` (with
 // the request's `id`); the app posts `ready`, `statechanged` (with each hash write), `key` and
-// reveal's own `triggerKey` for a deck key, `paused` and `resumed`. Anything else is ignored.
+// reveal's own `triggerKey` for a deck key, `paused` and `resumed`, and `answer` (an exercise's
+// answer marked, posted by exercise.js: `answer`, `verdict`, `state`). Anything else is ignored.
 // The page posts to '*' and listens to its parent only, comparing no origins (file:// decks).
 import { Bindings } from './events.js';
 import { errorText } from './host.js';

@@ -19,6 +19,10 @@ export class WebHandle {
   panel_mode(): string | undefined;
   /** The last frame's lesson (its lesson= name), undefined for the free camera. */
   lesson(): string | undefined;
+  /** The kind of the last frame's exercise (its ex= name), undefined without one. */
+  exercise(): string | undefined;
+  /** The page showed the exercise's answer (or marked it right): the controls and numbers come back. */
+  reveal_exercise(): void;
   /** The canonical state to share as a link: without panel=. */
   link_state(): string;
   /** The canonical state for an embed: with panel=none. */

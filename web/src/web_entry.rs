@@ -133,9 +133,7 @@ impl WebHandle {
         let corner = Some((width as f32, height as f32));
         if shared.corner != corner {
             shared.corner = corner;
-            if let Some(ctx) = &shared.ctx {
-                ctx.request_repaint();
-            }
+            shared.wake();
         }
         Ok(())
     }
@@ -191,13 +189,25 @@ impl WebHandle {
         }
     }
 
+    /// The kind of the last frame's exercise (`ex=`), undefined without one: the page then
+    /// loads the exercise module and shows its card.
+    pub fn exercise(&self) -> Option<String> {
+        self.shared.borrow().state.params.get::<hypercam_core::exercises::Exercise>().kind.map(str::to_owned)
+    }
+
+    /// The page showed the exercise's answer (*Show the answer*, or a right check): from the
+    /// next frame on, the controls and the camera's numbers are shown again.
+    pub fn reveal_exercise(&self) {
+        let mut shared = self.shared.borrow_mut();
+        shared.reveal = true;
+        shared.wake();
+    }
+
     /// Makes the app panic at its next frame, so the page's panic display can be tested.
     pub fn test_panic(&self) {
         let mut shared = self.shared.borrow_mut();
         shared.panic_requested = true;
-        if let Some(ctx) = &shared.ctx {
-            ctx.request_repaint();
-        }
+        shared.wake();
     }
 
     /// Stops the renderer (its frames and listeners); the handle's reads still answer.
@@ -210,9 +220,7 @@ impl WebHandle {
     pub fn set_reduced_motion(&self, on: bool) {
         let mut shared = self.shared.borrow_mut();
         shared.reduced_motion = on;
-        if let Some(ctx) = &shared.ctx {
-            ctx.request_repaint();
-        }
+        shared.wake();
     }
 
     /// The lesson registry as JSON, `[{name, title, summary, text, state}, ...]`: the page

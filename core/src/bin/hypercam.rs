@@ -20,7 +20,7 @@
 use std::process::ExitCode;
 
 use hypercam_core::animate::{self, Spec};
-use hypercam_core::exercises::{self, Answer, Exercise, class, sheet};
+use hypercam_core::exercises::{self, Exercise, class, sheet};
 use hypercam_core::json::Json;
 use hypercam_core::lessons::{LESSONS, find};
 use hypercam_core::presentation::Views;
@@ -412,14 +412,10 @@ fn check(args: &[String]) -> Result<(), Failure> {
         return Err(Failure::Usage("check takes a STATE and an ANSWER (q=w,x,y,z, euler=A,B,C, m=... or ndc=x,y,z), or --csv FILE".to_owned()));
     };
     let state = parse_state(state)?;
-    let posed = state
-        .params
-        .get::<Exercise>()
-        .posed()
-        .map_err(|e| Failure::State(e.to_string()))?
-        .ok_or_else(|| Failure::State(format!("ex: the state has no exercise (ex=KIND: {})", exercises::NAMES.join(", "))))?;
-    let answer = Answer::parse(answer).map_err(|e| Failure::Answer(e.to_string()))?;
-    let verdict = exercises::check(&posed, &answer).map_err(|e| Failure::Answer(e.to_string()))?;
+    let verdict = exercises::mark_answer(&state, answer).map_err(|e| match e {
+        exercises::Unmarkable::State(m) => Failure::State(m),
+        exercises::Unmarkable::Answer(m) => Failure::Answer(m),
+    })?;
     println!("{}", verdict.to_json().to_text());
     if verdict.correct { Ok(()) } else { Err(Failure::Wrong) }
 }

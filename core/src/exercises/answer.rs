@@ -20,6 +20,17 @@ pub enum Form {
 }
 
 impl Form {
+    /// The field's name before `=` (`q`, `euler`, `m`, `ndc`).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Form::Quat => "q",
+            Form::Euler => "euler",
+            Form::Matrix => "m",
+            Form::Ndc => "ndc",
+        }
+    }
+
     /// The ANSWER syntax of the form, for the messages.
     #[must_use]
     pub fn syntax(self) -> &'static str {
@@ -62,6 +73,16 @@ impl Answer {
         }
     }
 
+    /// Its numbers as typed, in the ANSWER syntax's order.
+    #[must_use]
+    pub fn numbers(&self) -> &[f64] {
+        match self {
+            Answer::Quat(c) => c,
+            Answer::Euler(c) | Answer::Ndc(c) => c,
+            Answer::Matrix(c) => c,
+        }
+    }
+
     /// Parses `q=…`, `euler=…`, `m=…` or `ndc=…`; the error names the field (a missing or extra
     /// number, a non-number, NaN, infinity).
     pub fn parse(text: &str) -> Result<Answer, StateError> {
@@ -83,12 +104,7 @@ impl Answer {
 impl std::fmt::Display for Answer {
     /// The ANSWER syntax, numbers in their shortest exact form.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Answer::Quat(c) => write!(f, "q={}", list(c)),
-            Answer::Euler(c) => write!(f, "euler={}", list(c)),
-            Answer::Matrix(c) => write!(f, "m={}", list(c)),
-            Answer::Ndc(c) => write!(f, "ndc={}", list(c)),
-        }
+        write!(f, "{}={}", self.form().name(), list(self.numbers()))
     }
 }
 

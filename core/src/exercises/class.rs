@@ -11,7 +11,7 @@
 use std::collections::BTreeMap;
 
 use super::draw::seed_for;
-use super::{Answer, Exercise, MAX_SEED, csv, sheet};
+use super::{Exercise, MAX_SEED, csv, sheet};
 use crate::exact::format;
 use crate::state::State;
 
@@ -75,12 +75,13 @@ fn own_exercise(student: &str, state: &State) -> bool {
 fn mark_row(student: &str, state: &str, answer: &str, for_roster: bool) -> [String; 3] {
     let unreadable = || ["false".to_owned(), String::new(), "unreadable".to_owned()];
     let Ok(parsed) = State::parse(state) else { return unreadable() };
-    let Ok(Some(posed)) = parsed.state.params.get::<Exercise>().posed() else { return unreadable() };
+    if super::posed_of(&parsed.state).is_err() {
+        return unreadable();
+    }
     if for_roster && !own_exercise(student, &parsed.state) {
         return ["false".to_owned(), String::new(), "wrong_exercise".to_owned()];
     }
-    let Ok(answer) = Answer::parse(answer) else { return unreadable() };
-    let Ok(v) = super::check(&posed, &answer) else { return unreadable() };
+    let Ok(v) = super::mark_answer(&parsed.state, answer) else { return unreadable() };
     let diagnosis = v.diagnosis.unwrap_or(if v.correct { "" } else { "none" });
     [v.correct.to_string(), format(v.error), diagnosis.to_owned()]
 }
@@ -127,7 +128,7 @@ mod tests {
     fn a_class_is_marked_row_by_row_and_goes_on_past_a_bad_row() {
         let own = sheet::make(&[find("quat").unwrap()], 1, 2, Some("Ada"));
         let right = answer_of(&own[0].state);
-        let Answer::Quat([w, x, y, z]) = Answer::parse(&right).unwrap() else { panic!() };
+        let crate::exercises::Answer::Quat([w, x, y, z]) = crate::exercises::Answer::parse(&right).unwrap() else { panic!() };
         let text = format!(
             "student,state,answer,seat\nAda,{},\"{right}\",A1\nAda,{},\"q={x},{y},{z},{w}\",A1\nBob,ex=quat,q=1,B2\nCy,ex=nope,q=1,0,0,0,C3\n",
             own[0].state, own[0].state

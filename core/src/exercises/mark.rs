@@ -50,9 +50,25 @@ pub struct Verdict {
     /// answer that matches no known mistake (the message says how far it is).
     pub diagnosis: Option<&'static str>,
     pub message: String,
+    /// The message without the sentence that gives the right answer away (a mistake's verdict
+    /// names it): what the page says while the answer is not to be shown. Not in the JSON.
+    pub message_without_answer: String,
 }
 
+/// Where a mistake's verdict gives the right answer: the page leaves out from here to the
+/// sentence's end while the answer is not to be shown.
+const REVEAL: &str = " The right answer is ";
+
 impl Verdict {
+    /// A verdict whose `message` is `message` then `note` (a sentence about the givens).
+    fn new(correct: bool, error: f64, tolerance: f64, diagnosis: Option<&'static str>, message: &str, note: &str) -> Verdict {
+        let without = match message.find(REVEAL) {
+            Some(i) => &message[..i],
+            None => message,
+        };
+        Verdict { correct, error, tolerance, diagnosis, message: format!("{message}{note}"), message_without_answer: format!("{without}{note}") }
+    }
+
     /// `{"correct", "error", "tolerance", "diagnosis", "message"}`.
     #[must_use]
     pub fn to_json(&self) -> Json {
@@ -135,17 +151,12 @@ pub fn check(posed: &Posed, answer: &Answer) -> Result<Verdict, StateError> {
     let note = kind.note(g).map(|n| format!(" {n}")).unwrap_or_default();
     let Some((s, off)) = rotation(answer, g) else {
         let what = if answer.form() == Form::Matrix { "is not a rotation matrix (its determinant is not positive)" } else { "is zero" };
-        return Ok(Verdict {
-            correct: false,
-            error: 180.0,
-            tolerance: tol,
-            diagnosis: Some(if answer.form() == Form::Matrix { "not_rotation" } else { "not_unit" }),
-            message: format!("Your answer {what}: it is no rotation.{note}"),
-        });
+        let diagnosis = if answer.form() == Form::Matrix { "not_rotation" } else { "not_unit" };
+        return Ok(Verdict::new(false, 180.0, tol, Some(diagnosis), &format!("Your answer {what}: it is no rotation."), &note));
     };
     let error = if kind.sign_free() { rotation_deg(s, r) } else { signed_deg(s, r) };
     let unit = off.abs() <= UNIT_SLACK;
-    let verdict = |correct, diagnosis, message: String| Verdict { correct, error, tolerance: tol, diagnosis, message: message + &note };
+    let verdict = |correct, diagnosis, message: String| Verdict::new(correct, error, tol, diagnosis, &message, &note);
 
     if unit && error <= tol {
         let negated = answer.form() == Form::Quat && quat::dot(s, r) < 0.0;
@@ -172,7 +183,7 @@ pub fn check(posed: &Posed, answer: &Answer) -> Result<Verdict, StateError> {
             continue; // this mistake gives the right answer for these givens: not a mistake here
         }
         if rotation_deg(s, m) <= tol {
-            return Ok(verdict(false, Some(mistake.name), format!("{} The right answer is {right}.", mistake.sentence)));
+            return Ok(verdict(false, Some(mistake.name), format!("{}{REVEAL}{right}.", mistake.sentence)));
         }
     }
     if !unit {
@@ -201,14 +212,14 @@ fn check_point(posed: &Posed, answer: &Answer) -> Verdict {
     let right = kind.answer(g);
     let (r, s) = (point(&right).unwrap_or_default(), point(answer).unwrap_or_default());
     let error = s.distance(r);
-    let verdict = |correct, diagnosis, message: String| Verdict { correct, error, tolerance: tol, diagnosis, message };
+    let verdict = |correct, diagnosis, message: String| Verdict::new(correct, error, tol, diagnosis, &message, "");
     if error <= tol {
         return verdict(true, None, "Right.".to_owned());
     }
     for (mistake, wrong) in kind.mistakes(g) {
         let Some(m) = point(&wrong) else { continue };
         if m.distance(r) > tol && s.distance(m) <= tol {
-            return verdict(false, Some(mistake.name), format!("{} The right answer is {right}.", mistake.sentence));
+            return verdict(false, Some(mistake.name), format!("{}{REVEAL}{right}.", mistake.sentence));
         }
     }
     let off: Vec<&str> = ["x", "y", "z"].into_iter().zip((s - r).to_array()).filter(|(_, d)| d.abs() > tol / 3f64.sqrt()).map(|(n, _)| n).collect();

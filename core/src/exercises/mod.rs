@@ -27,7 +27,7 @@ pub use givens::Givens;
 pub use mark::{Verdict, check};
 
 use crate::json::Json;
-use crate::state::StateError;
+use crate::state::{State, StateError};
 
 /// A mistake a student makes with this material, and the sentence that names it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -182,6 +182,33 @@ impl Posed {
         self.kind.answer(&self.givens).to_string()
     }
 
+    /// The rotation `answer` stands for, unit length, its Euler angles read in the exercise's
+    /// order (the page turns the camera to a checked answer); `None` for a point (`ndc=`) and
+    /// for numbers that are no rotation (a zero quaternion).
+    #[must_use]
+    pub fn rotation_of(&self, answer: &Answer) -> Option<glam::DQuat> {
+        if answer.form() == Form::Ndc {
+            return None;
+        }
+        mark::rotation(answer, &self.givens).map(|(q, _)| q)
+    }
+
+    /// The names of the answer's numbers, in the order the ANSWER syntax takes them: `w x y z`,
+    /// the exercise's three axes in its order (`about Z (°)` first for ZYX), the matrix's `m11`…`m33`,
+    /// or the point's `x y z`. The page labels its answer fields with them.
+    #[must_use]
+    pub fn fields(&self) -> Vec<String> {
+        match self.kind.form() {
+            Form::Quat => ["w", "x", "y", "z"].map(str::to_owned).to_vec(),
+            Form::Euler => {
+                let axes = self.givens.order.unwrap_or_default().axes();
+                axes.iter().map(|a| format!("about {} (°)", a.letter())).collect()
+            }
+            Form::Matrix => (1..=3).flat_map(|r| (1..=3).map(move |c| format!("m{r}{c}"))).collect(),
+            Form::Ndc => ["x", "y", "z"].map(str::to_owned).to_vec(),
+        }
+    }
+
     /// `hypercam inspect`'s `exercise` object: `kind`, `question`, `givens`, `answer` (ANSWER
     /// syntax), `tolerance`.
     #[must_use]
@@ -194,6 +221,43 @@ impl Posed {
             ("tolerance", Json::Num(self.tolerance)),
         ])
     }
+}
+
+/// Why an answer to a state's exercise cannot be marked: the CLI's exit 2, the page's error.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Unmarkable {
+    /// The state has no exercise, or givens that together are none (the message names the key).
+    State(String),
+    /// The answer cannot be read, or is of another form than the exercise's (the message names
+    /// the field).
+    Answer(String),
+}
+
+impl std::fmt::Display for Unmarkable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Unmarkable::State(m) | Unmarkable::Answer(m) => f.write_str(m),
+        }
+    }
+}
+
+/// The exercise of `state`, posed; an error naming the key when it has none or it is no
+/// exercise.
+pub fn posed_of(state: &State) -> Result<Posed, String> {
+    state
+        .params
+        .get::<Exercise>()
+        .posed()
+        .map_err(|e| e.to_string())?
+        .ok_or_else(|| format!("ex: the state has no exercise (ex=KIND: {})", NAMES.join(", ")))
+}
+
+/// Marks `answer` (the ANSWER syntax: `q=w,x,y,z`, `euler=A,B,C`, `m=` nine numbers, `ndc=x,y,z`)
+/// to the exercise of `state`: one way for the CLI's `check`, a class's CSV and the page.
+pub fn mark_answer(state: &State, answer: &str) -> Result<Verdict, Unmarkable> {
+    let posed = posed_of(state).map_err(Unmarkable::State)?;
+    let answer = Answer::parse(answer).map_err(|e| Unmarkable::Answer(e.to_string()))?;
+    check(&posed, &answer).map_err(|e| Unmarkable::Answer(e.to_string()))
 }
 
 #[cfg(test)]

@@ -149,6 +149,10 @@ fn each_mistake_is_named_for_nearly_every_seed() {
                 }
                 let v = check(&p, &wrong).unwrap();
                 assert!(!v.correct, "{} seed {seed}: the {name} answer {wrong} is marked right", kind.name());
+                // What the page says while the answer is hidden names the mistake, not the answer.
+                let right_text = p.answer_text();
+                assert_eq!(v.message.replacen(&format!(" The right answer is {right_text}."), "", 1), v.message_without_answer);
+                assert!(!v.message_without_answer.contains(&right_text), "{} seed {seed}: {v:?}", kind.name());
                 if v.diagnosis == Some(name) {
                     named += 1;
                 } else if v.diagnosis.is_some_and(|d| names[..i].contains(&d)) {
@@ -363,6 +367,46 @@ proptest! {
         for (_, wrong) in kind.mistakes(&p.givens) {
             let v = check(&p, &wrong).unwrap();
             prop_assert!(v.error.is_finite() && !v.message.is_empty());
+        }
+    }
+}
+
+#[test]
+fn one_way_from_a_state_and_a_typed_answer_to_a_verdict() {
+    let state = |s: &str| State::parse(s).unwrap().state;
+    let v = super::mark_answer(&state("ex=quat&seed=2"), &posed("ex=quat&seed=2").answer_text()).unwrap();
+    assert!(v.correct);
+    assert_eq!(v.message, v.message_without_answer, "a right verdict gives nothing away: it says right");
+    let e = |s: &str, a: &str| super::mark_answer(&state(s), a).unwrap_err();
+    assert!(matches!(e("", "q=1,0,0,0"), super::Unmarkable::State(m) if m.starts_with("ex: the state has no exercise")));
+    assert!(matches!(e("ex=quat", "q=1,0"), super::Unmarkable::Answer(m) if m.starts_with("q: ")));
+    assert!(matches!(e("ex=quat", "m=1,0,0,0,1,0,0,0,1"), super::Unmarkable::Answer(m) if m.starts_with("answer: ")));
+    assert!(matches!(e("ex=ndc&ex_near=5&ex_far=2", "ndc=0,0,0"), super::Unmarkable::State(_)));
+}
+
+#[test]
+fn an_answer_s_fields_are_named_in_the_order_typed_and_its_rotation_is_the_marked_one() {
+    let p = posed("ex=euler&ex_order=zyx");
+    assert_eq!(p.fields(), ["about Z (°)", "about Y (°)", "about X (°)"]);
+    assert_eq!(posed("ex=quat").fields(), ["w", "x", "y", "z"]);
+    assert_eq!(posed("ex=matrix").fields().len(), 9);
+    assert_eq!(posed("ex=ndc").fields(), ["x", "y", "z"]);
+    for kind in KINDS {
+        for seed in 1..=SEEDS {
+            let p = posed(&format!("ex={}&seed={seed}", kind.name()));
+            let right = kind.answer(&p.givens);
+            assert_eq!(right.numbers().len(), p.fields().len(), "{} seed {seed}", kind.name());
+            assert_eq!(Answer::parse(&right.to_string()), Ok(right));
+            match p.rotation_of(&right) {
+                // The rotation the marking measures from: the right one is 0° from itself.
+                Some(q) => {
+                    assert!((q.length() - 1.0).abs() < 1e-12, "{} seed {seed}: unit", kind.name());
+                    if kind.form() == Form::Quat {
+                        assert!(check(&p, &Answer::quat(q)).unwrap().error < 1e-9, "{} seed {seed}", kind.name());
+                    }
+                }
+                None => assert_eq!(kind.form(), Form::Ndc),
+            }
         }
     }
 }

@@ -2,10 +2,11 @@
 // app from another, as in a lecture: the deck on http://localhost:P1, the app on
 // http://127.0.0.1:P2 (a cross-site iframe in its own process). The deck's keys work on
 // load, after a drag and with the app arriving late; fragments drive the app; a drag
-// released outside the iframe ends; Esc and Tab leave the app; the messages are answered.
+// released outside the iframe ends; Esc and Tab leave the app; the messages are answered; an
+// exercise set in a slide posts each answer's verdict to the deck.
 import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
-import { launchTwoSites, lessonRegistry, settle } from '../support/helpers.mjs';
+import { cliJson, launchTwoSites, lessonRegistry, qmul, settle } from '../support/helpers.mjs';
 
 const LESSONS = lessonRegistry();
 const slideOf = (name) => 1 + LESSONS.findIndex((l) => l.name === name); // slide 0 is the title
@@ -285,6 +286,33 @@ describe('the example deck, embedding the app from another site', () => {
     from = await receivedCount(page);
     await page.keyboard.press('ArrowLeft'); // hides the first fragment: the iframe's own state
     await expectState('lock', [30, -90, 0]);
+    assert.deepEqual(page.consoleErrors, []);
+    await page.close();
+  });
+
+  test('an exercise in a slide: the deck sets it, the app marks an answer, and the deck hears the verdict', async () => {
+    const page = await openDeck(b, '', `#/${slideOf('algebra')}`);
+    const frame = await appFrame(page, b, 'algebra');
+    const exercise = 'ex=product&seed=2&panel=none';
+    let from = await receivedCount(page);
+    await postToApp(page, JSON.stringify({ namespace: 'hypercam', method: 'set', args: [exercise], id: 'ex' }));
+    const set = await waitMessage(page, from, (m) => m.eventName === 'callback' && m.id === 'ex');
+    assert.equal(set.result, exercise);
+    const { givens, answer } = cliJson('inspect', exercise).exercise;
+    // A wrong answer (q2·q1), then the right one: each arrives with its verdict and the state.
+    for (const [q, correct, diagnosis] of [[qmul(givens.q2, givens.q1), false, 'product_order'], [qmul(givens.q1, givens.q2), true, null]]) {
+      const text = `q=${q.join(',')}`;
+      from = await receivedCount(page);
+      const verdict = await frame.evaluate((a) => window.hypercam.answer(a), text);
+      const heard = await waitMessage(page, from, (m) => m.eventName === 'answer');
+      assert.equal(heard.answer, text);
+      assert.deepEqual(heard.verdict, verdict, 'the deck hears the verdict answer() resolved with');
+      assert.equal(heard.verdict.correct, correct);
+      assert.equal(heard.verdict.diagnosis, diagnosis);
+      assert.equal(heard.state, await frame.evaluate(() => window.hypercam.canonical()));
+      assert.match(heard.state, /ex=product&seed=2&/);
+    }
+    assert.match(answer, /^q=/);
     assert.deepEqual(page.consoleErrors, []);
     await page.close();
   });

@@ -41,6 +41,8 @@ impl HypercamApp {
             PanelMode::None => {}
         }
         self.help(ctx);
+        // Shown or not, `numbers()` and the mirror read the rows.
+        frame.set_hidden(self.controls.exercise.hides(&self.state));
         if self.state != before && self.drag.map(|d| d.target) != Some(crate::input::drag::Target::Camera) {
             self.record_trail();
         }
@@ -64,6 +66,7 @@ impl HypercamApp {
                 ui.ctx().request_repaint();
                 frame.remake(&self.state, self.lessons.rows(&self.state));
             }
+            frame.set_hidden(self.controls.exercise.hides(&self.state));
             numbers::show(ui, frame.rows(), self.state.presentation.theme.palette());
         });
     }

@@ -16,12 +16,14 @@ pub(super) struct FrameReport {
     pub(super) report: Report,
     /// The rows the state's lesson adds to the numbers.
     lesson_rows: Option<RowsFn>,
+    /// Whether an exercise keeps the camera's numbers back (its answer not to be shown yet).
+    hidden: bool,
     rows: Option<Vec<(String, String)>>,
 }
 
 impl FrameReport {
     pub(super) fn new(state: &State, lesson_rows: Option<RowsFn>) -> FrameReport {
-        FrameReport { state: state.clone(), report: Report::new(state), lesson_rows, rows: None }
+        FrameReport { state: state.clone(), report: Report::new(state), lesson_rows, hidden: false, rows: None }
     }
 
     /// The controls changed the state: its report again (and its rows, when asked for).
@@ -29,9 +31,18 @@ impl FrameReport {
         *self = FrameReport::new(state, lesson_rows);
     }
 
+    /// Whether the state's exercise keeps the camera's numbers back
+    /// ([`crate::panel::exercise::ExerciseGate::hides`]): its rows replace them.
+    pub(super) fn set_hidden(&mut self, hidden: bool) {
+        if self.hidden != hidden {
+            self.hidden = hidden;
+            self.rows = None;
+        }
+    }
+
     pub(super) fn rows(&mut self) -> &[(String, String)] {
         if self.rows.is_none() {
-            self.rows = Some(numbers::rows(&self.report, &self.state, self.lesson_rows));
+            self.rows = Some(self.make_rows());
         }
         self.rows.as_deref().unwrap_or_default()
     }
@@ -40,8 +51,15 @@ impl FrameReport {
     pub(super) fn rows_or_make(&self) -> std::borrow::Cow<'_, [(String, String)]> {
         match &self.rows {
             Some(rows) => std::borrow::Cow::Borrowed(rows),
-            None => std::borrow::Cow::Owned(numbers::rows(&self.report, &self.state, self.lesson_rows)),
+            None => std::borrow::Cow::Owned(self.make_rows()),
         }
+    }
+
+    fn make_rows(&self) -> Vec<(String, String)> {
+        if self.hidden {
+            return crate::panel::exercise::ExerciseGate::rows(&self.state);
+        }
+        numbers::rows(&self.report, &self.state, self.lesson_rows)
     }
 
     /// The report's JSON text (`state()`).

@@ -18,7 +18,8 @@ const TRAIL_LEN: usize = 48;
 const TRAIL_STEP: f64 = 0.02;
 
 impl HypercamApp {
-    /// A state the page gave (`set()`, a hash change), parsed once where it was given.
+    /// A state the page gave (`set()`, a hash change), parsed once where it was given, then
+    /// whether its exercise's answer may now be shown.
     pub(super) fn given(&mut self) {
         let pending = self.shared.borrow_mut().pending.take();
         if let Some(parsed) = pending {
@@ -26,6 +27,10 @@ impl HypercamApp {
             self.drag = None;
             self.lessons.end_drags();
             self.apply(Ok(parsed), "state given");
+        }
+        // After the state given before it: the page's answer was to that state's exercise.
+        if std::mem::take(&mut self.shared.borrow_mut().reveal) {
+            self.controls.exercise.reveal(&self.state);
         }
     }
 

@@ -72,6 +72,9 @@ pub struct Shared {
     pub on_frame: Option<FrameListener>,
     /// The notice shown to the user (e.g. a bad URL hash), empty when none.
     pub notice: String,
+    /// The page showed the answer of the exercise (or marked it right): the next frame's
+    /// controls and numbers stop keeping it back.
+    pub reveal: bool,
     /// A state to apply at the next frame (from `set()` or a hash change), parsed once, when
     /// it was given.
     pub pending: Option<Parsed>,
@@ -101,6 +104,11 @@ impl Shared {
     /// Queues a parsed state and asks for a frame.
     pub fn request(&mut self, state: Parsed) {
         self.pending = Some(state);
+        self.wake();
+    }
+
+    /// Asks for a frame (once the app has started).
+    pub fn wake(&self) {
         if let Some(ctx) = &self.ctx {
             ctx.request_repaint();
         }

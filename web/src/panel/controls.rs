@@ -32,6 +32,8 @@ pub struct Controls {
     /// What the user asked the page to do this frame (a button here or a key); the app hands
     /// them to the page after the frame.
     pub requested: Vec<PageAction>,
+    /// Whether the state's exercise, if it has one, may show its answer yet.
+    pub exercise: crate::panel::exercise::ExerciseGate,
 }
 
 impl Controls {
@@ -70,6 +72,12 @@ impl Controls {
                 self.requested.push(PageAction::Share);
             }
         });
+        if self.exercise.hides(state) {
+            // Until the answer may be shown, the rest would give it away (a rotation model
+            // converts the givens): the state string alone stays; the page's Exercise card asks.
+            replaced |= self.state_string(ui, state);
+            return replaced;
+        }
         replaced |= self.lessons(ui, state, report, lessons);
         replaced |= self.state_string(ui, state);
         ui.separator();

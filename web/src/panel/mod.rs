@@ -1,5 +1,6 @@
 //! The side panel (or the drawer, or the bottom panel): the controls, which edit the state,
-//! and the numbers of the state after them.
+//! and the numbers of the state after them; an exercise's section among them.
 
 pub mod controls;
+pub mod exercise;
 pub mod numbers;

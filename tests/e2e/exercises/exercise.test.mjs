@@ -1,0 +1,167 @@
+// An exercise in the page (issue 21): its card asks the question and shows no answer before it
+// is asked for (nor do the numbers, the mirror or state()); an answer typed in the card's
+// fields and *Check*ed, or given to `hypercam.answer()`, is marked as `hypercam check` marks it
+// (right, −q, and each mistake of the kind named, without the right answer until it may be
+// shown); *Show the answer* shows it and `answers=hidden` has no such button; a bad answer is
+// refused naming the field and loses nothing; the exercise module is fetched only with an
+// exercise, once. The right answers and the mistakes' answers are computed here from first
+// principles (the Hamilton product of the givens `hypercam inspect` reports), not read from the app.
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { after, before, test } from 'node:test';
+import { CLI, cliJson, launch, qconj, qmul, set, settle } from '../support/helpers.mjs';
+
+const PRODUCT = 'ex=product&seed=2';
+const AXISANGLE = 'ex=axisangle&seed=2';
+
+/** `hypercam check STATE ANSWER`'s verdict (exit 0 right, 1 wrong). */
+function cliCheck(state, answer) {
+  const run = spawnSync(CLI, ['check', state, answer], { encoding: 'utf8' });
+  assert.ok(run.status === 0 || run.status === 1, `hypercam check ${state} ${answer}: ${run.stderr}`);
+  return JSON.parse(run.stdout);
+}
+
+/**
+ * The page's verdict is the CLI's: the same words, and the same error but in its last digits
+ * (the wasm's acos is Rust's own, the CLI's the C library's: they may round apart by an ulp).
+ */
+function sameVerdict(page, cli) {
+  assert.deepEqual({ ...page, error: 0 }, { ...cli, error: 0 }, 'the CLI\'s verdict');
+  assert.ok(Math.abs(page.error - cli.error) <= 1e-9 * Math.max(1, cli.error), `error ${page.error} against the CLI's ${cli.error}`);
+}
+
+const qText = (q) => `q=${q.join(',')}`;
+const text = (page, selector) => page.evaluate((s) => document.querySelector(s).textContent, selector);
+const shown = (page, selector) => page.evaluate((s) => !document.querySelector(s).closest('[hidden]'), selector);
+const labels = async (page) => (await page.evaluate(() => window.hypercam.numbers())).map(([l]) => l);
+const moduleRequests = (page) => page.requests.filter((u) => /\/pkg\/hypercam_exercise(_bg\.wasm|\.js)$/.test(new URL(u).pathname));
+/** Waits for the card to show the exercise of `state` (the module poses it after the frame). */
+const cardOf = (page, question) => page.waitForFunction((q) => document.getElementById('exercise-question').textContent === q, question, { timeout: 60_000, polling: 50 });
+
+let browser;
+let page;
+before(async () => {
+  browser = await launch();
+  page = await browser.newPage(PRODUCT);
+  await cardOf(page, cliJson('inspect', PRODUCT).exercise.question);
+  await settle(page);
+});
+after(async () => {
+  await browser?.close();
+});
+
+test('the card asks the question, each field labelled, and no answer is shown anywhere before it is asked for', async () => {
+  const { exercise } = cliJson('inspect', PRODUCT);
+  assert.equal(await text(page, '#exercise-question'), exercise.question);
+  assert.ok(await shown(page, '#exercise-check'));
+  assert.ok(await shown(page, '#exercise-show'));
+  assert.equal(await shown(page, '#exercise-answer'), false);
+  const fields = await page.evaluate(() => [...document.querySelectorAll('#exercise-fields input')].map((i) => /** @type {HTMLInputElement} */ (i).labels[0].textContent));
+  assert.deepEqual(fields, ['w', 'x', 'y', 'z']);
+  // The numbers panel (and so the mirror) keeps the camera's numbers back.
+  assert.deepEqual(await labels(page), ['exercise']);
+  // The right answer's numbers, as the CLI prints them, are nowhere in the page's text, the
+  // numbers or the report.
+  const everywhere = await page.evaluate(() => document.body.innerText + JSON.stringify(window.hypercam.numbers()) + JSON.stringify(window.hypercam.state()));
+  for (const v of exercise.answer.slice(2).split(',')) {
+    if (!['0', '1', '-1', '0.5', '-0.5'].includes(v)) assert.ok(!everywhere.includes(v), `${v} of the answer is not shown`);
+  }
+  assert.equal(moduleRequests(page).length, 2, 'the exercise module: its glue and its wasm, once each');
+  assert.deepEqual(page.consoleErrors, []);
+});
+
+test('answer(): right, −q (the sign matters in a product), and each mistake of the product named, as hypercam check marks them', async () => {
+  const { givens, answer: right } = cliJson('inspect', PRODUCT).exercise;
+  const q = qmul(givens.q1, givens.q2);
+  const [w, x, y, z] = q;
+  const cases = [
+    [q.map((v) => -v), false, 'negated'],
+    [qmul(givens.q2, givens.q1), false, 'product_order'],
+    [qconj(q), false, 'conjugate'],
+    [[x, y, z, w], false, 'scalar_last'],
+  ];
+  for (const [a, correct, diagnosis] of cases) {
+    const answer = qText(a);
+    const verdict = await page.evaluate((a) => window.hypercam.answer(a), answer);
+    assert.equal(verdict.correct, correct, `${answer}: ${verdict.message}`);
+    assert.equal(verdict.diagnosis, diagnosis, `${answer}: ${verdict.message}`);
+    sameVerdict(verdict, cliCheck(PRODUCT, answer));
+    // The card says it (its live region reads it out) but stops before the right answer that
+    // a mistake's message names; the fields hold the answer given.
+    const said = await text(page, '#exercise-verdict');
+    assert.equal(said, verdict.message.split(' The right answer is ')[0]);
+    assert.ok(!said.includes(right));
+    const typed = await page.evaluate(() => [...document.querySelectorAll('#exercise-fields input')].map((i) => /** @type {HTMLInputElement} */ (i).value));
+    assert.deepEqual(typed, answer.slice(2).split(','));
+    assert.deepEqual(await labels(page), ['exercise'], 'still no numbers');
+  }
+  // The camera is the last answer: the views draw the student's answer.
+  const camera = (await page.evaluate(() => window.hypercam.state())).q;
+  const dot = camera.reduce((s, v, i) => s + v * [x, y, z, w][i], 0) / Math.hypot(x, y, z, w);
+  assert.ok(Math.abs(Math.abs(dot) - 1) < 1e-9, `the camera turned to the answer: ${camera}`);
+});
+
+test('a right answer shows the answer, and the numbers come back', async () => {
+  const { answer } = cliJson('inspect', PRODUCT).exercise;
+  const verdict = await page.evaluate((a) => window.hypercam.answer(a), answer);
+  assert.equal(verdict.correct, true);
+  assert.equal(await text(page, '#exercise-verdict'), verdict.message);
+  assert.equal(await text(page, '#exercise-answer'), `The answer: ${answer}`);
+  assert.ok(await shown(page, '#exercise-answer'));
+  await settle(page);
+  assert.ok((await labels(page)).includes('q [w x y z]'), 'the camera\'s numbers are back');
+});
+
+test('typing in the card: a bad number is refused naming it and the exercise is kept; then −q, right as well', async () => {
+  const { exercise } = cliJson('inspect', AXISANGLE);
+  await set(page, AXISANGLE);
+  await cardOf(page, exercise.question);
+  assert.deepEqual(await labels(page), ['exercise'], 'another exercise: its answer is kept back again');
+  const minus = exercise.answer.slice(2).split(',').map((v) => String(-Number(v)));
+  for (const [i, v] of ['x', ...minus.slice(1)].entries()) await page.fill(`#exercise-field-${i + 1}`, v);
+  await page.click('#exercise-check');
+  await page.waitForFunction(() => document.getElementById('exercise-verdict').textContent !== '');
+  assert.match(await text(page, '#exercise-verdict'), /^Not marked: q: 'x' is not a finite number/);
+  assert.equal(await page.evaluate(() => window.hypercam.canonical()), AXISANGLE, 'the exercise is kept');
+  // Enter in a field checks as well.
+  await page.fill('#exercise-field-1', minus[0]);
+  await page.press('#exercise-field-1', 'Enter');
+  const cli = cliCheck(AXISANGLE, `q=${minus.join(',')}`);
+  assert.equal(cli.diagnosis, 'negated');
+  assert.equal(cli.correct, true);
+  await page.waitForFunction((m) => document.getElementById('exercise-verdict').textContent === m, cli.message);
+  assert.equal(await text(page, '#exercise-answer'), `The answer: ${exercise.answer}`);
+  assert.deepEqual(page.consoleErrors, []);
+});
+
+test('Show the answer shows it; answers=hidden has no such button; a bad answer() names the field', async () => {
+  await set(page, '');
+  await set(page, PRODUCT);
+  await cardOf(page, cliJson('inspect', PRODUCT).exercise.question);
+  await page.click('#exercise-show');
+  assert.equal(await text(page, '#exercise-answer'), `The answer: ${cliJson('inspect', PRODUCT).exercise.answer}`);
+  await settle(page);
+  assert.ok((await labels(page)).includes('q [w x y z]'), 'the numbers are back');
+
+  const hidden = `${PRODUCT}&answers=hidden`;
+  await set(page, hidden);
+  await page.waitForFunction(() => document.getElementById('exercise-show').hidden);
+  assert.equal(await shown(page, '#exercise-answer'), false);
+
+  const error = await page.evaluate(() => window.hypercam.answer('q=1,0,0').then(() => 'resolved', (e) => e.message));
+  assert.match(error, /^answer\(\): q: /);
+  assert.equal(await page.evaluate(() => window.hypercam.canonical()), hidden, 'nothing changed');
+  await set(page, '');
+  await page.waitForFunction(() => document.getElementById('exercise').hidden, null, { timeout: 10_000 });
+  const none = await page.evaluate(() => window.hypercam.answer('q=1,0,0,0').then(() => 'resolved', (e) => e.message));
+  assert.match(none, /ex: the state has no exercise/);
+  assert.deepEqual(page.consoleErrors, []);
+});
+
+test('a first view without an exercise fetches no exercise module', async () => {
+  const plain = await browser.newPage('');
+  await settle(plain);
+  assert.deepEqual(moduleRequests(plain), []);
+  assert.ok(await plain.evaluate(() => document.getElementById('exercise').hidden));
+  await plain.close();
+});
