@@ -180,6 +180,24 @@ describe('hypercam.html from file://, offline', () => {
     await page.close();
   });
 
+  test('an exercise offline: the card poses it from the inlined exercise module and answer() marks it as hypercam check does', async () => {
+    const state = 'ex=quat&seed=3';
+    const { exercise } = cliJson('inspect', state);
+    const page = await b.open(`${url}#${state}`);
+    await drawn(page);
+    await page.waitForFunction((q) => document.getElementById('exercise-question').textContent === q, exercise.question, { timeout: 30_000 });
+    const verdict = await page.evaluate((a) => window.hypercam.answer(a), exercise.answer);
+    assert.equal(verdict.correct, true, verdict.message);
+    assert.equal(await page.evaluate(() => document.getElementById('exercise-answer').textContent), `The answer: ${exercise.answer}`);
+    const wrong = await page.evaluate(() => window.hypercam.answer('q=1,0,0,0'));
+    assert.equal(wrong.correct, false);
+    assert.deepEqual(page.consoleErrors, []);
+    assert.deepEqual(await page.evaluate(() => window.__violations), []);
+    assert.deepEqual(outside(page, [url]), [], 'the exercise module is in the file');
+    assert.deepEqual(b.blocked, []);
+    await page.close();
+  });
+
   test('its CSP: hashes, no \'self\', nothing to connect to, no violation (and one when it is broken)', async () => {
     const page = await b.open(`${url}#lesson=doublecover&q=0.5,0.5,0.5,0.5&panel=closed`);
     await drawn(page);
