@@ -29,6 +29,12 @@ impl Json {
         Json::Arr(xs.iter().map(|x| Json::Num(*x)).collect())
     }
 
+    /// An array of strings.
+    #[must_use]
+    pub fn strs(xs: impl IntoIterator<Item = String>) -> Json {
+        Json::Arr(xs.into_iter().map(Json::Str).collect())
+    }
+
     /// A matrix as an array of rows.
     #[must_use]
     pub fn rows<const N: usize>(rows: &[[f64; N]]) -> Json {

@@ -1,7 +1,7 @@
 // @ts-check
 // The Exercise card (issue 21, decision 84): when the state has an exercise (`ex=KIND`), its
-// question, one labelled field per number of the answer, *Check*, *Show the answer* (which
-// `answers=hidden` removes) and *New exercise*, in HTML over the views, so every field is a
+// question, one labelled field per number of the answer, *Check*, hints one at a time, *Show
+// the answer* (which `answers=hidden` removes) and *New exercise*, in HTML over the views, so every field is a
 // real input (a phone's keyboard, a screen reader, the browser's own undo) and the verdict is
 // read out by its live region. The kinds and the marking are the exercise module's (web/exercise,
 // a wasm module of its own, fetched the first time a state has an exercise: the first view
@@ -45,6 +45,7 @@ export class Exercises {
       e.preventDefault(); // no navigation (form-action 'none'): Enter in a field checks
       this.answer(this.#typed()).catch(() => {}); // said in the card
     });
+    b.listen($('exercise-hint'), 'click', () => this.#hint());
     b.listen($('exercise-show'), 'click', () => this.#reveal());
     b.listen($('exercise-new'), 'click', () => this.#next());
     b.listen($('exercise-fold'), 'click', () => this.#fold());
@@ -158,6 +159,20 @@ export class Exercises {
     $('exercise-verdict').className = '';
     $('exercise-answer').hidden = true;
     $('exercise-show').hidden = !!posed.answers_hidden;
+    $('exercise-hints').replaceChildren();
+    $('exercise-hint').hidden = !(posed.hints || []).length;
+  }
+
+  /** The next hint, below those shown (the button goes with the last one). */
+  #hint() {
+    const hints = (this.#posed && this.#posed.hints) || [];
+    const list = $('exercise-hints');
+    const next = hints[list.children.length];
+    if (next === undefined) return;
+    const li = document.createElement('li');
+    li.textContent = next;
+    list.append(li);
+    $('exercise-hint').hidden = list.children.length >= hints.length;
   }
 
   /** The answer in the ANSWER syntax: the fields after the form's name; for reach, the camera. */

@@ -18,6 +18,8 @@ const DECK_KEY_CODES = new Set([
 ]);
 
 const TEXT_INPUTS = ['button', 'checkbox', 'radio', 'range', 'submit', 'reset'];
+/** Whether a key event comes from the Exercise card (its fields and buttons are its own: the app's keys stay out). */
+const inCard = (e) => e.target instanceof Node && !!document.getElementById('exercise')?.contains(e.target);
 const isTextEntry = (el) => !!el && (el.isContentEditable || el instanceof HTMLTextAreaElement || el instanceof HTMLSelectElement
   || (el instanceof HTMLInputElement && !TEXT_INPUTS.includes(el.type)));
 
@@ -45,7 +47,7 @@ export class Keyboard {
     const b = this.#bindings;
     b.listen(window, 'keydown', (e) => this.#keydown(e), true);
     b.listen(window, 'keyup', (e) => {
-      if (e.key === 'Tab' || this.isDeckKey(e) || this.share.open) e.stopImmediatePropagation();
+      if (e.key === 'Tab' || this.isDeckKey(e) || this.share.open || inCard(e)) e.stopImmediatePropagation();
     }, true);
   }
 
@@ -57,6 +59,12 @@ export class Keyboard {
   #keydown(e) {
     if (e.key === 'Tab') {
       e.stopImmediatePropagation(); // not to eframe: the browser moves the focus on
+      return;
+    }
+    if (inCard(e)) {
+      // Typed into the Exercise card: the field's and the form's (Enter checks), not eframe's,
+      // which would turn the camera on an arrow key.
+      e.stopImmediatePropagation();
       return;
     }
     if (this.share.open) {

@@ -4,7 +4,7 @@
 // module). This is what wasm-bindgen would declare for web/exercise/src/bindings.rs, less the
 // wasm's internal exports: keep it in step with that file.
 
-/** The exercise of the state (JSON: kind, title, question, form, fields, answers_hidden, answer); throws naming the key. */
+/** The exercise of the state (JSON: kind, title, question, form, fields, hints, answers_hidden, answer); throws naming the key. */
 export function pose(state: string): string;
 /** Marks an answer to the state's exercise (JSON: verdict, said, state); throws naming the key or the field. */
 export function check(state: string, answer: string): string;

@@ -58,6 +58,9 @@ pub trait Kind: Sync + Any {
     fn question(&self, g: &Givens) -> String;
     /// The right answer.
     fn answer(&self, g: &Givens) -> Answer;
+    /// The hints, in the order the page shows them (one at a time): each a step of the way,
+    /// none the answer.
+    fn hints(&self, g: &Givens) -> Vec<String>;
     /// The answers its mistakes give, in the order they are named when two give the same.
     fn mistakes(&self, g: &Givens) -> Vec<(Mistake, Answer)>;
     /// A sentence about these givens that the verdict adds (at gimbal lock, why any split of
@@ -209,14 +212,15 @@ impl Posed {
         }
     }
 
-    /// `hypercam inspect`'s `exercise` object: `kind`, `question`, `givens`, `answer` (ANSWER
-    /// syntax), `tolerance`.
+    /// `hypercam inspect`'s `exercise` object: `kind`, `question`, `givens`, `hints`, `answer`
+    /// (ANSWER syntax), `tolerance`.
     #[must_use]
     pub fn to_json(&self) -> Json {
         Json::obj([
             ("kind", Json::Str(self.kind.name().to_owned())),
             ("question", Json::Str(self.kind.question(&self.givens))),
             ("givens", self.givens.to_json()),
+            ("hints", Json::strs(self.kind.hints(&self.givens))),
             ("answer", Json::Str(self.answer_text())),
             ("tolerance", Json::Num(self.tolerance)),
         ])

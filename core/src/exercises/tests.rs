@@ -410,3 +410,22 @@ fn an_answer_s_fields_are_named_in_the_order_typed_and_its_rotation_is_the_marke
         }
     }
 }
+
+#[test]
+fn every_kind_has_hints_and_none_gives_the_answer() {
+    for kind in KINDS {
+        for seed in 1..=SEEDS {
+            let p = posed(&format!("ex={}&seed={seed}", kind.name()));
+            let hints = kind.hints(&p.givens);
+            assert!(!hints.is_empty(), "{} has no hint", kind.name());
+            let right = kind.answer(&p.givens);
+            for h in &hints {
+                assert!(!h.contains(&right.to_string()), "{} seed {seed}: {h}", kind.name());
+                // No number of the answer, as the CLI prints it (the plain 0, ±1 and ½ aside).
+                for v in right.numbers().iter().map(|v| crate::exact::format(*v)).filter(|v| v.len() > 4) {
+                    assert!(!h.contains(&v), "{} seed {seed}: the hint {h} holds {v} of the answer", kind.name());
+                }
+            }
+        }
+    }
+}

@@ -123,8 +123,13 @@ test('typing in the card: a bad number is refused naming it and the exercise is 
   await page.waitForFunction(() => document.getElementById('exercise-verdict').textContent !== '');
   assert.match(await text(page, '#exercise-verdict'), /^Not marked: q: 'x' is not a finite number/);
   assert.equal(await page.evaluate(() => window.hypercam.canonical()), AXISANGLE, 'the exercise is kept');
-  // Enter in a field checks as well.
+  // Enter in a field checks as well; the app's keys (Shift + an arrow turns the camera) stay out
+  // of the card's fields.
   await page.fill('#exercise-field-1', minus[0]);
+  const before = await page.evaluate(() => window.hypercam.state().q);
+  await page.press('#exercise-field-1', 'Shift+ArrowLeft');
+  await settle(page);
+  assert.deepEqual(await page.evaluate(() => window.hypercam.state().q), before, 'a key typed in the card turns nothing');
   await page.press('#exercise-field-1', 'Enter');
   const cli = cliCheck(AXISANGLE, `q=${minus.join(',')}`);
   assert.equal(cli.diagnosis, 'negated');
@@ -134,10 +139,18 @@ test('typing in the card: a bad number is refused naming it and the exercise is 
   assert.deepEqual(page.consoleErrors, []);
 });
 
-test('Show the answer shows it; answers=hidden has no such button; a bad answer() names the field', async () => {
+test('hints one at a time; Show the answer shows it; answers=hidden has no such button; a bad answer() names the field', async () => {
   await set(page, '');
   await set(page, PRODUCT);
-  await cardOf(page, cliJson('inspect', PRODUCT).exercise.question);
+  const { hints, question } = cliJson('inspect', PRODUCT).exercise;
+  await cardOf(page, question);
+  assert.ok(hints.length >= 2, 'the product has hints');
+  for (let i = 1; i <= hints.length; i++) {
+    await page.click('#exercise-hint');
+    const shownHints = await page.evaluate(() => [...document.querySelectorAll('#exercise-hints li')].map((li) => li.textContent));
+    assert.deepEqual(shownHints, hints.slice(0, i), `hint ${i}`);
+  }
+  assert.equal(await shown(page, '#exercise-hint'), false, 'no more hints: the button goes');
   await page.click('#exercise-show');
   assert.equal(await text(page, '#exercise-answer'), `The answer: ${cliJson('inspect', PRODUCT).exercise.answer}`);
   await settle(page);

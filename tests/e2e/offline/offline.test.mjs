@@ -209,7 +209,7 @@ describe('hypercam.html from file://, offline', () => {
     assert.match(csp, /require-trusted-types-for 'script'/);
     assert.doesNotMatch(csp, /'self'|'unsafe-inline'|connect-src/);
     assert.deepEqual(await page.evaluate(() => window.__violations), []);
-    assert.equal(await page.evaluate(() => document.scripts.length), 3, 'one inline module and the data blocks of the two wasm modules');
+    assert.equal(await page.evaluate(() => document.scripts.length), 4, 'one inline module and the data blocks of the three wasm modules');
     // The policy refuses what the file does not do, and the listener hears it.
     const refused = await page.evaluate(() => fetch('pkg/hypercam_web_bg.wasm').then(() => 'fetched', (e) => e.name));
     assert.equal(refused, 'TypeError');

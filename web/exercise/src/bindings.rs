@@ -7,7 +7,7 @@ fn thrown(reason: String) -> JsValue {
     JsValue::from_str(&reason)
 }
 
-/// The exercise of `state` (JSON: `kind`, `title`, `question`, `form`, `fields`,
+/// The exercise of `state` (JSON: `kind`, `title`, `question`, `form`, `fields`, `hints`,
 /// `answers_hidden`, `answer`); throws for a state without one, naming the key.
 #[wasm_bindgen]
 pub fn pose(state: &str) -> Result<String, JsValue> {

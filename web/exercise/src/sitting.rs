@@ -10,19 +10,19 @@ fn parse(state: &str) -> Result<State, String> {
 }
 
 /// The exercise of `state` as the page's card shows it: `kind`, `title`, `question`, `fields`
-/// (the answer's numbers' names, for the labels), `form` (`q`, `euler`, `m` or `ndc`),
-/// `answers_hidden` and `answer` (the right one, in the ANSWER syntax, shown only when asked
+/// (the answer's numbers' names, for the labels), `form` (`q`, `euler`, `m` or `ndc`), `hints`
+/// (shown one at a time), `answers_hidden` and `answer` (the right one, in the ANSWER syntax, shown only when asked
 /// for).
 pub fn pose(state: &str) -> Result<Json, String> {
     let state = parse(state)?;
     let posed = exercises::posed_of(&state)?;
-    let fields = posed.fields().into_iter().map(Json::Str).collect();
     Ok(Json::obj([
         ("kind", Json::Str(posed.kind.name().to_owned())),
         ("title", Json::Str(posed.kind.title().to_owned())),
         ("question", Json::Str(posed.kind.question(&posed.givens))),
         ("form", Json::Str(posed.kind.form().name().to_owned())),
-        ("fields", Json::Arr(fields)),
+        ("fields", Json::strs(posed.fields())),
+        ("hints", Json::strs(posed.kind.hints(&posed.givens))),
         ("answers_hidden", Json::Bool(state.params.get::<Exercise>().answers_hidden)),
         ("answer", Json::Str(posed.answer_text())),
     ]))

@@ -63,6 +63,13 @@ impl Kind for Arcball {
     fn answer(&self, g: &Givens) -> Answer {
         Answer::quat(rotation(g))
     }
+    fn hints(&self, _: &Givens) -> Vec<String> {
+        vec![
+            "Lift each point onto the ball: inside the unit circle, v = (x, y, √(1 − x² − y²)); outside, on the rim.".to_owned(),
+            "The rotation is v₁·v₀* of the lifted points as pure quaternions: (v₀·v₁, v₀ × v₁), which turns by twice the arc from v₀ to v₁."
+                .to_owned(),
+        ]
+    }
     fn mistakes(&self, g: &Givens) -> Vec<(Mistake, Answer)> {
         let right = rotation(g);
         let (axis, angle) = quat::to_axis_angle(right);

@@ -69,6 +69,12 @@ impl Kind for AxisAngle {
         let n = g.axis.unwrap_or(DVec3::X).try_normalize().unwrap_or(DVec3::X);
         turn(n, g.angle.unwrap_or_default())
     }
+    fn hints(&self, _: &Givens) -> Vec<String> {
+        vec![
+            "Make the axis a unit vector n first.".to_owned(),
+            "q = (cos θ/2, sin θ/2 · n): half the angle, and the angle in degrees turned into radians only if your calculator wants them.".to_owned(),
+        ]
+    }
     fn mistakes(&self, g: &Givens) -> Vec<(Mistake, Answer)> {
         let (axis, angle) = (g.axis.unwrap_or(DVec3::X), g.angle.unwrap_or_default());
         let n = axis.try_normalize().unwrap_or(DVec3::X);

@@ -49,6 +49,13 @@ impl Kind for EulerOfQuat {
             Answer::Euler(Euler::from_quat(q, o).euler.angles.map(f64::to_degrees))
         }
     }
+    fn hints(&self, _: &Givens) -> Vec<String> {
+        vec![
+            "Write the rotation matrix of q first; its diagonal is 1 − 2(y² + z²), 1 − 2(x² + z²), 1 − 2(x² + y²).".to_owned(),
+            "The middle angle is the one entry of the matrix that is its sine alone (up to its sign); the first and third come from the two entries beside it in its row and its column.".to_owned(),
+            "Check your angles by composing them back into q (−q is the same rotation).".to_owned(),
+        ]
+    }
     fn mistakes(&self, g: &Givens) -> Vec<(Mistake, Answer)> {
         let Answer::Euler(right) = self.answer(g) else { return Vec::new() };
         let other = Givens { extrinsic: Some(g.extrinsic != Some(true)), ..*g };

@@ -45,6 +45,13 @@ impl Kind for MatrixOfQuat {
     fn answer(&self, g: &Givens) -> Answer {
         rows(g.q.unwrap_or_default())
     }
+    fn hints(&self, _: &Givens) -> Vec<String> {
+        vec![
+            "The diagonal of the matrix of a unit quaternion is 1 − 2(y² + z²), 1 − 2(x² + z²), 1 − 2(x² + y²).".to_owned(),
+            "Off the diagonal, each entry is 2(one product of x, y, z) ± 2(w times the third): the columns are where the camera's x, y and z axes go.".to_owned(),
+            "Check: each row is a unit vector, the rows are perpendicular, and the determinant is 1.".to_owned(),
+        ]
+    }
     fn mistakes(&self, g: &Givens) -> Vec<(Mistake, Answer)> {
         let q = g.q.unwrap_or_default();
         let [w, x, y, z] = quat::to_wxyz(q);

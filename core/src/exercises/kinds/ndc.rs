@@ -130,6 +130,13 @@ impl Kind for Ndc {
         let l = lens(g);
         divided(clip(g, l.fov, l.aspect))
     }
+    fn hints(&self, _: &Givens) -> Vec<String> {
+        vec![
+            "Take p into the camera's frame first: subtract the camera's position (the target plus dist along the camera's +Z), then turn by q's conjugate.".to_owned(),
+            "Then the projection matrix gives clip coordinates (x, y, z, w) with w = −z of the point in the camera's frame.".to_owned(),
+            "NDC is clip divided by w; the lecture's depth lies in [−1, 1] (near −1, far 1).".to_owned(),
+        ]
+    }
     fn mistakes(&self, g: &Givens) -> Vec<(Mistake, Answer)> {
         let l = lens(g);
         let c = clip(g, l.fov, l.aspect);

@@ -42,6 +42,12 @@ impl Kind for Product {
     fn answer(&self, g: &Givens) -> Answer {
         Answer::quat(quat::hamilton(g.q1.unwrap_or_default(), g.q2.unwrap_or_default()))
     }
+    fn hints(&self, _: &Givens) -> Vec<String> {
+        vec![
+            "With q = (w, v): q₁·q₂ = (w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁ × v₂).".to_owned(),
+            "The order matters: ij = k but ji = −k, and kj = −i. And the sign of the product matters too.".to_owned(),
+        ]
+    }
     fn mistakes(&self, g: &Givens) -> Vec<(Mistake, Answer)> {
         let (q1, q2) = (g.q1.unwrap_or_default(), g.q2.unwrap_or_default());
         let right = quat::hamilton(q1, q2);

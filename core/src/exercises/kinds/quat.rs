@@ -53,6 +53,17 @@ impl Kind for QuatOfEuler {
     fn answer(&self, g: &Givens) -> Answer {
         Answer::quat(rotation(g, g.euler.unwrap_or_default(), g.extrinsic == Some(true)))
     }
+    fn hints(&self, g: &Givens) -> Vec<String> {
+        let order = if g.extrinsic == Some(true) {
+            "q = q₃·q₂·q₁ (extrinsic: each later rotation is applied on the left)"
+        } else {
+            "q = q₁·q₂·q₃ (intrinsic: each later rotation on the right)"
+        };
+        vec![
+            "Each rotation by θ about one axis is the quaternion (cos θ/2, sin θ/2 · axis): half the angle.".to_owned(),
+            format!("With q₁, q₂, q₃ the rotations in the order given, {order}."),
+        ]
+    }
     fn mistakes(&self, g: &Givens) -> Vec<(Mistake, Answer)> {
         let (deg, ext) = (g.euler.unwrap_or_default(), g.extrinsic == Some(true));
         let right = rotation(g, deg, ext);

@@ -41,6 +41,12 @@ impl Kind for Reach {
     fn answer(&self, g: &Givens) -> Answer {
         Answer::quat(g.q.unwrap_or_default())
     }
+    fn hints(&self, _: &Givens) -> Vec<String> {
+        vec![
+            "Match the view first by turning about the camera's up axis (Shift + ← or →), then about its right axis (Shift + ↑ or ↓): each press is 15°.".to_owned(),
+            "Compare the horizon and the grid in the two pictures: the target was reached by at most two such turns from the start.".to_owned(),
+        ]
+    }
     fn mistakes(&self, _: &Givens) -> Vec<(Mistake, Answer)> {
         Vec::new()
     }

@@ -56,6 +56,14 @@ impl Kind for Slerp {
         let (a, b, t, way) = (g.a.unwrap_or_default(), g.b.unwrap_or_default(), g.t.unwrap_or_default(), g.way.unwrap_or_default());
         Answer::quat(interp::slerp(a, b, t, way))
     }
+    fn hints(&self, g: &Givens) -> Vec<String> {
+        let way = if g.way == Some(Way::Long) {
+            "The long way: if a·b > 0, use −b instead of b (it is the same rotation), so the arc is the longer one."
+        } else {
+            "The short way: if a·b < 0, use −b instead of b (it is the same rotation), so the arc is the shorter one."
+        };
+        vec![way.to_owned(), "With cos Ω = a·b: slerp(a, b, t) = (sin((1 − t)Ω) a + sin(tΩ) b) / sin Ω.".to_owned()]
+    }
     fn mistakes(&self, g: &Givens) -> Vec<(Mistake, Answer)> {
         let (a, b, t, way) = (g.a.unwrap_or_default(), g.b.unwrap_or_default(), g.t.unwrap_or_default(), g.way.unwrap_or_default());
         let right = interp::slerp(a, b, t, way);
