@@ -10,13 +10,12 @@
 // a room's answers).
 import { Bindings } from './events.js';
 import { errorText } from './host.js';
+import { loadOnce } from './lazy.js';
 
 const $ = (id) => document.getElementById(id);
 
 export class Exercises {
   #bindings = new Bindings();
-  /** @type {Promise<typeof import('../pkg/hypercam_exercise.js')> | null} */
-  #loading = null;
   /** @type {any} the exercise shown (the module's pose()), null for none */
   #posed = null;
   /** The pose's JSON text: another text is another exercise, which starts afresh. */
@@ -55,20 +54,12 @@ export class Exercises {
     this.#bindings.release();
   }
 
-  /** The module, loading it the first time (a failed load is tried again at the next use). */
-  load() {
-    if (!this.#loading) {
-      const loading = import('../pkg/hypercam_exercise.js').then(async (m) => {
-        await m.default();
-        return m;
-      });
-      loading.catch(() => {
-        if (this.#loading === loading) this.#loading = null;
-      });
-      this.#loading = loading;
-    }
-    return this.#loading;
-  }
+  /** The module, loading it the first time. */
+  load = loadOnce(async () => {
+    const m = await import('../pkg/hypercam_exercise.js');
+    await m.default();
+    return m;
+  });
 
   /** Shows the card of the state drawn (or hides it), loading the module for the first one. */
   async refresh() {

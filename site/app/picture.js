@@ -7,6 +7,7 @@
 // it is fetched on first use, or when the page is idle after its first frame.
 import { font } from '../pkg/hypercam_web.js';
 import { Bindings } from './events.js';
+import { loadOnce } from './lazy.js';
 
 /** How long the page waits for an idle moment before it prefetches the module anyway, ms. */
 const IDLE_TIMEOUT_MS = 5000;
@@ -17,8 +18,6 @@ const IDLE_TIMEOUT_MS = 5000;
  */
 export class PictureModule {
   #bindings = new Bindings();
-  /** @type {Promise<typeof import('../pkg/hypercam_picture.js')> | null} */
-  #loading = null;
   /** @type {typeof import('../pkg/hypercam_picture.js') | null} The module, once it is ready (for the browser's own Print, which cannot wait). */
   ready = null;
 
@@ -45,22 +44,14 @@ export class PictureModule {
   }
 
   /** The module, loading it the first time. */
-  load() {
-    if (!this.#loading) {
-      const loading = import('../pkg/hypercam_picture.js').then(async (m) => {
-        await m.default();
-        // The module has no font of its own: the app's wasm hands over its copy.
-        m.install_font(font());
-        this.ready = m;
-        return m;
-      });
-      loading.catch(() => {
-        if (this.#loading === loading) this.#loading = null;
-      });
-      this.#loading = loading;
-    }
-    return this.#loading;
-  }
+  load = loadOnce(async () => {
+    const m = await import('../pkg/hypercam_picture.js');
+    await m.default();
+    // The module has no font of its own: the app's wasm hands over its copy.
+    m.install_font(font());
+    this.ready = m;
+    return m;
+  });
 
   /**
    * The PNG of the state `canonical`; rejects with the reason for bad arguments.
