@@ -14,6 +14,9 @@ import { loadOnce } from './lazy.js';
 
 const $ = (id) => document.getElementById(id);
 
+/** The turn buttons of a `reach` exercise: the app's turns by name (its keys' steps), a symbol, words. */
+const TURNS = [['left', '←', 'left'], ['right', '→', 'right'], ['up', '↑', 'up'], ['down', '↓', 'down'], ['roll-left', '⟲', 'rolling left'], ['roll-right', '⟳', 'rolling right']];
+
 export class Exercises {
   #bindings = new Bindings();
   /** @type {any} the exercise shown (the module's pose()), null for none */
@@ -48,6 +51,7 @@ export class Exercises {
     b.listen($('exercise-show'), 'click', () => this.#reveal());
     b.listen($('exercise-new'), 'click', () => this.#next());
     b.listen($('exercise-fold'), 'click', () => this.#fold());
+    b.listen(window, 'resize', () => this.#place());
   }
 
   unbind() {
@@ -118,6 +122,7 @@ export class Exercises {
     }
     const text = JSON.stringify(posed);
     card.hidden = false;
+    this.#place();
     if (text === this.#poseText) return; // the same exercise: keep what was typed and said
     this.#poseText = text;
     this.#posed = posed.error ? null : posed;
@@ -131,7 +136,19 @@ export class Exercises {
     if (posed.kind === 'reach') {
       const p = document.createElement('p');
       p.textContent = 'Your answer is the camera\'s orientation: turn it, then Check.';
-      fields.append(p);
+      const turns = document.createElement('div');
+      turns.className = 'exercise-turns';
+      for (const [name, symbol, words] of TURNS) {
+        const button = document.createElement('button');
+        button.type = 'button';
+        button.id = `exercise-turn-${name}`;
+        button.textContent = symbol;
+        button.setAttribute('aria-label', `Turn the camera ${words} by 15°`);
+        button.title = `Turn ${words} by 15°`;
+        button.addEventListener('click', () => this.host.handle?.turn(name));
+        turns.append(button);
+      }
+      fields.append(p, turns);
     }
     else for (const [i, name] of (posed.fields || []).entries()) {
       const label = document.createElement('label');
@@ -152,6 +169,24 @@ export class Exercises {
     $('exercise-show').hidden = !!posed.answers_hidden;
     $('exercise-hints').replaceChildren();
     $('exercise-hint').hidden = !(posed.hints || []).length;
+    this.#place();
+  }
+
+  /**
+   * Where the card goes: while the answer is kept back the side panel has nothing but the state
+   * string, so the card sits over it, bottom left, and leaves the views (the hypersphere above
+   * all) in sight; else, or without a side panel, over the views at the bottom right.
+   */
+  #place() {
+    const h = this.host.handle;
+    const card = $('exercise');
+    if (!h || card.hidden) return;
+    const layout = JSON.parse(h.layout() || 'null');
+    const views = layout ? Object.values(layout.views || {}) : [];
+    const left = views.length ? Math.min(...views.map((v) => v.x)) : 0;
+    const beside = !this.#revealed && h.panel_mode() === 'open' && left >= 260;
+    card.classList.toggle('beside', beside);
+    if (beside) card.style.setProperty('--panel-width', `${left}px`);
   }
 
   /** The next hint, below those shown (the button goes with the last one). */
@@ -205,6 +240,7 @@ export class Exercises {
     $('exercise-show').hidden = true;
     if (this.#marked) this.#say(this.#marked);
     this.host.handle?.reveal_exercise();
+    this.#place();
   }
 
   /** The next exercise of the same kind. */

@@ -21,6 +21,8 @@ export class WebHandle {
   lesson(): string | undefined;
   /** The kind of the last frame's exercise (its ex= name), undefined without one. */
   exercise(): string | undefined;
+  /** Turns the camera one step as its keys do: 'left', 'right', 'up', 'down', 'roll-left', 'roll-right'; throws for another name. */
+  turn(name: string): void;
   /** The page showed the exercise's answer (or marked it right): the controls and numbers come back. */
   reveal_exercise(): void;
   /** The canonical state to share as a link: without panel=. */

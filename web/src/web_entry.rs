@@ -195,6 +195,20 @@ impl WebHandle {
         self.shared.borrow().state.params.get::<hypercam_core::exercises::Exercise>().kind.map(str::to_owned)
     }
 
+    /// Turns the camera one step as its keys do (`left`, `right`, `up`, `down`, `roll-left`,
+    /// `roll-right`: the page's turn buttons, so no answer needs a drag); throws for another name.
+    pub fn turn(&self, name: &str) -> Result<(), JsValue> {
+        use crate::input::keys;
+        let known = keys::TURNS.iter().map(|(n, _, _)| *n).find(|n| *n == name).ok_or_else(|| {
+            let names: Vec<&str> = keys::TURNS.iter().map(|(n, _, _)| *n).collect();
+            JsValue::from_str(&format!("turn: '{name}' is not one of {}", names.join(", ")))
+        })?;
+        let mut shared = self.shared.borrow_mut();
+        shared.turns.push(known);
+        shared.wake();
+        Ok(())
+    }
+
     /// The page showed the exercise's answer (*Show the answer*, or a right check): from the
     /// next frame on, the controls and the camera's numbers are shown again.
     pub fn reveal_exercise(&self) {

@@ -69,6 +69,25 @@ pub fn camera_body(pal: &Palette, pose: &Pose, lens: &Lens, dist: f64, target: D
     list
 }
 
+/// The camera of `pose` faded towards the background and without its labels: an orientation
+/// to compare the real camera with (the interpolation's keys, a `reach` exercise's target).
+#[must_use]
+pub fn ghost_body(pal: &Palette, pose: &Pose, lens: &Lens, dist: f64, target: DVec3) -> DisplayList {
+    let mut ghost = camera_body(pal, pose, lens, dist, target);
+    ghost.labels.clear();
+    let faded = |c: crate::display::Rgba| c.mix(pal.background.with_alpha(c.a), 0.7);
+    for s in &mut ghost.segments {
+        s.color = faded(s.color);
+    }
+    for t in &mut ghost.triangles {
+        t.color = faded(t.color);
+    }
+    for p in &mut ghost.points {
+        p.color = faded(p.color);
+    }
+    ghost
+}
+
 /// The size of what is drawn around a camera at distance `dist` from its target (its body, the
 /// gimbal rings, a lesson's ghosts), relative to the default distance of 5: it grows with the
 /// orbit so that it reads at any zoom, within [0.4, 4].

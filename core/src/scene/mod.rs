@@ -2,6 +2,7 @@
 
 pub mod camera_body;
 pub mod caption;
+mod exercise;
 mod gimbal;
 pub mod layout;
 pub mod observer;

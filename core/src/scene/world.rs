@@ -40,6 +40,7 @@ pub fn world_view(state: &State, size: DVec2) -> View {
     if let Some(lesson) = state.lesson {
         lesson.world(state, &mut list, &mut caption);
     }
+    super::exercise::world(state, &mut list, &mut caption);
     let band = super::caption::band(caption.len(), size.y);
     let (observer, projection) = observer(look, state.target, radius, 0.95, size.x / size.y, band);
     pal.adapt(&mut list, pal.background);

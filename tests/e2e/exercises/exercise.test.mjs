@@ -178,3 +178,28 @@ test('a first view without an exercise fetches no exercise module', async () => 
   assert.ok(await plain.evaluate(() => document.getElementById('exercise').hidden));
   await plain.close();
 });
+
+test('reach without a drag: the card\'s turn buttons turn the camera onto the target, and Check marks it right', async () => {
+  const state = 'ex=reach&seed=3';
+  const { exercise } = cliJson('inspect', state);
+  await set(page, state);
+  await cardOf(page, exercise.question);
+  // The target is a turn about the camera's up axis, then about its right axis (q = Ry(a) Rx(b)),
+  // each a whole number of 15° steps: read them back from q (w = cos a/2 cos b/2, x = cos a/2
+  // sin b/2, y = sin a/2 cos b/2).
+  const [w, x, y] = exercise.givens.q;
+  const steps = (rad) => Math.round((rad * 180) / Math.PI / 15);
+  const yaw = steps(2 * Math.atan2(y, w));
+  const pitch = steps(2 * Math.atan2(x, w));
+  assert.ok(yaw !== 0 || pitch !== 0, 'the target is not the start');
+  for (let i = 0; i < Math.abs(yaw); i++) await page.click(yaw > 0 ? '#exercise-turn-left' : '#exercise-turn-right');
+  for (let i = 0; i < Math.abs(pitch); i++) await page.click(pitch > 0 ? '#exercise-turn-up' : '#exercise-turn-down');
+  await settle(page);
+  await page.click('#exercise-check');
+  await page.waitForFunction(() => document.getElementById('exercise-verdict').className === 'right', null, { timeout: 10_000 });
+  assert.match(await text(page, '#exercise-verdict'), /^Right/);
+  const turns = await page.evaluate(() => [...document.querySelectorAll('.exercise-turns button')].map((b) => b.getAttribute('aria-label')));
+  assert.equal(turns.length, 6);
+  assert.ok(turns.every((t) => /^Turn the camera .+ by 15°$/.test(t)), 'each turn button says what it does');
+  assert.deepEqual(page.consoleErrors, []);
+});

@@ -81,7 +81,9 @@ impl HypercamApp {
 
     /// The keys of this frame (with the canvas focused and no text field editing).
     fn handle_keys(&mut self, ctx: &egui::Context) {
-        for command in keys::commands(ctx) {
+        // The page's turn buttons (`WebHandle::turn`) are keys too.
+        let given = std::mem::take(&mut self.shared.borrow_mut().turns);
+        for command in keys::commands(ctx).into_iter().chain(given.into_iter().filter_map(keys::turn_named)) {
             match command {
                 keys::Command::Turn { axis, deg } => self.set_orientation(keys::turned(self.state.orientation(), axis, deg)),
                 keys::Command::Nearer(nearer) => {

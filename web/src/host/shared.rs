@@ -72,6 +72,9 @@ pub struct Shared {
     pub on_frame: Option<FrameListener>,
     /// The notice shown to the user (e.g. a bad URL hash), empty when none.
     pub notice: String,
+    /// Turns the page asked for by name (its turn buttons: `input::keys::TURNS`), applied at
+    /// the next frame as their keys are.
+    pub turns: Vec<&'static str>,
     /// The page showed the answer of the exercise (or marked it right): the next frame's
     /// controls and numbers stop keeping it back.
     pub reveal: bool,

@@ -49,25 +49,41 @@ pub const HELP: &[(&str, &str)] = &[
     ("two fingers", "pinch: nearer / farther; twist: roll"),
 ];
 
+/// The camera's turns by name, one step each, as their keys turn it (Shift + the arrows, Q and
+/// E): the page's turn buttons ask for them (`WebHandle::turn`, the Exercise card's, so that no
+/// answer needs a drag: WCAG 2.2 SC 2.5.7). A positive turn about the local +z (pointing back
+/// at the viewer) is counterclockwise as the camera looks: a roll to the left.
+pub const TURNS: [(&str, DVec3, f64); 6] = [
+    ("left", DVec3::Y, 1.0),
+    ("right", DVec3::Y, -1.0),
+    ("up", DVec3::X, 1.0),
+    ("down", DVec3::X, -1.0),
+    ("roll-left", DVec3::Z, 1.0),
+    ("roll-right", DVec3::Z, -1.0),
+];
+
+/// The turn named `name` ([`TURNS`]).
+#[must_use]
+pub fn turn_named(name: &str) -> Option<Command> {
+    TURNS.iter().find(|(n, _, _)| *n == name).map(|&(_, axis, sign)| Command::Turn { axis, deg: sign * STEP_DEG })
+}
+
 /// The command of a key press, if it has one.
 #[must_use]
 pub fn command(key: egui::Key, m: egui::Modifiers) -> Option<Command> {
     use egui::Key;
-    let turn = |axis: DVec3, sign: f64| Some(Command::Turn { axis, deg: sign * STEP_DEG });
     if m.ctrl || m.command || m.alt || m.mac_cmd {
         // Ctrl and Cmd combinations are the browser's (zoom, print, save): the page also keeps
         // eframe from swallowing Ctrl+P and Ctrl+S (site/app.js).
         return None;
     }
     match key {
-        Key::ArrowLeft if m.shift => turn(DVec3::Y, 1.0),
-        Key::ArrowRight if m.shift => turn(DVec3::Y, -1.0),
-        Key::ArrowUp if m.shift => turn(DVec3::X, 1.0),
-        Key::ArrowDown if m.shift => turn(DVec3::X, -1.0),
-        // A positive turn about the local +z (pointing back at the viewer) is counterclockwise as
-        // the camera looks: a roll to the left.
-        Key::Q => turn(DVec3::Z, 1.0),
-        Key::E => turn(DVec3::Z, -1.0),
+        Key::ArrowLeft if m.shift => turn_named("left"),
+        Key::ArrowRight if m.shift => turn_named("right"),
+        Key::ArrowUp if m.shift => turn_named("up"),
+        Key::ArrowDown if m.shift => turn_named("down"),
+        Key::Q => turn_named("roll-left"),
+        Key::E => turn_named("roll-right"),
         Key::Plus | Key::Equals => Some(Command::Nearer(true)),
         Key::Minus => Some(Command::Nearer(false)),
         Key::R if !m.shift => Some(Command::Reset),

@@ -43,6 +43,6 @@ impl ExerciseGate {
     pub fn rows(state: &State) -> Vec<(String, String)> {
         let e = state.params.get::<Exercise>();
         let kind = e.kind.unwrap_or_default();
-        vec![("exercise".to_owned(), format!("{kind}, seed {}: in the Exercise card; the numbers come back once it is answered", e.seed))]
+        vec![("exercise".to_owned(), format!("{kind}, seed {}: see its card", e.seed))]
     }
 }

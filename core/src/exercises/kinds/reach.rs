@@ -1,5 +1,5 @@
-//! `ex=reach`: turn the camera until its view matches a target view (a ghost camera in the
-//! world, the target's picture beside it). The answer is the camera's orientation, as the page
+//! `ex=reach`: turn the camera onto a target orientation, drawn as a ghost camera in the world
+//! (`scene/exercise.rs`). The answer is the camera's orientation, as the page
 //! holds it after a drag, the keys or the turn buttons; −q is the same view. The target is a
 //! turn the keys reach exactly from the start (the identity): a turn about the camera's up
 //! axis, then about its right axis, each a whole number of the keys' 15° steps.
@@ -11,6 +11,14 @@ use crate::exercises::draw::Draw;
 use crate::exercises::{Givens, Kind, Mistake};
 
 pub struct Reach;
+
+/// The target orientation of a `reach` exercise, `None` for another state: what the views draw
+/// as the ghost camera. Drawn here, not posed through the registry, so the page's first view
+/// links this kind alone (decision 83).
+#[must_use]
+pub fn target(e: &crate::exercises::Exercise) -> Option<DQuat> {
+    (e.kind == Some(Reach.name())).then(|| Reach.givens(&mut Draw::new(Reach.name(), e.seed), &e.written).q).flatten()
+}
 
 /// The default tolerance, degrees: a view matched by eye, with a drag (the keys and the turn
 /// buttons reach the target exactly).
@@ -36,7 +44,7 @@ impl Kind for Reach {
         Givens { q: Some(q), ..Givens::default() }.or_written(written)
     }
     fn question(&self, _: &Givens) -> String {
-        "Turn the camera until its view matches the target view (the ghost camera in the world, its picture beside it): drag, Shift + the arrows, or the turn buttons.".to_owned()
+        "Turn the camera onto the target, the ghost camera in the world: drag, Shift + the arrows, or the turn buttons.".to_owned()
     }
     fn answer(&self, g: &Givens) -> Answer {
         Answer::quat(g.q.unwrap_or_default())

@@ -18,7 +18,7 @@ use crate::hypersphere::{self, Stereo};
 use crate::interp::Method;
 use crate::numbers::fixed;
 use crate::quat;
-use crate::scene::camera_body::camera_body;
+use crate::scene::camera_body::ghost_body;
 use crate::scene::sphere::{finite_within, for_each_step};
 use crate::state::{Interp, State};
 use crate::theme::Palette;
@@ -54,20 +54,7 @@ pub fn world_extras(list: &mut DisplayList, state: &State) {
     let pal = state.presentation.theme.palette();
     for (q, name, key) in [(i.a, "a", pal.key_a), (i.b, "b", pal.key_b)] {
         let pose = Pose::orbit(state.target, q, state.distance());
-        let mut ghost = camera_body(pal, &pose, &state.lens, state.distance(), state.target);
-        // Faded towards the background, without the body's own labels.
-        ghost.labels.clear();
-        let faded = |c: Rgba| c.mix(pal.background.with_alpha(c.a), 0.7);
-        for s in &mut ghost.segments {
-            s.color = faded(s.color);
-        }
-        for t in &mut ghost.triangles {
-            t.color = faded(t.color);
-        }
-        for p in &mut ghost.points {
-            p.color = faded(p.color);
-        }
-        list.extend(ghost);
+        list.extend(ghost_body(pal, &pose, &state.lens, state.distance(), state.target));
         list.label(pose.eye, name, 15.0, key.mix(pal.text, 0.3), [0.0, -18.0], Align::Center);
     }
 }
