@@ -156,7 +156,11 @@ describe('the example deck, embedding the app from another site', () => {
       iframe: s.querySelector('iframe') && (s.querySelector('iframe').getAttribute('data-src') || s.querySelector('iframe').src),
       fragments: [...s.querySelectorAll('.fragment[data-hypercam-state]')].map((f) => [f.dataset.hypercamKey, f.dataset.hypercamState]),
     })));
-    assert.equal(slides.length, 1 + LESSONS.length);
+    assert.equal(slides.length, 1 + LESSONS.length + 1, 'a title, the lessons, an exercise');
+    const exercise = slides[slides.length - 1];
+    assert.equal(exercise.title, 'Exercise');
+    assert.equal(exercise.iframe, `${b.appOrigin}/index.html#ex=quat&seed=3&panel=none`);
+    assert.deepEqual(exercise.fragments, [[undefined, 'ex=product&seed=2&panel=none']]);
     assert.equal(slides[0].iframe, null, 'the title slide has no app');
     LESSONS.forEach((l, i) => {
       const s = slides[i + 1];
@@ -290,29 +294,40 @@ describe('the example deck, embedding the app from another site', () => {
     await page.close();
   });
 
-  test('an exercise in a slide: the deck sets it, the app marks an answer, and the deck hears the verdict', async () => {
-    const page = await openDeck(b, '', `#/${slideOf('algebra')}`);
-    const frame = await appFrame(page, b, 'algebra');
-    const exercise = 'ex=product&seed=2&panel=none';
-    let from = await receivedCount(page);
-    await postToApp(page, JSON.stringify({ namespace: 'hypercam', method: 'set', args: [exercise], id: 'ex' }));
-    const set = await waitMessage(page, from, (m) => m.eventName === 'callback' && m.id === 'ex');
-    assert.equal(set.result, exercise);
-    const { givens, answer } = cliJson('inspect', exercise).exercise;
-    // A wrong answer (q2·q1), then the right one: each arrives with its verdict and the state.
-    for (const [q, correct, diagnosis] of [[qmul(givens.q2, givens.q1), false, 'product_order'], [qmul(givens.q1, givens.q2), true, null]]) {
-      const text = `q=${q.join(',')}`;
-      from = await receivedCount(page);
+  test('the exercise slide: the app marks an answer and the deck hears its verdict (a reveal event); a fragment opens the next exercise', async () => {
+    const page = await openDeck(b, '', `#/${1 + LESSONS.length}`);
+    await page.evaluate(() => {
+      window.answers = [];
+      Reveal.on('hypercam:answer', (e) => window.answers.push(e.message));
+    });
+    let frame = page.frames().find((f) => f.url().startsWith(b.appOrigin) && f.url().includes('ex=quat'));
+    for (let t0 = Date.now(); !frame && Date.now() - t0 < 60_000; await new Promise((r) => setTimeout(r, 50))) {
+      frame = page.frames().find((f) => f.url().startsWith(b.appOrigin) && f.url().includes('ex=quat'));
+    }
+    await frame.waitForFunction(() => window.hypercam && window.hypercam.frames() > 0, null, { timeout: 60_000, polling: 50 });
+    const quat = cliJson('inspect', 'ex=quat&seed=3&panel=none').exercise;
+    await frame.waitForFunction((q) => document.getElementById('exercise-question').textContent === q, quat.question, { timeout: 60_000 });
+    // A wrong answer (the identity), then the right one: each arrives with its verdict and the state.
+    for (const [text, correct] of [['q=1,0,0,0', false], [quat.answer, true]]) {
+      const from = await receivedCount(page);
       const verdict = await frame.evaluate((a) => window.hypercam.answer(a), text);
       const heard = await waitMessage(page, from, (m) => m.eventName === 'answer');
       assert.equal(heard.answer, text);
       assert.deepEqual(heard.verdict, verdict, 'the deck hears the verdict answer() resolved with');
       assert.equal(heard.verdict.correct, correct);
-      assert.equal(heard.verdict.diagnosis, diagnosis);
       assert.equal(heard.state, await frame.evaluate(() => window.hypercam.canonical()));
-      assert.match(heard.state, /ex=product&seed=2&/);
+      assert.match(heard.state, /ex=quat&seed=3&/);
     }
-    assert.match(answer, /^q=/);
+    assert.deepEqual((await page.evaluate(() => window.answers)).map((m) => m.verdict.correct), [false, true], 'as reveal events too');
+    // The fragment: the next exercise, set by the plugin like any state.
+    const product = cliJson('inspect', 'ex=product&seed=2&panel=none').exercise;
+    const from = await receivedCount(page);
+    await page.keyboard.press('ArrowRight');
+    await waitMessage(page, from, (m) => m.eventName === 'statechanged' && m.state === 'ex=product&seed=2&panel=none');
+    await frame.waitForFunction((q) => document.getElementById('exercise-question').textContent === q, product.question, { timeout: 30_000 });
+    const wrong = qmul(product.givens.q2, product.givens.q1);
+    const verdict = await frame.evaluate((a) => window.hypercam.answer(a), `q=${wrong.join(',')}`);
+    assert.equal(verdict.diagnosis, 'product_order');
     assert.deepEqual(page.consoleErrors, []);
     await page.close();
   });
