@@ -16,6 +16,8 @@ pub enum ViewKind {
     Camera,
     /// The same camera with its quaternion negated (lesson `doublecover`): the same picture.
     CameraMinus,
+    /// A `reach` exercise's target: what the camera sees once it is turned onto it.
+    Target,
     /// The camera's orientation as a point of S³, stereographically projected.
     Hypersphere,
     /// The camera-matrices lesson: the scene in normalized device coordinates, the cube [−1, 1]³.
@@ -32,7 +34,7 @@ impl ViewKind {
     pub const fn place(self) -> ViewKind {
         match self {
             ViewKind::World | ViewKind::Ball => ViewKind::World,
-            ViewKind::Camera | ViewKind::CameraMinus => ViewKind::Camera,
+            ViewKind::Camera | ViewKind::CameraMinus | ViewKind::Target => ViewKind::Camera,
             ViewKind::Hypersphere | ViewKind::Ndc => ViewKind::Hypersphere,
         }
     }
@@ -43,6 +45,7 @@ impl ViewKind {
             ViewKind::World => "world",
             ViewKind::Camera => "camera",
             ViewKind::CameraMinus => "camera-minus",
+            ViewKind::Target => "target",
             ViewKind::Hypersphere => "hypersphere",
             ViewKind::Ndc => "ndc",
             ViewKind::Ball => "ball",

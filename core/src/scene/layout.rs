@@ -83,10 +83,14 @@ pub fn split(frame: Rect, n: usize) -> Vec<Rect> {
 }
 
 /// The camera's picture in `cell`: an inset at the bottom left of the world, or the whole cell
-/// letterboxed; a lesson may show cameras of its own instead (the q and −q lesson's two).
+/// letterboxed; a lesson may show cameras of its own instead (the q and −q lesson's two), and a
+/// `reach` exercise shows its target's picture beside the camera's.
 fn cameras(cell: Rect, aspect: f64, state: &State, inset: bool) -> Vec<(ViewKind, Rect)> {
     if let Some(own) = state.lesson.and_then(|l| l.cameras(cell, aspect, inset)) {
         return own;
+    }
+    if super::exercise::has_target(state) {
+        return two_cameras(cell, aspect, inset, ViewKind::Target);
     }
     if inset {
         let inset_w = (0.36 * cell.w).min(0.42 * cell.h * aspect);
@@ -95,6 +99,30 @@ fn cameras(cell: Rect, aspect: f64, state: &State, inset: bool) -> Vec<(ViewKind
     } else {
         vec![(ViewKind::Camera, cell.fit_aspect(aspect))]
     }
+}
+
+/// Two camera insets side by side at the bottom left of the world view (the same size, in the
+/// lens' aspect, at most half the view's width each).
+#[must_use]
+pub fn two_insets(world: Rect, aspect: f64) -> (Rect, Rect) {
+    let w = (0.5 * (world.w - 3.0 * INSET_MARGIN)).min(0.36 * world.h * aspect).max(1.0);
+    let h = w / aspect;
+    let y = world.y + world.h - h - INSET_MARGIN;
+    (Rect::new(world.x + INSET_MARGIN, y, w, h), Rect::new(world.x + 2.0 * INSET_MARGIN + w, y, w, h))
+}
+
+/// The camera and a second camera view (`second`: the q and −q lesson's −q, a `reach`
+/// exercise's target): insets of the world side by side, or halves of `cell` each letterboxed
+/// to the lens.
+#[must_use]
+pub fn two_cameras(cell: Rect, aspect: f64, inset: bool, second: ViewKind) -> Vec<(ViewKind, Rect)> {
+    let (first, other) = if inset {
+        two_insets(cell, aspect)
+    } else {
+        let halves = split(cell, 2);
+        (halves[0].fit_aspect(aspect), halves[1].fit_aspect(aspect))
+    };
+    vec![(ViewKind::Camera, first), (second, other)]
 }
 
 /// The view of `kind` for a rectangle of `size` CSS px.
@@ -107,6 +135,7 @@ pub fn build(state: &State, kind: ViewKind, size: DVec2) -> View {
         ViewKind::World => world_view(state, size),
         ViewKind::Hypersphere => hypersphere_view(state, size),
         // The views only a lesson builds (its hook above), were one asked for outside it.
+        ViewKind::Target => super::exercise::target_view(state),
         ViewKind::Camera | ViewKind::CameraMinus | ViewKind::Ndc | ViewKind::Ball => camera_view(state),
     }
 }

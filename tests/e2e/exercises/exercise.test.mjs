@@ -192,6 +192,9 @@ test('reach without a drag: the card\'s turn buttons turn the camera onto the ta
   const yaw = steps(2 * Math.atan2(y, w));
   const pitch = steps(2 * Math.atan2(x, w));
   assert.ok(yaw !== 0 || pitch !== 0, 'the target is not the start');
+  const { views } = await page.evaluate(() => window.hypercam.layout());
+  assert.ok(views.target && views.camera, 'the target\'s picture is a view');
+  assert.ok(Math.abs(views.target.y - views.camera.y) < 1 && views.target.x > views.camera.x, 'beside the camera\'s');
   for (let i = 0; i < Math.abs(yaw); i++) await page.click(yaw > 0 ? '#exercise-turn-left' : '#exercise-turn-right');
   for (let i = 0; i < Math.abs(pitch); i++) await page.click(pitch > 0 ? '#exercise-turn-up' : '#exercise-turn-down');
   await settle(page);

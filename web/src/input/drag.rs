@@ -23,13 +23,14 @@ pub enum Target {
 impl Target {
     /// What a drag in a view of `kind` turns: the camera in the world and in the camera's own
     /// picture, the hypersphere in its view; nothing in a lesson's views (the NDC cube, the −q
-    /// camera) and the ball (a lesson's own mouse drags there).
+    /// camera), a `reach` exercise's target (the picture to match) and the ball (a lesson's own
+    /// mouse drags there).
     #[must_use]
     pub fn of(kind: ViewKind) -> Option<Target> {
         match kind {
             ViewKind::World | ViewKind::Camera => Some(Target::Camera),
             ViewKind::Hypersphere => Some(Target::Sphere),
-            ViewKind::CameraMinus | ViewKind::Ndc | ViewKind::Ball => None,
+            ViewKind::CameraMinus | ViewKind::Target | ViewKind::Ndc | ViewKind::Ball => None,
         }
     }
 

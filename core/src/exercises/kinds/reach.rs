@@ -1,5 +1,5 @@
 //! `ex=reach`: turn the camera onto a target orientation, drawn as a ghost camera in the world
-//! (`scene/exercise.rs`). The answer is the camera's orientation, as the page
+//! and as the target's picture beside the camera's (`scene/exercise.rs`). The answer is the camera's orientation, as the page
 //! holds it after a drag, the keys or the turn buttons; −q is the same view. The target is a
 //! turn the keys reach exactly from the start (the identity): a turn about the camera's up
 //! axis, then about its right axis, each a whole number of the keys' 15° steps.
@@ -44,7 +44,7 @@ impl Kind for Reach {
         Givens { q: Some(q), ..Givens::default() }.or_written(written)
     }
     fn question(&self, _: &Givens) -> String {
-        "Turn the camera onto the target, the ghost camera in the world: drag, Shift + the arrows, or the turn buttons.".to_owned()
+        "Turn the camera onto the target (the ghost camera in the world; its picture is the Target view): drag, Shift + the arrows, or the turn buttons.".to_owned()
     }
     fn answer(&self, g: &Givens) -> Answer {
         Answer::quat(g.q.unwrap_or_default())

@@ -17,30 +17,11 @@ use crate::state::{Rotation, State};
 use crate::view::{View, ViewKind};
 use crate::viewport::Rect;
 
-/// The gap between the insets and the world panel's edges, CSS px.
-const MARGIN: f64 = 10.0;
-
-/// The two camera insets, side by side at the bottom left of the world panel, each with the
-/// lens' aspect.
-#[must_use]
-pub fn insets(world: Rect, aspect: f64) -> (Rect, Rect) {
-    let w = (0.5 * (world.w - 3.0 * MARGIN)).min(0.36 * world.h * aspect).max(1.0);
-    let h = w / aspect;
-    let y = world.y + world.h - h - MARGIN;
-    (Rect::new(world.x + MARGIN, y, w, h), Rect::new(world.x + 2.0 * MARGIN + w, y, w, h))
-}
-
 /// The two cameras, q and −q: insets of the world view side by side, or halves of `cell` each
 /// letterboxed to the lens.
 #[must_use]
 pub fn cameras(cell: Rect, aspect: f64, inset: bool) -> Vec<(ViewKind, Rect)> {
-    let (q, minus) = if inset {
-        insets(cell, aspect)
-    } else {
-        let halves = crate::scene::layout::split(cell, 2);
-        (halves[0].fit_aspect(aspect), halves[1].fit_aspect(aspect))
-    };
-    vec![(ViewKind::Camera, q), (ViewKind::CameraMinus, minus)]
+    crate::scene::layout::two_cameras(cell, aspect, inset, ViewKind::CameraMinus)
 }
 
 /// The camera through q, captioned as such.
