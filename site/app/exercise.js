@@ -103,7 +103,9 @@ export class Exercises {
     if (!this.#posed) await this.refresh();
     this.#fill(String(text));
     this.#marked = marked;
-    const drawn = marked.state !== canonical ? this.host.set(marked.state) : Promise.resolve();
+    // The state after it (the camera turned to a rotation; the same state for a point): the
+    // frame that draws it also shows the numbers again after a right answer.
+    const drawn = this.host.set(marked.state);
     if (marked.verdict.correct) this.#reveal();
     else this.#say(marked);
     await drawn;
@@ -122,8 +124,8 @@ export class Exercises {
     }
     const text = JSON.stringify(posed);
     card.hidden = false;
-    this.#place();
-    if (text === this.#poseText) return; // the same exercise: keep what was typed and said
+    // The same exercise (the camera turned): keep what was typed and said, and where it is.
+    if (text === this.#poseText) return;
     this.#poseText = text;
     this.#posed = posed.error ? null : posed;
     this.#revealed = false;
