@@ -75,13 +75,11 @@ fn own_exercise(student: &str, state: &State) -> bool {
 fn mark_row(student: &str, state: &str, answer: &str, for_roster: bool) -> [String; 3] {
     let unreadable = || ["false".to_owned(), String::new(), "unreadable".to_owned()];
     let Ok(parsed) = State::parse(state) else { return unreadable() };
-    if super::posed_of(&parsed.state).is_err() {
-        return unreadable();
-    }
+    let Ok(posed) = super::posed_of(&parsed.state) else { return unreadable() };
     if for_roster && !own_exercise(student, &parsed.state) {
         return ["false".to_owned(), String::new(), "wrong_exercise".to_owned()];
     }
-    let Ok(v) = super::mark_answer(&parsed.state, answer) else { return unreadable() };
+    let Ok((_, v)) = posed.mark(answer) else { return unreadable() };
     let diagnosis = v.diagnosis.unwrap_or(if v.correct { "" } else { "none" });
     [v.correct.to_string(), format(v.error), diagnosis.to_owned()]
 }

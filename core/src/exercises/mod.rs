@@ -212,6 +212,14 @@ impl Posed {
         }
     }
 
+    /// Marks `answer` as typed (the ANSWER syntax): the answer read, and its verdict; an error
+    /// naming the field when it cannot be read or is of another form than the exercise's.
+    pub fn mark(&self, answer: &str) -> Result<(Answer, Verdict), String> {
+        let answer = Answer::parse(answer).map_err(|e| e.to_string())?;
+        let verdict = check(self, &answer).map_err(|e| e.to_string())?;
+        Ok((answer, verdict))
+    }
+
     /// `hypercam inspect`'s `exercise` object: `kind`, `question`, `givens`, `hints`, `answer`
     /// (ANSWER syntax), `tolerance`.
     #[must_use]
@@ -260,8 +268,7 @@ pub fn posed_of(state: &State) -> Result<Posed, String> {
 /// to the exercise of `state`: one way for the CLI's `check`, a class's CSV and the page.
 pub fn mark_answer(state: &State, answer: &str) -> Result<Verdict, Unmarkable> {
     let posed = posed_of(state).map_err(Unmarkable::State)?;
-    let answer = Answer::parse(answer).map_err(|e| Unmarkable::Answer(e.to_string()))?;
-    check(&posed, &answer).map_err(|e| Unmarkable::Answer(e.to_string()))
+    posed.mark(answer).map(|(_, verdict)| verdict).map_err(Unmarkable::Answer)
 }
 
 #[cfg(test)]

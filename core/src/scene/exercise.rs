@@ -1,8 +1,7 @@
 //! What an exercise adds to the views (`ex=KIND`): for `reach`, the target orientation as a
 //! ghost camera in the world, labelled, with a caption line saying what to do, and the target's
-//! picture beside the camera's (`ViewKind::Target`). The other kinds
-//! add nothing: their givens are numbers in the page's Exercise card, and the views draw the
-//! student's own camera.
+//! picture beside the camera's (`ViewKind::Target`). The other kinds add nothing: their givens
+//! are numbers in the page's Exercise card, and the views draw the student's own camera.
 
 use crate::camera::Pose;
 use crate::display::{Align, DisplayList};

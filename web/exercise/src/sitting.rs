@@ -1,7 +1,7 @@
 //! One student at one exercise: posing it, marking an answer, the next one. Plain functions
 //! of the canonical state string, so the tests call what the page calls.
 
-use hypercam_core::exercises::{self, Answer, Exercise, Givens, MAX_SEED, Unmarkable};
+use hypercam_core::exercises::{self, Exercise, Givens, MAX_SEED};
 use hypercam_core::json::Json;
 use hypercam_core::state::{Rotation, State};
 
@@ -34,11 +34,8 @@ pub fn pose(state: &str) -> Result<Json, String> {
 /// rotation (the views draw the student's answer; a point leaves the camera as it was).
 pub fn check(state: &str, answer: &str) -> Result<Json, String> {
     let mut state = parse(state)?;
-    let verdict = exercises::mark_answer(&state, answer).map_err(|e| match e {
-        Unmarkable::State(m) | Unmarkable::Answer(m) => m,
-    })?;
     let posed = exercises::posed_of(&state)?;
-    let typed = Answer::parse(answer).map_err(|e| e.to_string())?;
+    let (typed, verdict) = posed.mark(answer)?;
     if let Some(q) = posed.rotation_of(&typed) {
         state.rotation = Rotation::Quat(q);
         state.interp = None;

@@ -28,7 +28,7 @@ impl HypercamApp {
         // The lesson panels among the controls show the numbers of the state the frame began
         // with (after the drag); if the controls change it, the report is made again from the
         // final state for the numbers, `state()` and the views.
-        let mut frame = FrameReport::new(&self.state, self.lessons.rows(&self.state));
+        let mut frame = FrameReport::new(&self.state, self.lessons.rows(&self.state), self.controls.exercise.hides(&self.state));
         self.controls.buttons.clear();
         match mode {
             PanelMode::Open if css.x < NARROW => {
@@ -41,8 +41,6 @@ impl HypercamApp {
             PanelMode::None => {}
         }
         self.help(ctx);
-        // Shown or not, `numbers()` and the mirror read the rows.
-        frame.set_hidden(self.controls.exercise.hides(&self.state));
         if self.state != before && self.drag.map(|d| d.target) != Some(crate::input::drag::Target::Camera) {
             self.record_trail();
         }
@@ -64,9 +62,9 @@ impl HypercamApp {
                 // The lesson panels showed the numbers of the state the frame began with: they
                 // catch up at the next frame.
                 ui.ctx().request_repaint();
-                frame.remake(&self.state, self.lessons.rows(&self.state));
+                let hidden = self.controls.exercise.hides(&self.state);
+                frame.remake(&self.state, self.lessons.rows(&self.state), hidden);
             }
-            frame.set_hidden(self.controls.exercise.hides(&self.state));
             numbers::show(ui, frame.rows(), self.state.presentation.theme.palette());
         });
     }

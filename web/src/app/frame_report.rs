@@ -22,22 +22,15 @@ pub(super) struct FrameReport {
 }
 
 impl FrameReport {
-    pub(super) fn new(state: &State, lesson_rows: Option<RowsFn>) -> FrameReport {
-        FrameReport { state: state.clone(), report: Report::new(state), lesson_rows, hidden: false, rows: None }
+    /// The report of `state`; `hidden` when its exercise keeps the camera's numbers back
+    /// ([`crate::panel::exercise::ExerciseGate::hides`]): its rows replace them.
+    pub(super) fn new(state: &State, lesson_rows: Option<RowsFn>, hidden: bool) -> FrameReport {
+        FrameReport { state: state.clone(), report: Report::new(state), lesson_rows, hidden, rows: None }
     }
 
     /// The controls changed the state: its report again (and its rows, when asked for).
-    pub(super) fn remake(&mut self, state: &State, lesson_rows: Option<RowsFn>) {
-        *self = FrameReport::new(state, lesson_rows);
-    }
-
-    /// Whether the state's exercise keeps the camera's numbers back
-    /// ([`crate::panel::exercise::ExerciseGate::hides`]): its rows replace them.
-    pub(super) fn set_hidden(&mut self, hidden: bool) {
-        if self.hidden != hidden {
-            self.hidden = hidden;
-            self.rows = None;
-        }
+    pub(super) fn remake(&mut self, state: &State, lesson_rows: Option<RowsFn>, hidden: bool) {
+        *self = FrameReport::new(state, lesson_rows, hidden);
     }
 
     pub(super) fn rows(&mut self) -> &[(String, String)] {

@@ -1,8 +1,9 @@
 //! `ex=reach`: turn the camera onto a target orientation, drawn as a ghost camera in the world
-//! and as the target's picture beside the camera's (`scene/exercise.rs`). The answer is the camera's orientation, as the page
-//! holds it after a drag, the keys or the turn buttons; −q is the same view. The target is a
-//! turn the keys reach exactly from the start (the identity): a turn about the camera's up
-//! axis, then about its right axis, each a whole number of the keys' 15° steps.
+//! and as the target's picture beside the camera's (`scene/exercise.rs`). The answer is the
+//! camera's orientation, as the page holds it after a drag, the keys or the turn buttons; −q is
+//! the same view. The target is a turn the keys reach exactly from the start (the identity): a
+//! turn about the camera's up axis, then about its right axis, each a whole number of the keys'
+//! 15° steps.
 
 use glam::DQuat;
 
