@@ -21,8 +21,8 @@ export class Exercises {
   #bindings = new Bindings();
   /** @type {any} the exercise shown (the module's pose()), null for none */
   #posed = null;
-  /** The pose's JSON text: another text is another exercise, which starts afresh. */
-  #poseText = '';
+  /** @type {string | null | undefined} The exercise's own keys (the handle's exercise()): the card is posed again only when they change, not at every turn of the camera. */
+  #key = null;
   /** Whether its answer may be shown (Show the answer, or a right check). */
   #revealed = false;
   /** @type {any} the last check's {verdict, said} */
@@ -65,17 +65,24 @@ export class Exercises {
     return m;
   });
 
-  /** Shows the card of the state drawn (or hides it), loading the module for the first one. */
+  /**
+   * Shows the card of the state drawn (or hides it), loading the module for the first one;
+   * nothing to do while the exercise stays the same (the camera turning).
+   */
   async refresh() {
     const h = this.host.handle;
+    const key = h ? h.exercise() : undefined;
+    if (key === this.#key) return;
+    this.#key = key;
     const generation = ++this.#generation;
-    if (!h || !h.exercise()) return this.#show(null);
-    const canonical = h.canonical();
+    if (!key) return this.#show(null);
     let posed;
     try {
-      posed = JSON.parse((await this.load()).pose(canonical));
+      posed = JSON.parse((await this.load()).pose(h.canonical()));
     } catch (e) {
-      if (generation === this.#generation) this.#show({ error: errorText(e) });
+      if (generation !== this.#generation) return;
+      this.#key = null; // tried again at the next change (a module that failed to load)
+      this.#show({ error: errorText(e) });
       return;
     }
     if (generation === this.#generation) this.#show(posed);
@@ -100,7 +107,10 @@ export class Exercises {
       if (this.#posed) this.#say({ error: errorText(e) });
       throw new Error(`answer(): ${errorText(e)}`);
     }
-    if (!this.#posed) await this.refresh();
+    if (!this.#posed) {
+      this.#key = null; // pose it now (its first pose may still be loading)
+      await this.refresh();
+    }
     this.#fill(String(text));
     this.#marked = marked;
     // The state after it (the camera turned to a rotation; the same state for a point): the
@@ -113,20 +123,15 @@ export class Exercises {
     return marked.verdict;
   }
 
-  /** The card for `posed` (the module's pose(), or `{error}`), or no card for null. */
+  /** The card of a new exercise, `posed` (the module's pose(), or `{error}`), or no card for null. */
   #show(posed) {
     const card = $('exercise');
     if (!posed) {
       card.hidden = true;
       this.#posed = null;
-      this.#poseText = '';
       return;
     }
-    const text = JSON.stringify(posed);
     card.hidden = false;
-    // The same exercise (the camera turned): keep what was typed and said, and where it is.
-    if (text === this.#poseText) return;
-    this.#poseText = text;
     this.#posed = posed.error ? null : posed;
     this.#revealed = false;
     this.#marked = null;

@@ -19,7 +19,7 @@ export class WebHandle {
   panel_mode(): string | undefined;
   /** The last frame's lesson (its lesson= name), undefined for the free camera. */
   lesson(): string | undefined;
-  /** The kind of the last frame's exercise (its ex= name), undefined without one. */
+  /** The last frame's exercise, its own keys printed (ex=quat&seed=3…), undefined without one. */
   exercise(): string | undefined;
   /** Turns the camera one step as its keys do: 'left', 'right', 'up', 'down', 'roll-left', 'roll-right'; throws for another name. */
   turn(name: string): void;

@@ -189,10 +189,15 @@ impl WebHandle {
         }
     }
 
-    /// The kind of the last frame's exercise (`ex=`), undefined without one: the page then
-    /// loads the exercise module and shows its card.
+    /// The last frame's exercise, its own keys printed (`ex=quat&seed=3`…: what its card
+    /// shows depends on nothing else, so the page poses it again only when they change);
+    /// undefined without one.
     pub fn exercise(&self) -> Option<String> {
-        self.shared.borrow().state.params.get::<hypercam_core::exercises::Exercise>().kind.map(str::to_owned)
+        let e = self.shared.borrow().state.params.get::<hypercam_core::exercises::Exercise>();
+        e.kind?;
+        let mut alone = State::default();
+        alone.params.set(e);
+        Some(alone.to_string())
     }
 
     /// Turns the camera one step as its keys do (`left`, `right`, `up`, `down`, `roll-left`,
