@@ -18,7 +18,7 @@ const DECK_KEY_CODES = new Set([
 ]);
 
 const TEXT_INPUTS = ['button', 'checkbox', 'radio', 'range', 'submit', 'reset'];
-/** Whether a key event comes from the Exercise card (its fields and buttons are its own: the app's keys stay out). */
+/** Whether a key event comes from the Exercise card (its fields and buttons): the app's keys stay out of it. */
 const inCard = (e) => e.target instanceof Node && !!document.getElementById('exercise')?.contains(e.target);
 const isTextEntry = (el) => !!el && (el.isContentEditable || el instanceof HTMLTextAreaElement || el instanceof HTMLSelectElement
   || (el instanceof HTMLInputElement && !TEXT_INPUTS.includes(el.type)));
@@ -37,10 +37,13 @@ export class Keyboard {
     this.print = print;
   }
 
-  /** A key for the deck: in a slide, unmodified, not typed into a text field. @param {KeyboardEvent} e */
+  /**
+   * A key for the deck: in a slide, unmodified, not typed into a text field (nor Space on one
+   * of the Exercise card's buttons, which presses it). @param {KeyboardEvent} e
+   */
   isDeckKey(e) {
     return this.host.embedded && DECK_KEY_CODES.has(e.keyCode) && !e.shiftKey && !e.ctrlKey && !e.altKey && !e.metaKey
-      && !e.isComposing && !isTextEntry(e.target);
+      && !e.isComposing && !isTextEntry(e.target) && !(e.key === ' ' && e.target instanceof HTMLButtonElement && inCard(e));
   }
 
   bind() {
@@ -61,9 +64,10 @@ export class Keyboard {
       e.stopImmediatePropagation(); // not to eframe: the browser moves the focus on
       return;
     }
-    if (inCard(e)) {
+    if (inCard(e) && !this.isDeckKey(e)) {
       // Typed into the Exercise card: the field's and the form's (Enter checks), not eframe's,
-      // which would turn the camera on an arrow key.
+      // which would turn the camera on an arrow key. The deck's keys on its buttons still go to
+      // the deck (below): a lecturer who pressed Hint goes on to the next slide.
       e.stopImmediatePropagation();
       return;
     }

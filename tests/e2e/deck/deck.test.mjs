@@ -319,7 +319,14 @@ describe('the example deck, embedding the app from another site', () => {
       assert.match(heard.state, /ex=quat&seed=3&/);
     }
     assert.deepEqual((await page.evaluate(() => window.answers)).map((m) => m.verdict.correct), [false, true], 'as reveal events too');
-    // The fragment: the next exercise, set by the plugin like any state.
+    // The fragment: the next exercise, set by the plugin like any state. The lecturer pressed
+    // Hint first: the keyboard is on the card's button, and the deck's key still goes to the deck.
+    // (Enter on the focused button, not a click: a click in a cross-site iframe that reveal.js
+    // scales can land by the compositor's stale hit test, see pointAtApp.)
+    await frame.focus('#exercise-hint');
+    await page.keyboard.press('Enter');
+    assert.equal(await frame.evaluate(() => document.querySelectorAll('#exercise-hints li').length), 1);
+    assert.equal(await frame.evaluate(() => document.activeElement.id), 'exercise-hint');
     const product = cliJson('inspect', 'ex=product&seed=2&panel=none').exercise;
     const from = await receivedCount(page);
     await page.keyboard.press('ArrowRight');
