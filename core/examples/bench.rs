@@ -39,11 +39,11 @@ fn render_ms(state: &State, w: u32, h: u32, runs: usize) -> (f64, usize) {
     let scale = scene::default_scale(w, h);
     let mut png_len = 0;
     let ms = median_ms(runs, || {
-        let panels = scene::panels(state, w, h, scale);
+        let panels = scene::panels(state, None, w, h, scale);
         let pixmap = raster::render_panels(&panels, state.presentation.theme.palette(), w, h, scale as f32).expect("render");
         std::hint::black_box(&pixmap);
     });
-    let panels = scene::panels(state, w, h, scale);
+    let panels = scene::panels(state, None, w, h, scale);
     if let Ok(p) = raster::render_panels(&panels, state.presentation.theme.palette(), w, h, scale as f32) {
         png_len = raster::encode_png(&p).len();
     }
@@ -64,7 +64,7 @@ fn animation_figures() {
     let (frames, _) = animate::frames(&base, &spec, n).expect("bench frames");
     let chosen: Vec<&State> = frames.iter().take(if full { n } else { n / 10 }).map(|f| &f.state).collect();
     let still = median_ms(5, || {
-        let p = raster::render_state(chosen[1], w, h, None).expect("render");
+        let p = raster::render_state(chosen[1], None, w, h, None).expect("render");
         std::hint::black_box(raster::encode_png(&p));
     });
     let count = u32::try_from(chosen.len()).expect("frames");
@@ -75,7 +75,7 @@ fn animation_figures() {
     let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
     for s in &chosen {
         let t = Instant::now();
-        let p = raster::render_state(s, w, h, None).expect("render");
+        let p = raster::render_state(s, None, w, h, None).expect("render");
         render += ms(t);
         let t = Instant::now();
         gif.push(&p).expect("gif frame");
@@ -131,10 +131,10 @@ fn main() {
 
     let ms = median_ms(21, || {
         for s in &states {
-            std::hint::black_box(scene::panels(s, 1920, 1080, 2.0));
+            std::hint::black_box(scene::panels(s, None, 1920, 1080, 2.0));
         }
     });
-    let prims: usize = scene::panels(&states[0], 1920, 1080, 2.0).iter().map(|p| p.view.list.len()).sum();
+    let prims: usize = scene::panels(&states[0], None, 1920, 1080, 2.0).iter().map(|p| p.view.list.len()).sum();
     println!("display lists (3 views): {:.3} ms per state, {prims} primitives for the default state", ms / states.len() as f64);
 
     // Each lesson's opening state against the free camera's default state, in the same run:
@@ -142,7 +142,7 @@ fn main() {
     let free = &states[0];
     let lists = |s: &State| {
         median_ms(41, || {
-            std::hint::black_box(scene::panels(s, 1920, 1080, 2.0));
+            std::hint::black_box(scene::panels(s, None, 1920, 1080, 2.0));
         })
     };
     let reports = |s: &State| {
@@ -183,7 +183,7 @@ fn main() {
 /// same pictures in the same run: ms and bytes, and their ratios.
 fn png_figures(state: &State) {
     for (w, h) in [(1280, 720), (1920, 1080), (3840, 2160)] {
-        let p = raster::render_state(state, w, h, None).expect("render");
+        let p = raster::render_state(state, None, w, h, None).expect("render");
         let ours_len = raster::encode_png(&p).len();
         let ours = median_ms(7, || {
             std::hint::black_box(raster::encode_png(&p));

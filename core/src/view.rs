@@ -24,6 +24,9 @@ pub enum ViewKind {
     Ndc,
     /// The arcball lesson's ball, an overlay on the world view (transparent, ball units).
     Ball,
+    /// An exercise's card in a picture: text only, in a band below the views (`scene::card`).
+    /// It takes no view's place: `views=` does not choose it.
+    Card,
 }
 
 impl ViewKind {
@@ -36,6 +39,7 @@ impl ViewKind {
             ViewKind::World | ViewKind::Ball => ViewKind::World,
             ViewKind::Camera | ViewKind::CameraMinus | ViewKind::Target => ViewKind::Camera,
             ViewKind::Hypersphere | ViewKind::Ndc => ViewKind::Hypersphere,
+            ViewKind::Card => ViewKind::Card,
         }
     }
 
@@ -49,6 +53,7 @@ impl ViewKind {
             ViewKind::Hypersphere => "hypersphere",
             ViewKind::Ndc => "ndc",
             ViewKind::Ball => "ball",
+            ViewKind::Card => "card",
         }
     }
 }

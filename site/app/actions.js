@@ -39,10 +39,9 @@ export class Actions {
     // which waits for both, is the sure way).
     b.listen(window, 'beforeprint', () => {
       const h = this.host;
-      const module = this.pictures.ready;
-      if (!module || !h.live || h.firstFrameMs === null || this.#handout.shows(h.handle.canonical())) return;
+      if (!this.pictures.ready || !h.live || h.firstFrameMs === null || this.#handout.shows(h.handle.canonical())) return;
       try {
-        this.#fill(module);
+        this.#fill();
       } catch {
         // printed without the picture
       }
@@ -75,17 +74,22 @@ export class Actions {
 
   /** The handout of the state last drawn; resolves once its picture is made and decoded. */
   async #prepare() {
-    return this.#fill(await this.pictures.load());
+    const h = this.host.handle;
+    // The modules its picture needs (an exercise's card is the exercise module's), then all of
+    // it in one task.
+    await Promise.all([this.pictures.load(), this.pictures.cards.card(h.canonical(), h.exercise())]);
+    return this.#fill();
   }
 
   /**
-   * The handout of the state last drawn, its picture made now by the loaded picture `module`
-   * (in the same task as the text, so both are of one state); resolves once it is decoded.
-   * @param {typeof import('../pkg/hypercam_picture.js')} module
+   * The handout of the state last drawn, its picture made now (in the same task as the text,
+   * so both are of one state); resolves once it is decoded. Throws while a module the picture
+   * needs is not loaded.
    */
-  #fill(module) {
+  #fill() {
     const h = this.host.handle;
-    const png = module.png(h.canonical(), DEFAULT_SIZE.width, DEFAULT_SIZE.height, undefined);
+    const png = this.pictures.pngNow(h.canonical(), h.exercise(), { ...DEFAULT_SIZE, scale: undefined });
+    if (png === null) throw new Error('the picture module is not loaded yet');
     const info = lessonInfo(h, this.#texts);
     const title = info ? `Hypercam: ${info.title}` : FREE_CAMERA_TITLE;
     return this.#handout.fill({

@@ -60,8 +60,9 @@ export function api(host, notice, pictures, exercises) {
       // The state drawn now; rendered after the current task (a 4K picture takes a moment, and
       // the caller's code runs first), by the picture module (fetched on its first use).
       const canonical = h.canonical();
+      const exercise = h.exercise();
       return new Promise((resolve) => setTimeout(resolve, 0))
-        .then(() => pictures.png(canonical, args))
+        .then(() => pictures.png(canonical, exercise, args))
         .catch((e) => {
           throw new Error(`png(): ${errorText(e)}`);
         });

@@ -58,12 +58,41 @@ export class Exercises {
     this.#bindings.release();
   }
 
+  /** @type {typeof import('../pkg/hypercam_exercise.js') | null} The module, once it is ready (for the browser's own Print, which cannot wait). */
+  ready = null;
+
   /** The module, loading it the first time. */
   load = loadOnce(async () => {
     const m = await import('../pkg/hypercam_exercise.js');
     await m.default();
+    this.ready = m;
     return m;
   });
+
+  /**
+   * What a picture of the state `canonical` says below its views: its exercise's card (the
+   * module's pose().card), '' without one. Rejects naming the key when it cannot be posed.
+   * @param {string} canonical
+   * @param {string | undefined} exercise  its exercise's own keys (the handle's exercise() for it)
+   * @returns {Promise<string>}
+   */
+  async card(canonical, exercise) {
+    if (!exercise) return '';
+    await this.load();
+    return /** @type {string} */ (this.cardNow(canonical, exercise));
+  }
+
+  /**
+   * The same now, or null while the module is not loaded yet.
+   * @param {string} canonical
+   * @param {string | undefined} exercise
+   * @returns {string | null}
+   */
+  cardNow(canonical, exercise) {
+    if (!exercise) return '';
+    if (!this.ready) return null;
+    return JSON.parse(this.ready.pose(canonical)).card;
+  }
 
   /**
    * Shows the card of the state drawn (or hides it), loading the module for the first one;

@@ -48,9 +48,9 @@ const scale = new Scale(host);
 // The picture module is prefetched when the page is idle after its first frame, unless a test
 // turns that off (`window.hypercamOptions = { prefetch: false }` before the page's scripts run).
 const options = /** @type {any} */ (window).hypercamOptions || {};
-const pictures = new PictureModule(host, { prefetch: options.prefetch !== false });
 const messages = new Messages(host, { notice, scale });
 const exercises = new Exercises(host, { post: (m) => messages.post(m) });
+const pictures = new PictureModule(host, { prefetch: options.prefetch !== false, cards: exercises });
 const hypercam = api(host, notice, pictures, exercises);
 const actions = new Actions(host, { notice, share, png: hypercam.png, pictures });
 const controllers = [

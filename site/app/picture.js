@@ -4,7 +4,8 @@
 // (web/picture/, a wasm module of its own) renders it with the CLI's own renderer (tiny-skia),
 // so its bytes are those of `hypercam render STATE --size WxH [--scale S]` for the same
 // canonical state; it also makes Share's QR code. The first view never loads it (decision 79):
-// it is fetched on first use, or when the page is idle after its first frame.
+// it is fetched on first use, or when the page is idle after its first frame. An exercise's
+// picture has its card below the views, whose words the exercise module says (decision 85).
 import { font } from '../pkg/hypercam_web.js';
 import { Bindings } from './events.js';
 import { loadOnce } from './lazy.js';
@@ -23,11 +24,13 @@ export class PictureModule {
 
   /**
    * @param {import('./host.js').Host} host
-   * @param {{ prefetch: boolean }} options  prefetch: load it when the page is idle after its first frame
+   * @param {{ prefetch: boolean, cards: import('./exercise.js').Exercises }} options  prefetch:
+   *   load it when the page is idle after its first frame; cards: an exercise's card, for its picture
    */
-  constructor(host, { prefetch }) {
+  constructor(host, { prefetch, cards }) {
     this.host = host;
     this.prefetch = prefetch;
+    this.cards = cards;
   }
 
   bind() {
@@ -54,13 +57,27 @@ export class PictureModule {
   });
 
   /**
-   * The PNG of the state `canonical`; rejects with the reason for bad arguments.
+   * The PNG of the state `canonical`, its exercise's card included; rejects with the reason for
+   * bad arguments, or for an exercise that cannot be posed.
    * @param {string} canonical
+   * @param {string | undefined} exercise  the exercise's own keys (the handle's exercise() for this state)
    * @param {{ width: number, height: number, scale: number | undefined }} size
    */
-  async png(canonical, { width, height, scale }) {
-    const m = await this.load();
-    return m.png(canonical, width, height, scale);
+  async png(canonical, exercise, { width, height, scale }) {
+    const [m, card] = await Promise.all([this.load(), this.cards.card(canonical, exercise)]);
+    return m.png(canonical, card, width, height, scale);
+  }
+
+  /**
+   * The same, made now (in this task), or null while a module it needs is not loaded yet.
+   * @param {string} canonical
+   * @param {string | undefined} exercise
+   * @param {{ width: number, height: number, scale: number | undefined }} size
+   */
+  pngNow(canonical, exercise, { width, height, scale }) {
+    const card = this.cards.cardNow(canonical, exercise);
+    if (!this.ready || card === null) return null;
+    return this.ready.png(canonical, card, width, height, scale);
   }
 
   /** The QR code of `text` (Share). @param {string} text */

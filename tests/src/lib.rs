@@ -1,8 +1,9 @@
 //! The named states of the snapshot tests: each is rendered by the tiny-skia renderer and
 //! compared pixel for pixel with `tests/snapshots/FOLDER/NAME.png` (and a few as SVG, compared
 //! as text with `FOLDER/NAME.svg`: [`SVG_GOLDENS`]). A folder is what the goldens show: the
-//! core's conventions, the presentation (views, scale), the themes, a lesson's key states
-//! (`lesson-NAME/`), the lessons' animations (`animations/`).
+//! core's conventions, the presentation (views, scale), the themes, the exercises' cards
+//! (`exercises/`), a lesson's key states (`lesson-NAME/`), the lessons' animations
+//! (`animations/`).
 //!
 //! The state string is exactly what a lecturer would put in the URL hash or give the CLI
 //! (`hypercam render 'STATE' -o NAME.png --size 800x450` makes the same picture); which views
@@ -81,6 +82,21 @@ pub const NAMED: &[Named] = &[
     named("themes", "theme-contrast-euler-lock", "lesson=euler&model=euler&euler=30,-90,0&theme=contrast"),
     named("themes", "theme-dark-algebra", "lesson=algebra&q=0.5,-0.6123724356957945,-0.6123724356957945,0&theme=dark"),
     named("themes", "theme-contrast-arcball", "lesson=arcball&q=0.9,0.1,0.3,0.1&p0=-0.45,0.25&p1=0.25,0.4&theme=contrast"),
+    // An exercise of each kind (its first seed), its card below the views: what a picture of it
+    // on a slide or a sheet shows. Then givens written out (in the keys line too), a card in the
+    // dark theme, and one too long for its share of the picture (scale=2: it ends in "…").
+    named("exercises", "reach", "ex=reach"),
+    named("exercises", "quat", "ex=quat"),
+    named("exercises", "euler", "ex=euler"),
+    named("exercises", "matrix", "ex=matrix"),
+    named("exercises", "axisangle", "ex=axisangle"),
+    named("exercises", "product", "ex=product"),
+    named("exercises", "slerp", "ex=slerp"),
+    named("exercises", "ndc", "ex=ndc"),
+    named("exercises", "arcball", "ex=arcball"),
+    named("exercises", "quat-written", "ex=quat&ex_euler=90,0,45&ex_order=ZYX&ex_frame=extrinsic"),
+    named("exercises", "arcball-dark", "ex=arcball&seed=2&theme=dark"),
+    named("exercises", "ndc-scale-2", "ex=ndc&seed=3&scale=2"),
 ];
 
 /// Every snapshot: the named states (in their folders), then each lesson's key states

@@ -39,7 +39,10 @@ fn turn() -> Animation {
 
 /// The still picture of each state, RGBA.
 fn stills(states: &[State], (w, h): (u32, u32)) -> Vec<Vec<u8>> {
-    states.iter().map(|s| raster::render_state(s, w, h, None).expect("render").data().to_vec()).collect()
+    states
+        .iter()
+        .map(|s| raster::render_state(s, hypercam_core::exercises::card::of(s).expect("posed").as_ref(), w, h, None).expect("render").data().to_vec())
+        .collect()
 }
 
 struct Apng {

@@ -6,6 +6,7 @@
 
 use std::path::PathBuf;
 
+use hypercam_core::exercises;
 use hypercam_core::raster;
 use hypercam_core::state::State;
 use hypercam_tests::{MAX_GOLDEN_BYTES, SIZE, Snapshot, golden_files, snapshots, snapshots_dir};
@@ -18,7 +19,9 @@ fn render(s: &Snapshot) -> tiny_skia::Pixmap {
     let parsed = State::parse(s.state).unwrap_or_else(|e| panic!("{}: {e}", s.name));
     assert!(parsed.warnings.is_empty(), "{}: {:?}", s.name, parsed.warnings);
     let (w, h) = SIZE;
-    raster::render_state(&parsed.state, w, h, None).expect("render")
+    // An exercise's card is drawn below the views, as `hypercam render` draws it.
+    let card = exercises::card::of(&parsed.state).unwrap_or_else(|e| panic!("{}: {e}", s.name));
+    raster::render_state(&parsed.state, card.as_ref(), w, h, None).expect("render")
 }
 
 #[test]

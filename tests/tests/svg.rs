@@ -32,7 +32,8 @@ fn parse(text: &str) -> State {
 
 fn render(state: &State) -> String {
     let (w, h) = SIZE;
-    svg::render_svg(state, w, h, None).expect("render")
+    let card = hypercam_core::exercises::card::of(state).expect("an exercise that can be posed");
+    svg::render_svg(state, card.as_ref(), w, h, None).expect("render")
 }
 
 /// `svg` without the embedded font's data, and that data.
@@ -134,7 +135,8 @@ fn every_state_in_every_theme_is_well_formed_and_shows_its_scenes_texts() {
                 }
             }
             // Each text is one of the scene's labels or caption lines, not more texts than those.
-            let panels = scene::panels(&state, w, h, scene::pixel_scale(&state, scene::default_scale(w, h)));
+            let card = hypercam_core::exercises::card::of(&state).expect("posed");
+            let panels = scene::panels(&state, card.as_ref(), w, h, scene::pixel_scale(&state, scene::default_scale(w, h)));
             let mut wanted: Vec<String> =
                 panels.iter().flat_map(|p| p.view.list.labels.iter().map(|l| l.text.clone()).chain(p.view.caption.iter().cloned())).collect();
             for t in texts(&elements) {

@@ -4,8 +4,8 @@
 // is what wasm-bindgen would declare for web/picture/src/bindings.rs, less the wasm's internal
 // exports: keep it in step with that file.
 
-/** The PNG of the state `canonical` (the bytes `hypercam render` writes); throws the reason for bad arguments. */
-export function png(canonical: string, width: number, height: number, scale: number | undefined): Uint8Array;
+/** The PNG of the state `canonical` with its exercise's `card` ('' without one; the exercise module's pose().card): the bytes `hypercam render` writes; throws the reason for bad arguments. */
+export function png(canonical: string, card: string, width: number, height: number, scale: number | undefined): Uint8Array;
 /** Installs the demo's font (the app module's `font()`), which this module does not carry; throws for other bytes. */
 export function install_font(bytes: Uint8Array): void;
 /** The QR code of text: side x side modules, 1 dark; throws when no QR code holds it. */

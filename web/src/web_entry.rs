@@ -195,9 +195,7 @@ impl WebHandle {
     pub fn exercise(&self) -> Option<String> {
         let e = self.shared.borrow().state.params.get::<hypercam_core::exercises::Exercise>();
         e.kind?;
-        let mut alone = State::default();
-        alone.params.set(e);
-        Some(alone.to_string())
+        Some(e.keys_alone())
     }
 
     /// Turns the camera one step as its keys do (`left`, `right`, `up`, `down`, `roll-left`,

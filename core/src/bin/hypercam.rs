@@ -44,6 +44,7 @@ Quote it: '&' means something to the shell. The empty string '' is the default s
 --view VIEWS overrides the state's views=: a comma list of world, camera, hypersphere (or both).
 --scale S is device px per CSS px (default: 1 per 540 px of the shorter side), times scale=.
 -o NAME.svg writes the same picture as vectors and text (the font embedded), for LaTeX and slides.
+An exercise's state (ex=KIND) is drawn with its card below the views: its question, never its answer.
 --animate sweeps one number of STATE: KEY=FROM..TO (turn=0..720, t=0..1, replay=0..1, fov=30..90),
   KEY.C=FROM..TO for the C-th number of a tuple (euler.3=0..90, polar.el=0..90, p1.x=-0.5..0.5)
   or KEY=F1,F2..T1,T2 for all of it (p1=0,0..0.5,0.3). FROM..TO includes TO; FROM..<TO stops a
@@ -264,10 +265,12 @@ fn render(args: &[String]) -> Result<(), Failure> {
     if let Some(views) = views {
         state.presentation.views = views;
     }
+    // An exercise's picture carries its card (its question), as the page's saved picture does.
+    let card = exercises::card::of(&state).map_err(Failure::State)?;
     let bytes = if svg {
-        svg::render_svg(&state, width, height, scale).map_err(|e| Failure::Output(e.to_string()))?.into_bytes()
+        svg::render_svg(&state, card.as_ref(), width, height, scale).map_err(|e| Failure::Output(e.to_string()))?.into_bytes()
     } else {
-        let pixmap = raster::render_state(&state, width, height, scale).map_err(|e| Failure::Output(e.to_string()))?;
+        let pixmap = raster::render_state(&state, card.as_ref(), width, height, scale).map_err(|e| Failure::Output(e.to_string()))?;
         raster::encode_png(&pixmap)
     };
     std::fs::write(out, bytes).map_err(|e| Failure::Output(format!("cannot write {out}: {e}")))?;
@@ -291,6 +294,7 @@ fn animated(
     let fps = fps.map_or(Ok(animate::DEFAULT_FPS), animate::parse_fps).map_err(usage)?;
     let kind = raster::animation::Kind::of(out).map_err(Failure::Usage)?;
     let base = parse_state(state_text)?;
+    exercises::card::of(&base).map_err(Failure::State)?;
     let (frames, warnings) = animate::frames(&base, &spec, frames).map_err(|e| match e {
         animate::AnimateError::Spec(m) => Failure::Usage(m),
         other => Failure::State(other.to_string()),

@@ -18,6 +18,8 @@ pub enum RenderError {
     Encode(String),
     /// The bytes are not a PNG tiny-skia can read.
     Decode(String),
+    /// The state's exercise cannot be posed, so its card cannot be drawn (the text names the key).
+    Exercise(String),
 }
 
 impl fmt::Display for RenderError {
@@ -29,6 +31,7 @@ impl fmt::Display for RenderError {
             RenderError::InvalidScale(s) => write!(f, "invalid pixel scale {s} (must be finite and > 0)"),
             RenderError::Encode(e) => write!(f, "encoding failed: {e}"),
             RenderError::Decode(e) => write!(f, "PNG decoding failed: {e}"),
+            RenderError::Exercise(e) => write!(f, "the exercise cannot be drawn: {e}"),
         }
     }
 }

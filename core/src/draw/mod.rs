@@ -19,7 +19,7 @@
 //! [`Viewport`]: crate::viewport::Viewport
 
 use crate::display::Rgba;
-use crate::scene::{Panel, View};
+use crate::scene::{Card, Panel, View};
 use crate::state::State;
 use crate::theme::Palette;
 use crate::viewport::Rect;
@@ -60,16 +60,23 @@ pub(crate) fn check_scale(scale: f32) -> Result<(), RenderError> {
     if scale.is_finite() && scale > 0.0 { Ok(()) } else { Err(RenderError::InvalidScale(scale)) }
 }
 
-/// The panels of `state` on a `width` x `height` picture, its theme's palette and the pixel scale
-/// they are drawn at: `base_scale` device px per CSS px (the size's [`scene::default_scale`]
-/// when `None`) times the state's `scale=`. Both backends' `render_state` start here.
+/// The panels of `state` (and its exercise's `card`) on a `width` x `height` picture, its
+/// theme's palette and the pixel scale they are drawn at: `base_scale` device px per CSS px
+/// (the size's [`scene::default_scale`] when `None`) times the state's `scale=`. Both
+/// backends' `render_state` start here.
 ///
 /// [`scene::default_scale`]: crate::scene::default_scale
 #[must_use]
-pub(crate) fn state_panels(state: &State, width: u32, height: u32, base_scale: Option<f64>) -> (Vec<Panel>, &'static Palette, f32) {
+pub(crate) fn state_panels(
+    state: &State,
+    card: Option<&Card>,
+    width: u32,
+    height: u32,
+    base_scale: Option<f64>,
+) -> (Vec<Panel>, &'static Palette, f32) {
     let base = base_scale.unwrap_or_else(|| crate::scene::default_scale(width, height));
     let scale = crate::scene::pixel_scale(state, base);
-    (crate::scene::panels(state, width, height, scale), state.presentation.theme.palette(), scale as f32)
+    (crate::scene::panels(state, card, width, height, scale), state.presentation.theme.palette(), scale as f32)
 }
 
 /// The picture of `panels` in `palette` on a `width` x `height` canvas (the walk above).

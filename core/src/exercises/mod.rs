@@ -11,6 +11,7 @@
 //! the tests (scipy's rotations, our own first-principles products).
 
 pub mod answer;
+pub mod card;
 pub mod class;
 pub mod csv;
 pub mod draw;
@@ -164,6 +165,16 @@ pub struct Posed {
 }
 
 impl Exercise {
+    /// Its own keys printed canonically (`ex=quat&seed=3`, givens written out included), as a
+    /// state of nothing else would print them: what its card and its question depend on, and
+    /// the address that opens it.
+    #[must_use]
+    pub fn keys_alone(&self) -> String {
+        let mut alone = State::default();
+        alone.params.set(self.clone());
+        alone.to_string()
+    }
+
     /// The exercise posed: its complete givens and tolerance; `None` without a kind, an error
     /// naming the key when the givens together are no exercise ([`Kind::problem`]). Posing is
     /// not part of reading a state, so the page's first view carries no kind (decision 83).

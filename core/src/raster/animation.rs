@@ -75,9 +75,10 @@ impl From<RenderError> for WriteError {
     }
 }
 
-/// The picture of one frame: exactly the still's.
+/// The picture of one frame: exactly the still's, its exercise's card included.
 fn draw(state: &State, width: u32, height: u32, scale: Option<f64>) -> Result<Pixmap, RenderError> {
-    super::render_state(state, width, height, scale)
+    let card = crate::exercises::card::of(state).map_err(RenderError::Exercise)?;
+    super::render_state(state, card.as_ref(), width, height, scale)
 }
 
 /// The GIF of `frames` at `fps` (see [`super::animated_gif`]).

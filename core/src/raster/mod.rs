@@ -15,7 +15,7 @@ use tiny_skia::{Mask, Pixmap, Stroke, Transform};
 
 use crate::display::Rgba;
 use crate::draw::{self, Canvas, PixelRect, Shape, Text};
-use crate::scene::{Panel, View};
+use crate::scene::{Card, Panel, View};
 use crate::theme::Palette;
 use crate::viewport::Rect;
 
@@ -59,12 +59,19 @@ pub fn render_panels(panels: &[Panel], palette: &Palette, width: u32, height: u3
 }
 
 /// The picture of `state` at `width` x `height` device px, drawn at `base_scale` device px per
-/// CSS px (the size's [`scene::default_scale`] when `None`) times the state's `scale=`: what
-/// `hypercam render` writes and the snapshots compare.
+/// CSS px (the size's [`scene::default_scale`] when `None`) times the state's `scale=`, with its
+/// exercise's `card` below the views (`exercises::card` makes it; `None` without an exercise):
+/// what `hypercam render` writes and the snapshots compare.
 ///
 /// [`scene::default_scale`]: crate::scene::default_scale
-pub fn render_state(state: &crate::state::State, width: u32, height: u32, base_scale: Option<f64>) -> Result<Pixmap, RenderError> {
-    let (panels, palette, scale) = draw::state_panels(state, width, height, base_scale);
+pub fn render_state(
+    state: &crate::state::State,
+    card: Option<&Card>,
+    width: u32,
+    height: u32,
+    base_scale: Option<f64>,
+) -> Result<Pixmap, RenderError> {
+    let (panels, palette, scale) = draw::state_panels(state, card, width, height, base_scale);
     render_panels(&panels, palette, width, height, scale)
 }
 

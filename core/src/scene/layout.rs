@@ -5,6 +5,7 @@
 
 use glam::DVec2;
 
+use super::card::Card;
 use super::sphere::hypersphere_view;
 use super::world::{camera_view, world_view};
 use super::{Panel, View, ViewKind};
@@ -136,7 +137,8 @@ pub fn build(state: &State, kind: ViewKind, size: DVec2) -> View {
         ViewKind::Hypersphere => hypersphere_view(state, size),
         // The views only a lesson builds (its hook above), were one asked for outside it.
         ViewKind::Target => super::exercise::target_view(state),
-        ViewKind::Camera | ViewKind::CameraMinus | ViewKind::Ndc | ViewKind::Ball => camera_view(state),
+        // A card is made from its words, not the state (`card::band`); no layout asks for one.
+        ViewKind::Camera | ViewKind::CameraMinus | ViewKind::Ndc | ViewKind::Ball | ViewKind::Card => camera_view(state),
     }
 }
 
@@ -163,11 +165,13 @@ pub fn frame(state: &State, w: f64, h: f64, reserved: &[Rect]) -> Vec<Panel> {
 }
 
 /// Every panel of a `width` x `height` device-pixel picture at `scale` device px per CSS px
-/// (the CLI's and the snapshots' pictures: nothing reserved).
+/// (the CLI's, the page's saved and the snapshots' pictures: nothing reserved): the views, and
+/// below them the exercise's `card` when the state has one (`exercises::card` says it).
 #[must_use]
-pub fn panels(state: &State, width: u32, height: u32, scale: f64) -> Vec<Panel> {
+pub fn panels(state: &State, card: Option<&Card>, width: u32, height: u32, scale: f64) -> Vec<Panel> {
     let (w, h) = (f64::from(width) / scale, f64::from(height) / scale);
-    frame(state, w, h, &[]).into_iter().map(|p| Panel { rect: p.rect.scaled(scale), ..p }).collect()
+    let (views_h, card) = card.map_or((h, None), |c| super::card::band(c, state.presentation.theme.palette(), w, h));
+    frame(state, w, views_h, &[]).into_iter().chain(card).map(|p| Panel { rect: p.rect.scaled(scale), ..p }).collect()
 }
 
 /// The device px per CSS px the CLI and the snapshots use for a picture: 1 per 540 px of its

@@ -2,6 +2,7 @@
 
 pub mod camera_body;
 pub mod caption;
+pub mod card;
 mod exercise;
 mod gimbal;
 pub mod layout;
@@ -12,6 +13,7 @@ pub mod subject;
 mod world;
 
 pub use camera_body::camera_body;
+pub use card::Card;
 pub use gimbal::gimbal_rings;
 pub use layout::{build, default_scale, frame, layout, panels, pixel_scale};
 pub use sphere::hypersphere_view;
@@ -88,7 +90,7 @@ mod tests {
     fn every_label_of_every_lesson_is_legible_in_the_dark_and_contrast_themes() {
         for text in lesson_states() {
             for theme in [Theme::Dark, Theme::Contrast] {
-                for p in panels(&themed(text, theme), 800, 450, 1.0) {
+                for p in panels(&themed(text, theme), None, 800, 450, 1.0) {
                     assert!(std::ptr::eq(p.view.palette, theme.palette()));
                     let bad = illegible(&p.view);
                     assert!(bad.is_empty(), "'{text}' {} {:?}: {bad:?}", theme.name(), p.view.kind);
@@ -98,12 +100,28 @@ mod tests {
     }
 
     #[test]
+    fn an_exercise_s_card_is_legible_in_every_theme() {
+        let card = card::Card {
+            title: "Exercise · a title".to_owned(),
+            question: "A question with numbers (0.5, −1).".to_owned(),
+            keys: "ex=quat".to_owned(),
+        };
+        for theme in [Theme::Light, Theme::Dark, Theme::Contrast] {
+            let all = panels(&themed("ex=quat", theme), Some(&card), 800, 450, 1.0);
+            let shown = all.last().expect("the card is drawn last");
+            assert_eq!(shown.view.kind, ViewKind::Card);
+            let bad = illegible(&shown.view);
+            assert!(bad.is_empty(), "{}: {bad:?}", theme.name());
+        }
+    }
+
+    #[test]
     fn a_theme_changes_colours_and_weights_and_nothing_else() {
         for text in lesson_states() {
-            let light = panels(&themed(text, Theme::Light), 800, 450, 1.0);
+            let light = panels(&themed(text, Theme::Light), None, 800, 450, 1.0);
             for theme in [Theme::Dark, Theme::Contrast] {
                 let pal = theme.palette();
-                let other = panels(&themed(text, theme), 800, 450, 1.0);
+                let other = panels(&themed(text, theme), None, 800, 450, 1.0);
                 assert_eq!(light.len(), other.len());
                 for (a, b) in light.iter().zip(&other) {
                     let (va, vb) = (&a.view, &b.view);
@@ -139,7 +157,7 @@ mod tests {
             for views in ["", "views=camera", "views=world,camera", "views=camera,hypersphere"] {
                 let mut s = s.clone();
                 s.presentation.views = crate::state::State::parse(views).unwrap().state.presentation.views;
-                let panels = panels(&s, w, h, 1.0);
+                let panels = panels(&s, None, w, h, 1.0);
                 for p in &panels {
                     prop_assert!(p.view.list.is_finite(), "{} {:?}", s, p.view.kind);
                     prop_assert!(p.view.view.is_finite() && p.view.projection.is_finite());

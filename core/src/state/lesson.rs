@@ -41,6 +41,25 @@ pub struct Info {
     pub animation: Animation,
 }
 
+impl Info {
+    /// What this build keeps of it (each lesson's `INFO` ends in `.kept()`): the words of the
+    /// menu and the panel (`summary`, `text`, `state`) only with the feature `lesson-texts`
+    /// (the app's main module, the CLI), its key states and animation only with
+    /// `lesson-states` (the goldens, the CLI's `lessons` and `render --animate`). What is left
+    /// out is "" or empty, and no static refers to it, so the linker drops it: the picture
+    /// module, which only draws (a caption needs the title), carries none of the words
+    /// (decision 85), and neither page module carries the key states.
+    #[must_use]
+    pub const fn kept(self) -> Info {
+        let info = self;
+        #[cfg(not(feature = "lesson-texts"))]
+        let info = Info { summary: "", text: "", state: "", ..info };
+        #[cfg(not(feature = "lesson-states"))]
+        let info = Info { key_states: &[], animation: Animation { state: "", spec: "" }, ..info };
+        info
+    }
+}
+
 /// An animation of a state: `spec` (`KEY=FROM..TO`, see [`crate::animate`]) swept over `state`.
 #[derive(Clone, Copy, Debug)]
 pub struct Animation {

@@ -25,7 +25,7 @@
 
 use crate::draw::{self, RenderError};
 use crate::font;
-use crate::scene::Panel;
+use crate::scene::{Card, Panel};
 use crate::state::State;
 use crate::theme::Palette;
 
@@ -52,9 +52,10 @@ pub fn render_panels(panels: &[Panel], palette: &Palette, width: u32, height: u3
 }
 
 /// The SVG of `state` at `width` x `height`, `base_scale` device px per CSS px (the size's
-/// default when `None`) times the state's `scale=`: the picture `raster::render_state` draws.
-pub fn render_svg(state: &State, width: u32, height: u32, base_scale: Option<f64>) -> Result<String, RenderError> {
-    let (panels, palette, scale) = draw::state_panels(state, width, height, base_scale);
+/// default when `None`) times the state's `scale=`, with its exercise's `card`: the picture
+/// `raster::render_state` draws.
+pub fn render_svg(state: &State, card: Option<&Card>, width: u32, height: u32, base_scale: Option<f64>) -> Result<String, RenderError> {
+    let (panels, palette, scale) = draw::state_panels(state, card, width, height, base_scale);
     render_panels(&panels, palette, width, height, scale)
 }
 

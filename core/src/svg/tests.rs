@@ -53,8 +53,8 @@ fn every_shape_and_text_of_the_walk_is_one_element() {
     for text in states {
         for theme in [Theme::Light, Theme::Dark, Theme::Contrast] {
             let s = themed(text, theme);
-            let (panels, _, scale) = draw::state_panels(&s, 800, 450, None);
-            let svg = render_svg(&s, 800, 450, None).unwrap();
+            let (panels, _, scale) = draw::state_panels(&s, None, 800, 450, None);
+            let svg = render_svg(&s, None, 800, 450, None).unwrap();
             assert_eq!(counts(&svg), walked(&panels, 800, 450, scale), "'{text}' in {}", theme.name());
         }
     }
@@ -94,8 +94,8 @@ fn a_plain_list_is_one_element_a_primitive_and_its_text_is_escaped() {
 #[test]
 fn the_file_is_deterministic_and_self_contained() {
     let s = state("lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.8,0,0&t=0.7&theme=dark");
-    let a = render_svg(&s, 960, 540, None).unwrap();
-    assert_eq!(a, render_svg(&s, 960, 540, None).unwrap());
+    let a = render_svg(&s, None, 960, 540, None).unwrap();
+    assert_eq!(a, render_svg(&s, None, 960, 540, None).unwrap());
     assert!(a.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"960\" height=\"540\""));
     assert!(a.contains("@font-face{font-family:HypercamSans;src:url(data:font/ttf;base64,AAEAAA"), "the TTF, embedded");
     assert!(a.contains(&format!("fill=\"{}\"", xml::Hex(theme::DARK.background))), "the theme's background");
@@ -111,7 +111,7 @@ fn the_file_is_deterministic_and_self_contained() {
 #[test]
 fn impossible_sizes_and_scales_are_errors() {
     let s = state("");
-    assert_eq!(render_svg(&s, 0, 10, None).unwrap_err(), RenderError::InvalidSize { width: 0, height: 10 });
+    assert_eq!(render_svg(&s, None, 0, 10, None).unwrap_err(), RenderError::InvalidSize { width: 0, height: 10 });
     assert_eq!(render_panels(&[], &theme::LIGHT, 10, 10, f32::NAN).unwrap_err().to_string(), RenderError::InvalidScale(f32::NAN).to_string());
     assert!(render_panels(&[], &theme::LIGHT, 10, 10, 1.0).unwrap().ends_with("</svg>\n"));
 }
@@ -120,7 +120,7 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
     #[test]
     fn any_state_is_an_svg(s in crate::state::tests::arb_state(), w in 16u32..1200, h in 16u32..1200) {
-        let svg = render_svg(&s, w, h, None).unwrap();
+        let svg = render_svg(&s, None, w, h, None).unwrap();
         prop_assert!(svg.ends_with("</svg>\n"));
         prop_assert!(!svg.contains("NaN") && !svg.contains("inf"));
     }

@@ -9,7 +9,7 @@
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import { after, before, test } from 'node:test';
-import { CLI, cliJson, launch, qconj, qmul, set, settle } from '../support/helpers.mjs';
+import { CLI, cliJson, cliPng, launch, qconj, qmul, set, settle } from '../support/helpers.mjs';
 
 const PRODUCT = 'ex=product&seed=2';
 const AXISANGLE = 'ex=axisangle&seed=2';
@@ -168,6 +168,19 @@ test('hints one at a time; Show the answer shows it; answers=hidden has no such 
   await page.waitForFunction(() => document.getElementById('exercise').hidden, null, { timeout: 10_000 });
   const none = await page.evaluate(() => window.hypercam.answer('q=1,0,0,0').then(() => 'resolved', (e) => e.message));
   assert.match(none, /ex: the state has no exercise/);
+  assert.deepEqual(page.consoleErrors, []);
+});
+
+test('a picture of an exercise has its card below the views, as hypercam render draws it, in a panel=none embed too; one that cannot be posed is refused by name', async () => {
+  const state = 'ex=axisangle&seed=5&panel=none';
+  await set(page, state);
+  await cardOf(page, cliJson('inspect', state).exercise.question);
+  const { bytes, canonical } = await page.evaluate(async () => ({ bytes: Array.from(await window.hypercam.png({ width: 800, height: 450 })), canonical: window.hypercam.canonical() }));
+  assert.match(canonical, /ex=axisangle/);
+  assert.ok(cliPng(canonical, ['--size', '800x450']).equals(Buffer.from(bytes)), `byte-identical to hypercam render '${canonical}' --size 800x450`);
+  await set(page, 'ex=ndc&ex_near=5&ex_far=2');
+  const refused = await page.evaluate(() => window.hypercam.png({ width: 320, height: 180 }).then(() => 'drawn', (e) => e.message));
+  assert.match(refused, /^png\(\): .*ex_far/);
   assert.deepEqual(page.consoleErrors, []);
 });
 

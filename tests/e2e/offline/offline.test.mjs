@@ -12,7 +12,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { after, before, describe, test } from 'node:test';
-import { DIST, NO_WEBGL_FLAGS, cliJson, lessonRegistry, settle, startChromium, watch } from '../support/helpers.mjs';
+import { DIST, NO_WEBGL_FLAGS, cliJson, cliPng, lessonRegistry, settle, startChromium, watch } from '../support/helpers.mjs';
 
 /** The file under test; HYPERCAM_SINGLE_FILE=PATH tests another (e.g. a broken one, to see the tests fail). */
 const SINGLE = process.env.HYPERCAM_SINGLE_FILE || join(DIST, 'hypercam.html');
@@ -191,6 +191,9 @@ describe('hypercam.html from file://, offline', () => {
     assert.equal(await page.evaluate(() => document.getElementById('exercise-answer').textContent), `The answer: ${exercise.answer}`);
     const wrong = await page.evaluate(() => window.hypercam.answer('q=1,0,0,0'));
     assert.equal(wrong.correct, false);
+    // Its picture, with the card below the views, is the CLI's: both inlined modules at work.
+    const { bytes, canonical } = await page.evaluate(async () => ({ bytes: Array.from(await window.hypercam.png({ width: 480, height: 270 })), canonical: window.hypercam.canonical() }));
+    assert.ok(cliPng(canonical, ['--size', '480x270']).equals(Buffer.from(bytes)), `hypercam render '${canonical}' --size 480x270`);
     assert.deepEqual(page.consoleErrors, []);
     assert.deepEqual(await page.evaluate(() => window.__violations), []);
     assert.deepEqual(outside(page, [url]), [], 'the exercise module is in the file');

@@ -11,11 +11,13 @@ fn parse(state: &str) -> Result<State, String> {
 
 /// The exercise of `state` as the page's card shows it: `kind`, `title`, `question`, `fields`
 /// (the answer's numbers' names, for the labels), `form` (`q`, `euler`, `m` or `ndc`), `hints`
-/// (shown one at a time), `answers_hidden` and `answer` (the right one, in the ANSWER syntax, shown only when asked
-/// for).
+/// (shown one at a time), `answers_hidden`, `answer` (the right one, in the ANSWER syntax, shown only when asked
+/// for) and `card`, what a picture of it says below its views (`scene::Card::to_text`: the
+/// page hands it to the picture module, which draws it as `hypercam render` does).
 pub fn pose(state: &str) -> Result<Json, String> {
     let state = parse(state)?;
     let posed = exercises::posed_of(&state)?;
+    let exercise = state.params.get::<Exercise>();
     Ok(Json::obj([
         ("kind", Json::Str(posed.kind.name().to_owned())),
         ("title", Json::Str(posed.kind.title().to_owned())),
@@ -23,8 +25,9 @@ pub fn pose(state: &str) -> Result<Json, String> {
         ("form", Json::Str(posed.kind.form().name().to_owned())),
         ("fields", Json::strs(posed.fields())),
         ("hints", Json::strs(posed.kind.hints(&posed.givens))),
-        ("answers_hidden", Json::Bool(state.params.get::<Exercise>().answers_hidden)),
+        ("answers_hidden", Json::Bool(exercise.answers_hidden)),
         ("answer", Json::Str(posed.answer_text())),
+        ("card", Json::Str(exercises::card::card(&exercise, &posed).to_text())),
     ]))
 }
 
@@ -83,6 +86,9 @@ mod tests {
                 let state = sheet::state_of(*kind, seed).to_string();
                 let posed = pose(&state).unwrap();
                 assert_eq!(text(&posed, "kind"), kind.name());
+                // The card the page hands the picture module is the one `hypercam render` draws.
+                let parsed = hypercam_core::state::State::parse(&state).unwrap().state;
+                assert_eq!(text(&posed, "card"), hypercam_core::exercises::card::of(&parsed).unwrap().unwrap().to_text());
                 let answer = text(&posed, "answer");
                 let marked = check(&state, &answer).unwrap();
                 assert_eq!(field(field(&marked, "verdict"), "correct"), &Json::Bool(true), "{state} {answer}");

@@ -4,11 +4,12 @@
 use wasm_bindgen::prelude::*;
 
 /// The PNG of the state `canonical` at `width` x `height` device px and `scale` device px per
-/// CSS px (the size's default when undefined): the bytes `hypercam render` writes for the same
-/// state and arguments. Throws the reason for bad arguments.
+/// CSS px (the size's default when undefined), with its exercise's `card` (the exercise
+/// module's `pose().card`; '' without an exercise): the bytes `hypercam render` writes for the
+/// same state and arguments. Throws the reason for bad arguments.
 #[wasm_bindgen]
-pub fn png(canonical: &str, width: u32, height: u32, scale: Option<f64>) -> Result<Vec<u8>, JsValue> {
-    crate::png::png(canonical, width, height, scale).map_err(|e| JsValue::from_str(&e))
+pub fn png(canonical: &str, card: &str, width: u32, height: u32, scale: Option<f64>) -> Result<Vec<u8>, JsValue> {
+    crate::png::png(canonical, card, width, height, scale).map_err(|e| JsValue::from_str(&e))
 }
 
 /// Installs the demo's font, which this module does not carry: the page hands over the main

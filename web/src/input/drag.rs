@@ -30,7 +30,7 @@ impl Target {
         match kind {
             ViewKind::World | ViewKind::Camera => Some(Target::Camera),
             ViewKind::Hypersphere => Some(Target::Sphere),
-            ViewKind::CameraMinus | ViewKind::Target | ViewKind::Ndc | ViewKind::Ball => None,
+            ViewKind::CameraMinus | ViewKind::Target | ViewKind::Ndc | ViewKind::Ball | ViewKind::Card => None,
         }
     }
 

@@ -34,7 +34,8 @@ Only a unit quaternion gives a rotation matrix by the lecture's formula: normali
         // q2 = i: parallel to the vector part of q1 = 1 + i, so the two products are one point.
         ("commuting", "lesson=algebra&q=0.5,-0.6123724356957945,-0.6123724356957945,0&q2=0,1,0,0"),
     ],
-};
+}
+.kept();
 
 impl Lesson for Algebra {
     fn info(&self) -> &'static Info {

@@ -36,7 +36,8 @@ Drag in the world view: p₀ and p₁ stay in the URL until the next press start
         // The lecture's mapping, the same drag: the square's sides are full turns.
         ("screen", "lesson=arcball&q=0.9,0.1,0.3,0.1&arcball=screen&p0=-0.45,0.25&p1=0.25,0.4"),
     ],
-};
+}
+.kept();
 
 impl Lesson for ArcballLesson {
     fn info(&self) -> &'static Info {

@@ -38,7 +38,8 @@ The angle between two orientations is 2·acos(|q₁·q₂|): without the absolut
         ("full-turn", "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=360"),
         ("turn-540", "lesson=doublecover&q=0.5,0.5,0.5,0.5&turn=540"),
     ],
-};
+}
+.kept();
 
 impl Lesson for DoubleCover {
     fn info(&self) -> &'static Info {

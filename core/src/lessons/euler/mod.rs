@@ -34,7 +34,8 @@ That is gimbal lock, and it happens exactly where the order predicts.",
         // Halfway through the replay: 60° about the lost axis, by quaternions.
         ("replay", "lesson=euler&model=euler&euler=30,-90,0&replay=0.5"),
     ],
-};
+}
+.kept();
 
 impl Lesson for EulerLesson {
     fn info(&self) -> &'static Info {

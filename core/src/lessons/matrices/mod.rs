@@ -36,7 +36,8 @@ Move the probe p and change fov, aspect, near and far: the NDC view follows p th
         ("probe-outside", "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8&probe=3,0.5,4"),
         ("probe-near", "lesson=matrices&model=polar&polar=-55,25,5&fov=50&near=1&far=8&probe=-3.2,1.8,2.2"),
     ],
-};
+}
+.kept();
 
 impl Lesson for Matrices {
     fn info(&self) -> &'static Info {

@@ -55,7 +55,8 @@ Drag in the world view to orbit (shift-drag pans the center, the wheel zooms) an
 0.9254165783983234,-0.16317591116653482,0.33682408883346515,0.0593911746138847",
         ),
     ],
-};
+}
+.kept();
 
 impl Lesson for PolarLesson {
     fn info(&self) -> &'static Info {

@@ -34,7 +34,8 @@ nlerp normalizes it back onto the sphere, but its speed still varies.",
         ("nearly-equal", "lesson=slerp&a=-0.6,0,0.8,0&b=-0.6,0.000001,0.8,0&t=0.5"),
         ("nearly-opposite", "lesson=slerp&a=-0.6,0,0.8,0&b=0.6,0.000001,-0.8,0&t=0.5&interp=lerp"),
     ],
-};
+}
+.kept();
 
 impl Lesson for Slerp {
     fn info(&self) -> &'static Info {

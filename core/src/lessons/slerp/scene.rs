@@ -147,7 +147,7 @@ mod tests {
             "lesson=slerp&a=1,0,0,0&b=-1,0,0.000001,0&t=0.5&way=long&interp=lerp",
         ] {
             let st = State::parse(s).unwrap().state;
-            for p in crate::scene::panels(&st, 800, 450, 1.0) {
+            for p in crate::scene::panels(&st, None, 800, 450, 1.0) {
                 assert!(p.view.list.is_finite(), "{s} {:?}", p.view.kind);
                 assert!(p.view.caption.iter().all(|l| !l.contains("NaN")), "{s}");
             }
