@@ -9,7 +9,7 @@
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import { after, before, test } from 'node:test';
-import { CLI, cliJson, cliPng, launch, qconj, qmul, set, settle } from '../support/helpers.mjs';
+import { CLI, cliJson, cliPng, focusedPage, launch, qconj, qmul, set, settle } from '../support/helpers.mjs';
 
 const PRODUCT = 'ex=product&seed=2';
 const AXISANGLE = 'ex=axisangle&seed=2';
@@ -182,6 +182,35 @@ test('a picture of an exercise has its card below the views, as hypercam render 
   const refused = await page.evaluate(() => window.hypercam.png({ width: 320, height: 180 }).then(() => 'drawn', (e) => e.message));
   assert.match(refused, /^png\(\): .*ex_far/);
   assert.deepEqual(page.consoleErrors, []);
+});
+
+test('Ctrl+P prints a handout whose picture asks the exercise (its card, as hypercam render draws it) and whose numbers keep the answer back', async () => {
+  const state = 'ex=slerp&seed=2';
+  const printing = await focusedPage(browser, state);
+  await cardOf(printing, cliJson('inspect', state).exercise.question);
+  await printing.evaluate(() => {
+    window['printed'] = 0;
+    window.print = () => window['printed']++;
+    // The handout's picture is a blob: URL, which the page's CSP lets no fetch() read: keep the blobs.
+    const make = URL.createObjectURL;
+    window['blobs'] = [];
+    URL.createObjectURL = (blob) => {
+      window['blobs'].push(blob);
+      return make.call(URL, blob);
+    };
+  });
+  // The views have the focus (focusedPage), so Ctrl+P is the app's: it fills the handout first.
+  await printing.keyboard.press('Control+p');
+  await printing.waitForFunction(() => window['printed'] > 0, null, { timeout: 30_000 });
+  const { bytes, canonical, numbers } = await printing.evaluate(async () => {
+    const png = new Uint8Array(await window['blobs'].at(-1).arrayBuffer());
+    return { bytes: Array.from(png), canonical: document.getElementById('handout-state').textContent, numbers: document.getElementById('handout-numbers').textContent };
+  });
+  assert.ok(cliPng(canonical, ['--size', '1920x1080']).equals(Buffer.from(bytes)), `the handout's picture is hypercam render '${canonical}' --size 1920x1080`);
+  const { exercise } = cliJson('inspect', state);
+  for (const n of exercise.answer.split('=')[1].split(',')) assert.ok(!numbers.includes(n), `the handout's numbers hold the answer's ${n}`);
+  assert.deepEqual(printing.consoleErrors, []);
+  await printing.close();
 });
 
 test('a first view without an exercise fetches no exercise module', async () => {
