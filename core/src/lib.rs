@@ -18,6 +18,7 @@ pub mod arcball;
 pub mod axis;
 pub mod camera;
 pub mod contrast;
+pub mod conventions;
 pub mod display;
 pub mod euler;
 pub mod exact;

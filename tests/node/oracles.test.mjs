@@ -1,7 +1,9 @@
 // @ts-check
 // The exercises against the field's own library: scipy's rotations and numpy's matrices compute
 // every rotation kind's answer from the givens `hypercam inspect` reports, and `hypercam check`
-// must mark scipy's answer right (tests/oracles/scipy_exercises.py). Python, scipy and numpy are
+// must mark scipy's answer right (tests/oracles/scipy_exercises.py). `hypercam conventions`
+// against the same: every system's matrix, quaternion, Euler angles and camera centre
+// (tests/oracles/scipy_conventions.py). Python, scipy and numpy are
 // the tests' only: .ci/run installs them pinned (tests/oracles/requirements.txt).
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
@@ -30,4 +32,18 @@ test('every rotation kind agrees with scipy and the NDC kind with numpy, and the
   );
   for (const l of lines) assert.match(l, /: (\d+) seeds agree/, l);
   assert.ok(lines.every((l) => Number(/: (\d+) seeds/.exec(l)?.[1]) >= 190), run.stdout);
+});
+
+test('every system of hypercam conventions agrees with scipy and numpy, over the key states and random cameras', () => {
+  assert.ok(existsSync(CLI), `${CLI} is missing: npm run build makes it`);
+  const run = spawnSync(PYTHON, [join(ROOT, 'tests', 'oracles', 'scipy_conventions.py'), CLI, '60'], { encoding: 'utf8' });
+  assert.equal(run.error, undefined, `${PYTHON} could not be run: ${run.error}`);
+  assert.ok(!/No module named/.test(run.stderr), `the oracles need scipy and numpy: ${PYTHON} -m pip install -r tests/oracles/requirements.txt\n${run.stderr}`);
+  assert.equal(run.status, 0, run.stdout + run.stderr);
+  // One line per system, each over every state: a run that checked nothing cannot pass.
+  const lines = run.stdout.trim().split('\n');
+  const systems = JSON.parse(spawnSync(CLI, ['conventions', ''], { encoding: 'utf8' }).stdout).conventions.map((c) => c.name);
+  assert.deepEqual(lines.map((l) => l.split(':')[0]), systems);
+  assert.equal(systems.length, 24);
+  for (const l of lines) assert.ok(Number(/: (\d+) states agree/.exec(l)?.[1]) >= 80, l);
 });

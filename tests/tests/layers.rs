@@ -29,7 +29,7 @@ const LAYERS: &[(u8, &[&str])] = &[
     // mark it, and the sheets of a homework set; the report and the CLI read it.
     (2, &["exercises", "exercises::*", "exercises::kinds::*"]),
     // What a state shows: the numbers (the JSON report) and the pictures (display lists).
-    (3, &["report", "lessons::*::report", "scene", "lessons::*::scene", "lessons::matrices::ndc"]),
+    (3, &["report", "conventions", "conventions::*", "lessons::*::report", "scene", "lessons::*::scene", "lessons::matrices::ndc"]),
     // The registry (a lesson folder's mod.rs is named after the folder, `lessons::NAME`), and
     // the renderers, which draw the scene's panels: `draw` walks a picture (what is drawn, in
     // which order), the raster (PNG) and `svg` paint it (the cycle check keeps `draw` from
@@ -42,7 +42,8 @@ const LAYERS: &[(u8, &[&str])] = &[
 
 /// Layer 3 has two sides that must not use each other (issue 10: "report, scene: neither
 /// depends on the other"); a module's side is its matching prefix's.
-const APART: [&[&str]; 2] = [&["report", "lessons::*::report"], &["scene", "lessons::*::scene", "lessons::matrices::ndc"]];
+const APART: [&[&str]; 2] =
+    [&["report", "conventions", "conventions::*", "lessons::*::report"], &["scene", "lessons::*::scene", "lessons::matrices::ndc"]];
 
 #[test]
 fn modules_depend_one_way() {

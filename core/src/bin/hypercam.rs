@@ -4,7 +4,8 @@
 //! ```text
 //! hypercam render STATE -o out.png|out.svg [--view VIEWS] [--size WxH] [--scale S]
 //! hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
-//! hypercam inspect STATE
+//! hypercam inspect STATE [--conv NAME]
+//! hypercam conventions STATE
 //! hypercam lessons [--table]
 //! hypercam keys [LESSON | exercise]
 //! hypercam exercise KIND[,KIND...] [--seed N | --for NAME | --roster FILE] [--count K] [--format json|md] [--answers]
@@ -20,6 +21,7 @@
 use std::process::ExitCode;
 
 use hypercam_core::animate::{self, Spec};
+use hypercam_core::conventions;
 use hypercam_core::exercises::{self, Exercise, class, sheet};
 use hypercam_core::json::Json;
 use hypercam_core::lessons::{LESSONS, find};
@@ -33,7 +35,8 @@ use hypercam_core::svg;
 const USAGE: &str = "usage:
   hypercam render STATE -o out.png|out.svg [--view VIEWS] [--size WxH] [--scale S]
   hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
-  hypercam inspect STATE
+  hypercam inspect STATE [--conv NAME]
+  hypercam conventions STATE
   hypercam lessons [--table]
   hypercam keys [LESSON | exercise]
   hypercam exercise KIND[,KIND...] [--seed N | --for NAME | --roster FILE] [--count K] [--format json|md] [--answers]
@@ -57,7 +60,10 @@ check marks ANSWER (q=w,x,y,z, euler=A,B,C, m= nine numbers row by row, or ndc=x
   exercise of STATE and prints the verdict as JSON: exit 0 right, 1 wrong, 2 unreadable.
   --csv FILE marks a class: a CSV with the header student,state,answer goes to stdout with
   correct,error,diagnosis added, a summary to stderr; --for-roster marks a state that --for STUDENT
-  does not make wrong_exercise. Exit 0 when the file was read.";
+  does not make wrong_exercise. Exit 0 when the file was read.
+conventions prints the camera of STATE as each system writes it (scipy, eigen, ..., opencv, colmap,
+  ...): its quaternion in the system's order, the stored matrix and translation, its axes, its
+  default Euler angles; inspect --conv NAME adds that one system's entry as `convention`.";
 
 /// The largest picture side accepted (tiny-skia allocates width x height x 4 bytes).
 const MAX_SIDE: u32 = 8192;
@@ -111,6 +117,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
     match args.first().map(String::as_str) {
         Some("render") => render(&args[1..]),
         Some("inspect") => inspect(&args[1..]),
+        Some("conventions") => conventions_of(&args[1..]),
         Some("lessons") => lessons(&args[1..]),
         Some("keys") => keys(&args[1..]),
         Some("exercise") => exercise(&args[1..]),
@@ -134,17 +141,43 @@ fn parse_state(text: &str) -> Result<State, Failure> {
 }
 
 fn inspect(args: &[String]) -> Result<(), Failure> {
-    let [text] = args else {
-        return Err(Failure::Usage("inspect takes exactly one STATE".to_owned()));
+    let (text, conv) = match args {
+        [text] => (text, None),
+        [text, flag, name] if flag == "--conv" => (text, Some(name)),
+        _ => return Err(Failure::Usage("inspect takes one STATE, and --conv NAME".to_owned())),
     };
+    let system = conv.map(|name| system(name)).transpose()?;
     let state = parse_state(text)?;
     let mut json = report(&state);
-    // An exercise's, answer included: inspect is the lecturer's tool.
-    let posed = state.params.get::<Exercise>().posed().map_err(|e| Failure::State(e.to_string()))?;
-    if let (Json::Obj(fields), Some(posed)) = (&mut json, posed) {
-        fields.push(("exercise".to_owned(), posed.to_json()));
+    if let Json::Obj(fields) = &mut json {
+        // An exercise's, answer included: inspect is the lecturer's tool.
+        let posed = state.params.get::<Exercise>().posed().map_err(|e| Failure::State(e.to_string()))?;
+        if let Some(posed) = posed {
+            fields.push(("exercise".to_owned(), posed.to_json()));
+        }
+        if let Some(system) = system {
+            fields.push(("convention".to_owned(), conventions::entry(system, &state).to_json()));
+        }
     }
     println!("{}", json.to_text());
+    Ok(())
+}
+
+/// The system named `name` (`--conv NAME`), or a usage error listing them.
+fn system(name: &str) -> Result<&'static conventions::System, Failure> {
+    conventions::find(name).ok_or_else(|| {
+        let names: Vec<&str> = conventions::SYSTEMS.iter().map(|s| s.name).collect();
+        Failure::Usage(format!("--conv {name}: not a system ({})", names.join(", ")))
+    })
+}
+
+/// `conventions STATE`: the camera of STATE as every system writes it (`conventions::all_json`).
+fn conventions_of(args: &[String]) -> Result<(), Failure> {
+    let [text] = args else {
+        return Err(Failure::Usage("conventions takes exactly one STATE".to_owned()));
+    };
+    let state = parse_state(text)?;
+    println!("{}", conventions::all_json(&state).to_text());
     Ok(())
 }
 
