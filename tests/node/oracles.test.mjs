@@ -47,3 +47,17 @@ test('every system of hypercam conventions agrees with scipy and numpy, over the
   assert.equal(systems.length, 24);
   for (const l of lines) assert.ok(Number(/: (\d+) states agree/.exec(l)?.[1]) >= 80, l);
 });
+
+test('every snippet of hypercam conventions that can run here prints its entry: scipy, transforms3d, OpenCV, pycolmap, numpy, mathutils, three.js, Eigen and glam', () => {
+  assert.ok(existsSync(CLI), `${CLI} is missing: npm run build makes it`);
+  const run = spawnSync(PYTHON, [join(ROOT, 'tests', 'oracles', 'snippets.py'), CLI, ROOT, '10'], { encoding: 'utf8', maxBuffer: 1 << 26 });
+  assert.equal(run.error, undefined, `${PYTHON} could not be run: ${run.error}`);
+  assert.ok(!/No module named/.test(run.stderr), `the snippets need their libraries: ${PYTHON} -m pip install -r tests/oracles/requirements.txt\n${run.stderr}`);
+  assert.equal(run.status, 0, run.stdout + run.stderr);
+  const ran = run.stdout.trim().split('\n').map((l) => l.split(':')[0]);
+  const always = ['colmap', 'eigen', 'glam', 'gltf', 'jpl', 'nerf', 'opencv', 'opengl', 'opengl_view', 'scipy', 'threejs', 'transforms3d'];
+  // Blender's two run wherever mathutils could be built (.ci/run builds it); else the run says so.
+  const blender = /skipped: mathutils/.test(run.stderr) ? [] : ['blender_camera', 'mathutils'];
+  assert.deepEqual(ran, [...always, ...blender].sort(), run.stdout + run.stderr);
+  for (const l of run.stdout.trim().split('\n')) assert.ok(Number(/: (\d+) states agree/.exec(l)?.[1]) >= 30, l);
+});

@@ -15,12 +15,12 @@ Usage: python3 scipy_conventions.py PATH/TO/hypercam [SAMPLES]. Prints one line 
 with the number of states checked, and exits 1 on the first disagreement, naming it.
 """
 
-import json
-import subprocess
 import sys
 
 import numpy as np
 from scipy.spatial.transform import Rotation
+
+import states as states_mod
 
 HYPERCAM = sys.argv[1]
 SAMPLES = int(sys.argv[2]) if len(sys.argv) > 2 else 40
@@ -28,21 +28,11 @@ TOL = 1e-9
 
 
 def run(*args):
-    out = subprocess.run([HYPERCAM, *args], capture_output=True, text=True)
-    assert out.returncode == 0, f"hypercam {' '.join(args)}: {out.stderr}"
-    return json.loads(out.stdout)
+    return states_mod.run(HYPERCAM, *args)
 
 
 def states():
-    for lesson in run("lessons"):
-        for key in lesson["key_states"]:
-            yield key["state"]
-    rng = np.random.default_rng(22)
-    for _ in range(SAMPLES):
-        q = rng.normal(size=4)
-        target = rng.uniform(-3, 3, size=3)
-        dist = rng.uniform(0.5, 20)
-        yield f"q={','.join(repr(float(x)) for x in q)}&target={','.join(repr(float(x)) for x in target)}&dist={dist!r}"
+    return states_mod.states(HYPERCAM, SAMPLES, 22)
 
 
 def xyzw(entry):

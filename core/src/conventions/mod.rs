@@ -16,6 +16,7 @@
 //! `translation` is B·eye, or −matrix·B·eye. Everything here is computed from these rules, and
 //! the tests hold each system's documented camera directions against them.
 
+pub mod snippets;
 pub mod systems;
 
 use glam::{DMat3, DQuat, DVec3};
@@ -251,12 +252,56 @@ impl QuatOrder {
 }
 
 impl Entry {
+    /// The quaternion of the camera-to-world rotation M (Hamilton's reading).
+    #[must_use]
+    pub fn camera_to_world_quat(&self) -> DQuat {
+        let stored = match self.system.reading {
+            Reading::Hamilton => self.quat,
+            Reading::Transposed => self.quat.conjugate(),
+        };
+        match self.system.direction {
+            Direction::CameraToWorld => stored,
+            Direction::WorldToCamera => stored.conjugate(),
+        }
+    }
+
+    /// The camera's centre in the system's world (B·eye); the origin for a rotation system.
+    #[must_use]
+    pub fn centre(&self) -> DVec3 {
+        match (self.translation, self.system.direction) {
+            (None, _) => DVec3::ZERO,
+            (Some(t), Direction::CameraToWorld) => t,
+            (Some(t), Direction::WorldToCamera) => -(self.matrix.transpose() * t),
+        }
+    }
+
+    /// The stored rotation as a Rodrigues vector (OpenCV's `rvec`): its axis times its angle,
+    /// radians, the angle in [0, π].
+    #[must_use]
+    pub fn rodrigues(&self) -> DVec3 {
+        let q = DQuat::from_mat3(&self.matrix).normalize();
+        let (axis, angle) = quat::to_axis_angle(positive(q));
+        axis * angle
+    }
+
+    /// The pose as a line of COLMAP's `images.txt`: `IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID
+    /// NAME`, the image and camera numbered 1.
+    #[must_use]
+    pub fn colmap_line(&self) -> String {
+        let t = self.translation.unwrap_or_default();
+        let n = |v: f64| format!("{:?}", if v == 0.0 { 0.0 } else { v });
+        let q = self.quat;
+        format!("1 {} {} {} {} {} {} {} 1 image.png", n(q.w), n(q.x), n(q.y), n(q.z), n(t.x), n(t.y), n(t.z))
+    }
+
     /// The CLI's object (`hypercam conventions`): `name`, `kind`, `quat`, `quat_order`, `matrix`
     /// (rows), `translation` (a camera; null for a rotation), `direction`, `vectors`, `basis`,
-    /// `camera_axes`, `euler` (null or `{order, intrinsic, deg}`), `world`, `camera`.
+    /// `camera_axes`, `euler` (null or `{order, intrinsic, deg}`), `world`, `camera`, `language`
+    /// and `snippet` (code that builds it in that system and prints `matrix` and `translation`).
     #[must_use]
     pub fn to_json(&self) -> Json {
         let s = self.system;
+        let snippet = snippets::snippet(self);
         let euler = match (s.euler, self.euler) {
             (Some(e), Some(deg)) => {
                 Json::obj([("order", Json::Str(e.order.name().to_owned())), ("intrinsic", Json::Bool(e.intrinsic)), ("deg", Json::nums(&deg))])
@@ -277,6 +322,8 @@ impl Entry {
             ("euler", euler),
             ("world", Json::Str(s.world.to_owned())),
             ("camera", Json::Str(s.camera.to_owned())),
+            ("language", Json::Str(snippet.language.to_owned())),
+            ("snippet", Json::Str(snippet.code)),
         ])
     }
 }

@@ -149,3 +149,31 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn every_system_has_a_snippet_that_carries_its_numbers_exactly() {
+    let state = State::parse("q=0.9,0.1,0.3,-0.2&target=1,2,3&dist=4").unwrap().state;
+    for s in SYSTEMS {
+        let e = entry(s, &state);
+        let snippet = snippets::snippet(&e);
+        assert!(["python", "javascript", "cpp", "rust", "csharp", "gdscript", "matlab"].contains(&snippet.language), "{}", s.name);
+        // The library is given numbers it reads exactly: every component of a quaternion the
+        // snippet builds from, in Rust's round-trip form (three's cameras take M's quaternion).
+        let q = if ["opengl", "opengl_view", "nerf"].contains(&s.name) { e.camera_to_world_quat() } else { e.quat };
+        let written = |v: f64| format!("{:?}", if v == 0.0 { 0.0 } else { v });
+        let numbers: Vec<String> = match s.name {
+            // OpenCV takes the Rodrigues vector.
+            "opencv" => e.rodrigues().to_array().map(written).to_vec(),
+            _ => [q.w, q.x, q.y, q.z].map(written).to_vec(),
+        };
+        for n in &numbers {
+            assert!(snippet.code.contains(n.as_str()), "{}: {n} is not in\n{}", s.name, snippet.code);
+        }
+        if let Some(t) = e.translation {
+            let centre = if ["opengl", "opengl_view", "nerf"].contains(&s.name) { e.centre() } else { t };
+            for v in centre.to_array() {
+                assert!(snippet.code.contains(written(v).as_str()), "{}: the translation {v} is not in\n{}", s.name, snippet.code);
+            }
+        }
+    }
+}
