@@ -16,6 +16,7 @@
 //! `translation` is B·eye, or −matrix·B·eye. Everything here is computed from these rules, and
 //! the tests hold each system's documented camera directions against them.
 
+pub mod identify;
 pub mod snippets;
 pub mod systems;
 
