@@ -69,7 +69,8 @@ def check(state, counts):
         if entry["euler"] is not None:
             e = entry["euler"]
             seq = e["order"].upper() if e["intrinsic"] else e["order"].lower()
-            rebuilt = Rotation.from_euler(seq, e["deg"], degrees=True).as_matrix()
+            # A system's own angle is the right-hand one times its sign (Unreal's roll and pitch).
+            rebuilt = Rotation.from_euler(seq, np.array(e["signs"]) * e["deg"], degrees=True).as_matrix()
             if not np.allclose(rebuilt, m, atol=1e-8, rtol=0):
                 fail(state, entry, f"scipy's from_euler('{seq}', {e['deg']}) is not the rotation")
         if entry["kind"] == "camera":

@@ -68,12 +68,14 @@ pub enum Reading {
     Transposed,
 }
 
-/// A system's default Euler angles: the order, and whether each rotation is about the turned
-/// axes (intrinsic) or the fixed ones.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// A system's default Euler angles: the order, whether each rotation is about the turned axes
+/// (intrinsic) or the fixed ones, and the sign of each of its angles against the right-hand
+/// rule's (Unreal's roll and pitch turn the other way: −1).
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EulerConvention {
     pub order: EulerOrder,
     pub intrinsic: bool,
+    pub signs: [f64; 3],
 }
 
 /// A system: how it writes a rotation or a camera (see the module's rules).
@@ -200,7 +202,8 @@ fn euler_degrees(q: DQuat, e: EulerConvention) -> [f64; 3] {
     if !e.intrinsic {
         a.reverse();
     }
-    a
+    // A system's own angle is the right-hand one times its sign; −0 is written 0.
+    [0, 1, 2].map(|i| if a[i] == 0.0 { 0.0 } else { e.signs[i] * a[i] })
 }
 
 impl Kind {
@@ -297,16 +300,19 @@ impl Entry {
 
     /// The CLI's object (`hypercam conventions`): `name`, `kind`, `quat`, `quat_order`, `matrix`
     /// (rows), `translation` (a camera; null for a rotation), `direction`, `vectors`, `basis`,
-    /// `camera_axes`, `euler` (null or `{order, intrinsic, deg}`), `world`, `camera`, `language`
+    /// `camera_axes`, `euler` (null or `{order, intrinsic, deg, signs}`), `world`, `camera`, `language`
     /// and `snippet` (code that builds it in that system and prints `matrix` and `translation`).
     #[must_use]
     pub fn to_json(&self) -> Json {
         let s = self.system;
         let snippet = snippets::snippet(self);
         let euler = match (s.euler, self.euler) {
-            (Some(e), Some(deg)) => {
-                Json::obj([("order", Json::Str(e.order.name().to_owned())), ("intrinsic", Json::Bool(e.intrinsic)), ("deg", Json::nums(&deg))])
-            }
+            (Some(e), Some(deg)) => Json::obj([
+                ("order", Json::Str(e.order.name().to_owned())),
+                ("intrinsic", Json::Bool(e.intrinsic)),
+                ("deg", Json::nums(&deg)),
+                ("signs", Json::nums(&e.signs)),
+            ]),
             _ => Json::Null,
         };
         Json::obj([

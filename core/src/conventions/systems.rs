@@ -36,8 +36,15 @@ const UNITY_CAMERA: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0
 const UNREAL_CAMERA: [[f64; 3]; 3] = [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]];
 
 const fn euler(order: EulerOrder, intrinsic: bool) -> Option<EulerConvention> {
-    Some(EulerConvention { order, intrinsic })
+    Some(EulerConvention { order, intrinsic, signs: [1.0; 3] })
 }
+
+/// Unreal's FRotator (pitch, yaw, roll), written here as roll, pitch, yaw about the fixed X, Y,
+/// Z. FRotationTranslationMatrix (RotationTranslationMatrix.h) gives the image of X as
+/// (cos P cos Y, cos P sin Y, sin P) and of Y as (sin R sin P cos Y − cos R sin Y,
+/// sin R sin P sin Y + cos R cos Y, −sin R cos P): that is Rz(Y)·Ry(−P)·Rx(−R), so its roll and
+/// pitch turn against the right-hand rule.
+const UNREAL_ROTATOR: Option<EulerConvention> = Some(EulerConvention { order: EulerOrder::XYZ, intrinsic: false, signs: [-1.0, -1.0, 1.0] });
 
 /// A rotation system: C = Bᵀ, the matrix camera-to-world, column vectors, Hamilton's reading
 /// unless said.
@@ -112,9 +119,8 @@ pub static SYSTEMS: &[System] = &[
     // Unity's Quaternion is x, y, z, w; its Euler angles turn about z, then x, then y, all fixed
     // ("Transform.eulerAngles").
     System { euler: euler(EulerOrder::ZXY, false), ..rotation("unity", UNITY, QuatOrder::Xyzw, "left-handed, Y up (Unity's)") },
-    // Unreal's FQuat is X, Y, Z, W. Its FRotator (pitch, yaw, roll) has its own signs: not yet
-    // written here.
-    rotation("unreal", UNREAL, QuatOrder::Xyzw, "left-handed, Z up (Unreal's)"),
+    // Unreal's FQuat is X, Y, Z, W; its FRotator as roll, pitch, yaw (`UNREAL_ROTATOR`).
+    System { euler: UNREAL_ROTATOR, ..rotation("unreal", UNREAL, QuatOrder::Xyzw, "left-handed, Z up (Unreal's)") },
     // Godot's Quaternion(x, y, z, w); Basis.get_euler's default order YXZ (about the turned
     // axes: R = Ry·Rx·Rz). Its world is glTF's.
     System { euler: euler(EulerOrder::YXZ, true), ..rotation("godot", I, QuatOrder::Xyzw, LECTURE_WORLD) },
@@ -157,6 +163,7 @@ pub static SYSTEMS: &[System] = &[
     // Unreal's camera actor: camera-to-world, looking down its +X.
     System {
         quat_order: QuatOrder::Xyzw,
+        euler: UNREAL_ROTATOR,
         ..camera("unreal_camera", UNREAL, UNREAL_CAMERA, Direction::CameraToWorld, "left-handed, Z up (Unreal's)", "x forward, y right, z up")
     },
     // ROS's camera optical frame (REP-103: z forward, x right, y down), its pose in the world

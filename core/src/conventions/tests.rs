@@ -138,7 +138,7 @@ proptest! {
             }
             if let (Some(c), Some(deg)) = (s.euler, e.euler) {
                 prop_assert!(deg.iter().all(|d| d.is_finite()));
-                let rad = deg.map(f64::to_radians);
+                let rad = [0, 1, 2].map(|i| (c.signs[i] * deg[i]).to_radians());
                 let rebuilt = if c.intrinsic {
                     Euler { order: c.order, angles: rad }.to_quat()
                 } else {
@@ -176,4 +176,21 @@ fn every_system_has_a_snippet_that_carries_its_numbers_exactly() {
             }
         }
     }
+}
+
+#[test]
+fn unreal_s_rotator_is_its_documented_matrix() {
+    // FRotationTranslationMatrix's entries (RotationTranslationMatrix.h), row i the image of
+    // axis i, for an FRotator of pitch P, yaw Y, roll R, against the entry's angles.
+    let state = State::parse("q=0.9,0.1,0.3,-0.2").unwrap().state;
+    let e = entry(find("unreal").unwrap(), &state);
+    let [roll, pitch, yaw] = e.euler.unwrap().map(f64::to_radians);
+    let (sp, cp, sy, cy, sr, cr) = (pitch.sin(), pitch.cos(), yaw.sin(), yaw.cos(), roll.sin(), roll.cos());
+    let rows = [
+        [cp * cy, cp * sy, sp],
+        [sr * sp * cy - cr * sy, sr * sp * sy + cr * cy, -sr * cp],
+        [-(cr * sp * cy + sr * sy), cy * sr - cr * sp * sy, cr * cp],
+    ];
+    // Unreal's rows are the column form's columns.
+    assert!(close(from_rows(rows).transpose(), e.matrix, 1e-12), "{rows:?} against {:?}", e.matrix);
 }
