@@ -98,7 +98,7 @@ pub static SYSTEMS: &[System] = &[
     // Eigen::Quaterniond(w, x, y, z) builds it; coeffs() stores and prints x, y, z, w.
     rotation("eigen", I, QuatOrder::Xyzw, "none (a rotation of vectors)"),
     // glam's DQuat is x, y, z, w (DQuat::from_xyzw).
-    rotation("glam", I, QuatOrder::Xyzw, "right-handed, Y up by its docs' convention (a rotation of vectors)"),
+    rotation("glam", I, QuatOrder::Xyzw, "none: glam fixes no axes (a rotation of vectors)"),
     // three.js: Quaternion(x, y, z, w); Euler's default order 'XYZ' is R = Rx·Ry·Rz (about the
     // turned axes). Its world is glTF's.
     System { euler: euler(EulerOrder::XYZ, true), ..rotation("threejs", I, QuatOrder::Xyzw, LECTURE_WORLD) },
