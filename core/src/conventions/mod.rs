@@ -292,9 +292,7 @@ impl Entry {
     /// NAME`, the image and camera numbered 1.
     #[must_use]
     pub fn colmap_line(&self) -> String {
-        let t = self.translation.unwrap_or_default();
-        let n = |v: f64| format!("{:?}", if v == 0.0 { 0.0 } else { v });
-        let q = self.quat;
+        let (t, q, n) = (self.translation.unwrap_or_default(), self.quat, snippets::n);
         format!("1 {} {} {} {} {} {} {} 1 image.png", n(q.w), n(q.x), n(q.y), n(q.z), n(t.x), n(t.y), n(t.z))
     }
 

@@ -19,8 +19,8 @@ pub struct Snippet {
     pub code: String,
 }
 
-/// A number as a literal.
-fn n(v: f64) -> String {
+/// A number as a literal (also COLMAP's `images.txt` line, `Entry::colmap_line`).
+pub(super) fn n(v: f64) -> String {
     // −0 prints as `-0.0`, which every language reads; only the sign is not worth a line.
     format!("{:?}", if v == 0.0 { 0.0 } else { v })
 }
@@ -30,6 +30,8 @@ fn list(vs: &[f64]) -> String {
     vs.iter().map(|v| n(*v)).collect::<Vec<_>>().join(", ")
 }
 
+/// three.js's matrices are column-major: the rows of its 3×3 part, printed.
+const JS_ROWS: &str = "for (let i = 0; i < 3; i++) console.log([e[i], e[i + 4], e[i + 8]].map((v) => v.toPrecision(17)).join(' '));\n";
 const PY_ROWS: &str = "for row in m:\n    print(*(f\"{v:.17g}\" for v in row))\n";
 const PY_TRANSLATION: &str = "print(*(f\"{v:.17g}\" for v in t))\n";
 
@@ -72,10 +74,10 @@ pub fn snippet(entry: &Entry) -> Snippet {
             ),
         },
         "threejs" => js(format!(
-            "import * as THREE from 'three';\n\n// three.js: x, y, z, w\nconst q = new THREE.Quaternion({xyzw});\nconst e = new THREE.Matrix4().makeRotationFromQuaternion(q).elements; // column-major\nfor (let i = 0; i < 3; i++) console.log([e[i], e[i + 4], e[i + 8]].map((v) => v.toPrecision(17)).join(' '));\n"
+            "import * as THREE from 'three';\n\n// three.js: x, y, z, w\nconst q = new THREE.Quaternion({xyzw});\nconst e = new THREE.Matrix4().makeRotationFromQuaternion(q).elements; // column-major\n{JS_ROWS}"
         )),
         "gltf" => js(format!(
-            "import * as THREE from 'three';\n\n// A glTF node's rotation is x, y, z, w; three.js reads it as glTF's loader does.\nconst node = {{ rotation: [{xyzw}] }};\nconst q = new THREE.Quaternion().fromArray(node.rotation);\nconst e = new THREE.Matrix4().makeRotationFromQuaternion(q).elements; // column-major\nfor (let i = 0; i < 3; i++) console.log([e[i], e[i + 4], e[i + 8]].map((v) => v.toPrecision(17)).join(' '));\n"
+            "import * as THREE from 'three';\n\n// A glTF node's rotation is x, y, z, w; three.js reads it as glTF's loader does.\nconst node = {{ rotation: [{xyzw}] }};\nconst q = new THREE.Quaternion().fromArray(node.rotation);\nconst e = new THREE.Matrix4().makeRotationFromQuaternion(q).elements; // column-major\n{JS_ROWS}"
         )),
         "matlab_point" => Snippet {
             language: "matlab",
@@ -169,7 +171,7 @@ fn camera_three(entry: &Entry) -> Snippet {
     Snippet {
         language: "javascript",
         code: format!(
-            "import * as THREE from 'three';\n\n// An OpenGL camera (three.js's): x right, y up, looking down −z; {what}\nconst camera = new THREE.PerspectiveCamera();\ncamera.position.set({});\ncamera.quaternion.set({}); // x, y, z, w\ncamera.updateMatrixWorld();\nconst e = {matrix}.elements; // column-major\nfor (let i = 0; i < 3; i++) console.log([e[i], e[i + 4], e[i + 8]].map((v) => v.toPrecision(17)).join(' '));\nconsole.log([e[12], e[13], e[14]].map((v) => v.toPrecision(17)).join(' '));\n",
+            "import * as THREE from 'three';\n\n// An OpenGL camera (three.js's): x right, y up, looking down −z; {what}\nconst camera = new THREE.PerspectiveCamera();\ncamera.position.set({});\ncamera.quaternion.set({}); // x, y, z, w\ncamera.updateMatrixWorld();\nconst e = {matrix}.elements; // column-major\n{JS_ROWS}console.log([e[12], e[13], e[14]].map((v) => v.toPrecision(17)).join(' '));\n",
             list(&eye.to_array()),
             list(&[q.x, q.y, q.z, q.w])
         ),

@@ -160,7 +160,7 @@ fn every_system_has_a_snippet_that_carries_its_numbers_exactly() {
         // The library is given numbers it reads exactly: every component of a quaternion the
         // snippet builds from, in Rust's round-trip form (three's cameras take M's quaternion).
         let q = if ["opengl", "opengl_view", "nerf"].contains(&s.name) { e.camera_to_world_quat() } else { e.quat };
-        let written = |v: f64| format!("{:?}", if v == 0.0 { 0.0 } else { v });
+        let written = snippets::n;
         let numbers: Vec<String> = match s.name {
             // OpenCV takes the Rodrigues vector.
             "opencv" => e.rodrigues().to_array().map(written).to_vec(),
