@@ -32,11 +32,10 @@ pub enum Identified {
 }
 
 /// Whether a system's own matrix of a quaternion is Hamilton's transposed: its reading says so
-/// (JPL, MATLAB's frame), or it prints matrices that multiply row vectors (Unreal's FMatrix,
-/// PyTorch3D's R).
+/// (JPL, MATLAB's frame), or its matrices multiply row vectors (Unreal's FMatrix, PyTorch3D's
+/// R), which store the transpose of the column form.
 fn prints_transposed(s: &super::System) -> bool {
-    let row_printed = matches!(s.name, "unreal" | "unreal_camera") || s.vectors == Vectors::Row;
-    (s.reading == Reading::Transposed) != row_printed
+    (s.reading == Reading::Transposed) != (s.vectors == Vectors::Row)
 }
 
 /// The systems in which `q` (as printed, four numbers) and `m` (rows) are one rotation.

@@ -119,8 +119,9 @@ pub static SYSTEMS: &[System] = &[
     // Unity's Quaternion is x, y, z, w; its Euler angles turn about z, then x, then y, all fixed
     // ("Transform.eulerAngles").
     System { euler: euler(EulerOrder::ZXY, false), ..rotation("unity", UNITY, QuatOrder::Xyzw, "left-handed, Y up (Unity's)") },
-    // Unreal's FQuat is X, Y, Z, W; its FRotator as roll, pitch, yaw (`UNREAL_ROTATOR`).
-    System { euler: UNREAL_ROTATOR, ..rotation("unreal", UNREAL, QuatOrder::Xyzw, "left-handed, Z up (Unreal's)") },
+    // Unreal's FQuat is X, Y, Z, W; its FRotator as roll, pitch, yaw (`UNREAL_ROTATOR`); its
+    // FMatrix multiplies row vectors (FVector * FMatrix: row i is the image of axis i).
+    System { euler: UNREAL_ROTATOR, vectors: Vectors::Row, ..rotation("unreal", UNREAL, QuatOrder::Xyzw, "left-handed, Z up (Unreal's)") },
     // Godot's Quaternion(x, y, z, w); Basis.get_euler's default order YXZ (about the turned
     // axes: R = Ry·Rx·Rz). Its world is glTF's.
     System { euler: euler(EulerOrder::YXZ, true), ..rotation("godot", I, QuatOrder::Xyzw, LECTURE_WORLD) },
@@ -164,6 +165,7 @@ pub static SYSTEMS: &[System] = &[
     System {
         quat_order: QuatOrder::Xyzw,
         euler: UNREAL_ROTATOR,
+        vectors: Vectors::Row,
         ..camera("unreal_camera", UNREAL, UNREAL_CAMERA, Direction::CameraToWorld, "left-handed, Z up (Unreal's)", "x forward, y right, z up")
     },
     // ROS's camera optical frame (REP-103: z forward, x right, y down), its pose in the world
