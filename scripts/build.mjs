@@ -11,7 +11,10 @@
 //                                                       which the page loads on first use
 //   dist/pkg/hypercam_exercise.js, _bg.wasm             the exercise module (web/exercise/),
 //                                                       loaded with the first exercise
+//   dist/pkg/hypercam_conventions.js, _bg.wasm          the conventions module (web/conventions/),
+//                                                       loaded when the conventions view shows code
 //   dist/fallback.png                                   the default state, by the core's CLI
+//   dist/conventions.html                               docs/conventions.md (scripts/markdown.mjs)
 //   dist/**/*.{br,gz}                                   brotli q11 / gzip -9 copies
 //   dist/hypercam.html                                  the app in one file, for file:// and
 //                                                       a deck folder (scripts/single-file.mjs)
@@ -39,6 +42,7 @@ const TARGET = 'wasm32-unknown-unknown';
 const WASM_NAME = WASMS[0].name;
 const PICTURE_NAME = WASMS[1].name;
 const EXERCISE_NAME = WASMS[2].name;
+const CONVENTIONS_NAME = WASMS[3].name;
 
 const brotli = promisify(zlib.brotliCompress);
 const gzip = promisify(zlib.gzip);
@@ -172,7 +176,8 @@ const kb = (n) => `${(n / 1024).toFixed(1)} KiB`.padStart(12);
 /**
  * Raw, gzip and brotli sizes of the wasm and the JS (table text and numbers): `total` is what
  * the first view fetches, `lazy` the picture module the page fetches on first use, `exercise`
- * the exercise module it fetches with the first exercise.
+ * the exercise module it fetches with the first exercise, `conventions` the conventions
+ * module it fetches when the conventions view first shows code.
  */
 export function sizes(dist = DIST) {
   const modules = existsSync(join(dist, 'app')) ? readdirSync(join(dist, 'app')).filter((f) => f.endsWith('.js')).sort() : [];
@@ -183,13 +188,15 @@ export function sizes(dist = DIST) {
     ['pkg/' + PICTURE_NAME + '.js', 'picture glue (on first use)'],
     ['pkg/' + EXERCISE_NAME + '_bg.wasm', 'exercise wasm (with an exercise)'],
     ['pkg/' + EXERCISE_NAME + '.js', 'exercise glue (with an exercise)'],
+    ['pkg/' + CONVENTIONS_NAME + '_bg.wasm', 'conventions wasm (with its code)'],
+    ['pkg/' + CONVENTIONS_NAME + '.js', 'conventions glue (with its code)'],
     ...modules.map((f) => ['app/' + f, 'page JS']),
     ['index.html', 'html'],
     ['style.css', 'css'],
   ].map(([rel, what]) => {
     const p = join(dist, rel);
     const size = (f) => (existsSync(f) ? statSync(f).size : NaN);
-    const module = [PICTURE_NAME, EXERCISE_NAME].find((n) => rel.startsWith('pkg/' + n));
+    const module = [PICTURE_NAME, EXERCISE_NAME, CONVENTIONS_NAME].find((n) => rel.startsWith('pkg/' + n));
     return { file: rel, what, lazy: !!module, module, raw: size(p), gzip: size(p + '.gz'), brotli: size(p + '.br') };
   });
   const sum = (list) => list.reduce((t, r) => ({ raw: t.raw + r.raw, gzip: t.gzip + r.gzip, brotli: t.brotli + r.brotli }), { raw: 0, gzip: 0, brotli: 0 });
@@ -197,6 +204,7 @@ export function sizes(dist = DIST) {
   // `lazy` is the picture module (issue 20's bound); the exercise module is apart.
   const lazy = sum(rows.filter((r) => r.module === PICTURE_NAME));
   const exercise = sum(rows.filter((r) => r.module === EXERCISE_NAME));
+  const conventions = sum(rows.filter((r) => r.module === CONVENTIONS_NAME));
   const line = (name, r) => `${name.padEnd(36)}${kb(r.raw)}${kb(r.gzip)}${kb(r.brotli)}`;
   const text = [
     `${'file'.padEnd(36)}${'raw'.padStart(12)}${'gzip -9'.padStart(12)}${'brotli 11'.padStart(12)}`,
@@ -206,8 +214,10 @@ export function sizes(dist = DIST) {
     line('total: on first use', lazy),
     ...rows.filter((r) => r.module === EXERCISE_NAME).map((r) => line(r.file, r)),
     line('total: with an exercise', exercise),
+    ...rows.filter((r) => r.module === CONVENTIONS_NAME).map((r) => line(r.file, r)),
+    line('total: with the conventions\' code', conventions),
   ].join('\n');
-  return { rows, total, lazy, exercise, text };
+  return { rows, total, lazy, exercise, conventions, text };
 }
 
 /**
@@ -268,6 +278,14 @@ export async function build({ release = false, keepNames = false, dist = DIST } 
   }
 
   await copyReveal(dist);
+
+  // The conventions' statement the page's conventions view links to, from the one document.
+  const doc = join(ROOT, 'docs', 'conventions.md');
+  const statement = join(dist, 'conventions.html');
+  await step('conventions.html', { inputs: [doc, join(ROOT, 'scripts', 'markdown.mjs')], outputs: [statement], key: statement }, async () => {
+    const { page } = await import('./markdown.mjs');
+    writeFileSync(statement, page(readFileSync(doc, 'utf8'), "Hypercam's conventions"));
+  });
 
   say('== cargo build --release -p hypercam-core --bin hypercam');
   run('cargo', ['build', '--release', '--locked', '-p', 'hypercam-core', '--bin', 'hypercam']);

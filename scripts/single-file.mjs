@@ -37,8 +37,9 @@ const HERE = dirname(fileURLToPath(import.meta.url));
 const DEFAULT_DIST = join(HERE, '..', 'dist');
 export const SINGLE_FILE = 'hypercam.html';
 /**
- * The wasm modules, the app first, then the picture module the page loads on first use and the
- * exercise module it loads with the first exercise (decision 84): the
+ * The wasm modules, the app first, then the picture module the page loads on first use, the
+ * exercise module it loads with the first exercise (decision 84) and the conventions module it
+ * loads when the conventions view first shows code (decision 87): the
  * crate, its wasm-bindgen name, its glue and its wasm in the site, and the id of its data block
  * in the single file. The build (build.mjs) builds these and this bundler inlines them.
  */
@@ -46,6 +47,7 @@ export const WASMS = [
   { crate: 'hypercam-web', name: 'hypercam_web', block: 'hypercam-wasm' },
   { crate: 'hypercam-picture', name: 'hypercam_picture', block: 'hypercam-picture-wasm' },
   { crate: 'hypercam-exercise', name: 'hypercam_exercise', block: 'hypercam-exercise-wasm' },
+  { crate: 'hypercam-conventions', name: 'hypercam_conventions', block: 'hypercam-conventions-wasm' },
 ].map((w) => ({ ...w, glue: `pkg/${w.name}.js`, wasm: `pkg/${w.name}_bg.wasm` }));
 const GLUE = WASMS[0].glue;
 /** The page's module, from the folder's root (site/index.html's script). */
@@ -603,7 +605,7 @@ export function compressWasm(wasm) {
  * @param {string} [dist]
  * @param {{ out?: string }} [options]
  * @typedef {{ raw: number, gzip: number, deflateRaw: number, encoding: string, base64: number }} WasmSizes
- * @returns {Promise<{ path: string, bytes: number, wasm: WasmSizes, picture: WasmSizes, exercise: WasmSizes, js: number,
+ * @returns {Promise<{ path: string, bytes: number, wasm: WasmSizes, picture: WasmSizes, exercise: WasmSizes, conventions: WasmSizes, js: number,
  *   modules: string[], lazy: string[], csp: string, inputs: string[] }>}
  */
 export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_FILE) } = {}) {
@@ -683,6 +685,7 @@ export async function singleFile(dist = DEFAULT_DIST, { out = join(dist, SINGLE_
     wasm: sizes(wasms[0]),
     picture: sizes(wasms[1]),
     exercise: sizes(wasms[2]),
+    conventions: sizes(wasms[3]),
     js: Buffer.byteLength(script),
     modules,
     lazy,
@@ -698,7 +701,8 @@ export function summary(r) {
     + ` (wasm ${kib(r.wasm.raw)} → ${r.wasm.encoding} ${kib(r.wasm.encoding === 'gzip' ? r.wasm.gzip : r.wasm.deflateRaw)}`
     + ` [gzip ${r.wasm.gzip} B, deflate-raw ${r.wasm.deflateRaw} B] → base64 ${kib(r.wasm.base64)};`
     + ` picture wasm ${kib(r.picture.raw)} → base64 ${kib(r.picture.base64)};`
-    + ` exercise wasm ${kib(r.exercise.raw)} → base64 ${kib(r.exercise.base64)}; JS ${kib(r.js)} from ${r.modules.length} modules)`;
+    + ` exercise wasm ${kib(r.exercise.raw)} → base64 ${kib(r.exercise.base64)};`
+    + ` conventions wasm ${kib(r.conventions.raw)} → base64 ${kib(r.conventions.base64)}; JS ${kib(r.js)} from ${r.modules.length} modules)`;
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {

@@ -36,6 +36,7 @@ pub mod quat;
 pub mod report;
 pub mod scene;
 pub mod state;
+pub mod systems;
 pub mod theme;
 pub mod view;
 pub mod viewport;

@@ -3,6 +3,7 @@
 //! other (`views=`, `panel=`, `scale=`, `theme=`), so a slide's iframe, a golden and a CLI
 //! picture say how they look in the same string that says what they show.
 
+use crate::systems::{NAMES as SYSTEM_NAMES, System, find};
 use crate::theme::Theme;
 use crate::view::ViewKind;
 
@@ -130,6 +131,65 @@ impl PanelMode {
 
 crate::words::words!(PanelMode { PanelMode::Open => "open", PanelMode::Closed => "closed", PanelMode::None => "none" });
 
+/// What the conventions view shows (`conv=`): every system, or one, whose words the numbers
+/// then speak too (its quaternion's order, its Euler angles, its matrix). It never changes
+/// how a state is read: `q=` is always the lecture's w, x, y, z.
+#[derive(Clone, Copy)]
+pub enum Conv {
+    All,
+    One(&'static System),
+}
+
+/// By name: a system is one of the table's statics (and its fields' `Debug` would be code the
+/// page's modules carry for nothing).
+impl PartialEq for Conv {
+    fn eq(&self, other: &Conv) -> bool {
+        self.name() == other.name()
+    }
+}
+
+impl std::fmt::Debug for Conv {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Conv({})", self.name())
+    }
+}
+
+impl Conv {
+    /// `conv=`'s words: `all`, then the systems' names in the table's order.
+    pub const NAMES: [&'static str; SYSTEM_NAMES.len() + 1] = {
+        let mut names = ["all"; SYSTEM_NAMES.len() + 1];
+        let mut i = 0;
+        while i < SYSTEM_NAMES.len() {
+            names[i + 1] = SYSTEM_NAMES[i];
+            i += 1;
+        }
+        names
+    };
+
+    /// `all` or a system's name.
+    #[must_use]
+    pub fn parse(word: &str) -> Option<Conv> {
+        if word == "all" { Some(Conv::All) } else { find(word).map(Conv::One) }
+    }
+
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Conv::All => "all",
+            Conv::One(s) => s.name,
+        }
+    }
+
+    /// The one system the numbers speak, if one is named.
+    #[must_use]
+    pub fn system(self) -> Option<&'static System> {
+        match self {
+            Conv::All => None,
+            Conv::One(s) => Some(s),
+        }
+    }
+}
+
 /// Everything about how the state is shown.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Presentation {
@@ -139,11 +199,13 @@ pub struct Presentation {
     /// Text, line widths and markers of the views and the UI, times this (in `state::limits::SCALE`).
     pub scale: f64,
     pub theme: Theme,
+    /// The conventions view: closed (`None`), or open on every system or one.
+    pub conv: Option<Conv>,
 }
 
 impl Default for Presentation {
     fn default() -> Presentation {
-        Presentation { views: Views::ALL, panel: None, scale: 1.0, theme: Theme::default() }
+        Presentation { views: Views::ALL, panel: None, scale: 1.0, theme: Theme::default(), conv: None }
     }
 }
 
@@ -185,5 +247,18 @@ mod tests {
         for m in [PanelMode::Open, PanelMode::Closed, PanelMode::None] {
             assert_eq!(PanelMode::parse(m.name()), Some(m));
         }
+    }
+
+    #[test]
+    fn conv_names_all_and_every_system_and_reads_back_each() {
+        assert_eq!(Conv::NAMES.len(), crate::conventions::SYSTEMS.len() + 1);
+        assert_eq!(Conv::NAMES[0], "all");
+        for name in Conv::NAMES {
+            let c = Conv::parse(name).expect(name);
+            assert_eq!(c.name(), name);
+            assert_eq!(c.system().map(|s| s.name), (name != "all").then_some(name));
+        }
+        assert_eq!(Conv::parse("Scipy"), None, "the parser lower-cases first (any_case)");
+        assert_eq!(Conv::parse("numpy"), None);
     }
 }

@@ -52,6 +52,8 @@ pub struct Report {
     /// A drag held in the state (any quaternion state may hold one; its picture is the arcball
     /// lesson's).
     pub arcball: Option<ArcballReport>,
+    /// The camera in the words of the system `conv=` names (none for `conv=all` or no `conv=`).
+    pub convention: Option<crate::conventions::Entry>,
 }
 
 /// The `euler` object: the angles shown in the state's order.
@@ -115,6 +117,7 @@ fn presentation(p: &Presentation) -> Json {
         ("panel", p.panel.map_or(Json::Null, |m| Json::Str(m.name().to_owned()))),
         ("scale", Json::Num(p.scale)),
         ("theme", Json::Str(p.theme.name().to_owned())),
+        ("conv", p.conv.map_or(Json::Null, |c| Json::Str(c.name().to_owned()))),
     ])
 }
 
@@ -162,6 +165,7 @@ impl Report {
             presentation: state.presentation,
             interp: state.interp.as_ref().map(InterpReport::new),
             arcball: state.ball_drag.as_ref().map(|d| crate::lessons::arcball::report::arcball(state, d)),
+            convention: state.presentation.conv.and_then(|c| c.system()).map(|s| crate::conventions::entry(s, state)),
         }
     }
 
@@ -223,6 +227,9 @@ impl Report {
         }
         if let Some(a) = &self.arcball {
             fields.push(("arcball", a.to_json()));
+        }
+        if let Some(c) = &self.convention {
+            fields.push(("convention", c.to_json()));
         }
         fields
     }

@@ -150,6 +150,14 @@ fn the_docs_hold_the_tables_of_keys_that_keys_prints() {
 }
 
 #[test]
+fn the_conventions_doc_holds_the_table_of_systems_that_conventions_table_prints() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let printed =
+        holds_the_table(&["conventions", "--table"], &root.join("../docs/conventions.md"), ("<!-- systems:begin -->", "<!-- systems:end -->"));
+    assert_eq!(printed.trim_end(), hypercam_core::conventions::markdown::table().trim_end());
+}
+
+#[test]
 fn the_readme_holds_the_table_of_lessons_that_lessons_table_prints() {
     use hypercam_core::lessons::table;
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));

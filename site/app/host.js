@@ -9,7 +9,7 @@
 //   change (canonical, byUser) the state changed (byUser: not by a set() still on its way)
 //   frame                      a frame was drawn (after its change and its set() promises)
 //   set                        a state was asked for
-//   action (name)              the user asked the page for `save-picture` or `share`
+//   action (name)              the user asked the page for `save-picture`, `share` or `load-conventions`
 //   pause (reason, state)      the renderer was stopped, keeping `state` ('lost', 'offscreen')
 //   resuming                   a new renderer is starting after a pause
 //   resume (reason)            it drew its first frame: the pause is over

@@ -5,12 +5,14 @@
 // when), messages (the deck), keyboard, focus, pointer (drags that end), context (a lost WebGL
 // context), scale (the slide's scale), notice, corner (the corner link), mirror (screen
 // readers), actions (save, share, print), pictures (the picture module, loaded on first use),
-// exercises (the Exercise card and its module, loaded with the first exercise), motion
+// exercises (the Exercise card and its module, loaded with the first exercise), conventions
+// (the conventions view's module, loaded when it first shows code), motion
 // (reduced motion) and api (window.hypercam).
 import init from '../pkg/hypercam_web.js';
 import { Actions } from './actions.js';
 import { api } from './api.js';
 import { Context } from './context.js';
+import { ConventionsModule } from './conventions.js';
 import { Corner } from './corner.js';
 import { Exercises } from './exercise.js';
 import { Focus } from './focus.js';
@@ -68,6 +70,7 @@ const controllers = [
   actions,
   pictures,
   exercises,
+  new ConventionsModule(host, { notice }),
   new Motion(host),
 ];
 for (const c of controllers) c.bind();

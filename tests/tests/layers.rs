@@ -20,6 +20,9 @@ const LAYERS: &[(u8, &[&str])] = &[
     // Maths, and the plain types every layer draws and prints with.
     (0, &["arcball", "axis", "camera", "contrast", "display", "euler", "exact", "font", "hypersphere", "interp", "json"]),
     (0, &["numbers", "polar", "quat", "theme", "view", "viewport", "motion", "words"]),
+    // The systems of conventions and their table (issue 22): plain data the state format names
+    // (`conv=`); what a system writes for a state is `conventions`, on the report side.
+    (0, &["systems", "systems::*"]),
     // A lesson's own maths and the type of its parameters, before there is a state to hold them.
     (1, &["lessons::*::model", "lessons::*::params", "lessons::matrices::clip"]),
     // The state and its text format (`presentation` is its `views=`, `panel=`, `scale=`, `theme=`;

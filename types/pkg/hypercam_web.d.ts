@@ -36,6 +36,8 @@ export class WebHandle {
   on_change(f: (canonical: string) => void): void;
   /** Told 'save-picture' or 'share' after a frame in which the user asked for it. */
   on_action(f: (name: string) => void): void;
+  /** Hands over the conventions module's snippet(state, name) and which(q, beside). */
+  set_conventions(snippet: (state: string, name: string) => string[], which: (q: string, beside: string) => string[]): void;
   /** Called after each frame (a microtask after its pass): any method of the handle may be called. */
   on_frame(f: () => void): void;
   /** Called with the message when the app panics (from the panic hook: call no handle method before the task ends). */

@@ -26,3 +26,6 @@ pub mod ui;
 
 #[cfg(target_arch = "wasm32")]
 mod web_entry;
+
+#[cfg(test)]
+mod test_util;

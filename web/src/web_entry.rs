@@ -172,6 +172,27 @@ impl WebHandle {
         PANIC_LISTENER.with(|l| *l.borrow_mut() = Some(f));
     }
 
+    /// Hands over the conventions module's two functions (`site/app/conventions.js`, once it
+    /// has loaded web/conventions/): `snippet(state, name)` returns `[language, code]` or
+    /// throws the reason; `which(q, beside)` returns the answer's sentences.
+    pub fn set_conventions(&self, snippet: js_sys::Function, which: js_sys::Function) {
+        let text = |v: JsValue| v.as_string().unwrap_or_else(|| format!("{v:?}"));
+        let module = crate::host::conventions::Module {
+            snippet: Box::new(move |state: &str, name: &str| {
+                let made = snippet.call2(&JsValue::NULL, &JsValue::from_str(state), &JsValue::from_str(name)).map_err(text)?;
+                let parts = js_sys::Array::from(&made);
+                Ok((parts.get(0).as_string().unwrap_or_default(), parts.get(1).as_string().unwrap_or_default()))
+            }),
+            which: Box::new(move |q: &str, beside: &str| match which.call2(&JsValue::NULL, &JsValue::from_str(q), &JsValue::from_str(beside)) {
+                Ok(lines) => js_sys::Array::from(&lines).iter().filter_map(|l| l.as_string()).collect(),
+                Err(e) => vec![format!("The conventions module failed: {}", text(e))],
+            }),
+        };
+        let mut shared = self.shared.borrow_mut();
+        shared.conventions = Some(Rc::new(module));
+        shared.wake();
+    }
+
     /// The notice shown to the user, empty when none.
     pub fn notice(&self) -> String {
         self.shared.borrow().notice.clone()

@@ -5,7 +5,7 @@
 //! hypercam render STATE -o out.png|out.svg [--view VIEWS] [--size WxH] [--scale S]
 //! hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
 //! hypercam inspect STATE [--conv NAME]
-//! hypercam conventions STATE | --which QUAT MATRIX
+//! hypercam conventions STATE | --which QUAT MATRIX|EULER|COLMAP_LINE | --table
 //! hypercam lessons [--table]
 //! hypercam keys [LESSON | exercise]
 //! hypercam exercise KIND[,KIND...] [--seed N | --for NAME | --roster FILE] [--count K] [--format json|md] [--answers]
@@ -36,7 +36,7 @@ const USAGE: &str = "usage:
   hypercam render STATE -o out.png|out.svg [--view VIEWS] [--size WxH] [--scale S]
   hypercam render STATE --animate KEY=FROM..TO [--frames N] [--fps F] -o out.gif|out.png|DIR/
   hypercam inspect STATE [--conv NAME]
-  hypercam conventions STATE | --which QUAT MATRIX
+  hypercam conventions STATE | --which QUAT MATRIX|EULER|COLMAP_LINE | --table
   hypercam lessons [--table]
   hypercam keys [LESSON | exercise]
   hypercam exercise KIND[,KIND...] [--seed N | --for NAME | --roster FILE] [--count K] [--format json|md] [--answers]
@@ -65,7 +65,10 @@ conventions prints the camera of STATE as each system writes it (scipy, eigen, .
   ...): its quaternion in the system's order, the stored matrix and translation, its axes, its
   default Euler angles; inspect --conv NAME adds that one system's entry as `convention`.
   --which QUAT MATRIX (4 and 9 numbers, the matrix row by row, as your code printed them) lists
-  the systems in which the two agree, and says what no such pair can tell apart.";
+  the systems in which the two agree, and says what no such pair can tell apart; beside the
+  quaternion, 3 numbers are Euler angles (degrees or radians, in the system's default sequence)
+  and a line of COLMAP's images.txt is a camera (which systems read QUAT as that camera).
+  --table prints the table of systems in Markdown (docs/conventions.md holds it).";
 
 /// The largest picture side accepted (tiny-skia allocates width x height x 4 bytes).
 const MAX_SIDE: u32 = 8192;
@@ -149,16 +152,17 @@ fn inspect(args: &[String]) -> Result<(), Failure> {
         _ => return Err(Failure::Usage("inspect takes one STATE, and --conv NAME".to_owned())),
     };
     let system = conv.map(|name| system(name)).transpose()?;
-    let state = parse_state(text)?;
+    let mut state = parse_state(text)?;
+    // `--conv NAME` is `conv=NAME` (the report then has the `convention` object).
+    if let Some(system) = system {
+        state.presentation.conv = Some(hypercam_core::presentation::Conv::One(system));
+    }
     let mut json = report(&state);
     if let Json::Obj(fields) = &mut json {
         // An exercise's, answer included: inspect is the lecturer's tool.
         let posed = state.params.get::<Exercise>().posed().map_err(|e| Failure::State(e.to_string()))?;
         if let Some(posed) = posed {
             fields.push(("exercise".to_owned(), posed.to_json()));
-        }
-        if let Some(system) = system {
-            fields.push(("convention".to_owned(), conventions::entry(system, &state).to_json()));
         }
     }
     println!("{}", json.to_text());
@@ -176,30 +180,22 @@ fn system(name: &str) -> Result<&'static conventions::System, Failure> {
 /// `conventions STATE`: the camera of STATE as every system writes it (`conventions::all_json`).
 fn conventions_of(args: &[String]) -> Result<(), Failure> {
     match args {
+        [flag] if flag == "--table" => {
+            print!("{}", conventions::markdown::table());
+            Ok(())
+        }
         [text] => {
             let state = parse_state(text)?;
             println!("{}", conventions::all_json(&state).to_text());
             Ok(())
         }
-        [flag, q, m] if flag == "--which" => {
-            let q: [f64; 4] = numbers(q, "QUAT")?;
-            let m: [f64; 9] = numbers(m, "MATRIX")?;
-            let rows = [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]];
-            println!("{}", conventions::identify::identify(q, rows).to_json().to_text());
+        [flag, q, beside] if flag == "--which" => {
+            let found = conventions::identify::pasted(q, beside).map_err(|e| Failure::Usage(format!("--which: {e}")))?;
+            println!("{}", found.to_json().to_text());
             Ok(())
         }
-        _ => Err(Failure::Usage("conventions takes one STATE, or --which QUAT MATRIX".to_owned())),
+        _ => Err(Failure::Usage("conventions takes one STATE, --which QUAT MATRIX|EULER|COLMAP_LINE, or --table".to_owned())),
     }
-}
-
-/// `N` comma-separated numbers (spaces and brackets allowed, as a library prints them), named
-/// `what` in the error.
-fn numbers<const N: usize>(text: &str, what: &str) -> Result<[f64; N], Failure> {
-    let cleaned: String = text.chars().map(|c| if matches!(c, '[' | ']' | '(' | ')') { ' ' } else { c }).collect();
-    let values: Vec<&str> = cleaned.split(|c: char| c == ',' || c.is_whitespace()).filter(|s| !s.is_empty()).collect();
-    let parsed: Result<Vec<f64>, _> = values.iter().map(|v| v.parse::<f64>()).collect();
-    let parsed = parsed.map_err(|_| Failure::Usage(format!("{what} '{text}': not numbers")))?;
-    parsed.try_into().map_err(|v: Vec<f64>| Failure::Usage(format!("{what} '{text}': {} numbers, not {N}", v.len())))
 }
 
 /// The lesson registry as one JSON array: name, title, summary, text, opening state, its own

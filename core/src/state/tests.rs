@@ -183,6 +183,11 @@ fn errors_name_the_key() {
         ("scale=5", "scale", "scale: 5 is out of range (must be in [0.5, 4])"),
         ("scale=big", "scale", "scale: 'big' is not a finite number"),
         ("theme=blue", "theme", "theme: 'blue' is not one of light, dark, contrast"),
+        (
+            "conv=numpy",
+            "conv",
+            "conv: 'numpy' is not one of all, scipy, eigen, glam, threejs, transforms3d, mathutils, matlab_point, matlab_frame, unity, unreal, godot, ros, gltf, jpl, opengl, opengl_view, opencv, colmap, nerf, blender_camera, pytorch3d, unity_camera, unreal_camera, ros_optical",
+        ),
     ];
     for (input, key, message) in cases {
         let e = error(input);
@@ -296,15 +301,17 @@ fn arb_rotation() -> impl Strategy<Value = Rotation> {
 }
 
 /// Any presentation: every non-empty set of views, each panel mode or none, a scale in range
-/// (the ends included), each theme.
+/// (the ends included), each theme, the conventions view closed or on any of its words.
 pub(crate) fn arb_presentation() -> impl Strategy<Value = crate::presentation::Presentation> {
-    use crate::presentation::{PanelMode, Presentation, Views};
+    use crate::presentation::{Conv, PanelMode, Presentation, Views};
     let scale = prop_oneof![Just(0.5), Just(4.0), Just(1.0), 0.5..=4.0f64];
-    (1..8u8, proptest::option::of(0..3usize), scale, 0..3usize).prop_map(|(bits, panel, scale, theme)| Presentation {
+    let conv = proptest::option::of(0..Conv::NAMES.len());
+    (1..8u8, proptest::option::of(0..3usize), scale, 0..3usize, conv).prop_map(|(bits, panel, scale, theme, conv)| Presentation {
         views: Views::from_bits(bits),
         panel: panel.map(|i| [PanelMode::Open, PanelMode::Closed, PanelMode::None][i]),
         scale,
         theme: crate::theme::Theme::ALL[theme],
+        conv: conv.and_then(|i| Conv::parse(Conv::NAMES[i])),
     })
 }
 

@@ -25,6 +25,7 @@ impl HypercamApp {
         let mode = PanelMode::resolve(self.state.presentation.panel, f64::from(css.x), f64::from(css.y));
         let before = self.state.clone();
         let notice = self.shared.borrow().notice.clone();
+        self.controls.conventions.module.clone_from(&self.shared.borrow().conventions);
         // The lesson panels among the controls show the numbers of the state the frame began
         // with (after the drag); if the controls change it, the report is made again from the
         // final state for the numbers, `state()` and the views.

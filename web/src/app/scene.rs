@@ -71,6 +71,7 @@ impl HypercamApp {
                     ball: world.map(drag::ball),
                     q_point,
                     buttons: self.controls.buttons.clone(),
+                    said: self.controls.said.clone(),
                 }
             })
             .inner

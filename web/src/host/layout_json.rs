@@ -23,11 +23,14 @@ pub struct Frame {
     pub q_point: Option<[f64; 2]>,
     /// The buttons of the frame by name (Play..., the controls button), for tests to click.
     pub buttons: Vec<(&'static str, egui::Rect)>,
+    /// What the panel said this frame by name (an answer, a refusal), which the canvas only
+    /// draws: for the tests, and for the page to read out.
+    pub said: Vec<(&'static str, String)>,
 }
 
 impl Frame {
     /// `{ panel, zoom, reduced_motion, views: { name: {x, y, w, h} }, arcball: { center: [x, y], radius },
-    /// q_point: [x, y], buttons: { name: {x, y, w, h} } }`, all in CSS px.
+    /// q_point: [x, y], buttons: { name: {x, y, w, h} }, said: { name: text } }`, all in CSS px.
     #[must_use]
     pub fn to_json(&self) -> Json {
         let z = f64::from(self.zoom);
@@ -51,6 +54,7 @@ impl Frame {
             ),
             ("q_point", self.q_point.map_or(Json::Null, |p| Json::nums(&[p[0] * z, p[1] * z]))),
             ("buttons", Json::obj(self.buttons.iter().map(|(k, r)| (*k, rect(r))))),
+            ("said", Json::obj(self.said.iter().map(|(k, t)| (*k, Json::Str(t.clone()))))),
         ])
     }
 }

@@ -30,6 +30,9 @@ pub enum PageAction {
     SavePicture,
     /// Show the *Share* overlay: the link as a QR code, *Copy link*, *Copy embed code* (`L`).
     Share,
+    /// Load the conventions module (the conventions view shows its first code, or is asked
+    /// "Which convention is this?"); the page hands it over with `set_conventions`.
+    LoadConventions,
 }
 
 impl PageAction {
@@ -39,6 +42,7 @@ impl PageAction {
         match self {
             PageAction::SavePicture => "save-picture",
             PageAction::Share => "share",
+            PageAction::LoadConventions => "load-conventions",
         }
     }
 }
@@ -88,6 +92,9 @@ pub struct Shared {
     /// The user asked for reduced motion (`prefers-reduced-motion: reduce`, set by the page
     /// before start and on change): animations start paused.
     pub reduced_motion: bool,
+    /// The conventions module, once the page has loaded it (the conventions view's code and
+    /// its "Which convention is this?").
+    pub conventions: Option<std::rc::Rc<crate::host::conventions::Module>>,
 }
 
 impl Shared {

@@ -29,11 +29,15 @@ pub struct Controls {
     error: String,
     /// Buttons of this frame by name, for the page's `layout()` (tests click them).
     pub buttons: Vec<(&'static str, egui::Rect)>,
+    /// What the panel said this frame by name (the conventions view's answers), for `layout()`.
+    pub said: Vec<(&'static str, String)>,
     /// What the user asked the page to do this frame (a button here or a key); the app hands
     /// them to the page after the frame.
     pub requested: Vec<PageAction>,
     /// Whether the state's exercise, if it has one, may show its answer yet.
     pub exercise: crate::panel::exercise::ExerciseGate,
+    /// The conventions view (`conv=`): its typed fields and "Which convention is this?".
+    pub conventions: crate::panel::conventions::ConventionsView,
 }
 
 impl Controls {
@@ -50,6 +54,7 @@ impl Controls {
     pub fn show(&mut self, ui: &mut egui::Ui, state: &mut State, report: &Report, lessons: &mut Panels) -> bool {
         let mut replaced = false;
         self.buttons.clear();
+        self.said.clear();
         // One row (the panel and the drawer are wider than it). Not `horizontal_wrapped`: with
         // it a one-finger swipe no longer scrolled the panel on a touch screen
         // (keys-touch.test.mjs).
@@ -86,6 +91,10 @@ impl Controls {
         lens(ui, state);
         ui.separator();
         arcball(ui, state);
+        ui.separator();
+        if self.conventions.show(ui, state, &mut self.buttons, &mut self.said) {
+            self.requested.push(PageAction::LoadConventions);
+        }
         ui.separator();
         replaced
     }

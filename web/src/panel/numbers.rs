@@ -75,6 +75,9 @@ pub fn rows(report: &Report, state: &State, lesson: Option<crate::lessons::RowsF
     rows.row(&format!("Euler {}", e.order.name()), labelled.join("  "));
     rows.row("degrees of freedom", format!("{}{}", e.dof, if e.gimbal_lock { " (gimbal lock)" } else { "" }));
     rows.matrix("rotation (lecture)", &report.rotation);
+    if let Some(c) = &report.convention {
+        convention(&mut rows, c);
+    }
     rows.matrix("view", &report.view);
     rows.matrix("projection", &report.projection);
     rows.row("eye", list(&report.eye, DECIMALS));
@@ -101,6 +104,32 @@ pub fn rows(report: &Report, state: &State, lesson: Option<crate::lessons::RowsF
     rows.shown
 }
 
+/// The rows of `conv=NAME`: the camera in that system's words, each labelled with its name (the
+/// lecture's rows stay: the state string is the lecture's).
+fn convention(rows: &mut Rows, c: &hypercam_core::conventions::Entry) {
+    use hypercam_core::conventions::{Direction, Kind, QuatOrder};
+    let s = c.system;
+    let order = match s.quat_order {
+        QuatOrder::Wxyz => "[w x y z]",
+        QuatOrder::Xyzw => "[x y z w]",
+    };
+    rows.row(&format!("q in {} {order}", s.name), list(&s.quat_order.components(c.quat), DECIMALS));
+    if let (Some(e), Some(deg)) = (s.euler, c.euler) {
+        let labelled: Vec<String> = e.order.axes().iter().zip(deg).map(|(a, d)| format!("{} {}°", a.letter(), fixed(d, 2))).collect();
+        let about = if e.intrinsic { "turned" } else { "fixed" };
+        rows.row(&format!("Euler in {} ({about} axes)", s.name), labelled.join("  "));
+    }
+    let stored = match (s.kind, s.direction) {
+        (Kind::Rotation, _) => "rotation",
+        (Kind::Camera, Direction::CameraToWorld) => "camera to world",
+        (Kind::Camera, Direction::WorldToCamera) => "world to camera",
+    };
+    rows.matrix(&format!("{stored} in {}", s.name), &hypercam_core::conventions::rows(c.matrix));
+    if let Some(t) = c.translation {
+        rows.row(&format!("t in {}", s.name), list(&t.to_array(), DECIMALS));
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -116,19 +145,7 @@ mod tests {
             });
             content = shown.content_size.y;
         });
-        fn texts(shape: &egui::Shape, out: &mut Vec<String>) {
-            match shape {
-                egui::Shape::Text(t) => out.push(t.galley.text().to_owned()),
-                egui::Shape::Vec(v) => v.iter().for_each(|s| texts(s, out)),
-                _ => {}
-            }
-        }
-        let mut found = Vec::new();
-        for clipped in &out.shapes {
-            texts(&clipped.shape, &mut found);
-        }
-        out.drop_without_applying_deltas();
-        (found, content)
+        (crate::test_util::painted(out), content)
     }
 
     #[test]
@@ -190,5 +207,28 @@ mod tests {
         let (bottom, height) = (0..3).fold((Vec::new(), 0.0), |_, _| painted(&short, &rows, 150.0, full - 150.0));
         assert!(bottom.contains(&last) && !bottom.contains(&rows[0].1), "{bottom:?}");
         assert!((height - full).abs() < 0.5);
+    }
+
+    #[test]
+    fn conv_names_a_system_and_the_numbers_speak_it_beside_the_lecture_s() {
+        let labels = |text: &str| {
+            let state = State::parse(text).unwrap().state;
+            rows(&Report::new(&state), &state, None).into_iter().map(|(l, _)| l).collect::<Vec<_>>()
+        };
+        let lecture = labels("q=0.9,0.1,0.3,-0.2");
+        assert_eq!(labels("q=0.9,0.1,0.3,-0.2&conv=all"), lecture, "all: the view only");
+        let opencv = labels("q=0.9,0.1,0.3,-0.2&conv=opencv");
+        let added: Vec<&String> = opencv.iter().filter(|l| !lecture.contains(l)).collect();
+        assert_eq!(added, ["q in opencv [w x y z]", "world to camera in opencv", "t in opencv"]);
+        assert!(opencv.iter().position(|l| l == "q in opencv [w x y z]") > opencv.iter().position(|l| l == "rotation (lecture)"));
+        let three = labels("conv=threejs");
+        assert!(three.contains(&"q in threejs [x y z w]".to_owned()) && three.contains(&"Euler in threejs (turned axes)".to_owned()), "{three:?}");
+        // The values are the report's entry's.
+        let state = State::parse("q=0.9,0.1,0.3,-0.2&conv=scipy").unwrap().state;
+        let report = Report::new(&state);
+        let c = report.convention.as_ref().unwrap();
+        let shown = rows(&report, &state, None);
+        let q = shown.iter().find(|(l, _)| l == "q in scipy [x y z w]").unwrap();
+        assert_eq!(q.1, list(&c.system.quat_order.components(c.quat), DECIMALS));
     }
 }

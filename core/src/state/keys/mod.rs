@@ -63,6 +63,7 @@ pub const SHARED: &[Key] = &[
     presentation::PANEL,
     presentation::SCALE_KEY,
     presentation::THEME,
+    presentation::CONV,
 ];
 
 /// Where `key` of `family` goes in the canonical string: a shared key at its place in

@@ -1,10 +1,11 @@
-//! How the state is shown (see [`crate::presentation`]): `views=`, `panel=`, `scale=`, `theme=`.
+//! How the state is shown (see [`crate::presentation`]): `views=`, `panel=`, `scale=`, `theme=`,
+//! `conv=`.
 
 use super::super::Problem;
 use super::super::key::{Form, Key, Number};
 use super::super::limits::SCALE;
 use crate::exact::format;
-use crate::presentation::{PanelMode, Views, ViewsError};
+use crate::presentation::{Conv, PanelMode, Views, ViewsError};
 use crate::theme::Theme;
 
 pub const VIEWS: Key = Key {
@@ -43,3 +44,15 @@ pub const SCALE_KEY: Key = Key {
 };
 
 pub const THEME: Key = word_key!("theme", Theme, presentation.theme, "the palette", "`light`");
+
+pub const CONV: Key = Key {
+    read: |r, v| {
+        if let Some(v) = v {
+            r.state.presentation.conv = Some(r.word(v, Conv::parse, &Conv::NAMES)?);
+        }
+        Ok(())
+    },
+    print: |s| s.presentation.conv.map(|c| c.name().to_owned()),
+    ..Key::new("conv", "the conventions view: open on one system (scipy, opencv…: the numbers then speak it) or on all", "closed")
+        .words(&Conv::NAMES, false)
+};

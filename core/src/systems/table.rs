@@ -91,7 +91,26 @@ const fn camera(
 const LECTURE_WORLD: &str = "right-handed, Y up (the lecture's)";
 
 /// Every system, rotations first, in the order.
-pub static SYSTEMS: &[System] = &[
+pub static SYSTEMS: &[System] = &TABLE;
+
+/// Their names, in the table's order (`conv=`'s words, with `all`).
+pub const NAMES: [&str; TABLE.len()] = {
+    let mut names = [""; TABLE.len()];
+    let mut i = 0;
+    while i < TABLE.len() {
+        names[i] = TABLE[i].name;
+        i += 1;
+    }
+    names
+};
+
+/// The system named `name`.
+#[must_use]
+pub fn find(name: &str) -> Option<&'static System> {
+    SYSTEMS.iter().find(|s| s.name == name)
+}
+
+const TABLE: [System; 24] = [
     // scipy.spatial.transform.Rotation: as_quat() is x, y, z, w (scalar_first=True since 1.14);
     // as_euler needs its sequence named.
     rotation("scipy", I, QuatOrder::Xyzw, "none (a rotation of vectors)"),
