@@ -103,9 +103,9 @@ test('conv=opencv makes the numbers speak OpenCV, as hypercam inspect computes i
   assert.deepEqual(s.convention.matrix, want.matrix);
   const n = await numbers();
   const close = (got, wanted, what) => wanted.forEach((v, i) => assert.ok(Math.abs(got[i] - v) <= 5e-5, `${what}[${i}]: ${got[i]} vs ${v}`));
-  close(values(n['q in opencv [w x y z]']), want.quat, 'q');
-  close(values(n['world to camera in opencv']), want.matrix.flat(), 'R');
-  close(values(n['t in opencv']), want.translation, 't');
+  close(values(n['opencv\nq [w x y z]']), want.quat, 'q');
+  close(values(n['opencv\nworld to camera']), want.matrix.flat(), 'R');
+  close(values(n['opencv\nt']), want.translation, 't');
   // The lecture's rows stay, and the state string is still the lecture's.
   close(values(n['q [w x y z]']), s.q, 'the lecture\'s q');
   assert.ok(s.state.startsWith('q=0.9'), s.state);

@@ -14,13 +14,13 @@ use std::rc::Rc;
 
 use eframe::egui;
 use hypercam_core::conventions::read::{self, ReadError};
-use hypercam_core::conventions::{Direction, Entry, Kind, QuatOrder, SYSTEMS, System, entry};
-use hypercam_core::numbers::fixed;
+use hypercam_core::conventions::{Entry, QuatOrder, SYSTEMS, System, entry};
 use hypercam_core::presentation::Conv;
 use hypercam_core::state::{Rotation, State};
 
 use crate::host::conventions::Module;
 use crate::ui::labels;
+use crate::ui::rows::DECIMALS;
 
 /// The lecture's conventions in one paragraph: what every number of the lecture's side means.
 pub const LECTURE: &str = "The lecture's: right-handed, Y up; the camera looks down its −Z with +Y up; q turns camera-local \
@@ -28,9 +28,6 @@ pub const LECTURE: &str = "The lecture's: right-handed, Y up; the camera looks d
 
 /// The page that states them, with every system's table, on the page's own origin.
 pub const STATEMENT: &str = "conventions.html";
-
-/// Decimals of the view's numbers (the snippets carry them all).
-const DECIMALS: usize = 6;
 
 /// What the view remembers between frames: the typed fields and their last error, and the
 /// "Which convention is this?" pair and its answer.
@@ -263,55 +260,41 @@ fn turned(intrinsic: bool) -> &'static str {
 /// code that builds them in its library.
 fn details(ui: &mut egui::Ui, e: &Entry, palette: &hypercam_core::theme::Palette) {
     let s = e.system;
+    // The numbers panel's rows of this system (its widths: the panel does not widen; the code
+    // below carries every digit), and OpenCV's Rodrigues vector.
+    let mut rows = crate::ui::rows::Rows::default();
+    crate::panel::numbers::convention(&mut rows, e);
+    if s.name == "opencv" {
+        rows.row("opencv\nrvec", hypercam_core::numbers::list(&e.rodrigues().to_array(), DECIMALS));
+    }
     let muted = labels::color(palette.text_muted);
-    let list = |vs: &[f64]| vs.iter().map(|v| fixed(*v, DECIMALS)).collect::<Vec<_>>().join(", ");
-    let matrix = |m: glam::DMat3| {
-        hypercam_core::conventions::rows(m)
-            .iter()
-            .map(|r| r.iter().map(|v| format!("{:>10}", fixed(*v, DECIMALS))).collect::<String>())
-            .collect::<Vec<_>>()
-            .join("\n")
-    };
     egui::Grid::new(("convention", s.name)).num_columns(2).spacing([10.0, 3.0]).show(ui, |ui| {
-        let mut row = |label: &str, value: String, mono: bool| {
+        for (label, value) in &rows.shown {
             ui.label(egui::RichText::new(label).color(muted));
-            if mono {
-                ui.label(egui::RichText::new(value).monospace());
-            } else {
-                ui.label(value);
-            }
+            ui.label(egui::RichText::new(value).monospace());
             ui.end_row();
-        };
-        row("q", format!("[{}]", list(&s.quat_order.components(e.quat))), true);
-        row("q's order", order_words(s.quat_order).to_owned(), false);
-        let stored = match (s.kind, s.direction) {
-            (Kind::Rotation, _) => "rotation",
-            (Kind::Camera, Direction::CameraToWorld) => "camera to world",
-            (Kind::Camera, Direction::WorldToCamera) => "world to camera",
-        };
-        row(stored, matrix(e.matrix), true);
-        if let Some(t) = e.translation {
-            row("translation", format!("[{}]", list(&t.to_array())), true);
         }
-        if let (Some(c), Some(deg)) = (s.euler, e.euler) {
-            let axes = c.order.axes();
-            let angles: Vec<String> = axes.iter().zip(deg).map(|(a, d)| format!("{} {}°", a.letter(), fixed(d, 4))).collect();
-            row(&format!("Euler ({})", turned(c.intrinsic)), angles.join("  "), true);
-        }
-        if s.name == "opencv" {
-            row("rvec", format!("[{}]", list(&e.rodrigues().to_array())), true);
-        }
-        if s.name == "colmap" {
-            row("images.txt", e.colmap_line(), true);
-        }
-        row("world", s.world.to_owned(), false);
-        row("camera", s.camera.to_owned(), false);
-        let vectors = match s.vectors {
-            hypercam_core::conventions::Vectors::Column => "column vectors (M v)",
-            hypercam_core::conventions::Vectors::Row => "row vectors (v M): it stores the transpose of the matrix above",
-        };
-        row("multiplies", vectors.to_owned(), false);
     });
+    if s.name == "colmap" {
+        ui.label(egui::RichText::new("Its line of images.txt:").color(muted));
+        ui.label(egui::RichText::new(e.colmap_line()).monospace());
+    }
+    // Its words, wrapped to the panel.
+    let vectors = match s.vectors {
+        hypercam_core::conventions::Vectors::Column => "column vectors (M v)",
+        hypercam_core::conventions::Vectors::Row => "row vectors (v M): it stores the transpose of the matrix above",
+    };
+    let euler = match s.euler {
+        Some(c) => {
+            let axes: Vec<String> = c.order.axes().iter().map(|a| a.letter().to_string()).collect();
+            format!("{}, {}", axes.join(", "), turned(c.intrinsic))
+        }
+        None => "none".to_owned(),
+    };
+    for (what, words) in [("q is written", order_words(s.quat_order)), ("World", s.world), ("Camera", s.camera), ("Its matrices multiply", vectors)] {
+        ui.label(format!("{what}: {words}."));
+    }
+    ui.label(format!("Its default Euler angles: {euler}."));
 }
 
 #[cfg(test)]
@@ -390,7 +373,7 @@ mod tests {
         let mut state = State::parse("q=0.9,0.1,0.3,-0.2&conv=scipy").unwrap().state;
         let (texts, buttons) = (0..3).fold((Vec::new(), Vec::new()), |_, _| frame(&ctx, &mut view, &mut state, Vec::new()));
         let e = entry(hypercam_core::conventions::find("scipy").unwrap(), &state);
-        let q = format!("[{}]", e.system.quat_order.components(e.quat).map(|v| fixed(v, DECIMALS)).join(", "));
+        let q = hypercam_core::numbers::list(&e.system.quat_order.components(e.quat), DECIMALS);
         assert!(texts.contains(&q), "scipy's q {q} in {texts:?}");
         assert!(texts.iter().any(|t| t.contains("Rotation.from_quat")), "its snippet");
         assert!(texts.iter().any(|t| t == LECTURE), "the lecture's own");

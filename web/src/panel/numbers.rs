@@ -104,29 +104,31 @@ pub fn rows(report: &Report, state: &State, lesson: Option<crate::lessons::RowsF
     rows.shown
 }
 
-/// The rows of `conv=NAME`: the camera in that system's words, each labelled with its name (the
-/// lecture's rows stay: the state string is the lecture's).
-fn convention(rows: &mut Rows, c: &hypercam_core::conventions::Entry) {
+/// The rows of `conv=NAME`: the camera in that system's words, each label the system's name over
+/// what it is (two short lines: the panel keeps its width), after the lecture's rows, which stay
+/// (the state string is the lecture's). The conventions view shows the same rows.
+pub fn convention(rows: &mut Rows, c: &hypercam_core::conventions::Entry) {
     use hypercam_core::conventions::{Direction, Kind, QuatOrder};
     let s = c.system;
+    let label = |what: &str| format!("{}\n{what}", s.name);
     let order = match s.quat_order {
-        QuatOrder::Wxyz => "[w x y z]",
-        QuatOrder::Xyzw => "[x y z w]",
+        QuatOrder::Wxyz => "q [w x y z]",
+        QuatOrder::Xyzw => "q [x y z w]",
     };
-    rows.row(&format!("q in {} {order}", s.name), list(&s.quat_order.components(c.quat), DECIMALS));
+    rows.row(&label(order), list(&s.quat_order.components(c.quat), DECIMALS));
     if let (Some(e), Some(deg)) = (s.euler, c.euler) {
         let labelled: Vec<String> = e.order.axes().iter().zip(deg).map(|(a, d)| format!("{} {}°", a.letter(), fixed(d, 2))).collect();
         let about = if e.intrinsic { "turned" } else { "fixed" };
-        rows.row(&format!("Euler in {} ({about} axes)", s.name), labelled.join("  "));
+        rows.row(&label(&format!("Euler, {about} axes")), labelled.join("  "));
     }
     let stored = match (s.kind, s.direction) {
         (Kind::Rotation, _) => "rotation",
         (Kind::Camera, Direction::CameraToWorld) => "camera to world",
         (Kind::Camera, Direction::WorldToCamera) => "world to camera",
     };
-    rows.matrix(&format!("{stored} in {}", s.name), &hypercam_core::conventions::rows(c.matrix));
+    rows.matrix(&label(stored), &hypercam_core::conventions::rows(c.matrix));
     if let Some(t) = c.translation {
-        rows.row(&format!("t in {}", s.name), list(&t.to_array(), DECIMALS));
+        rows.row(&label("t"), list(&t.to_array(), DECIMALS));
     }
 }
 
@@ -219,16 +221,22 @@ mod tests {
         assert_eq!(labels("q=0.9,0.1,0.3,-0.2&conv=all"), lecture, "all: the view only");
         let opencv = labels("q=0.9,0.1,0.3,-0.2&conv=opencv");
         let added: Vec<&String> = opencv.iter().filter(|l| !lecture.contains(l)).collect();
-        assert_eq!(added, ["q in opencv [w x y z]", "world to camera in opencv", "t in opencv"]);
-        assert!(opencv.iter().position(|l| l == "q in opencv [w x y z]") > opencv.iter().position(|l| l == "rotation (lecture)"));
+        assert_eq!(added, ["opencv\nq [w x y z]", "opencv\nworld to camera", "opencv\nt"]);
+        assert!(opencv.iter().position(|l| l == "opencv\nq [w x y z]") > opencv.iter().position(|l| l == "rotation (lecture)"));
         let three = labels("conv=threejs");
-        assert!(three.contains(&"q in threejs [x y z w]".to_owned()) && three.contains(&"Euler in threejs (turned axes)".to_owned()), "{three:?}");
+        assert!(three.contains(&"threejs\nq [x y z w]".to_owned()) && three.contains(&"threejs\nEuler, turned axes".to_owned()), "{three:?}");
+        // No label line is wider than the shared rows' widest: the panel keeps its width.
+        let widest = |labels: &[String]| labels.iter().flat_map(|l| l.lines()).map(|l| l.chars().count()).max().unwrap_or(0);
+        for name in hypercam_core::conventions::NAMES {
+            let all = labels(&format!("conv={name}"));
+            assert!(widest(&all) <= widest(&lecture), "{name}: {all:?}");
+        }
         // The values are the report's entry's.
         let state = State::parse("q=0.9,0.1,0.3,-0.2&conv=scipy").unwrap().state;
         let report = Report::new(&state);
         let c = report.convention.as_ref().unwrap();
         let shown = rows(&report, &state, None);
-        let q = shown.iter().find(|(l, _)| l == "q in scipy [x y z w]").unwrap();
+        let q = shown.iter().find(|(l, _)| l == "scipy\nq [x y z w]").unwrap();
         assert_eq!(q.1, list(&c.system.quat_order.components(c.quat), DECIMALS));
     }
 }

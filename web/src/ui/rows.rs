@@ -60,7 +60,13 @@ impl Rows {
 
     /// A matrix, one line per row.
     pub fn matrix<const N: usize>(&mut self, label: &str, rows: &[[f64; N]]) {
-        let text = rows.iter().map(|r| r.iter().map(|x| format!("{:>8}", fixed(*x, DECIMALS))).collect::<String>()).collect::<Vec<_>>().join("\n");
-        self.row(label, text);
+        self.row(label, matrix(rows));
     }
+}
+
+/// A matrix as the panel writes it: one line per row, each number [`DECIMALS`] decimals in a
+/// column of 8 (no wider than [`value_width`] for three or four columns).
+#[must_use]
+pub fn matrix<const N: usize>(rows: &[[f64; N]]) -> String {
+    rows.iter().map(|r| r.iter().map(|x| format!("{:>8}", fixed(*x, DECIMALS))).collect::<String>()).collect::<Vec<_>>().join("\n")
 }
