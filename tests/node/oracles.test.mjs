@@ -62,14 +62,14 @@ test('every snippet of hypercam conventions that can run here prints its entry: 
   for (const l of run.stdout.trim().split('\n')) assert.ok(Number(/: (\d+) states agree/.exec(l)?.[1]) >= 30, l);
 });
 
-test('"which convention is this?" finds each library\'s system in what the library itself prints, and says none otherwise', () => {
+test('"which convention is this?" finds each library\'s system in what the library itself prints (a matrix, Euler angles, a COLMAP line), and says none otherwise', () => {
   assert.ok(existsSync(CLI), `${CLI} is missing: npm run build makes it`);
   const run = spawnSync(PYTHON, [join(ROOT, 'tests', 'oracles', 'which.py'), CLI, ROOT, '20'], { encoding: 'utf8' });
   assert.equal(run.error, undefined, `${PYTHON} could not be run: ${run.error}`);
   assert.ok(!/No module named/.test(run.stderr), `it needs scipy and transforms3d: ${PYTHON} -m pip install -r tests/oracles/requirements.txt\n${run.stderr}`);
   assert.equal(run.status, 0, run.stdout + run.stderr);
   const lines = run.stdout.trim().split('\n');
-  const libraries = ['jpl', ...(/skipped: mathutils/.test(run.stderr) ? [] : ['mathutils']), 'none', 'scipy', 'threejs', 'transforms3d'];
+  const libraries = ['colmap line', 'jpl', ...(/skipped: mathutils/.test(run.stderr) ? [] : ['mathutils', 'mathutils euler']), 'none', 'scipy', 'threejs', 'threejs euler', 'transforms3d', 'transforms3d euler'];
   assert.deepEqual(lines.map((l) => l.split(':')[0]), libraries, run.stdout + run.stderr);
   for (const l of lines) assert.ok(Number(/: (\d+) pairs/.exec(l)?.[1]) >= (l.startsWith('none') ? 2 : 20), l);
 });
