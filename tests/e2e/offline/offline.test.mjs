@@ -201,6 +201,20 @@ describe('hypercam.html from file://, offline', () => {
     await page.close();
   });
 
+  test('the conventions view offline: its code from the inlined conventions module, the CLI\'s', async () => {
+    const state = 'q=0.9,0.1,0.3,-0.2&conv=colmap&panel=open';
+    const page = await b.open(`${url}#${state}`);
+    await drawn(page);
+    await page.waitForFunction(() => window.hypercam.layout().said['conv-snippet'], null, { timeout: 30_000 });
+    const said = await page.evaluate(() => window.hypercam.layout().said['conv-snippet']);
+    assert.equal(said, cliJson('inspect', state).convention.snippet);
+    assert.deepEqual(page.consoleErrors, []);
+    assert.deepEqual(await page.evaluate(() => window.__violations), []);
+    assert.deepEqual(outside(page, [url]), [], 'the conventions module is in the file');
+    assert.deepEqual(b.blocked, []);
+    await page.close();
+  });
+
   test('its CSP: hashes, no \'self\', nothing to connect to, no violation (and one when it is broken)', async () => {
     const page = await b.open(`${url}#lesson=doublecover&q=0.5,0.5,0.5,0.5&panel=closed`);
     await drawn(page);
