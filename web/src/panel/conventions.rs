@@ -43,9 +43,9 @@ pub struct ConventionsView {
     asked: bool,
     /// The conventions module, once the page handed it over (the app sets it each frame).
     pub module: Option<Rc<Module>>,
-    /// The last snippet made: its state, system, and (language, code), made again only when the
-    /// state changes.
-    snippet: Option<(String, &'static str, crate::host::conventions::Made)>,
+    /// The snippets made for the current state, by system (`conv=all` may show several), made
+    /// again only when the state changes.
+    snippets: Vec<(String, &'static str, crate::host::conventions::Made)>,
     /// Whether the view needs the module and has not asked for it yet this time.
     wants: bool,
 }
@@ -53,7 +53,8 @@ pub struct ConventionsView {
 impl ConventionsView {
     /// The view, a collapsing section; its openness is `conv=`'s. Its fields and buttons go to
     /// `buttons`, and what it answered to `said`, for the page's `layout()`. True when the page
-    /// should load the conventions module (once: the view asks again only after a new state).
+    /// should load the conventions module (once, until the view is closed and opened again: a
+    /// load that failed, said in the page's notice, is then tried again).
     pub fn show(
         &mut self,
         ui: &mut egui::Ui,
@@ -72,7 +73,7 @@ impl ConventionsView {
             state.presentation.conv = if open { None } else { Some(Conv::All) };
         }
         let ask = self.wants && self.module.is_none() && !self.asked;
-        self.asked |= ask;
+        self.asked = (self.asked || ask) && state.presentation.conv.is_some();
         ask
     }
 
@@ -132,7 +133,7 @@ impl ConventionsView {
             return;
         }
         let near = state.orientation();
-        let order = order_words(system.quat_order);
+        let order = system.quat_order.words();
         ui.label(format!("Paste q as {} prints it ({order}):", system.name));
         let field =
             ui.add(egui::TextEdit::singleline(&mut self.quat).hint_text(format!("e.g. [{}]", hint(system.quat_order))).desired_width(f32::INFINITY));
@@ -207,10 +208,11 @@ impl ConventionsView {
             return None;
         };
         let canonical = state.to_string();
-        if !self.snippet.as_ref().is_some_and(|(s, n, _)| *s == canonical && *n == system.name) {
-            self.snippet = Some((canonical.clone(), system.name, (module.snippet)(&canonical, system.name)));
+        self.snippets.retain(|(s, _, _)| *s == canonical);
+        if !self.snippets.iter().any(|(_, n, _)| *n == system.name) {
+            self.snippets.push((canonical.clone(), system.name, (module.snippet)(&canonical, system.name)));
         }
-        let (_, _, made) = self.snippet.as_ref()?;
+        let (_, _, made) = self.snippets.iter().find(|(_, n, _)| *n == system.name)?;
         match made {
             Err(why) => {
                 ui.label(format!("No code: {why}"));
@@ -239,10 +241,6 @@ impl ConventionsView {
 /// Whether Enter was pressed in `field` (it loses the focus then).
 fn entered(ui: &egui::Ui, field: &egui::Response) -> bool {
     field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter))
-}
-
-fn order_words(o: QuatOrder) -> &'static str {
-    o.words()
 }
 
 fn hint(o: QuatOrder) -> &'static str {
@@ -291,7 +289,7 @@ fn details(ui: &mut egui::Ui, e: &Entry, palette: &hypercam_core::theme::Palette
         }
         None => "none".to_owned(),
     };
-    for (what, words) in [("q is written", order_words(s.quat_order)), ("World", s.world), ("Camera", s.camera), ("Its matrices multiply", vectors)] {
+    for (what, words) in [("q is written", s.quat_order.words()), ("World", s.world), ("Camera", s.camera), ("Its matrices multiply", vectors)] {
         ui.label(format!("{what}: {words}."));
     }
     ui.label(format!("Its default Euler angles: {euler}."));
