@@ -383,5 +383,8 @@ console.log(`the picture module, on first use: ${(lazy / 1024).toFixed(1)} KiB b
 const exercise = table.exercise.brotli;
 results.transfer.exerciseBrotliBytes = exercise;
 console.log(`the exercise module, with the first exercise: ${(exercise / 1024).toFixed(1)} KiB brotli (${exercise} bytes) = ${(exercise / FLOOR_BYTES).toFixed(3)}x the floor`);
+const conventions = table.conventions.brotli;
+results.transfer.conventionsBrotliBytes = conventions;
+console.log(`the conventions module, with the view's first code: ${(conventions / 1024).toFixed(1)} KiB brotli (${conventions} bytes) = ${(conventions / FLOOR_BYTES).toFixed(3)}x the floor`);
 console.log(`bench:web took ${((Date.now() - t0) / 1000).toFixed(0)} s`);
 if (opts.json) writeFileSync(opts.json, JSON.stringify(results, null, 2));
