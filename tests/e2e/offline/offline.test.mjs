@@ -12,6 +12,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { after, before, describe, test } from 'node:test';
+import { WASMS } from '../../../scripts/single-file.mjs';
 import { DIST, NO_WEBGL_FLAGS, cliJson, cliPng, lessonRegistry, settle, startChromium, watch } from '../support/helpers.mjs';
 
 /** The file under test; HYPERCAM_SINGLE_FILE=PATH tests another (e.g. a broken one, to see the tests fail). */
@@ -226,7 +227,8 @@ describe('hypercam.html from file://, offline', () => {
     assert.match(csp, /require-trusted-types-for 'script'/);
     assert.doesNotMatch(csp, /'self'|'unsafe-inline'|connect-src/);
     assert.deepEqual(await page.evaluate(() => window.__violations), []);
-    assert.equal(await page.evaluate(() => document.scripts.length), 4, 'one inline module and the data blocks of the three wasm modules');
+    assert.equal(WASMS.length, 4, 'the app, the picture, exercise and conventions modules');
+    assert.equal(await page.evaluate(() => document.scripts.length), 1 + WASMS.length, 'one inline module and the data block of each wasm module');
     // The policy refuses what the file does not do, and the listener hears it.
     const refused = await page.evaluate(() => fetch('pkg/hypercam_web_bg.wasm').then(() => 'fetched', (e) => e.name));
     assert.equal(refused, 'TypeError');
