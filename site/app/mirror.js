@@ -1,11 +1,14 @@
 // @ts-check
-// The screen-reader mirror: the lesson's title and text and the numbers panel in a visually
+// The screen-reader mirror: the lesson's title and text, the numbers panel and what the panel
+// answered (the conventions view's "which convention?", a refused typed value) in a visually
 // hidden polite live region (#sr-mirror), at most twice a second, a node's text set only when
 // it changed (so only that is announced).
 import { Bindings } from './events.js';
 
 const $ = (id) => document.getElementById(id);
 const INTERVAL_MS = 500;
+/** What the panel says (layout().said) that the mirror reads out: answers, not the code. */
+const SAID = ['which-answer', 'conv-error'];
 
 /** The title of the free camera (no lesson), for the mirror and the handout. */
 export const FREE_CAMERA_TITLE = 'Hypercam: the camera and its orientation on the hypersphere';
@@ -75,6 +78,8 @@ export class Mirror {
       setText($('sr-title'), info ? `Hypercam lesson: ${info.title}` : FREE_CAMERA_TITLE);
       setText($('sr-text'), info ? info.text : '');
     }
+    const said = JSON.parse(h.handle.layout()).said || {};
+    setText($('sr-said'), SAID.map((k) => said[k]).filter(Boolean).join(' '));
     const numbers = h.handle.numbers();
     if (numbers === this.#numbers) return;
     this.#numbers = numbers;

@@ -346,3 +346,30 @@ fn free_camera_model_selector_converts_the_orientation() {
     assert!(apart(h.state.orientation(), q) < 1e-9, "and back");
     assert!(field(&h, "w").number().is_some_and(|w| (w - quat::to_wxyz(h.state.orientation())[0]).abs() < 1e-12));
 }
+
+#[test]
+fn conventions_header_opens_the_view_and_scipy_s_fields_take_scipy_s_quaternion() {
+    let mut h = Harness::new(State::default());
+    h.get_by_label("Conventions: scipy, Eigen, OpenCV, COLMAP…").click();
+    h.run();
+    assert_eq!(h.state.to_string(), "conv=all", "opening the view writes conv=all");
+    assert!(h.shows("Which convention is this?"), "{:#?}", h.texts());
+    // Speaking scipy: the quaternion fields are scipy's, x, y, z, w.
+    h.state = State::parse("conv=scipy").unwrap().state;
+    h.run();
+    for (name, v) in [("x", 0.1), ("y", 0.3), ("z", -0.2), ("w", 0.9)] {
+        field(&h, &format!("q as scipy {name}")).set_value(v);
+        h.run();
+    }
+    let expected = quat::normalize(DQuat::from_xyzw(0.1, 0.3, -0.2, 0.9)).expect("not zero");
+    let Rotation::Quat(q) = h.state.rotation else { panic!("{:?}", h.state.rotation) };
+    assert!(q.abs_diff_eq(expected, 1e-15), "{q:?}");
+    assert!(h.state.to_string().starts_with("q=0.923"), "the state keeps the lecture's w first: {}", h.state);
+    assert_eq!(h.after("scipy\nq [x y z w]"), list(&[expected.x, expected.y, expected.z, expected.w], 4), "the numbers speak scipy");
+    assert_eq!(h.after("q [w x y z]"), list(&quat::to_wxyz(expected), 4), "beside the lecture's");
+    // A camera system's fields are its own quaternion (OpenCV's world-to-camera, w first).
+    h.state = State::parse("q=0.9,0.1,0.3,-0.2&conv=opencv").unwrap().state;
+    h.run();
+    let e = hypercam_core::conventions::entry(hypercam_core::conventions::find("opencv").unwrap(), &h.state);
+    assert_eq!(field(&h, "q as opencv w").number().map(|v| fixed(v, 4)), Some(fixed(e.quat.w, 4)));
+}

@@ -156,6 +156,8 @@ test('"Which convention is this?" names scipy for the quaternion and matrix scip
   assert.ok(said, 'the view answered');
   assert.ok(said.startsWith(`They agree in: ${want.agree.join(', ')}.`), said);
   assert.match(said, /x, y, z, w: the scalar last/);
+  // And read out by the screen-reader mirror.
+  await page.waitForFunction((s) => document.getElementById('sr-said').textContent === s, said, { timeout: 5000 });
   assert.deepEqual(page.consoleErrors, []);
 });
 
