@@ -1,7 +1,8 @@
 //! How a state is shown, as opposed to what it is: which views are drawn, whether the controls
-//! are shown, how large text and lines are, and the palette. These are state keys like any
-//! other (`views=`, `panel=`, `scale=`, `theme=`), so a slide's iframe, a golden and a CLI
-//! picture say how they look in the same string that says what they show.
+//! are shown, how large text and lines are, the palette, and which system's words the
+//! conventions view and the numbers speak. These are state keys like any other (`views=`,
+//! `panel=`, `scale=`, `theme=`, `conv=`), so a slide's iframe, a golden and a CLI picture say
+//! how they look in the same string that says what they show.
 
 use crate::systems::{NAMES as SYSTEM_NAMES, System, find};
 use crate::theme::Theme;
