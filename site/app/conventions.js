@@ -6,7 +6,7 @@
 // and hands its two functions to the app, which draws them in the view.
 import { Bindings } from './events.js';
 import { errorText } from './host.js';
-import { loadOnce } from './lazy.js';
+import { loadWasm } from './lazy.js';
 
 export class ConventionsModule {
   #bindings = new Bindings();
@@ -24,11 +24,8 @@ export class ConventionsModule {
   ready = null;
 
   /** The module, loading it the first time. */
-  load = loadOnce(async () => {
-    const m = await import('../pkg/hypercam_conventions.js');
-    await m.default();
+  load = loadWasm(() => import('../pkg/hypercam_conventions.js'), (m) => {
     this.ready = m;
-    return m;
   });
 
   bind() {

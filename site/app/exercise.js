@@ -10,7 +10,7 @@
 // a room's answers).
 import { Bindings } from './events.js';
 import { errorText } from './host.js';
-import { loadOnce } from './lazy.js';
+import { loadWasm } from './lazy.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -62,11 +62,8 @@ export class Exercises {
   ready = null;
 
   /** The module, loading it the first time. */
-  load = loadOnce(async () => {
-    const m = await import('../pkg/hypercam_exercise.js');
-    await m.default();
+  load = loadWasm(() => import('../pkg/hypercam_exercise.js'), (m) => {
     this.ready = m;
-    return m;
   });
 
   /**

@@ -1,7 +1,7 @@
 // @ts-check
 // A wasm module the page loads on first use (the picture module, decision 79; the exercise
-// module, decision 84): fetched and instantiated at most once, and a failed load tried again at
-// the next use.
+// module, decision 84; the conventions module, decision 87): fetched and instantiated at most
+// once, and a failed load tried again at the next use.
 
 /**
  * The loader of a module: `load` (which imports the glue and runs its init()) the first time,
@@ -23,4 +23,22 @@ export function loadOnce(load) {
     }
     return loading;
   };
+}
+
+/**
+ * The loader of a wasm-bindgen module (`--target web`): its glue imported by `glue`, its wasm
+ * instantiated (the glue's default export), then `ready(m)` (a module's own setup, and its
+ * controller keeping it), at most once as `loadOnce` does.
+ * @template {{ default: (input?: any) => Promise<any> }} M
+ * @param {() => Promise<M>} glue
+ * @param {(m: M) => void} ready
+ * @returns {() => Promise<M>}
+ */
+export function loadWasm(glue, ready) {
+  return loadOnce(async () => {
+    const m = await glue();
+    await m.default();
+    ready(m);
+    return m;
+  });
 }

@@ -8,7 +8,7 @@
 // picture has its card below the views, whose words the exercise module says (decision 85).
 import { font } from '../pkg/hypercam_web.js';
 import { Bindings } from './events.js';
-import { loadOnce } from './lazy.js';
+import { loadWasm } from './lazy.js';
 
 /** How long the page waits for an idle moment before it prefetches the module anyway, ms. */
 const IDLE_TIMEOUT_MS = 5000;
@@ -47,13 +47,10 @@ export class PictureModule {
   }
 
   /** The module, loading it the first time. */
-  load = loadOnce(async () => {
-    const m = await import('../pkg/hypercam_picture.js');
-    await m.default();
+  load = loadWasm(() => import('../pkg/hypercam_picture.js'), (m) => {
     // The module has no font of its own: the app's wasm hands over its copy.
     m.install_font(font());
     this.ready = m;
-    return m;
   });
 
   /**

@@ -89,14 +89,9 @@ pub fn identify(q: [f64; 4], m: [[f64; 3]; 3]) -> Identified {
     if off_rotation > 1e3 * TOLERANCE || (m.determinant() - 1.0).abs() > 1e3 * TOLERANCE {
         return Identified::None(format!("the matrix is not a rotation (det {:.6}, M Mᵀ off I by {off_rotation:.2e})", m.determinant()));
     }
-    let [a, b, c, d] = q;
     let mut nearest = f64::INFINITY;
     for order in [QuatOrder::Wxyz, QuatOrder::Xyzw] {
-        let read = match order {
-            QuatOrder::Wxyz => DQuat::from_xyzw(b, c, d, a),
-            QuatOrder::Xyzw => DQuat::from_xyzw(a, b, c, d),
-        };
-        let r = quat::to_matrix(read.normalize());
+        let r = quat::to_matrix(order.quat(q).normalize());
         for transposed in [false, true] {
             let want = if transposed { r.transpose() } else { r };
             let off = (want - m).to_cols_array().iter().fold(0.0f64, |acc, v| acc.max(v.abs()));

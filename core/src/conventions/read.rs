@@ -8,7 +8,7 @@
 
 use glam::{DQuat, DVec3};
 
-use super::{Kind, QuatOrder, System};
+use super::{Kind, System};
 use crate::quat;
 
 /// Why a system's numbers could not be read.
@@ -88,12 +88,7 @@ pub fn exactly<const N: usize>(text: &str, what: &'static str) -> Result<[f64; N
 /// The quaternion a system printed (`printed`, in its order), normalized, as a Hamilton
 /// quaternion of the system's own numbers (not yet the lecture's).
 pub fn printed(system: &System, printed: [f64; 4]) -> Result<DQuat, ReadError> {
-    let [a, b, c, d] = printed;
-    let q = match system.quat_order {
-        QuatOrder::Wxyz => DQuat::from_xyzw(b, c, d, a),
-        QuatOrder::Xyzw => DQuat::from_xyzw(a, b, c, d),
-    };
-    quat::normalize(q).ok_or(ReadError::Zero)
+    quat::normalize(system.quat_order.quat(printed)).ok_or(ReadError::Zero)
 }
 
 /// The lecture's orientation of the camera whose camera-to-world rotation in `system` has the

@@ -165,6 +165,26 @@ impl QuatOrder {
             QuatOrder::Xyzw => [q.x, q.y, q.z, q.w],
         }
     }
+
+    /// The quaternion of components `c` in this order (the inverse of [`QuatOrder::components`];
+    /// not normalized).
+    #[must_use]
+    pub fn quat(self, c: [f64; 4]) -> DQuat {
+        let [a, b, c, d] = c;
+        match self {
+            QuatOrder::Wxyz => DQuat::from_xyzw(b, c, d, a),
+            QuatOrder::Xyzw => DQuat::from_xyzw(a, b, c, d),
+        }
+    }
+
+    /// The components' names in this order.
+    #[must_use]
+    pub fn letters(self) -> [&'static str; 4] {
+        match self {
+            QuatOrder::Wxyz => ["w", "x", "y", "z"],
+            QuatOrder::Xyzw => ["x", "y", "z", "w"],
+        }
+    }
 }
 
 impl EulerConvention {

@@ -209,60 +209,36 @@ impl Controls {
     }
 
     /// Four typed components, normalized visibly: the typed length is shown next to them. With
-    /// `conv=NAME` they are that system's quaternion, in its order.
+    /// `conv=NAME` they are that system's quaternion in its order (for a camera, its own stored
+    /// quaternion), read back into the lecture's q the state keeps.
     fn quaternion(&mut self, ui: &mut egui::Ui, state: &mut State, q: DQuat) {
-        if let Some(system) = state.presentation.conv.and_then(|c| c.system()) {
-            self.system_quaternion(ui, state, system);
-            return;
-        }
-        let mut c = self.typed.unwrap_or(quat::to_wxyz(q));
-        if crate::ui::quat_edit::row(ui, "", &mut c, f64::NEG_INFINITY..=f64::INFINITY) {
-            match quat::normalize(quat::from_wxyz(c)) {
-                Some(n) => {
+        use hypercam_core::conventions::read::{self, ReadError};
+        use hypercam_core::conventions::{QuatOrder, entry};
+        let system = state.presentation.conv.and_then(|c| c.system());
+        let (name, letters, shown) = match system {
+            Some(s) => (format!("q as {} =", s.name), s.quat_order.letters(), s.quat_order.components(entry(s, state).quat)),
+            None => (String::new(), QuatOrder::Wxyz.letters(), quat::to_wxyz(q)),
+        };
+        // The lecture's q of typed components.
+        let lecture = |c: [f64; 4]| match system {
+            Some(s) => read::quaternion(s, c, q),
+            None => quat::normalize(quat::from_wxyz(c)).ok_or(ReadError::Zero),
+        };
+        let mut c = self.typed.unwrap_or(shown);
+        if crate::ui::quat_edit::row_in(ui, name, letters, &mut c, f64::NEG_INFINITY..=f64::INFINITY) {
+            match lecture(c) {
+                Ok(n) => {
                     state.rotation = hypercam_core::state::Rotation::Quat(n);
                     self.typed = Some(c);
                 }
-                None => self.error = "q: a zero quaternion has no orientation".to_owned(),
+                Err(e) => self.error = format!("q: {e}"),
             }
-        } else if self.typed.is_some_and(|t| quat::normalize(quat::from_wxyz(t)) != Some(q)) {
+        } else if self.typed.is_some_and(|t| lecture(t).ok() != Some(q)) {
             // The orientation changed by other means (a drag): show the real q again.
             self.typed = None;
         }
         if let Some(t) = self.typed {
             let len = quat::length(quat::from_wxyz(t));
-            if (len - 1.0).abs() > 1e-12 {
-                ui.label(format!("typed |q| = {}, normalized to 1", fixed(len, 4)));
-            }
-        }
-    }
-}
-
-impl Controls {
-    /// The quaternion as `system` writes it (its order, and for a camera its own stored
-    /// quaternion), edited in its words; the state keeps the lecture's q it reads back as.
-    fn system_quaternion(&mut self, ui: &mut egui::Ui, state: &mut State, system: &'static hypercam_core::conventions::System) {
-        use hypercam_core::conventions::{QuatOrder, entry, read};
-        let shown = system.quat_order.components(entry(system, state).quat);
-        let names = match system.quat_order {
-            QuatOrder::Wxyz => ["w", "x", "y", "z"],
-            QuatOrder::Xyzw => ["x", "y", "z", "w"],
-        };
-        let mut c = self.typed.unwrap_or(shown);
-        let near = state.orientation();
-        if crate::ui::quat_edit::row_in(ui, format!("q as {} =", system.name), names, &mut c, f64::NEG_INFINITY..=f64::INFINITY) {
-            match read::quaternion(system, c, near) {
-                Ok(q) => {
-                    state.rotation = hypercam_core::state::Rotation::Quat(q);
-                    self.typed = Some(c);
-                }
-                Err(e) => self.error = format!("q: {e}"),
-            }
-        } else if self.typed.is_some_and(|t| read::quaternion(system, t, near).map_or(true, |q| quat::angle_between(q, near) > 1e-12)) {
-            // Turned by other means (a drag): show the system's q again.
-            self.typed = None;
-        }
-        if let Some(t) = self.typed {
-            let len = t.iter().map(|v| v * v).sum::<f64>().sqrt();
             if (len - 1.0).abs() > 1e-12 {
                 ui.label(format!("typed |q| = {}, normalized to 1", fixed(len, 4)));
             }

@@ -170,8 +170,9 @@ impl ConventionsView {
     fn which(&mut self, ui: &mut egui::Ui, buttons: &mut Vec<(&'static str, egui::Rect)>) -> Option<String> {
         ui.strong("Which convention is this?");
         ui.label("A quaternion your code printed:");
-        let q =
-            ui.add(egui::TextEdit::singleline(&mut self.which_quat).hint_text("e.g. [0.1026, 0.3078, -0.2052, 0.9234]").desired_width(f32::INFINITY));
+        let q = ui.add(
+            egui::TextEdit::singleline(&mut self.which_quat).hint_text(format!("e.g. [{}]", hint(QuatOrder::Xyzw))).desired_width(f32::INFINITY),
+        );
         buttons.push(("which-quat", q.rect));
         ui.label("and beside it its matrix (9 numbers, row by row), its Euler angles (3) or a line of COLMAP's images.txt:");
         let beside = ui.add(egui::TextEdit::multiline(&mut self.which_beside).desired_rows(3).desired_width(f32::INFINITY));
@@ -243,11 +244,9 @@ fn entered(ui: &egui::Ui, field: &egui::Response) -> bool {
     field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter))
 }
 
-fn hint(o: QuatOrder) -> &'static str {
-    match o {
-        QuatOrder::Wxyz => "0.9234, 0.1026, 0.3078, -0.2052",
-        QuatOrder::Xyzw => "0.1026, 0.3078, -0.2052, 0.9234",
-    }
+/// An example quaternion in `o`'s order, as a library prints it.
+fn hint(o: QuatOrder) -> String {
+    o.components(glam::DQuat::from_xyzw(0.1026, 0.3078, -0.2052, 0.9234)).map(|v| v.to_string()).join(", ")
 }
 
 fn turned(intrinsic: bool) -> &'static str {

@@ -108,14 +108,11 @@ pub fn rows(report: &Report, state: &State, lesson: Option<crate::lessons::RowsF
 /// what it is (two short lines: the panel keeps its width), after the lecture's rows, which stay
 /// (the state string is the lecture's). The conventions view shows the same rows.
 pub fn convention(rows: &mut Rows, c: &hypercam_core::conventions::Entry) {
-    use hypercam_core::conventions::{Direction, Kind, QuatOrder};
+    use hypercam_core::conventions::{Direction, Kind};
     let s = c.system;
     let label = |what: &str| format!("{}\n{what}", s.name);
-    let order = match s.quat_order {
-        QuatOrder::Wxyz => "q [w x y z]",
-        QuatOrder::Xyzw => "q [x y z w]",
-    };
-    rows.row(&label(order), list(&s.quat_order.components(c.quat), DECIMALS));
+    let order = format!("q [{}]", s.quat_order.letters().join(" "));
+    rows.row(&label(&order), list(&s.quat_order.components(c.quat), DECIMALS));
     if let (Some(e), Some(deg)) = (s.euler, c.euler) {
         let labelled: Vec<String> = e.order.axes().iter().zip(deg).map(|(a, d)| format!("{} {}°", a.letter(), fixed(d, 2))).collect();
         let about = if e.intrinsic { "turned" } else { "fixed" };

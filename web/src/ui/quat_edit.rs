@@ -14,7 +14,7 @@ pub fn row(ui: &mut egui::Ui, name: impl Into<egui::WidgetText>, c: &mut [f64; 4
 }
 
 /// [`row`] with the components in another order, named `components` (a system's, with
-/// `conv=`: scipy's `x, y, z, w`).
+/// `conv=`: scipy's `x, y, z, w`, `QuatOrder::letters`).
 pub fn row_in(ui: &mut egui::Ui, name: impl Into<egui::WidgetText>, components: [&str; 4], c: &mut [f64; 4], range: RangeInclusive<f64>) -> bool {
     let name = name.into();
     // Each field's name for screen readers (and the panel tests): "w", or "q₁ w" after a name.
